@@ -1,0 +1,13 @@
+//! The engine: exact event-driven d'Alembert propagation.
+//!
+//! Each segment is a pair of delay lines ([`line`]); nodes scatter the waves
+//! that reach them ([`junction`]); a queue of exact times ([`queue`]) holds
+//! the closed set of [`event::Event`]s. The engine does no I/O.
+
+pub mod event;
+pub mod junction;
+pub mod line;
+pub mod queue;
+mod solver;
+
+pub use solver::{SolveError, SolveOptions, solve};

@@ -1,0 +1,3 @@
+fn main() {
+    println!("exactwave: CLI under construction");
+}

@@ -1,0 +1,163 @@
+//! Building a [`Network`] from segments and nodes named by their ends,
+//! checking everything at once.
+
+use std::collections::BTreeMap;
+
+use num_rational::BigRational;
+use petgraph::graph::{DiGraph, NodeIndex};
+
+use super::{End, Item, Network, Node, NodeKind, Problem, Problems, Segment, SegmentId, Side};
+
+/// Collects segments and nodes, then checks them all in [`build`](Self::build).
+///
+/// ```
+/// use exactwave::network::{NetworkBuilder, NodeKind, Segment, Side};
+/// use exactwave::number::parse_exact;
+/// let q = |s| parse_exact(s).unwrap();
+/// let mut b = NetworkBuilder::new();
+/// b.segment(Segment::new("bar", q("1"), q("1")).with_velocity(q("1")));
+/// b.node("tail", NodeKind::Free, &[("bar", Side::Left)]);
+/// b.node("wall", NodeKind::Barrier { gap: q("0") }, &[("bar", Side::Right)]);
+/// let net = b.build().unwrap();
+/// assert_eq!(net.segment_count(), 1);
+///
+/// let mut bad = NetworkBuilder::new();
+/// bad.segment(Segment::new("bar", q("-1"), q("1")));
+/// let err = bad.build().unwrap_err();
+/// assert!(err.to_string().contains("segment \"bar\": length must be > 0, got -1"));
+/// ```
+#[derive(Debug, Default, Clone)]
+pub struct NetworkBuilder {
+    segments: Vec<Segment>,
+    nodes: Vec<(String, NodeKind, Vec<(String, Side)>)>,
+}
+
+impl NetworkBuilder {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    pub fn segment(&mut self, segment: Segment) -> &mut Self {
+        self.segments.push(segment);
+        self
+    }
+
+    /// A node attached to the named segment ends.
+    pub fn node(&mut self, name: &str, kind: NodeKind, ends: &[(&str, Side)]) -> &mut Self {
+        let ends = ends.iter().map(|(s, side)| (s.to_string(), *side)).collect();
+        self.nodes.push((name.to_string(), kind, ends));
+        self
+    }
+
+    /// Checks every segment and node and returns all problems at once.
+    pub fn build(self) -> Result<Network, Problems> {
+        let mut problems = Vec::new();
+        let seg_item = |name: &str| Item::Segment(format!("{name:?}"));
+        let node_item = |name: &str| Item::Node(format!("{name:?}"));
+
+        let mut by_name: BTreeMap<&str, SegmentId> = BTreeMap::new();
+        for (i, s) in self.segments.iter().enumerate() {
+            if by_name.insert(&s.name, SegmentId(i as u32)).is_some() {
+                problems.push(Problem::new(seg_item(&s.name), Some("name"), "is used by more than one segment"));
+            }
+            problems.extend(s.problems(&seg_item(&s.name)));
+        }
+
+        let mut node_names: BTreeMap<&str, usize> = BTreeMap::new();
+        // Which node holds each end, to find ends used twice or never.
+        let mut holder: BTreeMap<End, &str> = BTreeMap::new();
+        let mut resolved: Vec<Vec<End>> = Vec::new();
+        for (name, kind, ends) in &self.nodes {
+            let item = node_item(name);
+            if node_names.insert(name, 0).is_some() {
+                problems.push(Problem::new(item.clone(), Some("name"), "is used by more than one node"));
+            }
+            let mut list = Vec::new();
+            for (seg, side) in ends {
+                let Some(&id) = by_name.get(seg.as_str()) else {
+                    problems.push(Problem::new(
+                        item.clone(),
+                        Some("ends"),
+                        format!("names segment {seg:?}, which does not exist"),
+                    ));
+                    continue;
+                };
+                let end = End { segment: id, side: *side };
+                match holder.get(&end) {
+                    Some(other) if other == name => problems.push(Problem::new(
+                        item.clone(),
+                        Some("ends"),
+                        format!("lists {seg}.{} twice", side.as_str()),
+                    )),
+                    Some(other) => problems.push(Problem::new(
+                        seg_item(seg),
+                        None,
+                        format!("{} end is used by both node {other:?} and node {name:?}", side.as_str()),
+                    )),
+                    None => {
+                        holder.insert(end, name);
+                    }
+                }
+                list.push(end);
+            }
+            problems.extend(arity_problems(&item, kind, ends));
+            if let Some(gap) = kind.gap()
+                && *gap < BigRational::from_integer(0.into())
+            {
+                problems.push(Problem::new(item.clone(), Some("gap"), format!("must be >= 0, got {gap}")));
+            }
+            // A contact always lists the right end (left body) first.
+            if matches!(kind, NodeKind::Contact { .. }) && list.len() == 2 && list[0].side == Side::Left {
+                list.swap(0, 1);
+            }
+            resolved.push(list);
+        }
+        for (i, s) in self.segments.iter().enumerate() {
+            for side in [Side::Left, Side::Right] {
+                if !holder.contains_key(&End { segment: SegmentId(i as u32), side }) {
+                    problems.push(Problem::new(
+                        seg_item(&s.name),
+                        None,
+                        format!("{} end is attached to no node", side.as_str()),
+                    ));
+                }
+            }
+        }
+        if !problems.is_empty() {
+            return Err(Problems(problems));
+        }
+
+        let mut graph = DiGraph::<Node, Segment, u32>::with_capacity(self.nodes.len(), self.segments.len());
+        let mut at: BTreeMap<End, NodeIndex<u32>> = BTreeMap::new();
+        for ((name, kind, _), ends) in self.nodes.into_iter().zip(resolved) {
+            let ix = graph.add_node(Node { name, kind, ends: ends.clone() });
+            for e in ends {
+                at.insert(e, ix);
+            }
+        }
+        for (i, s) in self.segments.into_iter().enumerate() {
+            let id = SegmentId(i as u32);
+            let left = at[&End { segment: id, side: Side::Left }];
+            let right = at[&End { segment: id, side: Side::Right }];
+            graph.add_edge(left, right, s);
+        }
+        Ok(Network { graph })
+    }
+}
+
+fn arity_problems(item: &Item, kind: &NodeKind, ends: &[(String, Side)]) -> Vec<Problem> {
+    let n = ends.len();
+    let wrong = |msg: String| vec![Problem::new(item.clone(), Some("ends"), msg)];
+    match kind {
+        NodeKind::Free | NodeKind::Fixed | NodeKind::Barrier { .. } if n != 1 => {
+            wrong(format!("a {kind} node takes exactly one end, got {n}"))
+        }
+        NodeKind::Weld if n < 2 => wrong(format!("a weld takes two or more ends, got {n}")),
+        NodeKind::Contact { .. } if n != 2 => wrong(format!("a contact takes exactly two ends, got {n}")),
+        NodeKind::Contact { .. } if ends[0].1 == ends[1].1 => wrong(format!(
+            "a contact joins a right end to a left end, got two {} ends",
+            ends[0].1.as_str()
+        )),
+        _ => Vec::new(),
+    }
+}

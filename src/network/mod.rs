@@ -1,0 +1,156 @@
+//! The rod network: segments as the edges and nodes (junctions and
+//! constraints) as the vertices of a graph, behind typed ids.
+//!
+//! A segment is an edge from the node at its left end to the node at its
+//! right end. petgraph stays private: the public API speaks only of
+//! [`SegmentId`], [`NodeId`], [`End`] and [`Side`].
+
+mod builder;
+mod node;
+mod problem;
+mod segment;
+
+pub use builder::NetworkBuilder;
+pub use node::{End, Node, NodeKind, Side};
+pub use problem::{Item, Problem, Problems};
+pub use segment::Segment;
+
+use num_rational::BigRational;
+use num_traits::Zero;
+use petgraph::graph::{DiGraph, EdgeIndex, NodeIndex};
+
+/// Index of a segment in its network (the order of the scene file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct SegmentId(pub(crate) u32);
+
+/// Index of a node in its network (the order of the scene file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct NodeId(pub(crate) u32);
+
+impl SegmentId {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl NodeId {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// A validated rod network: every segment end is attached to exactly one
+/// node, every node has the ends its kind needs, every value is in range.
+#[derive(Debug, Clone)]
+pub struct Network {
+    graph: DiGraph<Node, Segment, u32>,
+}
+
+impl Network {
+    pub fn segment_count(&self) -> usize {
+        self.graph.edge_count()
+    }
+
+    pub fn node_count(&self) -> usize {
+        self.graph.node_count()
+    }
+
+    pub fn segment(&self, id: SegmentId) -> &Segment {
+        &self.graph[EdgeIndex::new(id.index())]
+    }
+
+    pub fn node(&self, id: NodeId) -> &Node {
+        &self.graph[NodeIndex::new(id.index())]
+    }
+
+    /// Segments in scene order.
+    pub fn segment_ids(&self) -> impl ExactSizeIterator<Item = SegmentId> + '_ {
+        (0..self.segment_count() as u32).map(SegmentId)
+    }
+
+    /// Nodes in scene order.
+    pub fn node_ids(&self) -> impl ExactSizeIterator<Item = NodeId> + '_ {
+        (0..self.node_count() as u32).map(NodeId)
+    }
+
+    pub fn segments(&self) -> impl Iterator<Item = (SegmentId, &Segment)> + '_ {
+        self.segment_ids().map(|id| (id, self.segment(id)))
+    }
+
+    pub fn nodes(&self) -> impl Iterator<Item = (NodeId, &Node)> + '_ {
+        self.node_ids().map(|id| (id, self.node(id)))
+    }
+
+    /// The node a segment end is attached to.
+    pub fn node_at(&self, end: End) -> NodeId {
+        let (left, right) = self
+            .graph
+            .edge_endpoints(EdgeIndex::new(end.segment.index()))
+            .expect("segment ids come from this network");
+        NodeId(match end.side {
+            Side::Left => left,
+            Side::Right => right,
+        }
+        .index() as u32)
+    }
+
+    pub fn find_segment(&self, name: &str) -> Option<SegmentId> {
+        self.segments().find(|(_, s)| s.name == name).map(|(id, _)| id)
+    }
+
+    pub fn find_node(&self, name: &str) -> Option<NodeId> {
+        self.nodes().find(|(_, n)| n.name == name).map(|(id, _)| id)
+    }
+
+    /// Positions of the left ends of the segments along one x axis, when the
+    /// network is a single line of bodies (every node joins at most one right
+    /// end to one left end); `None` for branched or ring networks. The
+    /// leftmost point is at `x = 0`; a contact's initial gap is the distance
+    /// between the bodies it joins.
+    pub fn layout(&self) -> Option<Vec<BigRational>> {
+        let n = self.segment_count();
+        if n == 0 {
+            return None;
+        }
+        let mut x: Vec<Option<BigRational>> = vec![None; n];
+        x[0] = Some(BigRational::zero());
+        let mut stack = vec![SegmentId(0)];
+        while let Some(s) = stack.pop() {
+            let here = x[s.index()].clone()?;
+            let seg = self.segment(s);
+            for side in [Side::Left, Side::Right] {
+                let node = self.node(self.node_at(End { segment: s, side }));
+                let (offset, [a, b]) = match (&node.kind, node.ends.as_slice()) {
+                    (NodeKind::Weld, [a, b]) => (BigRational::zero(), [*a, *b]),
+                    (NodeKind::Contact { gap }, [a, b]) => (gap.clone(), [*a, *b]),
+                    (_, [_]) => continue,
+                    _ => return None,
+                };
+                let (right, left) = match (a.side, b.side) {
+                    (Side::Right, Side::Left) => (a, b),
+                    (Side::Left, Side::Right) => (b, a),
+                    _ => return None,
+                };
+                let (other, other_x) = if right.segment == s && side == Side::Right {
+                    (left.segment, &here + &seg.length + offset)
+                } else if left.segment == s && side == Side::Left {
+                    let o = self.segment(right.segment);
+                    (right.segment, &here - offset - &o.length)
+                } else {
+                    return None;
+                };
+                match &x[other.index()] {
+                    Some(known) if *known != other_x => return None,
+                    Some(_) => {}
+                    None => {
+                        x[other.index()] = Some(other_x);
+                        stack.push(other);
+                    }
+                }
+            }
+        }
+        let x: Vec<BigRational> = x.into_iter().collect::<Option<_>>()?;
+        let min = x.iter().min()?.clone();
+        Some(x.into_iter().map(|v| v - &min).collect())
+    }
+}

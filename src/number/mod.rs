@@ -1,0 +1,92 @@
+//! The number trait the engine is generic over, and its exact reference
+//! instance [`BigRational`].
+//!
+//! The engine needs only field operations, a total order and a sign; it never
+//! names a concrete type. Exact backends must give the same answer as
+//! `BigRational` bit for bit (P-003: every amplitude, state and event time is a
+//! rational function of the inputs, so a field is all the engine needs).
+
+mod decimal;
+mod parse;
+mod rational;
+
+pub use decimal::to_decimal;
+pub use parse::{ParseNumberError, parse_exact};
+
+use std::cmp::Ordering;
+use std::fmt::Debug;
+
+pub use num_rational::BigRational;
+
+/// The arithmetic the engine runs on.
+///
+/// Operations take references so that big-number backends need not clone.
+/// `total_cmp` must be a total order consistent with the field; for exact
+/// types it is the usual order of the rationals.
+///
+/// ```
+/// use exactwave::number::{Number, BigRational, parse_exact};
+/// let a: BigRational = parse_exact("0.2").unwrap();
+/// let b = BigRational::from_rational(&parse_exact("37/20").unwrap());
+/// assert_eq!(a.plus(&b).exact_text(), "41/20");
+/// ```
+pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
+    /// Short name used in reports (`"exact"`, `"f64"`, …).
+    const NAME: &'static str;
+    /// Whether `==` and `total_cmp` are exact (no rounding anywhere).
+    const EXACT: bool;
+
+    fn zero() -> Self;
+    fn one() -> Self;
+    fn from_integer(n: i64) -> Self;
+    /// Converts an exact input value; inexact backends round here.
+    fn from_rational(r: &BigRational) -> Self;
+    /// The exact value this number stands for (a float's binary fraction).
+    fn to_rational(&self) -> BigRational;
+    fn to_f64(&self) -> f64;
+
+    fn plus(&self, rhs: &Self) -> Self;
+    fn minus(&self, rhs: &Self) -> Self;
+    fn times(&self, rhs: &Self) -> Self;
+    /// Division; callers guarantee `rhs` is non-zero.
+    fn divided_by(&self, rhs: &Self) -> Self;
+    fn negated(&self) -> Self;
+
+    fn total_cmp(&self, other: &Self) -> Ordering;
+    /// The sign of `self` compared with zero.
+    fn sign(&self) -> Ordering;
+
+    /// Exact text: `"p/q"` in lowest terms, or `"p"` when `q = 1`.
+    fn exact_text(&self) -> String {
+        let r = self.to_rational();
+        if r.denom() == &num_bigint::BigInt::from(1) {
+            r.numer().to_string()
+        } else {
+            format!("{}/{}", r.numer(), r.denom())
+        }
+    }
+
+    fn is_zero(&self) -> bool {
+        self.sign() == Ordering::Equal
+    }
+    fn is_positive(&self) -> bool {
+        self.sign() == Ordering::Greater
+    }
+    fn is_negative(&self) -> bool {
+        self.sign() == Ordering::Less
+    }
+    fn abs(&self) -> Self {
+        if self.is_negative() {
+            self.negated()
+        } else {
+            self.clone()
+        }
+    }
+    fn max_of(self, other: Self) -> Self {
+        if other.total_cmp(&self) == Ordering::Greater {
+            other
+        } else {
+            self
+        }
+    }
+}

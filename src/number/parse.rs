@@ -1,0 +1,133 @@
+//! Exact parsing of the number strings of scene files and the command line:
+//! integers `"3"`, fractions `"37/20"`, decimals `"0.2"` (read as 1/5) and
+//! decimals with an exponent `"1.5e-3"`, each with an optional sign.
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::Zero;
+
+/// Why a number string was refused.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ParseNumberError {
+    #[error("empty number")]
+    Empty,
+    #[error("division by zero in {0:?}")]
+    ZeroDenominator(String),
+    #[error("{0:?} is not an exact number (write \"3\", \"37/20\", \"0.2\" or \"1.5e-3\")")]
+    Malformed(String),
+}
+
+/// Parses an exact number.
+///
+/// ```
+/// use exactwave::number::parse_exact;
+/// assert_eq!(parse_exact("0.2").unwrap().to_string(), "1/5");
+/// assert_eq!(parse_exact("-37/20").unwrap().to_string(), "-37/20");
+/// assert_eq!(parse_exact("2.5e-1").unwrap().to_string(), "1/4");
+/// assert!(parse_exact("1/0").is_err());
+/// assert!(parse_exact("0.2.3").is_err());
+/// ```
+pub fn parse_exact(text: &str) -> Result<BigRational, ParseNumberError> {
+    let s = text.trim();
+    if s.is_empty() {
+        return Err(ParseNumberError::Empty);
+    }
+    let malformed = || ParseNumberError::Malformed(text.to_string());
+    if let Some((num, den)) = s.split_once('/') {
+        let n = parse_integer(num).ok_or_else(malformed)?;
+        let d = parse_unsigned(den).ok_or_else(malformed)?;
+        if d.is_zero() {
+            return Err(ParseNumberError::ZeroDenominator(text.to_string()));
+        }
+        return Ok(BigRational::new(n, d));
+    }
+    parse_decimal(s).ok_or_else(malformed)
+}
+
+fn parse_unsigned(s: &str) -> Option<BigInt> {
+    if s.is_empty() || !s.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    s.parse().ok()
+}
+
+fn split_sign(s: &str) -> (bool, &str) {
+    match s.as_bytes().first() {
+        Some(b'-') => (true, &s[1..]),
+        Some(b'+') => (false, &s[1..]),
+        _ => (false, s),
+    }
+}
+
+fn parse_integer(s: &str) -> Option<BigInt> {
+    let (neg, digits) = split_sign(s);
+    let n = parse_unsigned(digits)?;
+    Some(if neg { -n } else { n })
+}
+
+fn parse_decimal(s: &str) -> Option<BigRational> {
+    let (neg, rest) = split_sign(s);
+    let (mantissa, exponent) = match rest.find(['e', 'E']) {
+        Some(i) => (&rest[..i], Some(&rest[i + 1..])),
+        None => (rest, None),
+    };
+    let (int_part, frac_part) = match mantissa.split_once('.') {
+        Some((i, f)) => (i, f),
+        None => (mantissa, ""),
+    };
+    if int_part.is_empty() && frac_part.is_empty() {
+        return None;
+    }
+    let all_digits = |p: &str| p.bytes().all(|b| b.is_ascii_digit());
+    if !all_digits(int_part) || !all_digits(frac_part) {
+        return None;
+    }
+    let digits: BigInt = format!("{int_part}{frac_part}").parse().ok()?;
+    let mut exp: i64 = -(frac_part.len() as i64);
+    if let Some(e) = exponent {
+        let (eneg, edigits) = split_sign(e);
+        if edigits.is_empty() || !all_digits(edigits) || edigits.len() > 6 {
+            return None;
+        }
+        let e: i64 = edigits.parse().ok()?;
+        exp += if eneg { -e } else { e };
+    }
+    let ten = BigInt::from(10);
+    let value = if exp >= 0 {
+        BigRational::from_integer(digits * ten.pow(exp as u32))
+    } else {
+        BigRational::new(digits, ten.pow((-exp) as u32))
+    };
+    Some(if neg { -value } else { value })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> String {
+        parse_exact(s).unwrap().to_string()
+    }
+
+    #[test]
+    fn accepts_every_documented_form() {
+        assert_eq!(q("3"), "3");
+        assert_eq!(q("-3"), "-3");
+        assert_eq!(q("37/20"), "37/20");
+        assert_eq!(q("-6/4"), "-3/2");
+        assert_eq!(q("0.2"), "1/5");
+        assert_eq!(q(".5"), "1/2");
+        assert_eq!(q("5."), "5");
+        assert_eq!(q("-0.25"), "-1/4");
+        assert_eq!(q("1e3"), "1000");
+        assert_eq!(q("1.5E-3"), "3/2000");
+    }
+
+    #[test]
+    fn refuses_malformed_numbers() {
+        for bad in ["", "abc", "0.2.3", "1/", "/2", "1/-2", "1/2/3", "--1", ".", "1e", "1e+", "0x10", "1 2"] {
+            assert!(parse_exact(bad).is_err(), "{bad:?} should be refused");
+        }
+        assert_eq!(parse_exact("1/0"), Err(ParseNumberError::ZeroDenominator("1/0".into())));
+    }
+}

@@ -1,0 +1,84 @@
+//! `BigRational`: the reference backend. Every operation is exact.
+
+use std::cmp::Ordering;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{Signed, Zero};
+
+use super::Number;
+
+impl Number for BigRational {
+    const NAME: &'static str = "exact";
+    const EXACT: bool = true;
+
+    fn zero() -> Self {
+        <BigRational as Zero>::zero()
+    }
+    fn one() -> Self {
+        BigRational::from_integer(BigInt::from(1))
+    }
+    fn from_integer(n: i64) -> Self {
+        BigRational::from_integer(BigInt::from(n))
+    }
+    fn from_rational(r: &BigRational) -> Self {
+        r.clone()
+    }
+    fn to_rational(&self) -> BigRational {
+        self.clone()
+    }
+    fn to_f64(&self) -> f64 {
+        num_traits::ToPrimitive::to_f64(self).unwrap_or(f64::NAN)
+    }
+    fn plus(&self, rhs: &Self) -> Self {
+        self + rhs
+    }
+    fn minus(&self, rhs: &Self) -> Self {
+        self - rhs
+    }
+    fn times(&self, rhs: &Self) -> Self {
+        self * rhs
+    }
+    fn divided_by(&self, rhs: &Self) -> Self {
+        self / rhs
+    }
+    fn negated(&self) -> Self {
+        -self
+    }
+    fn total_cmp(&self, other: &Self) -> Ordering {
+        self.cmp(other)
+    }
+    fn sign(&self) -> Ordering {
+        if Zero::is_zero(self) {
+            Ordering::Equal
+        } else if Signed::is_positive(self) {
+            Ordering::Greater
+        } else {
+            Ordering::Less
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_exact;
+
+    #[test]
+    fn exact_text_is_lowest_terms() {
+        let r = parse_exact("6/4").unwrap();
+        assert_eq!(r.exact_text(), "3/2");
+        assert_eq!(parse_exact("-8/4").unwrap().exact_text(), "-2");
+        assert_eq!(<BigRational as Number>::zero().exact_text(), "0");
+    }
+
+    #[test]
+    fn sign_and_order() {
+        let a = parse_exact("-1/3").unwrap();
+        let b = parse_exact("1/4").unwrap();
+        assert_eq!(a.sign(), Ordering::Less);
+        assert_eq!(b.sign(), Ordering::Greater);
+        assert_eq!(a.total_cmp(&b), Ordering::Less);
+        assert_eq!(a.abs(), parse_exact("1/3").unwrap());
+    }
+}

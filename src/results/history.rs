@@ -1,0 +1,62 @@
+//! The history of one delay line: everything it carried.
+
+use crate::number::Number;
+
+/// Everything one line carried: the uniform initial value (the line's
+/// contents at `t = 0`, i.e. what was "emitted" during `[-tau, 0)`) and each
+/// emission `(time, value)` in increasing time. A front is stored only where
+/// the value changes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct History<T> {
+    pub initial: T,
+    pub emissions: Vec<(T, T)>,
+}
+
+impl<T: Number> History<T> {
+    /// The value emitted at time `s` (right-continuous: a front emitted at
+    /// `s` counts from `s` on); `initial` before the first emission.
+    pub fn at(&self, s: &T) -> &T {
+        let k = self.emissions.partition_point(|(t, _)| t.total_cmp(s).is_le());
+        if k == 0 { &self.initial } else { &self.emissions[k - 1].1 }
+    }
+
+    /// `∫_a^b g(value(s)) ds` for `a <= b`, summing over the constant pieces.
+    pub fn integrate(&self, a: &T, b: &T, g: impl Fn(&T) -> T) -> T {
+        let mut total = T::zero();
+        let mut from = a.clone();
+        let mut value = self.at(a);
+        let start = self.emissions.partition_point(|(t, _)| t.total_cmp(a).is_le());
+        for (t, v) in &self.emissions[start..] {
+            if t.total_cmp(b).is_ge() {
+                break;
+            }
+            total = total.plus(&g(value).times(&t.minus(&from)));
+            from = t.clone();
+            value = v;
+        }
+        total.plus(&g(value).times(&b.minus(&from)))
+    }
+}
+
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_rational::BigRational;
+
+    fn q(s: &str) -> BigRational {
+        crate::number::parse_exact(s).unwrap()
+    }
+
+    #[test]
+    fn history_is_right_continuous_and_integrates_pieces() {
+        let h = History { initial: q("1"), emissions: vec![(q("0"), q("3")), (q("1/2"), q("-1"))] };
+        assert_eq!(h.at(&q("-1/10")), &q("1"));
+        assert_eq!(h.at(&q("0")), &q("3"));
+        assert_eq!(h.at(&q("1/2")), &q("-1"));
+        // ∫_{-1}^{1} = 1*1 + 3*(1/2) + (-1)*(1/2) = 2
+        assert_eq!(h.integrate(&q("-1"), &q("1"), |v| v.clone()), q("2"));
+        // ∫ v^2 over [1/4, 3/4] = 9/4 + 1/4
+        assert_eq!(h.integrate(&q("1/4"), &q("3/4"), |v| v.times(v)), q("5/2"));
+    }
+}

@@ -1,0 +1,124 @@
+//! Results: plain data out of the engine, and what can be read off it.
+//!
+//! A [`Solution`] holds the history of every delay line and the list of
+//! collisions and separations. Everything else — the state at any section and
+//! time, the state domains of the x–t plane, per-segment maxima, energy,
+//! momentum, impulses and gaps — is derived from those histories by the
+//! functions here, so the renderers need nothing but a `Solution`.
+
+mod account;
+mod domains;
+mod history;
+mod probe;
+mod summary;
+
+pub use account::{Account, EnergyMomentum};
+pub use domains::{Domain, SegmentExtremes, Extreme};
+pub use history::History;
+pub use probe::SectionState;
+pub use summary::ConstraintSummary;
+
+use crate::network::{Network, NodeId, Segment, SegmentId};
+use crate::number::Number;
+
+/// What happened to a constraint at an instant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum TransitionKind {
+    /// open → closed (a constraint closed at `t = 0` reports one at 0).
+    Collision,
+    /// closed → open.
+    Separation,
+}
+
+impl TransitionKind {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            TransitionKind::Collision => "collision",
+            TransitionKind::Separation => "separation",
+        }
+    }
+}
+
+/// A collision or separation of one constraint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transition<T> {
+    pub time: T,
+    pub node: NodeId,
+    pub kind: TransitionKind,
+}
+
+/// How much work a run did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// Fronts that reached a node.
+    pub arrivals: u64,
+    /// Gap closures that fired (stale ones excluded).
+    pub gap_closures: u64,
+    /// Fronts emitted.
+    pub fronts: u64,
+    /// Distinct instants at which nodes decided (t = 0 included).
+    pub instants: u64,
+}
+
+/// A segment's constants in the solution's number type.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SegmentConstants<T> {
+    pub length: T,
+    pub wave_speed: T,
+    /// `tau = L / c`.
+    pub tau: T,
+    /// `Z = E A / c`.
+    pub impedance: T,
+    /// `rho A = Z / c`.
+    pub mass_per_length: T,
+}
+
+impl<T: Number> SegmentConstants<T> {
+    pub fn of(s: &Segment) -> Self {
+        SegmentConstants {
+            length: T::from_rational(&s.length),
+            wave_speed: T::from_rational(&s.wave_speed),
+            tau: T::from_rational(&s.travel_time()),
+            impedance: T::from_rational(&s.impedance()),
+            mass_per_length: T::from_rational(&s.mass_per_length()),
+        }
+    }
+}
+
+/// The complete result of one run, as plain data.
+#[derive(Debug, Clone)]
+pub struct Solution<T> {
+    pub scene: String,
+    /// The horizon; everything at `t <= until` was computed.
+    pub until: T,
+    pub network: Network,
+    /// Per segment, in network order.
+    pub constants: Vec<SegmentConstants<T>>,
+    /// Per delay line: `2 s` the right-going line of segment `s`, `2 s + 1`
+    /// its left-going line.
+    pub lines: Vec<History<T>>,
+    /// Every collision and separation, by time then constraint name.
+    pub transitions: Vec<Transition<T>>,
+    pub stats: Stats,
+}
+
+impl<T: Number> Solution<T> {
+    /// Right-going line of a segment (its `f`, emitted at the left end).
+    pub fn f_line(&self, s: SegmentId) -> &History<T> {
+        &self.lines[2 * s.index()]
+    }
+
+    /// Left-going line of a segment (its `phi`, emitted at the right end).
+    pub fn phi_line(&self, s: SegmentId) -> &History<T> {
+        &self.lines[2 * s.index() + 1]
+    }
+
+    pub fn constants(&self, s: SegmentId) -> &SegmentConstants<T> {
+        &self.constants[s.index()]
+    }
+
+    /// The transitions of one constraint, in time order.
+    pub fn transitions_of(&self, node: NodeId) -> impl Iterator<Item = &Transition<T>> + '_ {
+        self.transitions.iter().filter(move |t| t.node == node)
+    }
+}

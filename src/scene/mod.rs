@@ -1,0 +1,55 @@
+//! Scene files: TOML in, a validated [`Scene`] out.
+//!
+//! Two layers, as a command-line tool turns raw flags into checked arguments:
+//! [`raw`] is what serde reads (every field optional, unknown keys kept), and
+//! [`validate`] turns it into a [`Network`] or a list of every problem found.
+
+pub mod raw;
+mod error;
+mod validate;
+
+pub use error::SceneError;
+
+use num_rational::BigRational;
+
+use crate::network::Network;
+
+/// A validated scene: a name, an optional horizon and the rod network.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    pub name: String,
+    /// The horizon written in the file, if any (`--until` overrides it).
+    pub until: Option<BigRational>,
+    pub network: Network,
+}
+
+impl Scene {
+    /// Parses and validates a scene from TOML text; `origin` names the text
+    /// in error messages.
+    ///
+    /// ```
+    /// use exactwave::scene::Scene;
+    /// let err = Scene::from_toml_str(r#"
+    ///     [[segment]]
+    ///     name = "rod2"
+    ///     length = "-0.2"
+    ///     area = "1"
+    /// "#, "inline").unwrap_err();
+    /// let text = err.to_string();
+    /// assert!(text.contains(r#"segment "rod2": length must be > 0, got -1/5"#));
+    /// assert!(text.contains(r#"segment "rod2": left end is attached to no node"#));
+    /// ```
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Scene, SceneError> {
+        let raw: raw::RawScene = toml::from_str(text)
+            .map_err(|e| SceneError::Syntax { origin: origin.to_string(), message: e.to_string() })?;
+        validate::validate(raw).map_err(|problems| SceneError::Invalid { origin: origin.to_string(), problems })
+    }
+
+    /// Reads, parses and validates a scene file.
+    pub fn from_file(path: impl AsRef<std::path::Path>) -> Result<Scene, SceneError> {
+        let path = path.as_ref();
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read { origin: origin.clone(), source })?;
+        Self::from_toml_str(&text, &origin)
+    }
+}
