@@ -1,5 +1,94 @@
+//! exactwave solves longitudinal elastic waves in rod systems exactly.
+//!
+//! # Bird's-eye view
+//!
+//! A scene (segments, junctions, contacts, barriers, initial state) goes in;
+//! a [`results::Solution`] comes out, holding every wave front that every
+//! segment end emitted, with its exact time and amplitude. Along
+//! characteristics the wave equation is solved exactly by d'Alembert's
+//! method, so a piecewise-constant state stays piecewise constant and every
+//! amplitude and event time is a rational number (P-003): the engine only
+//! adds, multiplies, divides and compares. The physics, sign conventions and
+//! switching rules are those of `shared/MODEL.md`; their derivations are in
+//! `proofs/` (ids `P-001-…`).
+//!
+//! ```text
+//! scene file ──raw──▶ scene::raw ──validate──▶ network::Network
+//!                                                   │
+//!                       number::Number (BigRational, …)
+//!                                                   ▼
+//!                                    engine::solve ──▶ results::Solution
+//!                                                   │
+//!                                render::Report ◀───┘ ──▶ text, JSON
+//! ```
+//!
+//! # Code map
+//!
+//! - [`number`]: the [`number::Number`] trait the engine is generic over
+//!   (field operations, a total order, a sign), its exact reference
+//!   instance `BigRational`, exact parsing of `"37/20"` / `"0.2"` and exact
+//!   decimal rendering.
+//! - [`network`]: the rod network. Segments are the edges and nodes
+//!   (junctions and constraints) the vertices of a petgraph graph, behind
+//!   the typed ids [`network::SegmentId`] and [`network::NodeId`];
+//!   [`network::NetworkBuilder`] checks a whole network at once and returns
+//!   every [`network::Problem`] found. petgraph types never appear in the
+//!   public API.
+//! - [`scene`]: scene files. [`scene::raw`] is the serde layer (every field
+//!   optional, unknown keys kept); validation turns it into a
+//!   [`scene::Scene`] or a list of problems, each naming its item and field.
+//!   The seed's Example 1 is embedded here.
+//! - [`engine`]: the event loop. Each segment is a pair of delay lines
+//!   ([`engine::line`]); nodes apply the scattering rules of
+//!   [`engine::junction`]; [`engine::queue`] orders the closed set of
+//!   [`engine::event::Event`]s by exact time with a deterministic tie order.
+//! - [`results`]: plain data ([`results::Solution`], line
+//!   [`results::History`]s, transitions) and what is derived from it: the
+//!   state at any section and time, the state domains of the x–t plane,
+//!   per-segment extremes, energy, momentum, impulses and gaps.
+//! - [`render`]: a [`render::Report`] read off a solution, printed as text
+//!   tables or as JSON (the stable machine interface).
+//! - `main.rs`: the `exactwave` command line (clap), the only place with I/O
+//!   and with `anyhow`.
+//!
+//! # Invariants
+//!
+//! - The engine does no I/O and never rounds: with an exact `Number`, every
+//!   value it produces is exact.
+//! - All events of one instant are applied before any node decides, and a
+//!   node decides once per instant from its updated incoming waves
+//!   (MODEL.md). The tie order of the queue fixes the order of the work,
+//!   never a result; iteration order is deterministic everywhere (scene
+//!   order of segments and nodes, `Vec`s and `BTreeMap`s, no hashing).
+//! - A front is stored only where an outgoing value changes: zero-amplitude
+//!   fronts are never created, so coincident fronts never multiply the work.
+//! - Every segment has `tau > 0`, so what a node emits at `t` arrives
+//!   somewhere strictly after `t` (P-005).
+//! - Results are derived from the line histories alone; the energy and
+//!   momentum accounts recompute from those histories rather than trusting
+//!   the engine's bookkeeping (P-002, P-006).
+//! - Rendering reads only results.
+//!
+//! # Example
+//!
+//! ```
+//! use exactwave::engine::{solve, SolveOptions};
+//! use exactwave::number::{BigRational, Number};
+//! use exactwave::scene::Scene;
+//!
+//! let scene = Scene::seed_example_1();
+//! let until = scene.until.clone().unwrap();
+//! let sol = solve::<BigRational>(&scene.network, &scene.name, &SolveOptions::until(until)).unwrap();
+//! let contact = scene.network.find_node("contact").unwrap();
+//! let times: Vec<String> = sol.transitions_of(contact).map(|t| t.time.exact_text()).collect();
+//! // Impact at 0, separation at 4/5, the second collision at exactly 37/20.
+//! assert_eq!(times, ["0", "4/5", "37/20", "14/5"]);
+//! ```
+
+pub mod baseline;
 pub mod engine;
 pub mod network;
 pub mod number;
+pub mod render;
 pub mod results;
 pub mod scene;

@@ -24,12 +24,20 @@ pub enum Rule<T> {
     Free,
     Fixed,
     /// `coef[k] = 2 Z_k / sum(Z)`, so that `V = sum(coef[k] w_k)`.
-    Weld { coef: Vec<T> },
+    Weld {
+        coef: Vec<T>,
+    },
     /// `coef` as for a weld of the two ends; `stiffness = 2 Z_0 Z_1 / (Z_0 +
     /// Z_1)`, so that the closed force is `stiffness (w_1 - w_0)`.
-    Contact { coef: [T; 2], stiffness: T },
+    Contact {
+        coef: [T; 2],
+        stiffness: T,
+    },
     /// Wall on the side `side` faces; `twice_z = 2 Z`.
-    Barrier { side: Side, twice_z: T },
+    Barrier {
+        side: Side,
+        twice_z: T,
+    },
 }
 
 impl<T: Number> Junction<T> {
@@ -43,7 +51,9 @@ impl<T: Number> Junction<T> {
         let two = T::from_integer(2);
         let weld_coef = || {
             let total = z.iter().fold(T::zero(), |a, b| a.plus(b));
-            z.iter().map(|zk| two.times(zk).divided_by(&total)).collect::<Vec<T>>()
+            z.iter()
+                .map(|zk| two.times(zk).divided_by(&total))
+                .collect::<Vec<T>>()
         };
         let rule = match &node.kind {
             NodeKind::Free => Rule::Free,
@@ -52,9 +62,15 @@ impl<T: Number> Junction<T> {
             NodeKind::Contact { .. } => {
                 let c = weld_coef();
                 let stiffness = two.times(&z[0]).times(&z[1]).divided_by(&z[0].plus(&z[1]));
-                Rule::Contact { coef: [c[0].clone(), c[1].clone()], stiffness }
+                Rule::Contact {
+                    coef: [c[0].clone(), c[1].clone()],
+                    stiffness,
+                }
             }
-            NodeKind::Barrier { .. } => Rule::Barrier { side: node.ends[0].side, twice_z: two.times(&z[0]) },
+            NodeKind::Barrier { .. } => Rule::Barrier {
+                side: node.ends[0].side,
+                twice_z: two.times(&z[0]),
+            },
         };
         Junction {
             rule,
@@ -67,7 +83,9 @@ impl<T: Number> Junction<T> {
 
 /// Common velocity of welded ends: `V = 2 sum(Z_k w_k) / sum(Z_k)`.
 pub fn weld_velocity<T: Number>(coef: &[T], w: &[T]) -> T {
-    coef.iter().zip(w).fold(T::zero(), |acc, (c, wk)| acc.plus(&c.times(wk)))
+    coef.iter()
+        .zip(w)
+        .fold(T::zero(), |acc, (c, wk)| acc.plus(&c.times(wk)))
 }
 
 /// Weld: every outgoing wave is `V - w_k`.
@@ -101,8 +119,14 @@ pub fn constraint_force_and_rate<T: Number>(rule: &Rule<T>, w: &[T]) -> (T, T) {
             (stiffness.times(&d), two.times(&d))
         }
         // Closed: v = 0 so out = -w; N = Z (out - in) at a right end, Z (in - out) at a left end.
-        Rule::Barrier { side: Side::Right, twice_z } => (twice_z.times(&w[0]).negated(), two.times(&w[0]).negated()),
-        Rule::Barrier { side: Side::Left, twice_z } => (twice_z.times(&w[0]), two.times(&w[0])),
+        Rule::Barrier {
+            side: Side::Right,
+            twice_z,
+        } => (twice_z.times(&w[0]).negated(), two.times(&w[0]).negated()),
+        Rule::Barrier {
+            side: Side::Left,
+            twice_z,
+        } => (twice_z.times(&w[0]), two.times(&w[0])),
         _ => unreachable!("only constraints have a force and a gap rate"),
     }
 }
@@ -167,15 +191,24 @@ mod tests {
 
     #[test]
     fn closed_force_and_open_rate_share_their_sign() {
-        let contact = Rule::Contact { coef: [q("3/2"), q("1/2")], stiffness: q("3/2") };
+        let contact = Rule::Contact {
+            coef: [q("3/2"), q("1/2")],
+            stiffness: q("3/2"),
+        };
         // Right body faster than left: they separate (tension if held).
         let (n, r) = constraint_force_and_rate(&contact, &[q("0"), q("1")]);
         assert_eq!((n, r), (q("3/2"), q("2")));
-        let right_wall = Rule::Barrier { side: Side::Right, twice_z: q("2") };
+        let right_wall = Rule::Barrier {
+            side: Side::Right,
+            twice_z: q("2"),
+        };
         // A right end moving toward its wall pushes it: compression.
         let (n, r) = constraint_force_and_rate(&right_wall, &[q("1/2")]);
         assert_eq!((n, r), (q("-1"), q("-1")));
-        let left_wall = Rule::Barrier { side: Side::Left, twice_z: q("2") };
+        let left_wall = Rule::Barrier {
+            side: Side::Left,
+            twice_z: q("2"),
+        };
         let (n, r) = constraint_force_and_rate(&left_wall, &[q("-1/2")]);
         assert_eq!((n, r), (q("-1"), q("-1")));
     }

@@ -31,8 +31,15 @@ impl LineId {
 
     /// The end this line arrives at.
     pub fn far_end(self) -> End {
-        let side = if self.0 % 2 == 0 { Side::Right } else { Side::Left };
-        End { segment: self.segment(), side }
+        let side = if self.0.is_multiple_of(2) {
+            Side::Right
+        } else {
+            Side::Left
+        };
+        End {
+            segment: self.segment(),
+            side,
+        }
     }
 
     pub fn index(self) -> usize {
@@ -51,7 +58,13 @@ pub struct DelayLine<T> {
 
 impl<T: Number> DelayLine<T> {
     pub fn new(initial: T) -> Self {
-        DelayLine { history: History { initial, emissions: Vec::new() }, arrived: 0 }
+        DelayLine {
+            history: History {
+                initial,
+                emissions: Vec::new(),
+            },
+            arrived: 0,
+        }
     }
 
     /// The value now arriving at the far end.
@@ -64,7 +77,10 @@ impl<T: Number> DelayLine<T> {
 
     /// The value the near end is emitting now.
     pub fn outgoing(&self) -> &T {
-        self.history.emissions.last().map_or(&self.history.initial, |(_, v)| v)
+        self.history
+            .emissions
+            .last()
+            .map_or(&self.history.initial, |(_, v)| v)
     }
 
     /// Emission time of the next front to arrive, if any is in flight.
@@ -90,17 +106,18 @@ impl<T: Number> DelayLine<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use num_rational::BigRational;
-
-    fn q(s: &str) -> BigRational {
-        crate::number::parse_exact(s).unwrap()
-    }
 
     #[test]
     fn line_ids_pair_ends_with_directions() {
         let s = SegmentId(3);
-        let left = End { segment: s, side: Side::Left };
-        let right = End { segment: s, side: Side::Right };
+        let left = End {
+            segment: s,
+            side: Side::Left,
+        };
+        let right = End {
+            segment: s,
+            side: Side::Right,
+        };
         assert_eq!(LineId::outgoing(left), LineId::incoming(right));
         assert_eq!(LineId::outgoing(right), LineId::incoming(left));
         assert_eq!(LineId::outgoing(left).far_end(), right);

@@ -27,7 +27,10 @@ impl<T: Number> Ord for Entry<T> {
     /// Reversed, so that the max-heap pops the earliest time first, and for
     /// equal times the smallest event.
     fn cmp(&self, other: &Self) -> Ordering {
-        other.time.total_cmp(&self.time).then_with(|| other.event.cmp(&self.event))
+        other
+            .time
+            .total_cmp(&self.time)
+            .then_with(|| other.event.cmp(&self.event))
     }
 }
 
@@ -36,9 +39,17 @@ pub struct EventQueue<T> {
     heap: BinaryHeap<Entry<T>>,
 }
 
+impl<T: Number> Default for EventQueue<T> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl<T: Number> EventQueue<T> {
     pub fn new() -> Self {
-        EventQueue { heap: BinaryHeap::new() }
+        EventQueue {
+            heap: BinaryHeap::new(),
+        }
     }
 
     pub fn push(&mut self, time: T, event: Event) {
@@ -62,6 +73,10 @@ impl<T: Number> EventQueue<T> {
     pub fn len(&self) -> usize {
         self.heap.len()
     }
+
+    pub fn is_empty(&self) -> bool {
+        self.heap.is_empty()
+    }
 }
 
 #[cfg(test)]
@@ -75,7 +90,13 @@ mod tests {
     fn pops_by_time_then_tie_order() {
         let q = |s: &str| crate::number::parse_exact(s).unwrap();
         let mut queue: EventQueue<BigRational> = EventQueue::new();
-        queue.push(q("1/3"), Event::GapClosure { node: NodeId(0), generation: 0 });
+        queue.push(
+            q("1/3"),
+            Event::GapClosure {
+                node: NodeId(0),
+                generation: 0,
+            },
+        );
         queue.push(q("1/3"), Event::Arrival { line: LineId(5) });
         queue.push(q("1/4"), Event::Arrival { line: LineId(9) });
         queue.push(q("1/3"), Event::Arrival { line: LineId(2) });
@@ -90,7 +111,10 @@ mod tests {
             vec![
                 Event::Arrival { line: LineId(2) },
                 Event::Arrival { line: LineId(5) },
-                Event::GapClosure { node: NodeId(0), generation: 0 },
+                Event::GapClosure {
+                    node: NodeId(0),
+                    generation: 0
+                },
             ]
         );
     }

@@ -10,7 +10,7 @@ use crate::results::{SegmentConstants, Solution, Stats, Transition, TransitionKi
 
 use super::event::Event;
 use super::junction::{Junction, constraint_force_and_rate, scatter};
-use super::line::DelayLine;
+use super::line::{DelayLine, LineId};
 use super::queue::EventQueue;
 
 /// How far to solve, and the guard against runaway work.
@@ -27,7 +27,10 @@ impl SolveOptions {
     pub const DEFAULT_MAX_EVENTS: u64 = 10_000_000;
 
     pub fn until(until: BigRational) -> Self {
-        SolveOptions { until, max_events: Self::DEFAULT_MAX_EVENTS }
+        SolveOptions {
+            until,
+            max_events: Self::DEFAULT_MAX_EVENTS,
+        }
     }
 }
 
@@ -38,7 +41,11 @@ pub enum SolveError {
         "stopped after {limit} events at t = {reached} (before the horizon {until}); \
          raise --max-events or shorten --until"
     )]
-    EventBudget { limit: u64, reached: String, until: String },
+    EventBudget {
+        limit: u64,
+        reached: String,
+        until: String,
+    },
 }
 
 /// The state of one unilateral constraint between its decisions. While open,
@@ -49,7 +56,8 @@ struct ConstraintState<T> {
     gap: T,
     since: T,
     rate: T,
-    /// Bumped at every reschedule, so that stale gap closures are ignored.
+    /// Bumped at every decision, so that a gap closure scheduled from an
+    /// older rate is ignored.
     generation: u32,
 }
 
@@ -78,7 +86,11 @@ struct ConstraintState<T> {
 /// let times: Vec<String> = sol.transitions.iter().map(|t| t.time.to_string()).collect();
 /// assert_eq!(times, ["0", "2"]);
 /// ```
-pub fn solve<T: Number>(network: &Network, scene: &str, options: &SolveOptions) -> Result<Solution<T>, SolveError> {
+pub fn solve<T: Number>(
+    network: &Network,
+    scene: &str,
+    options: &SolveOptions,
+) -> Result<Solution<T>, SolveError> {
     let mut run = Run::<T>::new(network);
     let until = T::from_rational(&options.until);
     run.decide_all_at_zero();
@@ -109,10 +121,13 @@ pub fn solve<T: Number>(network: &Network, scene: &str, options: &SolveOptions) 
                         let at = next.plus(&run.tau[line.segment().index()]);
                         run.queue.push(at, Event::Arrival { line });
                     }
-                    network.node_at(line.far_end())
+                    run.target[line.index()]
                 }
                 Event::GapClosure { node, generation } => {
-                    if run.constraints[node.index()].as_ref().is_some_and(|c| c.generation == generation) {
+                    if run.constraints[node.index()]
+                        .as_ref()
+                        .is_some_and(|c| c.generation == generation)
+                    {
                         run.stats.gap_closures += 1;
                         snapped[node.index()] = true;
                     }
@@ -140,6 +155,8 @@ struct Run<T> {
     junctions: Vec<Junction<T>>,
     constraints: Vec<Option<ConstraintState<T>>>,
     lines: Vec<DelayLine<T>>,
+    /// The node each line arrives at.
+    target: Vec<NodeId>,
     tau: Vec<T>,
     queue: EventQueue<T>,
     transitions: Vec<Transition<T>>,
@@ -173,8 +190,14 @@ impl<T: Number> Run<T> {
             })
             .collect();
         Run {
-            junctions: network.node_ids().map(|id| Junction::new(network, id)).collect(),
+            junctions: network
+                .node_ids()
+                .map(|id| Junction::new(network, id))
+                .collect(),
             constraints,
+            target: (0..lines.len() as u32)
+                .map(|l| network.node_at(LineId(l).far_end()))
+                .collect(),
             lines,
             tau,
             queue: EventQueue::new(),
@@ -198,10 +221,17 @@ impl<T: Number> Run<T> {
     fn decide(&mut self, node: NodeId, t: &T, snapped: bool) {
         let junction = &self.junctions[node.index()];
         self.incoming.clear();
-        self.incoming.extend(junction.incoming.iter().map(|l| self.lines[l.index()].incoming().clone()));
+        self.incoming.extend(
+            junction
+                .incoming
+                .iter()
+                .map(|l| self.lines[l.index()].incoming().clone()),
+        );
         let mut closed = false;
         if let Some(state) = self.constraints[node.index()].as_mut() {
             let (force, rate) = constraint_force_and_rate(&junction.rule, &self.incoming);
+            // Any pending gap closure was computed from the old rate: void it.
+            state.generation += 1;
             if state.closed {
                 // Opens exactly when the closed force would be tensile; zero keeps it closed.
                 if force.is_positive() {
@@ -209,22 +239,42 @@ impl<T: Number> Run<T> {
                     state.gap = T::zero();
                     state.since = t.clone();
                     state.rate = rate;
-                    self.transitions.push(Transition { time: t.clone(), node, kind: TransitionKind::Separation });
+                    self.transitions.push(Transition {
+                        time: t.clone(),
+                        node,
+                        kind: TransitionKind::Separation,
+                    });
                 }
             } else {
-                let gap = if snapped { T::zero() } else { state.gap.plus(&state.rate.times(&t.minus(&state.since))) };
-                debug_assert!(!T::EXACT || !gap.is_negative(), "an exact gap never goes negative");
+                let gap = if snapped {
+                    T::zero()
+                } else {
+                    state.gap.plus(&state.rate.times(&t.minus(&state.since)))
+                };
+                debug_assert!(
+                    !T::EXACT || !gap.is_negative(),
+                    "an exact gap never goes negative"
+                );
                 if gap.is_zero() && rate.is_negative() {
                     state.closed = true;
                     state.gap = T::zero();
                     state.rate = T::zero();
                     state.since = t.clone();
-                    self.transitions.push(Transition { time: t.clone(), node, kind: TransitionKind::Collision });
+                    self.transitions.push(Transition {
+                        time: t.clone(),
+                        node,
+                        kind: TransitionKind::Collision,
+                    });
                 } else {
                     if rate.is_negative() {
-                        state.generation += 1;
                         let at = t.plus(&gap.divided_by(&rate.negated()));
-                        self.queue.push(at, Event::GapClosure { node, generation: state.generation });
+                        self.queue.push(
+                            at,
+                            Event::GapClosure {
+                                node,
+                                generation: state.generation,
+                            },
+                        );
                     }
                     state.gap = gap;
                     state.since = t.clone();
@@ -253,9 +303,14 @@ impl<T: Number> Run<T> {
         let mut transitions = self.transitions;
         // By time, then by constraint name (times are already in order).
         transitions.sort_by(|a, b| {
-            a.time.total_cmp(&b.time).then_with(|| network.node(a.node).name.cmp(&network.node(b.node).name))
+            a.time
+                .total_cmp(&b.time)
+                .then_with(|| network.node(a.node).name.cmp(&network.node(b.node).name))
         });
-        let constants = network.segments().map(|(_, s)| SegmentConstants::of(s)).collect();
+        let constants = network
+            .segments()
+            .map(|(_, s)| SegmentConstants::of(s))
+            .collect();
         Solution {
             scene: scene.to_string(),
             until: T::from_rational(&until),

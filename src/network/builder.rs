@@ -6,7 +6,12 @@ use std::collections::BTreeMap;
 use num_rational::BigRational;
 use petgraph::graph::{DiGraph, NodeIndex};
 
+use super::problem::shown_name;
 use super::{End, Item, Network, Node, NodeKind, Problem, Problems, Segment, SegmentId, Side};
+
+/// A node named by its ends; kind `None`: a node whose kind or ends could
+/// not be read (its ends still count).
+type PendingNode = (String, Option<NodeKind>, Vec<(String, Side)>);
 
 /// Collects segments and nodes, then checks them all in [`build`](Self::build).
 ///
@@ -29,7 +34,7 @@ use super::{End, Item, Network, Node, NodeKind, Problem, Problems, Segment, Segm
 #[derive(Debug, Default, Clone)]
 pub struct NetworkBuilder {
     segments: Vec<Segment>,
-    nodes: Vec<(String, NodeKind, Vec<(String, Side)>)>,
+    nodes: Vec<PendingNode>,
 }
 
 impl NetworkBuilder {
@@ -44,21 +49,42 @@ impl NetworkBuilder {
 
     /// A node attached to the named segment ends.
     pub fn node(&mut self, name: &str, kind: NodeKind, ends: &[(&str, Side)]) -> &mut Self {
-        let ends = ends.iter().map(|(s, side)| (s.to_string(), *side)).collect();
-        self.nodes.push((name.to_string(), kind, ends));
+        let ends = ends
+            .iter()
+            .map(|(s, side)| (s.to_string(), *side))
+            .collect();
+        self.nodes.push((name.to_string(), Some(kind), ends));
+        self
+    }
+
+    /// A node whose kind or ends list was unreadable: only its name and the
+    /// ends it does name are checked (so that they are not reported unused,
+    /// nor its arity twice), and the build fails.
+    pub(crate) fn node_unchecked(&mut self, name: &str, ends: &[(&str, Side)]) -> &mut Self {
+        let ends = ends
+            .iter()
+            .map(|(s, side)| (s.to_string(), *side))
+            .collect();
+        self.nodes.push((name.to_string(), None, ends));
         self
     }
 
     /// Checks every segment and node and returns all problems at once.
     pub fn build(self) -> Result<Network, Problems> {
         let mut problems = Vec::new();
-        let seg_item = |name: &str| Item::Segment(format!("{name:?}"));
-        let node_item = |name: &str| Item::Node(format!("{name:?}"));
+        let seg_item = |name: &str| Item::Segment(shown_name(name));
+        let node_item = |name: &str| Item::Node(shown_name(name));
 
         let mut by_name: BTreeMap<&str, SegmentId> = BTreeMap::new();
         for (i, s) in self.segments.iter().enumerate() {
-            if by_name.insert(&s.name, SegmentId(i as u32)).is_some() {
-                problems.push(Problem::new(seg_item(&s.name), Some("name"), "is used by more than one segment"));
+            if by_name.contains_key(s.name.as_str()) {
+                problems.push(Problem::new(
+                    seg_item(&s.name),
+                    Some("name"),
+                    "is used by more than one segment",
+                ));
+            } else {
+                by_name.insert(&s.name, SegmentId(i as u32));
             }
             problems.extend(s.problems(&seg_item(&s.name)));
         }
@@ -70,7 +96,11 @@ impl NetworkBuilder {
         for (name, kind, ends) in &self.nodes {
             let item = node_item(name);
             if node_names.insert(name, 0).is_some() {
-                problems.push(Problem::new(item.clone(), Some("name"), "is used by more than one node"));
+                problems.push(Problem::new(
+                    item.clone(),
+                    Some("name"),
+                    "is used by more than one node",
+                ));
             }
             let mut list = Vec::new();
             for (seg, side) in ends {
@@ -78,21 +108,27 @@ impl NetworkBuilder {
                     problems.push(Problem::new(
                         item.clone(),
                         Some("ends"),
-                        format!("names segment {seg:?}, which does not exist"),
+                        format!("name segment {seg:?}, which does not exist"),
                     ));
                     continue;
                 };
-                let end = End { segment: id, side: *side };
+                let end = End {
+                    segment: id,
+                    side: *side,
+                };
                 match holder.get(&end) {
                     Some(other) if other == name => problems.push(Problem::new(
                         item.clone(),
                         Some("ends"),
-                        format!("lists {seg}.{} twice", side.as_str()),
+                        format!("list {seg}.{} twice", side.as_str()),
                     )),
                     Some(other) => problems.push(Problem::new(
                         seg_item(seg),
                         None,
-                        format!("{} end is used by both node {other:?} and node {name:?}", side.as_str()),
+                        format!(
+                            "{} end is used by both node {other:?} and node {name:?}",
+                            side.as_str()
+                        ),
                     )),
                     None => {
                         holder.insert(end, name);
@@ -100,21 +136,39 @@ impl NetworkBuilder {
                 }
                 list.push(end);
             }
+            let Some(kind) = kind else {
+                resolved.push(list);
+                continue;
+            };
             problems.extend(arity_problems(&item, kind, ends));
             if let Some(gap) = kind.gap()
                 && *gap < BigRational::from_integer(0.into())
             {
-                problems.push(Problem::new(item.clone(), Some("gap"), format!("must be >= 0, got {gap}")));
+                problems.push(Problem::new(
+                    item.clone(),
+                    Some("gap"),
+                    format!("must be >= 0, got {gap}"),
+                ));
             }
             // A contact always lists the right end (left body) first.
-            if matches!(kind, NodeKind::Contact { .. }) && list.len() == 2 && list[0].side == Side::Left {
+            if matches!(kind, NodeKind::Contact { .. })
+                && list.len() == 2
+                && list[0].side == Side::Left
+            {
                 list.swap(0, 1);
             }
             resolved.push(list);
         }
         for (i, s) in self.segments.iter().enumerate() {
+            // A second segment of the same name cannot be named by an end.
+            if by_name.get(s.name.as_str()) != Some(&SegmentId(i as u32)) {
+                continue;
+            }
             for side in [Side::Left, Side::Right] {
-                if !holder.contains_key(&End { segment: SegmentId(i as u32), side }) {
+                if !holder.contains_key(&End {
+                    segment: SegmentId(i as u32),
+                    side,
+                }) {
                     problems.push(Problem::new(
                         seg_item(&s.name),
                         None,
@@ -123,22 +177,40 @@ impl NetworkBuilder {
                 }
             }
         }
+        // The caller reported why the kind is unknown; fail even if nothing else is wrong.
+        if let Some((name, _, _)) = self.nodes.iter().find(|(_, kind, _)| kind.is_none())
+            && problems.is_empty()
+        {
+            problems.push(Problem::new(node_item(name), Some("kind"), "is not known"));
+        }
         if !problems.is_empty() {
             return Err(Problems(problems));
         }
 
-        let mut graph = DiGraph::<Node, Segment, u32>::with_capacity(self.nodes.len(), self.segments.len());
+        let mut graph =
+            DiGraph::<Node, Segment, u32>::with_capacity(self.nodes.len(), self.segments.len());
         let mut at: BTreeMap<End, NodeIndex<u32>> = BTreeMap::new();
         for ((name, kind, _), ends) in self.nodes.into_iter().zip(resolved) {
-            let ix = graph.add_node(Node { name, kind, ends: ends.clone() });
+            let kind = kind.expect("unknown kinds failed above");
+            let ix = graph.add_node(Node {
+                name,
+                kind,
+                ends: ends.clone(),
+            });
             for e in ends {
                 at.insert(e, ix);
             }
         }
         for (i, s) in self.segments.into_iter().enumerate() {
             let id = SegmentId(i as u32);
-            let left = at[&End { segment: id, side: Side::Left }];
-            let right = at[&End { segment: id, side: Side::Right }];
+            let left = at[&End {
+                segment: id,
+                side: Side::Left,
+            }];
+            let right = at[&End {
+                segment: id,
+                side: Side::Right,
+            }];
             graph.add_edge(left, right, s);
         }
         Ok(Network { graph })
@@ -149,13 +221,15 @@ fn arity_problems(item: &Item, kind: &NodeKind, ends: &[(String, Side)]) -> Vec<
     let n = ends.len();
     let wrong = |msg: String| vec![Problem::new(item.clone(), Some("ends"), msg)];
     match kind {
-        NodeKind::Free | NodeKind::Fixed | NodeKind::Barrier { .. } if n != 1 => {
-            wrong(format!("a {kind} node takes exactly one end, got {n}"))
+        NodeKind::Free | NodeKind::Fixed | NodeKind::Barrier { .. } if n != 1 => wrong(format!(
+            "must list exactly one end for a {kind} node, got {n}"
+        )),
+        NodeKind::Weld if n < 2 => wrong(format!("must list two or more ends for a weld, got {n}")),
+        NodeKind::Contact { .. } if n != 2 => {
+            wrong(format!("must list exactly two ends for a contact, got {n}"))
         }
-        NodeKind::Weld if n < 2 => wrong(format!("a weld takes two or more ends, got {n}")),
-        NodeKind::Contact { .. } if n != 2 => wrong(format!("a contact takes exactly two ends, got {n}")),
         NodeKind::Contact { .. } if ends[0].1 == ends[1].1 => wrong(format!(
-            "a contact joins a right end to a left end, got two {} ends",
+            "must join a right end to a left end for a contact, got two {} ends",
             ends[0].1.as_str()
         )),
         _ => Vec::new(),

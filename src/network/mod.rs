@@ -87,15 +87,19 @@ impl Network {
             .graph
             .edge_endpoints(EdgeIndex::new(end.segment.index()))
             .expect("segment ids come from this network");
-        NodeId(match end.side {
-            Side::Left => left,
-            Side::Right => right,
-        }
-        .index() as u32)
+        NodeId(
+            match end.side {
+                Side::Left => left,
+                Side::Right => right,
+            }
+            .index() as u32,
+        )
     }
 
     pub fn find_segment(&self, name: &str) -> Option<SegmentId> {
-        self.segments().find(|(_, s)| s.name == name).map(|(id, _)| id)
+        self.segments()
+            .find(|(_, s)| s.name == name)
+            .map(|(id, _)| id)
     }
 
     pub fn find_node(&self, name: &str) -> Option<NodeId> {

@@ -19,9 +19,22 @@ impl Item {
     /// A segment or node named by its `name`, or by position when unnamed.
     pub fn named(kind: fn(String) -> Item, name: Option<&str>, index: usize) -> Item {
         kind(match name {
-            Some(n) => format!("{n:?}"),
+            Some(n) => shown_name(n),
             None => format!("#{}", index + 1),
         })
+    }
+}
+
+/// How an item's name is shown: quoted, except the `#N` placeholders that
+/// stand for unnamed items.
+pub(crate) fn shown_name(name: &str) -> String {
+    let placeholder = name
+        .strip_prefix('#')
+        .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
+    if placeholder {
+        name.to_string()
+    } else {
+        format!("{name:?}")
     }
 }
 
@@ -47,7 +60,11 @@ pub struct Problem {
 
 impl Problem {
     pub fn new(item: Item, field: Option<&str>, message: impl Into<String>) -> Self {
-        Problem { item, field: field.map(str::to_string), message: message.into() }
+        Problem {
+            item,
+            field: field.map(str::to_string),
+            message: message.into(),
+        }
     }
 }
 

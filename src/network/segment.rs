@@ -99,7 +99,9 @@ impl Segment {
         positive
             .into_iter()
             .filter(|(_, v)| **v <= BigRational::zero())
-            .map(|(field, v)| Problem::new(item.clone(), Some(field), format!("must be > 0, got {v}")))
+            .map(|(field, v)| {
+                Problem::new(item.clone(), Some(field), format!("must be > 0, got {v}"))
+            })
             .collect()
     }
 }

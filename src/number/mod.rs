@@ -7,11 +7,15 @@
 //! rational function of the inputs, so a field is all the engine needs).
 
 mod decimal;
+mod float;
 mod parse;
 mod rational;
+mod small;
 
 pub use decimal::to_decimal;
+pub use float::F64_TOLERANCE;
 pub use parse::{ParseNumberError, parse_exact};
+pub use small::SmallRational;
 
 use std::cmp::Ordering;
 use std::fmt::Debug;

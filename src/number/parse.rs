@@ -9,9 +9,9 @@ use num_traits::Zero;
 /// Why a number string was refused.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ParseNumberError {
-    #[error("empty number")]
+    #[error("is empty")]
     Empty,
-    #[error("division by zero in {0:?}")]
+    #[error("{0:?} divides by zero")]
     ZeroDenominator(String),
     #[error("{0:?} is not an exact number (write \"3\", \"37/20\", \"0.2\" or \"1.5e-3\")")]
     Malformed(String),
@@ -125,9 +125,14 @@ mod tests {
 
     #[test]
     fn refuses_malformed_numbers() {
-        for bad in ["", "abc", "0.2.3", "1/", "/2", "1/-2", "1/2/3", "--1", ".", "1e", "1e+", "0x10", "1 2"] {
+        for bad in [
+            "", "abc", "0.2.3", "1/", "/2", "1/-2", "1/2/3", "--1", ".", "1e", "1e+", "0x10", "1 2",
+        ] {
             assert!(parse_exact(bad).is_err(), "{bad:?} should be refused");
         }
-        assert_eq!(parse_exact("1/0"), Err(ParseNumberError::ZeroDenominator("1/0".into())));
+        assert_eq!(
+            parse_exact("1/0"),
+            Err(ParseNumberError::ZeroDenominator("1/0".into()))
+        );
     }
 }

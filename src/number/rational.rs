@@ -79,6 +79,6 @@ mod tests {
         assert_eq!(a.sign(), Ordering::Less);
         assert_eq!(b.sign(), Ordering::Greater);
         assert_eq!(a.total_cmp(&b), Ordering::Less);
-        assert_eq!(a.abs(), parse_exact("1/3").unwrap());
+        assert_eq!(Number::abs(&a), parse_exact("1/3").unwrap());
     }
 }

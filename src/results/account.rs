@@ -59,8 +59,13 @@ impl<T: Number> Solution<T> {
         let id = |v: &T| v.clone();
         let (f, phi) = (self.f_line(end.segment), self.phi_line(end.segment));
         let net = match end.side {
-            Side::Right => phi.integrate(&zero, t, id).minus(&f.integrate(&delayed_from, &delayed_to, id)),
-            Side::Left => phi.integrate(&delayed_from, &delayed_to, id).minus(&f.integrate(&zero, t, id)),
+            Side::Right => {
+                phi.integrate(&zero, t, id)
+                    .minus(&f.integrate(&delayed_from, &delayed_to, id))
+            }
+            Side::Left => phi
+                .integrate(&delayed_from, &delayed_to, id)
+                .minus(&f.integrate(&zero, t, id)),
         };
         k.impedance.times(&net)
     }
@@ -68,19 +73,24 @@ impl<T: Number> Solution<T> {
     /// Momentum a node gives the rods over `[0, t]`: `+∫N` through a right
     /// end, `−∫N` through a left end, summed over its ends.
     pub fn node_impulse(&self, node: NodeId, t: &T) -> T {
-        self.network.node(node).ends.iter().fold(T::zero(), |acc, e| {
-            let i = self.end_impulse(*e, t);
-            match e.side {
-                Side::Right => acc.plus(&i),
-                Side::Left => acc.minus(&i),
-            }
-        })
+        self.network
+            .node(node)
+            .ends
+            .iter()
+            .fold(T::zero(), |acc, e| {
+                let i = self.end_impulse(*e, t);
+                match e.side {
+                    Side::Right => acc.plus(&i),
+                    Side::Left => acc.minus(&i),
+                }
+            })
     }
 
     /// The compressive impulse a constraint transmitted over `[0, t]`
     /// (`∫ -N ds >= 0`, the force at its first end).
     pub fn transmitted_impulse(&self, node: NodeId, t: &T) -> T {
-        self.end_impulse(self.network.node(node).ends[0], t).negated()
+        self.end_impulse(self.network.node(node).ends[0], t)
+            .negated()
     }
 
     /// Momentum given by barriers and fixed ends over `[0, t]`.
@@ -88,7 +98,9 @@ impl<T: Number> Solution<T> {
         self.network
             .nodes()
             .filter(|(_, n)| matches!(n.kind, NodeKind::Fixed | NodeKind::Barrier { .. }))
-            .fold(T::zero(), |acc, (id, _)| acc.plus(&self.node_impulse(id, t)))
+            .fold(T::zero(), |acc, (id, _)| {
+                acc.plus(&self.node_impulse(id, t))
+            })
     }
 
     /// The gap of a constraint at time `t`, from the displacements of its
@@ -98,7 +110,9 @@ impl<T: Number> Solution<T> {
         let g0 = T::from_rational(n.kind.gap()?);
         let u = |e: &End| self.end_state(*e, t).displacement;
         Some(match (&n.kind, n.ends.as_slice()) {
-            (NodeKind::Contact { .. }, [right_end, left_end]) => g0.plus(&u(left_end)).minus(&u(right_end)),
+            (NodeKind::Contact { .. }, [right_end, left_end]) => {
+                g0.plus(&u(left_end)).minus(&u(right_end))
+            }
             (_, [e]) if e.side == Side::Right => g0.minus(&u(e)),
             (_, [e]) => g0.plus(&u(e)),
             _ => unreachable!("constraints have one or two ends"),

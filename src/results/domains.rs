@@ -43,9 +43,20 @@ impl<T: Number> Domain<T> {
     /// A point strictly inside the domain: the mean of its vertices.
     pub fn inner_point(&self) -> (T, T) {
         let n = T::from_integer(self.vertices.len() as i64);
-        let (sx, st) =
-            self.vertices.iter().fold((T::zero(), T::zero()), |(a, b), (x, t)| (a.plus(x), b.plus(t)));
+        let (sx, st) = self
+            .vertices
+            .iter()
+            .fold((T::zero(), T::zero()), |(a, b), (x, t)| {
+                (a.plus(x), b.plus(t))
+            });
         (sx.divided_by(&n), st.divided_by(&n))
+    }
+
+    /// The area of the domain in the x–t plane.
+    pub fn area(&self) -> T {
+        twice_area(&self.vertices)
+            .abs()
+            .divided_by(&T::from_integer(2))
     }
 
     /// Earliest and latest time of the domain.
@@ -107,7 +118,10 @@ fn clip<T: Number>(poly: &[(T, T)], a: i64, b: i64, c: &T) -> Vec<(T, T)> {
         }
         if inp != inq && !lp.is_zero() && !lq.is_zero() {
             let s = lp.divided_by(&lp.minus(&lq));
-            out.push((p.0.plus(&s.times(&q.0.minus(&p.0))), p.1.plus(&s.times(&q.1.minus(&p.1)))));
+            out.push((
+                p.0.plus(&s.times(&q.0.minus(&p.0))),
+                p.1.plus(&s.times(&q.1.minus(&p.1))),
+            ));
         }
     }
     out.dedup();
@@ -125,26 +139,42 @@ fn twice_area<T: Number>(poly: &[(T, T)]) -> T {
     })
 }
 
+/// A domain before its polygon is built: the indices of its two pieces and
+/// their intervals of emission time.
+struct Cell<'a, T> {
+    f_piece: usize,
+    phi_piece: usize,
+    f: &'a T,
+    phi: &'a T,
+    xi: (&'a T, &'a T),
+    eta: (&'a T, &'a T),
+}
+
 impl<T: Number> Solution<T> {
-    /// Every state domain of a segment with positive area in `0 < t < until`,
-    /// ordered by right-going piece, then left-going piece.
-    pub fn domains(&self, s: SegmentId) -> Vec<Domain<T>> {
-        let k = self.constants(s);
-        let tau = &k.tau;
+    /// Calls `visit` for every pair of pieces whose bands meet in a region of
+    /// positive area of the strip, in right-going then left-going order.
+    ///
+    /// Both the open rectangle of the two bands and the strip are convex, so
+    /// they share an open region exactly when their projections overlap as
+    /// open intervals on each edge normal: `xi`, `eta` (the pieces are
+    /// clipped to the strip's range `[-tau, until]` on those),
+    /// `eta - xi` in `(-tau, tau)` (the window of the inner loop) and
+    /// `xi + eta` in `(-tau, 2 until - tau)`.
+    fn for_each_cell(&self, s: SegmentId, mut visit: impl FnMut(Cell<'_, T>)) {
+        if !self.until.is_positive() {
+            return; // the strip has no area
+        }
+        let tau = &self.constants(s).tau;
         let lo = T::zero().minus(tau);
         let hi = self.until.clone();
         let f_pieces = pieces(self.f_line(s), &lo, &hi);
         let phi_pieces = pieces(self.phi_line(s), &lo, &hi);
-        let two = T::from_integer(2);
-        // Strip bounds: -tau <= eta - xi <= tau, -tau <= xi + eta <= 2 until - tau.
-        let top = two.times(&self.until).minus(tau);
-        let mut out = Vec::new();
+        let top = T::from_integer(2).times(&self.until).minus(tau);
         let mut first = 0;
         for (i, (a1, a2, f)) in f_pieces.iter().enumerate() {
             if a1.total_cmp(a2).is_ge() {
                 continue;
             }
-            // Left-going pieces that can meet this band: b2 > a1 - tau and b1 < a2 + tau.
             let low = a1.minus(tau);
             while first < phi_pieces.len() && phi_pieces[first].1.total_cmp(&low).is_le() {
                 first += 1;
@@ -154,41 +184,82 @@ impl<T: Number> Solution<T> {
                 if b1.total_cmp(&high).is_ge() {
                     break;
                 }
-                if b1.total_cmp(b2).is_ge() {
+                if b1.total_cmp(b2).is_ge()
+                    || b2.total_cmp(&low).is_le()
+                    || a1.plus(b1).total_cmp(&top).is_ge()
+                    || a2.plus(b2).total_cmp(&lo).is_le()
+                {
                     continue;
                 }
-                let rect = vec![
-                    (a1.clone(), b1.clone()),
-                    (a2.clone(), b1.clone()),
-                    (a2.clone(), b2.clone()),
-                    (a1.clone(), b2.clone()),
-                ];
-                let mut poly = clip(&rect, -1, 1, tau);
-                poly = clip(&poly, 1, -1, tau);
-                poly = clip(&poly, -1, -1, tau);
-                poly = clip(&poly, 1, 1, &top);
-                if poly.len() < 3 || twice_area(&poly).is_zero() {
-                    continue;
-                }
-                let vertices = poly
-                    .iter()
-                    .map(|(xi, eta)| {
-                        let t = xi.plus(eta).plus(tau).divided_by(&two);
-                        let x = k.wave_speed.times(&eta.minus(xi).plus(tau)).divided_by(&two);
-                        (x, t)
-                    })
-                    .collect();
-                out.push(Domain {
-                    segment: s,
+                visit(Cell {
                     f_piece: i,
                     phi_piece: j,
-                    f: (*f).clone(),
-                    phi: (*phi).clone(),
-                    vertices,
+                    f,
+                    phi,
+                    xi: (a1, a2),
+                    eta: (b1, b2),
                 });
             }
         }
+    }
+
+    /// The polygon of a cell, clipped exactly to the strip, in `(x, t)`.
+    fn domain_of(&self, s: SegmentId, cell: &Cell<'_, T>) -> Domain<T> {
+        let k = self.constants(s);
+        let tau = &k.tau;
+        let two = T::from_integer(2);
+        let top = two.times(&self.until).minus(tau);
+        let ((a1, a2), (b1, b2)) = (cell.xi, cell.eta);
+        let rect = vec![
+            (a1.clone(), b1.clone()),
+            (a2.clone(), b1.clone()),
+            (a2.clone(), b2.clone()),
+            (a1.clone(), b2.clone()),
+        ];
+        // Strip: -tau <= eta - xi <= tau, -tau <= xi + eta <= 2 until - tau.
+        let mut poly = clip(&rect, -1, 1, tau);
+        poly = clip(&poly, 1, -1, tau);
+        poly = clip(&poly, -1, -1, tau);
+        poly = clip(&poly, 1, 1, &top);
+        debug_assert!(
+            poly.len() >= 3 && !twice_area(&poly).is_zero(),
+            "cells have positive area"
+        );
+        let vertices = poly
+            .iter()
+            .map(|(xi, eta)| {
+                let t = xi.plus(eta).plus(tau).divided_by(&two);
+                let x = k
+                    .wave_speed
+                    .times(&eta.minus(xi).plus(tau))
+                    .divided_by(&two);
+                (x, t)
+            })
+            .collect();
+        Domain {
+            segment: s,
+            f_piece: cell.f_piece,
+            phi_piece: cell.phi_piece,
+            f: cell.f.clone(),
+            phi: cell.phi.clone(),
+            vertices,
+        }
+    }
+
+    /// Every state domain of a segment with positive area in `0 < t < until`,
+    /// ordered by right-going piece, then left-going piece.
+    pub fn domains(&self, s: SegmentId) -> Vec<Domain<T>> {
+        let mut out = Vec::new();
+        self.for_each_cell(s, |cell| out.push(self.domain_of(s, &cell)));
         out
+    }
+
+    /// How many state domains [`domains`](Self::domains) would return,
+    /// without building their polygons.
+    pub fn domain_count(&self, s: SegmentId) -> usize {
+        let mut n = 0;
+        self.for_each_cell(s, |_| n += 1);
+        n
     }
 
     /// The extremes of one segment over its domains (the first domain in
@@ -197,17 +268,33 @@ impl<T: Number> Solution<T> {
         let c = &self.constants(s).wave_speed;
         let mut strain: Option<Extreme<T>> = None;
         let mut velocity: Option<Extreme<T>> = None;
-        for d in self.domains(s) {
-            let e = d.strain(c).abs();
-            let v = d.velocity().abs();
-            if strain.as_ref().is_none_or(|m| e.total_cmp(&m.value) == Ordering::Greater) {
-                strain = Some(Extreme { value: e, domain: d.clone() });
+        self.for_each_cell(s, |cell| {
+            let e = cell.phi.minus(cell.f).divided_by(c).abs();
+            let v = cell.f.plus(cell.phi).abs();
+            if strain
+                .as_ref()
+                .is_none_or(|m| e.total_cmp(&m.value) == Ordering::Greater)
+            {
+                strain = Some(Extreme {
+                    value: e,
+                    domain: self.domain_of(s, &cell),
+                });
             }
-            if velocity.as_ref().is_none_or(|m| v.total_cmp(&m.value) == Ordering::Greater) {
-                velocity = Some(Extreme { value: v, domain: d });
+            if velocity
+                .as_ref()
+                .is_none_or(|m| v.total_cmp(&m.value) == Ordering::Greater)
+            {
+                velocity = Some(Extreme {
+                    value: v,
+                    domain: self.domain_of(s, &cell),
+                });
             }
+        });
+        SegmentExtremes {
+            segment: s,
+            max_abs_strain: strain,
+            max_abs_velocity: velocity,
         }
-        SegmentExtremes { segment: s, max_abs_strain: strain, max_abs_velocity: velocity }
     }
 }
 
@@ -220,17 +307,54 @@ mod tests {
         crate::number::parse_exact(s).unwrap()
     }
 
+    /// The domains of a segment tile its strip `[0, L] x [0, until]`: their
+    /// areas add up to `L * until` exactly, so none is missed or counted
+    /// twice, and each has positive area.
+    #[test]
+    fn domains_tile_the_strip_of_every_segment() {
+        use crate::engine::{SolveOptions, solve};
+        let scene = crate::scene::Scene::seed_example_1();
+        for until in ["0", "1/7", "4/5", "37/20", "6"] {
+            let sol = solve::<BigRational>(&scene.network, "seed", &SolveOptions::until(q(until)))
+                .unwrap();
+            for s in scene.network.segment_ids() {
+                let domains = sol.domains(s);
+                assert_eq!(domains.len(), sol.domain_count(s));
+                let total: BigRational = domains.iter().map(|d| d.area()).sum();
+                assert_eq!(
+                    total,
+                    &scene.network.segment(s).length * q(until),
+                    "until {until}"
+                );
+                assert!(domains.iter().all(|d| d.area() > q("0")));
+            }
+        }
+    }
+
     #[test]
     fn clipping_a_square_by_a_diagonal_leaves_a_triangle() {
-        let square = vec![(q("0"), q("0")), (q("1"), q("0")), (q("1"), q("1")), (q("0"), q("1"))];
+        let square = vec![
+            (q("0"), q("0")),
+            (q("1"), q("0")),
+            (q("1"), q("1")),
+            (q("0"), q("1")),
+        ];
         let tri = clip(&square, 1, 1, &q("1"));
-        assert_eq!(tri, vec![(q("0"), q("0")), (q("1"), q("0")), (q("0"), q("1"))]);
+        assert_eq!(
+            tri,
+            vec![(q("0"), q("0")), (q("1"), q("0")), (q("0"), q("1"))]
+        );
         assert_eq!(twice_area(&tri), q("1"));
     }
 
     #[test]
     fn clipping_through_a_vertex_keeps_no_sliver() {
-        let square = vec![(q("0"), q("0")), (q("1"), q("0")), (q("1"), q("1")), (q("0"), q("1"))];
+        let square = vec![
+            (q("0"), q("0")),
+            (q("1"), q("0")),
+            (q("1"), q("1")),
+            (q("0"), q("1")),
+        ];
         let point = clip(&square, 1, 1, &q("0"));
         assert!(point.len() < 3 || twice_area(&point) == q("0"));
     }

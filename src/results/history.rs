@@ -16,8 +16,14 @@ impl<T: Number> History<T> {
     /// The value emitted at time `s` (right-continuous: a front emitted at
     /// `s` counts from `s` on); `initial` before the first emission.
     pub fn at(&self, s: &T) -> &T {
-        let k = self.emissions.partition_point(|(t, _)| t.total_cmp(s).is_le());
-        if k == 0 { &self.initial } else { &self.emissions[k - 1].1 }
+        let k = self
+            .emissions
+            .partition_point(|(t, _)| t.total_cmp(s).is_le());
+        if k == 0 {
+            &self.initial
+        } else {
+            &self.emissions[k - 1].1
+        }
     }
 
     /// `∫_a^b g(value(s)) ds` for `a <= b`, summing over the constant pieces.
@@ -25,7 +31,9 @@ impl<T: Number> History<T> {
         let mut total = T::zero();
         let mut from = a.clone();
         let mut value = self.at(a);
-        let start = self.emissions.partition_point(|(t, _)| t.total_cmp(a).is_le());
+        let start = self
+            .emissions
+            .partition_point(|(t, _)| t.total_cmp(a).is_le());
         for (t, v) in &self.emissions[start..] {
             if t.total_cmp(b).is_ge() {
                 break;
@@ -38,7 +46,6 @@ impl<T: Number> History<T> {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -50,7 +57,10 @@ mod tests {
 
     #[test]
     fn history_is_right_continuous_and_integrates_pieces() {
-        let h = History { initial: q("1"), emissions: vec![(q("0"), q("3")), (q("1/2"), q("-1"))] };
+        let h = History {
+            initial: q("1"),
+            emissions: vec![(q("0"), q("3")), (q("1/2"), q("-1"))],
+        };
         assert_eq!(h.at(&q("-1/10")), &q("1"));
         assert_eq!(h.at(&q("0")), &q("3"));
         assert_eq!(h.at(&q("1/2")), &q("-1"));

@@ -13,7 +13,7 @@ mod probe;
 mod summary;
 
 pub use account::{Account, EnergyMomentum};
-pub use domains::{Domain, SegmentExtremes, Extreme};
+pub use domains::{Domain, Extreme, SegmentExtremes};
 pub use history::History;
 pub use probe::SectionState;
 pub use summary::ConstraintSummary;

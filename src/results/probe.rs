@@ -42,7 +42,10 @@ impl<T: Number> Solution<T> {
         let phi = self.phi_line(s).at(&b).clone();
         let (a0, b0) = self.retarded(s, x, &T::zero());
         let id = |v: &T| v.clone();
-        let displacement = self.f_line(s).integrate(&a0, &a, id).plus(&self.phi_line(s).integrate(&b0, &b, id));
+        let displacement = self
+            .f_line(s)
+            .integrate(&a0, &a, id)
+            .plus(&self.phi_line(s).integrate(&b0, &b, id));
         SectionState {
             velocity: f.plus(&phi),
             strain: phi.minus(&f).divided_by(&k.wave_speed),

@@ -33,7 +33,9 @@ impl<T: Number> Solution<T> {
                     collisions: of(TransitionKind::Collision).count(),
                     separations: of(TransitionKind::Separation).count(),
                     first_collision: of(TransitionKind::Collision).next().map(|t| t.time.clone()),
-                    last_separation: of(TransitionKind::Separation).last().map(|t| t.time.clone()),
+                    last_separation: of(TransitionKind::Separation)
+                        .last()
+                        .map(|t| t.time.clone()),
                     impulse: self.transmitted_impulse(id, &self.until),
                     closed_at_until: last.is_some_and(|t| t.kind == TransitionKind::Collision),
                 }

@@ -6,7 +6,7 @@ use crate::network::Problems;
 /// path (or a label such as `<embedded seed example 1>`).
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    #[error("cannot read scene file {origin}: {source}")]
+    #[error("cannot read scene file {origin}")]
     Read {
         origin: String,
         #[source]

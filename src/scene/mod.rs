@@ -4,11 +4,13 @@
 //! [`raw`] is what serde reads (every field optional, unknown keys kept), and
 //! [`validate`] turns it into a [`Network`] or a list of every problem found.
 
-pub mod raw;
 mod error;
+pub mod raw;
+mod seed;
 mod validate;
 
 pub use error::SceneError;
+pub use seed::{SEED_EXAMPLE_1, SEED_EXAMPLE_1_ORIGIN};
 
 use num_rational::BigRational;
 
@@ -40,16 +42,30 @@ impl Scene {
     /// assert!(text.contains(r#"segment "rod2": left end is attached to no node"#));
     /// ```
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Scene, SceneError> {
-        let raw: raw::RawScene = toml::from_str(text)
-            .map_err(|e| SceneError::Syntax { origin: origin.to_string(), message: e.to_string() })?;
-        validate::validate(raw).map_err(|problems| SceneError::Invalid { origin: origin.to_string(), problems })
+        let raw: raw::RawScene = toml::from_str(text).map_err(|e| SceneError::Syntax {
+            origin: origin.to_string(),
+            message: e.to_string(),
+        })?;
+        validate::validate(raw).map_err(|problems| SceneError::Invalid {
+            origin: origin.to_string(),
+            problems,
+        })
+    }
+
+    /// The seed paper's Example 1 (embedded).
+    pub fn seed_example_1() -> Scene {
+        Self::from_toml_str(SEED_EXAMPLE_1, SEED_EXAMPLE_1_ORIGIN)
+            .expect("the embedded seed scene is valid")
     }
 
     /// Reads, parses and validates a scene file.
     pub fn from_file(path: impl AsRef<std::path::Path>) -> Result<Scene, SceneError> {
         let path = path.as_ref();
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read { origin: origin.clone(), source })?;
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
+            origin: origin.clone(),
+            source,
+        })?;
         Self::from_toml_str(&text, &origin)
     }
 }

@@ -46,5 +46,13 @@ pub struct RawNode {
 
 /// The keys each table knows, for "did you mean" hints.
 pub const SCENE_KEYS: &[&str] = &["name", "until", "segment", "node"];
-pub const SEGMENT_KEYS: &[&str] = &["name", "length", "area", "modulus", "wave_speed", "velocity", "strain"];
+pub const SEGMENT_KEYS: &[&str] = &[
+    "name",
+    "length",
+    "area",
+    "modulus",
+    "wave_speed",
+    "velocity",
+    "strain",
+];
 pub const NODE_KEYS: &[&str] = &["name", "kind", "ends", "gap"];

@@ -21,12 +21,15 @@ struct Checker<'a> {
 
 impl Checker<'_> {
     fn problem(&mut self, field: Option<&str>, message: impl Into<String>) {
-        self.problems.push(Problem::new(self.item.clone(), field, message));
+        self.problems
+            .push(Problem::new(self.item.clone(), field, message));
     }
 
     fn unknown_keys(&mut self, unknown: &BTreeMap<String, Value>, known: &[&str]) {
         for key in unknown.keys() {
-            let hint = closest(key, known).map(|k| format!(" (did you mean {k:?}?)")).unwrap_or_default();
+            let hint = closest(key, known)
+                .map(|k| format!(" (did you mean {k:?}?)"))
+                .unwrap_or_default();
             self.problem(None, format!("unknown key {key:?}{hint}"));
         }
     }
@@ -37,7 +40,7 @@ impl Checker<'_> {
             Value::String(s) => match parse_exact(s) {
                 Ok(q) => Some(q),
                 Err(e) => {
-                    self.problem(Some(field), format!("is not an exact number: {e}"));
+                    self.problem(Some(field), e.to_string());
                     None
                 }
             },
@@ -50,7 +53,10 @@ impl Checker<'_> {
                 None
             }
             other => {
-                self.problem(Some(field), format!("must be an exact number string, got {}", other.type_str()));
+                self.problem(
+                    Some(field),
+                    format!("must be an exact number string, got {}", other.type_str()),
+                );
                 None
             }
         }
@@ -72,7 +78,10 @@ impl Checker<'_> {
                 None
             }
             other => {
-                self.problem(Some(field), format!("must be a string, got {}", other.type_str()));
+                self.problem(
+                    Some(field),
+                    format!("must be a string, got {}", other.type_str()),
+                );
                 None
             }
         }
@@ -82,7 +91,10 @@ impl Checker<'_> {
 /// Turns a raw scene into a validated one.
 pub fn validate(raw: RawScene) -> Result<Scene, Problems> {
     let mut problems = Vec::new();
-    let mut top = Checker { item: Item::Scene, problems: &mut problems };
+    let mut top = Checker {
+        item: Item::Scene,
+        problems: &mut problems,
+    };
     top.unknown_keys(&raw.unknown, SCENE_KEYS);
     let name = top.string("name", raw.name.as_ref()).unwrap_or_default();
     let until = top.number("until", raw.until.as_ref());
@@ -92,7 +104,10 @@ pub fn validate(raw: RawScene) -> Result<Scene, Problems> {
         top.problem(Some("until"), format!("must be >= 0, got {u}"));
     }
     if raw.segment.is_empty() {
-        top.problem(Some("segment"), "is missing: a scene needs at least one [[segment]]");
+        top.problem(
+            Some("segment"),
+            "is missing: a scene needs at least one [[segment]]",
+        );
     }
 
     let mut builder = NetworkBuilder::new();
@@ -100,16 +115,30 @@ pub fn validate(raw: RawScene) -> Result<Scene, Problems> {
         builder.segment(segment(seg, i, &mut problems));
     }
     for (i, node) in raw.node.iter().enumerate() {
-        if let Some((name, kind, ends)) = node_spec(node, i, &mut problems) {
-            let ends: Vec<(&str, Side)> = ends.iter().map(|(s, side)| (s.as_str(), *side)).collect();
-            builder.node(&name, kind, &ends);
-        }
+        let (name, kind, ends) = node_spec(node, i, &mut problems);
+        let listed: Vec<(&str, Side)> = ends
+            .iter()
+            .flatten()
+            .map(|(s, side)| (s.as_str(), *side))
+            .collect();
+        match (kind, ends.is_some()) {
+            (Some(kind), true) => builder.node(&name, kind, &listed),
+            _ => builder.node_unchecked(&name, &listed),
+        };
     }
     match builder.build() {
-        Ok(network) if problems.is_empty() => Ok(Scene { name, until, network }),
+        Ok(network) if problems.is_empty() => Ok(Scene {
+            name,
+            until,
+            network,
+        }),
         Ok(_) => Err(Problems(problems)),
         Err(Problems(more)) => {
-            problems.extend(more);
+            // Unreadable kinds were reported above, with the reason.
+            problems.extend(
+                more.into_iter()
+                    .filter(|p| p.field.as_deref() != Some("kind")),
+            );
             Err(Problems(problems))
         }
     }
@@ -123,7 +152,10 @@ fn segment(raw: &RawSegment, index: usize, problems: &mut Vec<Problem>) -> Segme
         Some(Value::String(s)) => Some(s.as_str()),
         _ => None,
     };
-    let mut c = Checker { item: Item::named(Item::Segment, name_text, index), problems };
+    let mut c = Checker {
+        item: Item::named(Item::Segment, name_text, index),
+        problems,
+    };
     c.unknown_keys(&raw.unknown, SEGMENT_KEYS);
     let name = match c.string("name", raw.name.as_ref()) {
         Some(n) => n,
@@ -136,40 +168,74 @@ fn segment(raw: &RawSegment, index: usize, problems: &mut Vec<Problem>) -> Segme
     };
     let one = BigRational::one;
     let zero = || BigRational::from_integer(0.into());
-    let length = c.required_number("length", raw.length.as_ref()).unwrap_or_else(one);
-    let area = c.required_number("area", raw.area.as_ref()).unwrap_or_else(one);
-    let modulus = c.number("modulus", raw.modulus.as_ref()).unwrap_or_else(one);
-    let wave_speed = c.number("wave_speed", raw.wave_speed.as_ref()).unwrap_or_else(one);
-    let velocity = c.number("velocity", raw.velocity.as_ref()).unwrap_or_else(zero);
+    let length = c
+        .required_number("length", raw.length.as_ref())
+        .unwrap_or_else(one);
+    let area = c
+        .required_number("area", raw.area.as_ref())
+        .unwrap_or_else(one);
+    let modulus = c
+        .number("modulus", raw.modulus.as_ref())
+        .unwrap_or_else(one);
+    let wave_speed = c
+        .number("wave_speed", raw.wave_speed.as_ref())
+        .unwrap_or_else(one);
+    let velocity = c
+        .number("velocity", raw.velocity.as_ref())
+        .unwrap_or_else(zero);
     let strain = c.number("strain", raw.strain.as_ref()).unwrap_or_else(zero);
-    Segment { name, length, area, modulus, wave_speed, velocity, strain }
+    Segment {
+        name,
+        length,
+        area,
+        modulus,
+        wave_speed,
+        velocity,
+        strain,
+    }
 }
 
-type NodeSpec = (String, NodeKind, Vec<(String, Side)>);
+/// A node as far as it could be read: a missing name becomes `#N`, an
+/// unreadable kind or ends list `None`, unreadable entries of the list are
+/// left out (all reported).
+type NodeSpec = (String, Option<NodeKind>, Option<Vec<(String, Side)>>);
 
-fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> Option<NodeSpec> {
+fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSpec {
     let name_text = match &raw.name {
         Some(Value::String(s)) => Some(s.as_str()),
         _ => None,
     };
-    let mut c = Checker { item: Item::named(Item::Node, name_text, index), problems };
+    let mut c = Checker {
+        item: Item::named(Item::Node, name_text, index),
+        problems,
+    };
     c.unknown_keys(&raw.unknown, NODE_KEYS);
-    let name = c.string("name", raw.name.as_ref());
-    if raw.name.is_none() {
-        c.problem(Some("name"), "is missing");
-    }
+    let name = c.string("name", raw.name.as_ref()).unwrap_or_else(|| {
+        if raw.name.is_none() {
+            c.problem(Some("name"), "is missing");
+        }
+        format!("#{}", index + 1)
+    });
     let gap = c.number("gap", raw.gap.as_ref());
     let kind = match c.string("kind", raw.kind.as_ref()).as_deref() {
         Some("free") => Some(NodeKind::Free),
         Some("fixed") => Some(NodeKind::Fixed),
         Some("weld") => Some(NodeKind::Weld),
-        Some("contact") => Some(NodeKind::Contact { gap: gap.clone().unwrap_or_else(zero) }),
-        Some("barrier") => Some(NodeKind::Barrier { gap: gap.clone().unwrap_or_else(zero) }),
+        Some("contact") => Some(NodeKind::Contact {
+            gap: gap.clone().unwrap_or_else(zero),
+        }),
+        Some("barrier") => Some(NodeKind::Barrier {
+            gap: gap.clone().unwrap_or_else(zero),
+        }),
         Some(other) => {
-            let hint = closest(other, KINDS).map(|k| format!(" (did you mean {k:?}?)")).unwrap_or_default();
+            let hint = closest(other, KINDS)
+                .map(|k| format!(" (did you mean {k:?}?)"))
+                .unwrap_or_default();
             c.problem(
                 Some("kind"),
-                format!("{other:?} is not a node kind{hint}: use free, fixed, weld, contact or barrier"),
+                format!(
+                    "{other:?} is not a node kind{hint}: use free, fixed, weld, contact or barrier"
+                ),
             );
             None
         }
@@ -184,7 +250,10 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> Option
         && raw.gap.is_some()
         && !k.is_constraint()
     {
-        c.problem(Some("gap"), format!("is only for contact and barrier nodes, not {k}"));
+        c.problem(
+            Some("gap"),
+            format!("is only for contact and barrier nodes, not {k}"),
+        );
     }
     let ends = match &raw.ends {
         None => {
@@ -198,18 +267,21 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> Option
                     Some(end) => ends.push(end),
                     None => c.problem(
                         Some("ends"),
-                        format!("{item} is not a segment end: write \"SEGMENT.left\" or \"SEGMENT.right\""),
+                        format!("entry {item} is not a segment end: write \"SEGMENT.left\" or \"SEGMENT.right\""),
                     ),
                 }
             }
             Some(ends)
         }
         Some(other) => {
-            c.problem(Some("ends"), format!("must be an array of segment ends, got {}", other.type_str()));
+            c.problem(
+                Some("ends"),
+                format!("must be an array of segment ends, got {}", other.type_str()),
+            );
             None
         }
     };
-    Some((name?, kind?, ends?))
+    (name, kind, ends)
 }
 
 const KINDS: &[&str] = &["free", "fixed", "weld", "contact", "barrier"];
@@ -260,7 +332,10 @@ mod tests {
 
     #[test]
     fn ends_parse_at_the_last_dot() {
-        assert_eq!(parse_end("rod.1.right"), Some(("rod.1".into(), Side::Right)));
+        assert_eq!(
+            parse_end("rod.1.right"),
+            Some(("rod.1".into(), Side::Right))
+        );
         assert_eq!(parse_end("rod1.middle"), None);
         assert_eq!(parse_end(".left"), None);
     }

@@ -1,0 +1,86 @@
+//! Criterion suite: `solve` on the benchmark scenes for each number backend,
+//! and the grid baseline at several resolutions.
+//!
+//! `cargo bench --bench solve` (add `-- --quick` for a short run). Kept
+//! short on purpose: one second of measurement per case.
+
+use std::time::Duration;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use exactwave::baseline::{GridOptions, scenes, solve_grid};
+use exactwave::engine::{SolveOptions, solve};
+use exactwave::number::{BigRational, Number, SmallRational};
+use exactwave::scene::Scene;
+use num_bigint::BigInt;
+
+fn q(n: i64) -> BigRational {
+    BigRational::from_integer(BigInt::from(n))
+}
+
+fn backend<T: Number>(c: &mut Criterion, group: &str, scene: &scenes::BenchScene) {
+    let options = SolveOptions::until(scene.until.clone());
+    c.benchmark_group(group).bench_function(T::NAME, |b| {
+        b.iter(|| solve::<T>(&scene.network, &scene.name, &options).expect("within budget"))
+    });
+}
+
+fn grid(c: &mut Criterion, group: &str, scene: &scenes::BenchScene, resolutions: &[usize]) {
+    let mut g = c.benchmark_group(group);
+    for &res in resolutions {
+        let options = GridOptions {
+            cells_per_shortest: res,
+            until: Number::to_f64(&scene.until),
+        };
+        g.bench_with_input(BenchmarkId::new("grid", res), &options, |b, o| {
+            b.iter(|| solve_grid(&scene.network, o))
+        });
+    }
+}
+
+fn benches(c: &mut Criterion) {
+    let seed = Scene::from_toml_str(
+        include_str!("scenes/seed-example-1.toml"),
+        "seed-example-1.toml",
+    )
+    .unwrap();
+    let seed = scenes::BenchScene {
+        name: seed.name.clone(),
+        until: seed.until.clone().unwrap_or(q(6)),
+        network: seed.network,
+        hard: false,
+    };
+    let cases = [
+        ("seed-example-1", seed, &[10usize, 100, 1000][..]),
+        (
+            "stepped-horn-50",
+            scenes::stepped_horn(50, q(1)),
+            &[10, 30][..],
+        ),
+        (
+            "newtons-cradle-5",
+            scenes::newtons_cradle(5, q(3)),
+            &[10, 100, 1000][..],
+        ),
+        (
+            "long-horizon-300",
+            scenes::seed_example_1(q(300)),
+            &[10][..],
+        ),
+    ];
+    for (group, scene, resolutions) in &cases {
+        backend::<BigRational>(c, group, scene);
+        backend::<SmallRational>(c, group, scene);
+        backend::<f64>(c, group, scene);
+        grid(c, group, scene, resolutions);
+    }
+}
+
+criterion_group! {
+    name = solve_benches;
+    config = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1));
+    targets = benches
+}
+criterion_main!(solve_benches);

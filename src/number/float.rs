@@ -1,0 +1,163 @@
+//! `f64`: the same event algorithm in floating point, as a baseline.
+//!
+//! # The tolerance, and why
+//!
+//! The engine makes every discrete decision through two questions: the
+//! [`sign`](Number::sign) of a value (is the closed force tensile? is the gap
+//! zero? is the gap rate negative?) and the [`total_cmp`](Number::total_cmp)
+//! of two times (do these events happen at the same instant?). Exact
+//! arithmetic answers both without error. In `f64` a value that is exactly
+//! zero in the model — the force of a zero-force tie, the rate of a grazing
+//! touch, the gap at the instant it closes, the difference of two arrival
+//! times that coincide — comes out as a few units in the last place of the
+//! numbers it was computed from, with either sign. Decided literally, such a
+//! value flips the discrete outcome: a constraint opens under a tension of
+//! `1e-17`, a touch becomes a collision, two simultaneous arrivals become
+//! two instants with a node decision in between.
+//!
+//! So this backend decides with a tolerance [`F64_TOLERANCE`] `= 1e-9`:
+//!
+//! - `sign(x)` is `Equal` when `|x| <= 1e-9` (absolute);
+//! - `total_cmp(a, b)` is `Equal` when `|a - b| <= 1e-9 max(1, |a|, |b|)`
+//!   (absolute near zero, relative for large times), else the order of
+//!   `f64::total_cmp`.
+//!
+//! The absolute part assumes the scene is written in units where the values
+//! are of order one, as the model's relative units are (`c = 1`, `l = 1`,
+//! `V0 = 1`): velocities, strains, forces, gaps and times near 1. Then the
+//! rounding noise of one operation is about `1e-16`, and a run accumulates
+//! it over at most millions of operations along a causal chain, which stays
+//! well below `1e-9`; while `1e-9` is far below any difference that means
+//! something physically in those units. The price is the other side of the
+//! same coin: a genuine force, rate, gap or time difference smaller than the
+//! tolerance is taken for zero (a separation shorter than `1e-9 l/a` is
+//! missed, a collision at a rate of `1e-10` is taken for a touch). No
+//! tolerance is right for every scene; the exact backends need none.
+//!
+//! `total_cmp` with a tolerance is not transitive for chains of values each
+//! within the tolerance of the next; the engine only uses it to group the
+//! events of one instant and to order event times, which are either equal in
+//! the model or separated by far more than `1e-9`.
+//!
+//! Equality (`==`, used by the engine to emit a front only where an outgoing
+//! value changes) is `f64`'s own and exact: a value that differs from the
+//! previous one by rounding noise emits a (harmless but costly) front.
+//!
+//! [`to_rational`](Number::to_rational) is the exact binary fraction of the
+//! float; [`from_rational`](Number::from_rational) rounds to nearest.
+
+use std::cmp::Ordering;
+
+use num_rational::BigRational;
+use num_traits::ToPrimitive;
+
+use super::Number;
+
+/// The tolerance of the `f64` backend's decisions (see the module docs).
+pub const F64_TOLERANCE: f64 = 1e-9;
+
+impl Number for f64 {
+    const NAME: &'static str = "f64";
+    const EXACT: bool = false;
+
+    fn zero() -> Self {
+        0.0
+    }
+    fn one() -> Self {
+        1.0
+    }
+    fn from_integer(n: i64) -> Self {
+        n as f64
+    }
+    fn from_rational(r: &BigRational) -> Self {
+        ToPrimitive::to_f64(r).unwrap_or(f64::NAN)
+    }
+    /// The exact binary fraction of the float.
+    ///
+    /// # Panics
+    /// On NaN or an infinity, which no finite scene produces.
+    fn to_rational(&self) -> BigRational {
+        BigRational::from_float(*self).expect("a finite f64")
+    }
+    fn to_f64(&self) -> f64 {
+        *self
+    }
+
+    #[inline]
+    fn plus(&self, rhs: &Self) -> Self {
+        self + rhs
+    }
+    #[inline]
+    fn minus(&self, rhs: &Self) -> Self {
+        self - rhs
+    }
+    #[inline]
+    fn times(&self, rhs: &Self) -> Self {
+        self * rhs
+    }
+    #[inline]
+    fn divided_by(&self, rhs: &Self) -> Self {
+        self / rhs
+    }
+    #[inline]
+    fn negated(&self) -> Self {
+        -self
+    }
+
+    #[inline]
+    fn total_cmp(&self, other: &Self) -> Ordering {
+        let scale = 1f64.max(f64::abs(*self)).max(f64::abs(*other));
+        if f64::abs(self - other) <= F64_TOLERANCE * scale {
+            Ordering::Equal
+        } else {
+            f64::total_cmp(self, other)
+        }
+    }
+    #[inline]
+    fn sign(&self) -> Ordering {
+        if f64::abs(*self) <= F64_TOLERANCE {
+            Ordering::Equal
+        } else if *self > 0.0 {
+            Ordering::Greater
+        } else {
+            Ordering::Less
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_exact;
+
+    #[test]
+    fn rounding_noise_is_zero() {
+        let x = 0.1 + 0.2 - 0.3;
+        assert_ne!(x, 0.0);
+        assert_eq!(x.sign(), Ordering::Equal);
+        assert_eq!(Number::total_cmp(&(0.1f64 + 0.2), &0.3), Ordering::Equal);
+        assert_eq!(1e-8f64.sign(), Ordering::Greater);
+        assert_eq!((-1e-8f64).sign(), Ordering::Less);
+        assert_eq!(Number::total_cmp(&1.0f64, &(1.0 + 1e-8)), Ordering::Less);
+        // Relative for large times.
+        assert_eq!(Number::total_cmp(&1e6f64, &(1e6 + 1e-4)), Ordering::Equal);
+        assert_eq!(Number::total_cmp(&1e6f64, &(1e6 + 1e-2)), Ordering::Less);
+    }
+
+    #[test]
+    fn to_rational_is_the_exact_binary_fraction() {
+        assert_eq!(0.5f64.to_rational(), parse_exact("1/2").unwrap());
+        assert_eq!(0.1f64.exact_text(), "3602879701896397/36028797018963968");
+        assert_eq!((-3.0f64).exact_text(), "-3");
+        let r = parse_exact("1/3").unwrap();
+        let x = f64::from_rational(&r);
+        assert_eq!(x, 1.0 / 3.0);
+        assert_eq!(f64::from_rational(&x.to_rational()), x);
+    }
+
+    #[test]
+    fn name_and_exactness() {
+        assert_eq!(<f64 as Number>::NAME, "f64");
+        const { assert!(!<f64 as Number>::EXACT) };
+    }
+}

@@ -1,0 +1,504 @@
+//! `SmallRational`: the fast exact backend.
+//!
+//! A rational is held in one of two tiers:
+//!
+//! - **small**: an `i64` numerator and a positive `i64` denominator in lowest
+//!   terms, with `|numerator| <= i64::MAX` (so `i64::MIN` never appears and
+//!   negation cannot overflow). Arithmetic is done in `i128`, where every
+//!   intermediate product of two such words fits, and reduced with a binary
+//!   gcd on machine words: addition with Knuth's gcd trick (TAOCP 4.5.1),
+//!   multiplication with cross-gcds, comparison by cross-multiplication. No
+//!   allocation.
+//! - **big**: a boxed [`BigRational`], used only when a value does not fit
+//!   the small tier. Every result of the big tier that fits again is
+//!   demoted.
+//!
+//! The representation is canonical — a value is small exactly when it fits —
+//! so derived equality is value equality, and every result is the same
+//! reduced fraction `BigRational` gives: the two backends agree bit for bit
+//! (the tests below check it on random operation sequences, overflow
+//! boundaries included).
+
+use std::cmp::Ordering;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{Signed, ToPrimitive, Zero};
+
+use super::Number;
+
+/// An exact rational with an allocation-free `i64/i64` tier and a
+/// `BigRational` tier for values that outgrow it.
+///
+/// ```
+/// use exactwave::number::{Number, SmallRational, BigRational, parse_exact};
+/// let a = SmallRational::from_rational(&parse_exact("1/3").unwrap());
+/// let b = SmallRational::from_integer(i64::MAX);
+/// let big = a.times(&b).times(&b); // does not fit: promoted
+/// assert!(!big.is_small());
+/// let back = big.divided_by(&b).divided_by(&b); // fits again: demoted
+/// assert!(back.is_small());
+/// assert_eq!(back.exact_text(), "1/3");
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SmallRational {
+    /// `n / d` in lowest terms, `d > 0`, `n != i64::MIN`.
+    Small { n: i64, d: i64 },
+    /// A value that does not fit the small tier (never one that does).
+    Big(Box<BigRational>),
+}
+
+/// Binary (Stein) gcd of two machine words; `gcd(0, b) = b`.
+#[inline]
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+/// `gcd(t, g)` for a wide `t` and a word `g > 0`.
+#[inline]
+fn gcd_wide(t: i128, g: u64) -> u64 {
+    let r = (t.unsigned_abs() % u128::from(g)) as u64;
+    gcd_u64(r, g)
+}
+
+const MAX: i128 = i64::MAX as i128;
+
+impl SmallRational {
+    /// Whether the value is held in the small (machine-word) tier.
+    pub fn is_small(&self) -> bool {
+        matches!(self, SmallRational::Small { .. })
+    }
+
+    /// From an already reduced fraction with `d > 0`, promoting when it does
+    /// not fit.
+    #[inline]
+    fn from_reduced_wide(n: i128, d: i128) -> Self {
+        debug_assert!(d > 0);
+        if (-MAX..=MAX).contains(&n) && d <= MAX {
+            SmallRational::Small {
+                n: n as i64,
+                d: d as i64,
+            }
+        } else {
+            SmallRational::Big(Box::new(BigRational::new_raw(
+                BigInt::from(n),
+                BigInt::from(d),
+            )))
+        }
+    }
+
+    /// From a reduced `BigRational`, demoting when it fits.
+    fn from_big(r: BigRational) -> Self {
+        if let (Some(n), Some(d)) = (r.numer().to_i64(), r.denom().to_i64())
+            && n != i64::MIN
+        {
+            return SmallRational::Small { n, d };
+        }
+        SmallRational::Big(Box::new(r))
+    }
+
+    fn to_big(&self) -> BigRational {
+        match self {
+            SmallRational::Small { n, d } => {
+                BigRational::new_raw(BigInt::from(*n), BigInt::from(*d))
+            }
+            SmallRational::Big(r) => (**r).clone(),
+        }
+    }
+
+    /// The operation on the big tier, for any operand that is big.
+    #[inline(never)]
+    fn big_op(&self, rhs: &Self, op: fn(&BigRational, &BigRational) -> BigRational) -> Self {
+        let result = match (self, rhs) {
+            (SmallRational::Big(a), SmallRational::Big(b)) => op(a, b),
+            (SmallRational::Big(a), b) => op(a, &b.to_big()),
+            (a, SmallRational::Big(b)) => op(&a.to_big(), b),
+            (a, b) => op(&a.to_big(), &b.to_big()),
+        };
+        Self::from_big(result)
+    }
+
+    #[inline]
+    fn add_small(a: i64, b: i64, c: i64, d: i64) -> Self {
+        // a/b + c/d, both reduced, b, d > 0 (Knuth 4.5.1).
+        if b == d {
+            let t = i128::from(a) + i128::from(c);
+            let g = gcd_wide(t, b as u64);
+            if g == 1 {
+                return Self::from_reduced_wide(t, i128::from(b));
+            }
+            return Self::from_reduced_wide(t / i128::from(g), i128::from(b / g as i64));
+        }
+        let g = gcd_u64(b as u64, d as u64) as i64;
+        if g == 1 {
+            let n = i128::from(a) * i128::from(d) + i128::from(c) * i128::from(b);
+            return Self::from_reduced_wide(n, i128::from(b) * i128::from(d));
+        }
+        let (bg, dg) = (b / g, d / g);
+        let t = i128::from(a) * i128::from(dg) + i128::from(c) * i128::from(bg);
+        let g2 = gcd_wide(t, g as u64) as i64;
+        Self::from_reduced_wide(t / i128::from(g2), i128::from(bg) * i128::from(d / g2))
+    }
+
+    #[inline]
+    fn mul_small(a: i64, b: i64, c: i64, d: i64) -> Self {
+        // (a/b)(c/d), both reduced, b, d > 0: cancel across first.
+        if a == 0 || c == 0 {
+            return SmallRational::Small { n: 0, d: 1 };
+        }
+        let g1 = gcd_u64(a.unsigned_abs(), d as u64) as i64;
+        let g2 = gcd_u64(c.unsigned_abs(), b as u64) as i64;
+        let n = i128::from(a / g1) * i128::from(c / g2);
+        let den = i128::from(b / g2) * i128::from(d / g1);
+        Self::from_reduced_wide(n, den)
+    }
+}
+
+impl Number for SmallRational {
+    const NAME: &'static str = "fast";
+    const EXACT: bool = true;
+
+    fn zero() -> Self {
+        SmallRational::Small { n: 0, d: 1 }
+    }
+    fn one() -> Self {
+        SmallRational::Small { n: 1, d: 1 }
+    }
+    fn from_integer(n: i64) -> Self {
+        if n == i64::MIN {
+            SmallRational::Big(Box::new(BigRational::from_integer(BigInt::from(n))))
+        } else {
+            SmallRational::Small { n, d: 1 }
+        }
+    }
+    fn from_rational(r: &BigRational) -> Self {
+        Self::from_big(r.clone())
+    }
+    fn to_rational(&self) -> BigRational {
+        self.to_big()
+    }
+    fn to_f64(&self) -> f64 {
+        match self {
+            // Both exact in f64, so one IEEE division rounds correctly, as
+            // BigRational's conversion does.
+            SmallRational::Small { n, d } if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => {
+                *n as f64 / *d as f64
+            }
+            other => ToPrimitive::to_f64(&other.to_big()).unwrap_or(f64::NAN),
+        }
+    }
+
+    #[inline]
+    fn plus(&self, rhs: &Self) -> Self {
+        match (self, rhs) {
+            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
+                Self::add_small(a, b, c, d)
+            }
+            _ => self.big_op(rhs, |x, y| x + y),
+        }
+    }
+    #[inline]
+    fn minus(&self, rhs: &Self) -> Self {
+        match (self, rhs) {
+            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
+                Self::add_small(a, b, -c, d)
+            }
+            _ => self.big_op(rhs, |x, y| x - y),
+        }
+    }
+    #[inline]
+    fn times(&self, rhs: &Self) -> Self {
+        match (self, rhs) {
+            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
+                Self::mul_small(a, b, c, d)
+            }
+            _ => self.big_op(rhs, |x, y| x * y),
+        }
+    }
+    #[inline]
+    fn divided_by(&self, rhs: &Self) -> Self {
+        match (self, rhs) {
+            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
+                assert!(c != 0, "division by zero");
+                // a/b * (sign(c) d)/|c|; |c| <= i64::MAX as i64::MIN never occurs.
+                let (rn, rd) = if c < 0 { (-d, -c) } else { (d, c) };
+                Self::mul_small(a, b, rn, rd)
+            }
+            _ => self.big_op(rhs, |x, y| x / y),
+        }
+    }
+    #[inline]
+    fn negated(&self) -> Self {
+        match self {
+            SmallRational::Small { n, d } => SmallRational::Small { n: -n, d: *d },
+            SmallRational::Big(r) => Self::from_big(-&**r),
+        }
+    }
+
+    #[inline]
+    fn total_cmp(&self, other: &Self) -> Ordering {
+        match (self, other) {
+            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
+                if b == d {
+                    a.cmp(&c)
+                } else {
+                    (i128::from(a) * i128::from(d)).cmp(&(i128::from(c) * i128::from(b)))
+                }
+            }
+            (SmallRational::Big(a), SmallRational::Big(b)) => a.cmp(b),
+            (SmallRational::Big(a), b) => (**a).cmp(&b.to_big()),
+            (a, SmallRational::Big(b)) => a.to_big().cmp(b),
+        }
+    }
+    #[inline]
+    fn sign(&self) -> Ordering {
+        match self {
+            SmallRational::Small { n, .. } => n.cmp(&0),
+            SmallRational::Big(r) => {
+                if Zero::is_zero(&**r) {
+                    Ordering::Equal
+                } else if Signed::is_positive(&**r) {
+                    Ordering::Greater
+                } else {
+                    Ordering::Less
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_exact;
+    use proptest::prelude::*;
+
+    fn q(s: &str) -> BigRational {
+        parse_exact(s).unwrap()
+    }
+    fn s(x: &str) -> SmallRational {
+        SmallRational::from_rational(&q(x))
+    }
+
+    /// The canonical-tier invariant: small exactly when the value fits.
+    fn canonical(x: &SmallRational) -> bool {
+        let r = x.to_rational();
+        let fits =
+            r.numer().to_i64().is_some_and(|n| n != i64::MIN) && r.denom().to_i64().is_some();
+        match x {
+            SmallRational::Small { n, d } => {
+                fits && *d > 0 && gcd_u64(n.unsigned_abs(), *d as u64) == 1
+            }
+            SmallRational::Big(_) => !fits,
+        }
+    }
+
+    #[test]
+    fn binary_gcd() {
+        assert_eq!(gcd_u64(0, 0), 0);
+        assert_eq!(gcd_u64(0, 7), 7);
+        assert_eq!(gcd_u64(12, 18), 6);
+        assert_eq!(gcd_u64(u64::MAX, u64::MAX - 1), 1);
+        assert_eq!(gcd_u64(1 << 40, 3 << 20), 1 << 20);
+        assert_eq!(gcd_wide(-(1i128 << 100), 1 << 10), 1 << 10);
+    }
+
+    #[test]
+    fn small_arithmetic_is_reduced() {
+        assert_eq!(s("1/6").plus(&s("1/3")), s("1/2"));
+        assert_eq!(s("1/6").minus(&s("1/6")), SmallRational::zero());
+        assert_eq!(s("3/4").plus(&s("1/4")), SmallRational::one());
+        assert_eq!(s("-2/3").times(&s("9/4")), s("-3/2"));
+        assert_eq!(s("2/3").divided_by(&s("-4/9")), s("-3/2"));
+        assert_eq!(s("0").times(&s("5/7")), SmallRational::zero());
+        assert_eq!(s("5/7").negated().exact_text(), "-5/7");
+        assert_eq!(s("37/20").exact_text(), "37/20");
+    }
+
+    #[test]
+    fn order_and_sign() {
+        assert_eq!(s("1/3").total_cmp(&s("1/4")), Ordering::Greater);
+        assert_eq!(s("-1/3").total_cmp(&s("1/4")), Ordering::Less);
+        assert_eq!(s("2/4").total_cmp(&s("1/2")), Ordering::Equal);
+        assert_eq!(s("-1/3").sign(), Ordering::Less);
+        assert_eq!(SmallRational::zero().sign(), Ordering::Equal);
+        let huge = SmallRational::from_integer(i64::MAX).plus(&SmallRational::one());
+        assert!(!huge.is_small());
+        assert_eq!(
+            huge.total_cmp(&SmallRational::from_integer(i64::MAX)),
+            Ordering::Greater
+        );
+        assert_eq!(
+            SmallRational::from_integer(i64::MAX).total_cmp(&huge),
+            Ordering::Less
+        );
+    }
+
+    #[test]
+    fn promotes_at_the_word_boundary_and_demotes_back() {
+        let max = SmallRational::from_integer(i64::MAX);
+        assert!(max.is_small());
+        let over = max.plus(&SmallRational::one());
+        assert!(!over.is_small());
+        assert_eq!(over.exact_text(), "9223372036854775808");
+        let back = over.minus(&SmallRational::one());
+        assert!(back.is_small());
+        assert_eq!(back, max);
+        // i64::MIN is not in the small tier (negation must not overflow).
+        let min = SmallRational::from_integer(i64::MIN);
+        assert!(!min.is_small());
+        assert_eq!(min.negated(), over);
+        assert_eq!(max.negated().minus(&SmallRational::one()), min);
+        // Denominator overflow.
+        let tiny = SmallRational::one()
+            .divided_by(&max)
+            .divided_by(&SmallRational::from_integer(2));
+        assert!(!tiny.is_small());
+        assert!(tiny.times(&SmallRational::from_integer(2)).is_small());
+    }
+
+    #[test]
+    fn to_f64_matches_the_reference() {
+        for x in [
+            "1/3",
+            "-2/7",
+            "9223372036854775807/3",
+            "1/9223372036854775807",
+            "0",
+        ] {
+            assert_eq!(s(x).to_f64(), Number::to_f64(&q(x)));
+        }
+    }
+
+    /// Values near the edges of the small tier, and ordinary ones.
+    fn edge_values() -> Vec<BigRational> {
+        let m = BigInt::from(i64::MAX);
+        let int = |v: BigInt| BigRational::from_integer(v);
+        vec![
+            q("0"),
+            q("1"),
+            q("-1"),
+            q("1/2"),
+            q("-3/4"),
+            q("9/4"),
+            q("2/3"),
+            int(m.clone()),
+            int(-m.clone()),
+            int(m.clone() - 1),
+            int(m.clone() + 1),
+            int(BigInt::from(i64::MIN)),
+            BigRational::new(BigInt::from(1), m.clone()),
+            BigRational::new(BigInt::from(-1), m.clone() - 1),
+            BigRational::new(m.clone() - 2, m.clone()),
+            BigRational::new(BigInt::from(1i64 << 62), BigInt::from(3)),
+            BigRational::new(BigInt::from(3), BigInt::from(1i64 << 62)),
+            BigRational::new(
+                BigInt::from(4_294_967_311u64),
+                BigInt::from(4_294_967_291u64),
+            ),
+            BigRational::new(BigInt::from(3).pow(39), BigInt::from(2).pow(62)),
+        ]
+    }
+
+    #[derive(Debug, Clone, Copy)]
+    enum Op {
+        Plus,
+        Minus,
+        Times,
+        Divide,
+        Negate,
+    }
+
+    fn op_strategy() -> impl Strategy<Value = Op> {
+        prop_oneof![
+            Just(Op::Plus),
+            Just(Op::Minus),
+            Just(Op::Times),
+            Just(Op::Divide),
+            Just(Op::Negate)
+        ]
+    }
+
+    fn value_strategy() -> impl Strategy<Value = BigRational> {
+        let edges = edge_values();
+        prop_oneof![
+            (0..edges.len()).prop_map(move |i| edges[i].clone()),
+            (-1000i64..1000, 1i64..1000).prop_map(|(n, d)| BigRational::new(n.into(), d.into())),
+            (any::<i64>(), 1i64..=i64::MAX).prop_map(|(n, d)| BigRational::new(n.into(), d.into())),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(512))]
+
+        /// Random sequences on a small register file agree with BigRational
+        /// after every step, and every result is in its canonical tier.
+        #[test]
+        fn random_sequences_agree_with_bigrational(
+            init in proptest::collection::vec(value_strategy(), 4),
+            steps in proptest::collection::vec((op_strategy(), 0usize..4, 0usize..4, 0usize..4, value_strategy()), 1..40),
+        ) {
+            let mut reference: Vec<BigRational> = init.clone();
+            let mut fast: Vec<SmallRational> = init.iter().map(SmallRational::from_rational).collect();
+            for (op, dst, a, b, fresh) in steps {
+                // Keep numbers from growing without bound: reload a register.
+                if reference[a].numer().bits() + reference[a].denom().bits() > 1024 {
+                    reference[a] = fresh.clone();
+                    fast[a] = SmallRational::from_rational(&fresh);
+                }
+                let (ra, rb) = (&reference[a], &reference[b]);
+                let (fa, fb) = (&fast[a], &fast[b]);
+                let (r, f) = match op {
+                    Op::Plus => (ra.plus(rb), fa.plus(fb)),
+                    Op::Minus => (ra.minus(rb), fa.minus(fb)),
+                    Op::Times => (ra.times(rb), fa.times(fb)),
+                    Op::Divide if Zero::is_zero(rb) => continue,
+                    Op::Divide => (ra.divided_by(rb), fa.divided_by(fb)),
+                    Op::Negate => (ra.negated(), fa.negated()),
+                };
+                prop_assert_eq!(f.to_rational(), r.clone());
+                prop_assert_eq!(f.exact_text(), r.exact_text());
+                prop_assert!(canonical(&f), "not canonical: {:?}", f);
+                prop_assert_eq!(f.total_cmp(&fast[b]), r.total_cmp(&reference[b]));
+                prop_assert_eq!(f.sign(), r.sign());
+                prop_assert_eq!(f == fast[b], r == reference[b]);
+                prop_assert_eq!(f.to_f64().to_bits(), Number::to_f64(&r).to_bits());
+                reference[dst] = r;
+                fast[dst] = f;
+            }
+        }
+
+        /// Single operations on edge values.
+        #[test]
+        fn single_operations_agree(x in value_strategy(), y in value_strategy()) {
+            let (fx, fy) = (SmallRational::from_rational(&x), SmallRational::from_rational(&y));
+            prop_assert!(canonical(&fx) && canonical(&fy));
+            prop_assert_eq!(fx.plus(&fy).to_rational(), &x + &y);
+            prop_assert_eq!(fx.minus(&fy).to_rational(), &x - &y);
+            prop_assert_eq!(fx.times(&fy).to_rational(), &x * &y);
+            if !Zero::is_zero(&y) {
+                prop_assert_eq!(fx.divided_by(&fy).to_rational(), &x / &y);
+                prop_assert!(canonical(&fx.divided_by(&fy)));
+            }
+            prop_assert!(canonical(&fx.plus(&fy)) && canonical(&fx.minus(&fy)) && canonical(&fx.times(&fy)));
+            prop_assert_eq!(fx.total_cmp(&fy), x.cmp(&y));
+        }
+    }
+}

@@ -1,0 +1,13 @@
+//! Renderers: they read only results (a [`Report`] built from a
+//! `Solution`), never the engine.
+
+mod report;
+mod text;
+
+pub use report::{ConstraintRow, EventRow, Exact, Place, Probe, ProbeRow, Report, SegmentRow};
+pub use text::render as render_text;
+
+/// The report as pretty JSON: the stable machine interface.
+pub fn render_json(report: &Report) -> String {
+    serde_json::to_string_pretty(report).expect("a report always serializes")
+}

@@ -1,0 +1,237 @@
+//! The report: every figure a renderer prints, read off a [`Solution`] once.
+//! The JSON form of this struct is the stable machine interface.
+
+use num_rational::BigRational;
+use serde::{Serialize, Serializer};
+
+use crate::network::SegmentId;
+use crate::number::Number;
+use crate::results::{Domain, Extreme, Solution};
+
+/// An exact number, serialized as `"p/q"` in lowest terms or `"p"`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exact(pub BigRational);
+
+impl Serialize for Exact {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.0.exact_text())
+    }
+}
+
+fn exact<T: Number>(v: &T) -> Exact {
+    Exact(v.to_rational())
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    pub scene: String,
+    pub until: Exact,
+    /// The number backend (`"exact"` for BigRational).
+    pub numbers: &'static str,
+    pub events: Vec<EventRow>,
+    pub constraints: Vec<ConstraintRow>,
+    pub segments: Vec<SegmentRow>,
+    pub energy: EnergyRow,
+    pub momentum: MomentumRow,
+    pub probes: Vec<ProbeRow>,
+    pub work: WorkRow,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct EventRow {
+    pub time: Exact,
+    pub constraint: String,
+    pub kind: &'static str,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ConstraintRow {
+    pub name: String,
+    /// `"contact"` or `"barrier"`.
+    pub node_kind: &'static str,
+    pub collisions: usize,
+    pub separations: usize,
+    /// Collisions after the first.
+    pub repeated_collisions: usize,
+    pub first_collision: Option<Exact>,
+    pub last_separation: Option<Exact>,
+    /// Compressive impulse transmitted over `[0, until]` (`∫ -N dt`).
+    pub impulse: Exact,
+    pub closed_at_until: bool,
+}
+
+/// Where an extreme is reached: a point inside one domain reaching it.
+#[derive(Debug, Clone, Serialize)]
+pub struct Place {
+    /// From the segment's left end.
+    pub x: Exact,
+    /// Along the whole line of bodies (`x = 0` at its left end), when the
+    /// network is a line.
+    pub position: Option<Exact>,
+    pub t: Exact,
+    /// The time span of that domain.
+    pub t_from: Exact,
+    pub t_to: Exact,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct SegmentRow {
+    pub name: String,
+    /// `None` when no domain has positive area (`until = 0`).
+    pub max_abs_strain: Option<Exact>,
+    pub max_abs_strain_at: Option<Place>,
+    pub max_abs_velocity: Option<Exact>,
+    pub max_abs_velocity_at: Option<Place>,
+    /// Number of state domains of positive area.
+    pub domains: usize,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct EnergyRow {
+    pub initial: Exact,
+    pub r#final: Exact,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct MomentumRow {
+    pub initial: Exact,
+    pub r#final: Exact,
+    /// Given by barriers and fixed ends; `final = initial + external_impulse`.
+    pub external_impulse: Exact,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ProbeRow {
+    pub segment: String,
+    pub x: Exact,
+    pub t: Exact,
+    pub f: Exact,
+    pub phi: Exact,
+    pub velocity: Exact,
+    pub strain: Exact,
+    pub force: Exact,
+    pub displacement: Exact,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct WorkRow {
+    pub front_arrivals: u64,
+    pub gap_closures: u64,
+    pub fronts_emitted: u64,
+    pub instants: u64,
+}
+
+/// A request for the state at one section and time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Probe {
+    pub segment: SegmentId,
+    pub x: BigRational,
+    pub t: BigRational,
+}
+
+impl Report {
+    /// Reads every figure off a solution (and the state at each probe).
+    pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
+        let net = &sol.network;
+        let layout = net.layout();
+        let events = sol
+            .transitions
+            .iter()
+            .map(|t| EventRow {
+                time: exact(&t.time),
+                constraint: net.node(t.node).name.clone(),
+                kind: t.kind.as_str(),
+            })
+            .collect();
+        let constraints = sol
+            .constraint_summaries()
+            .into_iter()
+            .map(|c| {
+                let node = net.node(c.node);
+                ConstraintRow {
+                    name: node.name.clone(),
+                    node_kind: node.kind.keyword(),
+                    collisions: c.collisions,
+                    separations: c.separations,
+                    repeated_collisions: c.collisions.saturating_sub(1),
+                    first_collision: c.first_collision.as_ref().map(exact),
+                    last_separation: c.last_separation.as_ref().map(exact),
+                    impulse: exact(&c.impulse),
+                    closed_at_until: c.closed_at_until,
+                }
+            })
+            .collect();
+        let place = |d: &Domain<T>| {
+            let (x, t) = d.inner_point();
+            let (t_from, t_to) = d.time_span();
+            let x = x.to_rational();
+            Place {
+                position: layout.as_ref().map(|l| Exact(&l[d.segment.index()] + &x)),
+                x: Exact(x),
+                t: exact(&t),
+                t_from: exact(&t_from),
+                t_to: exact(&t_to),
+            }
+        };
+        let segments = net
+            .segments()
+            .map(|(id, s)| {
+                let ex = sol.extremes(id);
+                let value = |e: &Option<Extreme<T>>| e.as_ref().map(|e| exact(&e.value));
+                let at = |e: &Option<Extreme<T>>| e.as_ref().map(|e| place(&e.domain));
+                SegmentRow {
+                    name: s.name.clone(),
+                    max_abs_strain: value(&ex.max_abs_strain),
+                    max_abs_strain_at: at(&ex.max_abs_strain),
+                    max_abs_velocity: value(&ex.max_abs_velocity),
+                    max_abs_velocity_at: at(&ex.max_abs_velocity),
+                    domains: sol.domain_count(id),
+                }
+            })
+            .collect();
+        let account = sol.account();
+        let probes = probes
+            .iter()
+            .map(|p| {
+                let x = T::from_rational(&p.x);
+                let t = T::from_rational(&p.t);
+                let st = sol.state_at(p.segment, &x, &t);
+                ProbeRow {
+                    segment: net.segment(p.segment).name.clone(),
+                    x: Exact(p.x.clone()),
+                    t: Exact(p.t.clone()),
+                    f: exact(&st.f),
+                    phi: exact(&st.phi),
+                    velocity: exact(&st.velocity),
+                    strain: exact(&st.strain),
+                    force: exact(&st.force),
+                    displacement: exact(&st.displacement),
+                }
+            })
+            .collect();
+        Report {
+            scene: sol.scene.clone(),
+            until: exact(&sol.until),
+            numbers: T::NAME,
+            events,
+            constraints,
+            segments,
+            energy: EnergyRow {
+                initial: exact(&account.initial.energy),
+                r#final: exact(&account.at_until.energy),
+            },
+            momentum: MomentumRow {
+                initial: exact(&account.initial.momentum),
+                r#final: exact(&account.at_until.momentum),
+                external_impulse: exact(&account.external_impulse),
+            },
+            probes,
+            work: WorkRow {
+                front_arrivals: sol.stats.arrivals,
+                gap_closures: sol.stats.gap_closures,
+                fronts_emitted: sol.stats.fronts,
+                instants: sol.stats.instants,
+            },
+        }
+    }
+}

@@ -1,0 +1,339 @@
+//! A second, independent, deliberately naive exact method.
+//!
+//! It shares nothing with the engine but the validated [`Network`] (the
+//! input) and `BigRational`: no delay-line, queue, junction or results code.
+//!
+//! Time is cut into steps of one exact length `h` that divides every travel
+//! time and the horizon. A segment of travel time `n h` is two shift
+//! registers of `n` cells: what an end emits during `[k h, (k+1) h)` comes
+//! out at the far end during `[(k+n) h, (k+n+1) h)`. At every grid instant
+//! `k h`, every node applies MODEL.md's rules to the cells now arriving (all
+//! arrivals of the instant are therefore applied before any decision) and
+//! fills the cell it emits. An open constraint's gap is integrated exactly,
+//! one step at a time.
+//!
+//! This is exact only if every event falls on the grid. Fronts can only be
+//! emitted at grid instants, so the only way off the grid is a gap closing
+//! strictly inside a step; when that happens the run restarts with
+//! `h = gcd(h, closing time)` (a rational gcd), until no closing falls
+//! inside a step. A run whose grid would need more than `budget` cell
+//! updates gives up with [`NaiveError::TooFine`].
+
+use std::cmp::Ordering;
+
+use exactwave::network::{Network, NodeKind, Side};
+use exactwave::number::BigRational;
+use exactwave::results::TransitionKind;
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{Signed, ToPrimitive, Zero};
+
+/// Everything the naive method computed.
+#[derive(Debug, Clone)]
+pub struct NaiveSolution {
+    /// The final grid step.
+    pub h: BigRational,
+    /// `until = steps * h`.
+    pub steps: usize,
+    /// Cells per segment: `tau = cells * h`.
+    pub cells: Vec<usize>,
+    /// Per segment, the right-going values emitted by its left end: index
+    /// `j < cells` is the initial content, index `cells + k` the value
+    /// emitted during `[k h, (k+1) h)`, for `k = 0..=steps`.
+    pub f: Vec<Vec<BigRational>>,
+    /// Likewise for the left-going values emitted by the right end.
+    pub phi: Vec<Vec<BigRational>>,
+    /// `(time, constraint name, kind)` for every collision and separation.
+    pub transitions: Vec<(BigRational, String, TransitionKind)>,
+    /// Per segment, max |strain| and max |velocity| over the state cells of
+    /// positive area in `0 < t < until` (`None` when `until = 0`).
+    pub max_abs_strain: Vec<Option<BigRational>>,
+    pub max_abs_velocity: Vec<Option<BigRational>>,
+}
+
+impl NaiveSolution {
+    /// The value a line emitted at grid instant `k` (and until `k + 1`).
+    pub fn emitted<'a>(
+        &self,
+        values: &'a [BigRational],
+        cells: usize,
+        k: usize,
+    ) -> &'a BigRational {
+        &values[cells + k]
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum NaiveError {
+    /// The grid needed is finer than the budget allows.
+    TooFine { h: BigRational, work: u128 },
+}
+
+fn rational_gcd(a: &BigRational, b: &BigRational) -> BigRational {
+    if a.is_zero() {
+        return b.abs();
+    }
+    if b.is_zero() {
+        return a.abs();
+    }
+    // gcd(p/q, r/s) = gcd(p, r) / lcm(q, s) for fractions in lowest terms.
+    let n = a.numer().gcd(b.numer());
+    let d = a.denom().lcm(b.denom());
+    BigRational::new(n, d)
+}
+
+fn two() -> BigRational {
+    BigRational::from_integer(BigInt::from(2))
+}
+
+/// One grid run: `Ok` when every event was on the grid, `Err(t)` with a
+/// closing instant strictly inside a step.
+enum Attempt {
+    Done(NaiveSolution),
+    OffGrid(BigRational),
+}
+
+/// Solves `network` up to `until` on a grid fine enough for every event.
+pub fn solve_naive(
+    network: &Network,
+    until: &BigRational,
+    budget: usize,
+) -> Result<NaiveSolution, NaiveError> {
+    let mut h = until.clone();
+    for (_, s) in network.segments() {
+        h = rational_gcd(&h, &(&s.length / &s.wave_speed));
+    }
+    loop {
+        let steps = (until / &h).to_integer();
+        let cells: BigInt = network
+            .segments()
+            .map(|(_, s)| (&s.length / &s.wave_speed / &h).to_integer())
+            .sum();
+        let work = (&steps + 1u32) * (cells + BigInt::from(network.node_count()));
+        let work = work.to_u128().unwrap_or(u128::MAX);
+        if work > budget as u128 {
+            return Err(NaiveError::TooFine { h, work });
+        }
+        match attempt(network, until, &h) {
+            Attempt::Done(sol) => return Ok(sol),
+            Attempt::OffGrid(t) => {
+                let finer = rational_gcd(&h, &t);
+                assert!(finer < h, "a closing off the grid must refine it");
+                h = finer;
+            }
+        }
+    }
+}
+
+/// Per constraint: closed, and the gap at the current instant.
+#[derive(Clone)]
+struct Constraint {
+    closed: bool,
+    gap: BigRational,
+}
+
+fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
+    let steps = (until / h).to_integer().to_usize().expect("steps fit");
+    let nseg = network.segment_count();
+    let mut cells = Vec::with_capacity(nseg);
+    let mut z = Vec::with_capacity(nseg);
+    let mut f: Vec<Vec<BigRational>> = Vec::with_capacity(nseg);
+    let mut phi: Vec<Vec<BigRational>> = Vec::with_capacity(nseg);
+    for (_, s) in network.segments() {
+        let n = (&s.length / &s.wave_speed / h)
+            .to_integer()
+            .to_usize()
+            .expect("cells fit");
+        assert!(n >= 1);
+        cells.push(n);
+        z.push(&s.modulus * &s.area / &s.wave_speed);
+        let f0 = (&s.velocity - &s.wave_speed * &s.strain) / two();
+        let phi0 = (&s.velocity + &s.wave_speed * &s.strain) / two();
+        let mut fv = Vec::with_capacity(n + steps + 1);
+        let mut pv = Vec::with_capacity(n + steps + 1);
+        fv.resize(n, f0);
+        pv.resize(n, phi0);
+        f.push(fv);
+        phi.push(pv);
+    }
+    let mut constraints: Vec<Option<Constraint>> = network
+        .nodes()
+        .map(|(_, n)| {
+            n.kind.gap().map(|g| Constraint {
+                closed: false,
+                gap: g.clone(),
+            })
+        })
+        .collect();
+    let mut transitions = Vec::new();
+    let zero = BigRational::zero();
+
+    for k in 0..=steps {
+        let t = h * BigRational::from_integer(BigInt::from(k));
+        // Every node decides from the cells arriving now; emissions go to a
+        // separate buffer so that no node sees another's output of this instant.
+        let mut emit_f: Vec<Option<BigRational>> = vec![None; nseg];
+        let mut emit_phi: Vec<Option<BigRational>> = vec![None; nseg];
+        for (id, node) in network.nodes() {
+            // Incoming wave at each end: f arriving at a right end, phi at a left end.
+            let w: Vec<BigRational> = node
+                .ends
+                .iter()
+                .map(|e| {
+                    let s = e.segment.index();
+                    match e.side {
+                        Side::Right => f[s][k].clone(),
+                        Side::Left => phi[s][k].clone(),
+                    }
+                })
+                .collect();
+            let zs: Vec<BigRational> = node
+                .ends
+                .iter()
+                .map(|e| z[e.segment.index()].clone())
+                .collect();
+            let weld = |w: &[BigRational]| -> Vec<BigRational> {
+                let num: BigRational = zs.iter().zip(w).map(|(a, b)| a * b).sum();
+                let den: BigRational = zs.iter().sum();
+                let v = two() * num / den;
+                w.iter().map(|wk| &v - wk).collect()
+            };
+            let free = |w: &[BigRational]| -> Vec<BigRational> { w.to_vec() };
+            let fixed =
+                |w: &[BigRational]| -> Vec<BigRational> { w.iter().map(|x| -x.clone()).collect() };
+            let out = match &node.kind {
+                NodeKind::Free => free(&w),
+                NodeKind::Fixed => fixed(&w),
+                NodeKind::Weld => weld(&w),
+                NodeKind::Contact { .. } | NodeKind::Barrier { .. } => {
+                    let c = constraints[id.index()].as_mut().expect("constraint state");
+                    // Force the constraint would carry closed (tension > 0), at
+                    // its right-side end for a contact, and its open gap rate.
+                    let (closed_out, closed_force, rate) = match &node.kind {
+                        NodeKind::Contact { .. } => {
+                            let r = node
+                                .ends
+                                .iter()
+                                .position(|e| e.side == Side::Right)
+                                .expect("a right end");
+                            let l = 1 - r;
+                            let out = weld(&w);
+                            // At a right end f is incoming and phi outgoing: N = Z (phi - f).
+                            let force = &zs[r] * (&out[r] - &w[r]);
+                            // Open: both ends free, v = 2 w.
+                            let rate = two() * &w[l] - two() * &w[r];
+                            (out, force, rate)
+                        }
+                        _ => {
+                            let out = fixed(&w);
+                            let (force, rate) = match node.ends[0].side {
+                                // Wall on +x: N = Z (phi - f) = Z (-w - w); dg/dt = -v = -2 w.
+                                Side::Right => (&zs[0] * (&out[0] - &w[0]), -(two() * &w[0])),
+                                // Wall on -x: N = Z (phi - f) = Z (w - (-w)); dg/dt = +v = 2 w.
+                                Side::Left => (&zs[0] * (&w[0] - &out[0]), two() * &w[0]),
+                            };
+                            (out, force, rate)
+                        }
+                    };
+                    if k == 0 {
+                        // Start: a zero gap is closed exactly when the closed force is compressive.
+                        if c.gap.is_zero() && closed_force < zero {
+                            c.closed = true;
+                            transitions.push((
+                                t.clone(),
+                                node.name.clone(),
+                                TransitionKind::Collision,
+                            ));
+                        }
+                    } else if c.closed {
+                        if closed_force > zero {
+                            c.closed = false;
+                            c.gap = zero.clone();
+                            transitions.push((
+                                t.clone(),
+                                node.name.clone(),
+                                TransitionKind::Separation,
+                            ));
+                        }
+                    } else if c.gap.is_zero() && rate < zero {
+                        c.closed = true;
+                        transitions.push((t.clone(), node.name.clone(), TransitionKind::Collision));
+                    }
+                    if c.closed {
+                        closed_out
+                    } else {
+                        if k < steps {
+                            let next = &c.gap + &rate * h;
+                            match next.cmp(&zero) {
+                                Ordering::Less => {
+                                    assert!(
+                                        !c.gap.is_zero(),
+                                        "an open zero gap with a closing rate at t = {t}"
+                                    );
+                                    return Attempt::OffGrid(&t + &c.gap / -rate);
+                                }
+                                _ => c.gap = next,
+                            }
+                        }
+                        free(&w)
+                    }
+                }
+            };
+            for (e, o) in node.ends.iter().zip(out) {
+                let s = e.segment.index();
+                match e.side {
+                    Side::Left => emit_f[s] = Some(o),
+                    Side::Right => emit_phi[s] = Some(o),
+                }
+            }
+        }
+        for s in 0..nseg {
+            f[s].push(emit_f[s].take().expect("every left end emits"));
+            phi[s].push(emit_phi[s].take().expect("every right end emits"));
+        }
+    }
+
+    // Maxima over the state cells: f slot a (emitted during [a h, (a+1) h),
+    // a >= -n the initial content) meets phi slot b in a cell of positive
+    // area inside 0 < x < L, 0 < t < until exactly when |b - a| <= n and
+    // -n <= a + b + 1 <= 2 steps - n.
+    let mut max_abs_strain = Vec::with_capacity(nseg);
+    let mut max_abs_velocity = Vec::with_capacity(nseg);
+    for (id, s) in network.segments() {
+        let i = id.index();
+        let n = cells[i] as i64;
+        let k = steps as i64;
+        let mut me: Option<BigRational> = None;
+        let mut mv: Option<BigRational> = None;
+        for a in -n..k {
+            for b in (a - n).max(-n)..=(a + n).min(k - 1) {
+                let sum = a + b + 1;
+                if sum < -n || sum > 2 * k - n {
+                    continue;
+                }
+                let fv = &f[i][(a + n) as usize];
+                let pv = &phi[i][(b + n) as usize];
+                let e = ((pv - fv) / &s.wave_speed).abs();
+                let v = (fv + pv).abs();
+                if me.as_ref().is_none_or(|m| e > *m) {
+                    me = Some(e);
+                }
+                if mv.as_ref().is_none_or(|m| v > *m) {
+                    mv = Some(v);
+                }
+            }
+        }
+        max_abs_strain.push(me);
+        max_abs_velocity.push(mv);
+    }
+    Attempt::Done(NaiveSolution {
+        h: h.clone(),
+        steps,
+        cells,
+        f,
+        phi,
+        transitions,
+        max_abs_strain,
+        max_abs_velocity,
+    })
+}

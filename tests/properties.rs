@@ -1,0 +1,213 @@
+//! Property-based tests of the exact solver (issue 3).
+//!
+//! Random valid scenes — chains of bodies of welded segments with contacts,
+//! free, fixed and barrier ends, and branched networks around welds of three
+//! or four ends — are solved exactly, and every property below is checked
+//! with exact equalities only (no tolerances).
+//!
+//! On failure proptest prints the shrunk scene as scene TOML (between the
+//! `# ---- scene (TOML) ----` lines): save it to a file and run
+//! `exactwave solve FILE.toml` to reproduce.
+//!
+//! Case counts are small by default so that `cargo test` stays fast. For a
+//! deep run:
+//!
+//! ```text
+//! PROPTEST_CASES=2000 cargo test --release --test properties
+//! ```
+
+mod common;
+
+use common::*;
+use exactwave::network::{End, Side};
+use exactwave::number::BigRational;
+use exactwave::scene::Scene;
+use proptest::prelude::*;
+use proptest::test_runner::Config;
+
+/// Cases per property: `PROPTEST_CASES`, 32 by default. Failures are not
+/// persisted to files; a failure worth keeping becomes a named test in
+/// `tests/hard_cases.rs`.
+fn config() -> Config {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(32);
+    Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+/// Cell updates the naive method may spend on one scene.
+const NAIVE_BUDGET: usize = 60_000;
+
+fn fractions() -> impl Strategy<Value = BigRational> {
+    prop::sample::select(&[(1i64, 2i64), (1, 3), (3, 4), (2, 5)][..]).prop_map(|(n, d)| frac(n, d))
+}
+
+fn factors() -> impl Strategy<Value = BigRational> {
+    prop::sample::select(&[(2i64, 1i64), (1, 3), (3, 2), (5, 7)][..]).prop_map(|(n, d)| frac(n, d))
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Energy in the delay lines is the same at every transition, at their
+    /// midpoints and at `until` (every node kind is lossless, P-002).
+    #[test]
+    fn energy_is_conserved_exactly(spec in any_scene(&WILD)) {
+        let sol = spec.solve()?;
+        check_energy(&sol)?;
+    }
+
+    /// momentum(t) = momentum(0) + the impulse of barriers and fixed ends
+    /// over [0, t], exactly.
+    #[test]
+    fn momentum_changes_exactly_by_the_external_impulse(spec in any_scene(&WILD)) {
+        let sol = spec.solve()?;
+        check_momentum(&sol)?;
+    }
+
+    /// Gaps (from displacements) >= 0; closed: zero gap, compression or zero
+    /// force, balanced forces; open: no force; force * gap = 0; transitions
+    /// alternate from a collision.
+    #[test]
+    fn signorini_holds_at_every_check_time(spec in any_scene(&WILD)) {
+        let sol = spec.solve()?;
+        check_signorini(&sol)?;
+    }
+
+    /// Splitting a segment into two welded pieces of the same properties
+    /// changes no transition and no maximum (the two pieces' maxima combine
+    /// to the original's).
+    #[test]
+    fn refinement_changes_no_result(
+        spec in any_scene(&WILD),
+        which in any::<prop::sample::Index>(),
+        fraction in fractions(),
+    ) {
+        let index = which.index(spec.segments.len());
+        let name = spec.segments[index].name.clone();
+        let refined = spec.split(index, &fraction);
+        let (a, b) = (spec.solve()?, refined.solve()?);
+        prop_assert_eq!(named_transitions(&a), named_transitions(&b), "refined:{:?}", refined);
+        let (ma, mb) = (maxima(&a), maxima(&b));
+        for (seg, values) in &ma {
+            if *seg == name {
+                let pa = &mb[&format!("{name}_a")];
+                let pb = &mb[&format!("{name}_b")];
+                prop_assert_eq!(&values.0, &max_opt(pa.0.clone(), pb.0.clone()), "max |strain| of split {}", name);
+                prop_assert_eq!(&values.1, &max_opt(pa.1.clone(), pb.1.clone()), "max |v| of split {}", name);
+            } else {
+                prop_assert_eq!(values, &mb[seg], "maxima of {}", seg);
+            }
+        }
+        prop_assert_eq!(a.energy_momentum_at(&a.until), b.energy_momentum_at(&b.until));
+    }
+
+    /// The scene reflected in x (ends swapped, velocities negated, strains
+    /// kept) has the same transitions and maxima, and at every check time
+    /// each end has the negated velocity and the same strain of its mirror.
+    #[test]
+    fn mirror_symmetry_holds(spec in any_scene(&WILD)) {
+        let mirror = spec.mirrored();
+        let (a, b) = (spec.solve()?, mirror.solve()?);
+        prop_assert_eq!(named_transitions(&a), named_transitions(&b));
+        prop_assert_eq!(maxima(&a), maxima(&b));
+        for t in check_times(&a) {
+            for s in a.network.segment_ids() {
+                for side in [Side::Left, Side::Right] {
+                    let here = a.end_state(End { segment: s, side }, &t);
+                    let there = b.end_state(End { segment: s, side: flip(side) }, &t);
+                    prop_assert_eq!(&here.velocity, &-there.velocity.clone(), "velocity at t = {}", text(&t));
+                    prop_assert_eq!(&here.strain, &there.strain, "strain at t = {}", text(&t));
+                }
+            }
+        }
+        let (ea, eb) = (a.energy_momentum_at(&a.until), b.energy_momentum_at(&b.until));
+        prop_assert_eq!(&ea.energy, &eb.energy);
+        prop_assert_eq!(&ea.momentum, &-eb.momentum.clone());
+    }
+
+    /// All lengths, gaps (and the horizon) times k: every transition time
+    /// times k, the same maxima.
+    #[test]
+    fn scaling_lengths_scales_event_times(spec in any_scene(&WILD), k in factors()) {
+        let scaled = spec.scaled_lengths(&k);
+        let (a, b) = (spec.solve()?, scaled.solve()?);
+        let expected: Vec<NamedTransition> =
+            named_transitions(&a).into_iter().map(|(t, n, kind)| (t * &k, n, kind)).collect();
+        prop_assert_eq!(expected, named_transitions(&b));
+        prop_assert_eq!(maxima(&a), maxima(&b));
+    }
+
+    /// All velocities, strains and gaps times k: the same transition times,
+    /// every maximum times k.
+    #[test]
+    fn scaling_amplitudes_scales_states(spec in any_scene(&WILD), k in factors()) {
+        let scaled = spec.scaled_amplitudes(&k);
+        let (a, b) = (spec.solve()?, scaled.solve()?);
+        prop_assert_eq!(named_transitions(&a), named_transitions(&b));
+        let expected: Vec<_> = maxima(&a)
+            .into_iter()
+            .map(|(n, (e, v))| (n, (e.map(|x| x * &k), v.map(|x| x * &k))))
+            .collect();
+        prop_assert_eq!(expected, maxima(&b).into_iter().collect::<Vec<_>>());
+    }
+
+    /// The independent naive fixed-step method agrees exactly with the
+    /// engine: transitions, every line value on the grid, maxima.
+    #[test]
+    fn naive_method_agrees_exactly(spec in any_scene(&TAME)) {
+        let sol = spec.solve()?;
+        let compared = check_against_naive(&spec, &sol, NAIVE_BUDGET)?;
+        // A grid too fine for the budget is skipped, not failed.
+        prop_assume!(compared, "naive grid too fine for this scene");
+    }
+
+    /// Generic rationals too, where the naive grid allows.
+    #[test]
+    fn naive_method_agrees_exactly_on_generic_rationals(spec in any_scene(&WILD)) {
+        let sol = spec.solve()?;
+        let compared = check_against_naive(&spec, &sol, NAIVE_BUDGET)?;
+        prop_assume!(compared, "naive grid too fine for this scene");
+    }
+}
+
+/// The seed's Example 1 scene, compared with the naive method over its whole
+/// horizon (the grid must refine to 1/70 for the closing at 289/70).
+#[test]
+fn naive_method_agrees_on_the_seed_example() {
+    let scene = Scene::from_toml_str(
+        include_str!("../examples/scenes/seed-example-1.toml"),
+        "seed",
+    )
+    .unwrap();
+    let until = scene.until.clone().unwrap();
+    let mut spec = Spec::new(&scene.name, until);
+    for (_, s) in scene.network.segments() {
+        spec.segments.push(s.clone());
+    }
+    for (_, n) in scene.network.nodes() {
+        let ends = n
+            .ends
+            .iter()
+            .map(|e| (scene.network.segment(e.segment).name.clone(), e.side))
+            .collect();
+        spec.nodes.push(NodeSpec {
+            name: n.name.clone(),
+            kind: n.kind.clone(),
+            ends,
+        });
+    }
+    let sol = spec.solve().unwrap();
+    assert!(
+        check_against_naive(&spec, &sol, 1_000_000).unwrap(),
+        "the seed scene fits the naive budget"
+    );
+    check_energy(&sol).unwrap();
+    check_momentum(&sol).unwrap();
+    check_signorini(&sol).unwrap();
+}

@@ -1,0 +1,46 @@
+//! Regression tests, each named after the mistake it guards against.
+
+use exactwave::engine::{SolveOptions, solve};
+use exactwave::number::{BigRational, parse_exact};
+use exactwave::scene::Scene;
+
+fn q(s: &str) -> BigRational {
+    parse_exact(s).unwrap()
+}
+
+/// A gap closure is scheduled from the rate at one decision; a later
+/// decision with a non-negative rate must void it. Here a released
+/// pre-strained bar's right end oscillates at ±1/10 with period 2 in front of
+/// a wall 1/5 away: the closure first scheduled for t = 2 (1/5 at 1/10) is
+/// voided at t = 1, when the end turns back. The gap stays within [1/10, 1/5]
+/// and never closes. (Before the fix the stale closure zeroed the gap at
+/// t = 2 and the bar "hit" the wall there.)
+#[test]
+fn a_voided_gap_closure_never_fires() {
+    let scene = Scene::from_toml_str(
+        r#"
+        [[segment]]
+        name = "bar"
+        length = "1"
+        area = "1"
+        strain = "-1/10"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        ends = ["bar.right"]
+        gap = "1/5"
+        "#,
+        "test",
+    )
+    .unwrap();
+    let sol = solve::<BigRational>(&scene.network, "t", &SolveOptions::until(q("20"))).unwrap();
+    assert!(sol.transitions.is_empty(), "{:?}", sol.transitions);
+    let wall = scene.network.find_node("wall").unwrap();
+    assert_eq!(sol.gap_at(wall, &q("1")), Some(q("1/10")));
+    assert_eq!(sol.gap_at(wall, &q("2")), Some(q("1/5")));
+    assert_eq!(sol.stats.gap_closures, 0);
+}
