@@ -8,7 +8,7 @@ use num_rational::BigRational;
 
 use exactwave::engine::{SolveError, SolveOptions, solve};
 use exactwave::network::{Item, Problem, Problems};
-use exactwave::number::parse_exact;
+use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{Probe, Report, render_json, render_text};
 use exactwave::scene::{Scene, SceneError};
 
@@ -45,6 +45,17 @@ struct SolveArgs {
     /// Report the state at a section: SEGMENT:X:T, with X from the segment's left end (repeatable).
     #[arg(long = "probe", value_name = "SEGMENT:X:T")]
     probes: Vec<String>,
+    /// Number backend: `fast` (exact, machine words promoted to big integers when needed),
+    /// `exact` (BigRational throughout; the reference) or `f64` (floating point, with a tolerance).
+    #[arg(long, value_enum, default_value_t = Numbers::Fast)]
+    numbers: Numbers,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Numbers {
+    Fast,
+    Exact,
+    F64,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -62,13 +73,15 @@ enum Failure {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let outcome = match cli.command {
-        None => run_scene(
-            Scene::seed_example_1(),
-            None,
-            Format::Text,
-            SolveOptions::DEFAULT_MAX_EVENTS,
-            &[],
-        ),
+        None => {
+            let run = RunOptions {
+                until: None,
+                format: Format::Text,
+                max_events: SolveOptions::DEFAULT_MAX_EVENTS,
+                numbers: Numbers::Fast,
+            };
+            run_scene(Scene::seed_example_1(), &run, &[])
+        }
         Some(Command::Solve(args)) => solve_file(args),
     };
     match outcome {
@@ -87,50 +100,46 @@ fn main() -> ExitCode {
     }
 }
 
+/// What a run needs besides the scene and the probes.
+struct RunOptions {
+    until: Option<String>,
+    format: Format,
+    max_events: u64,
+    numbers: Numbers,
+}
+
 fn solve_file(args: SolveArgs) -> Result<String, Failure> {
     let scene =
         Scene::from_file(&args.scene).map_err(|e: SceneError| Failure::BadInput(e.into()))?;
-    run_scene(
-        scene,
-        args.until.as_deref(),
-        args.format,
-        args.max_events,
-        &args.probes,
-    )
+    let run = RunOptions {
+        until: args.until,
+        format: args.format,
+        max_events: args.max_events,
+        numbers: args.numbers,
+    };
+    run_scene(scene, &run, &args.probes)
 }
 
-fn run_scene(
-    scene: Scene,
-    until: Option<&str>,
-    format: Format,
-    max_events: u64,
-    probes: &[String],
-) -> Result<String, Failure> {
+fn run_scene(scene: Scene, run: &RunOptions, probes: &[String]) -> Result<String, Failure> {
     let mut problems = Vec::new();
-    let option = |name: &str| Item::Option(name.to_string());
-    let until = match until {
+    let until = match run.until.as_deref() {
         Some(text) => match parse_exact(text) {
             Ok(u) if u < BigRational::from_integer(0.into()) => {
-                problems.push(Problem::new(
-                    option("--until"),
-                    None,
-                    format!("must be >= 0, got {u}"),
-                ));
+                let message = format!("must be >= 0, got {u}");
+                problems.push(Problem::new(Item::Option("--until".into()), None, message));
                 None
             }
             Ok(u) => Some(u),
             Err(e) => {
-                problems.push(Problem::new(option("--until"), None, e.to_string()));
+                let message = e.to_string();
+                problems.push(Problem::new(Item::Option("--until".into()), None, message));
                 None
             }
         },
         None => {
             if scene.until.is_none() {
-                problems.push(Problem::new(
-                    Item::Scene,
-                    Some("until"),
-                    "is missing: give it in the scene or with --until",
-                ));
+                let message = "is missing: give it in the scene or with --until";
+                problems.push(Problem::new(Item::Scene, Some("until"), message));
             }
             scene.until.clone()
         }
@@ -143,16 +152,32 @@ fn run_scene(
         return Err(Failure::BadInput(Problems(problems).into()));
     }
     let until = until.expect("checked above");
-    let options = SolveOptions { until, max_events };
-    let solution =
-        solve::<BigRational>(&scene.network, &scene.name, &options).map_err(|e: SolveError| {
-            Failure::Run(anyhow::Error::from(e).context(format!("solving {:?}", scene.name)))
-        })?;
-    let report = Report::new(&solution, &probes);
-    Ok(match format {
+    let options = SolveOptions {
+        until,
+        max_events: run.max_events,
+    };
+    let report = match run.numbers {
+        Numbers::Fast => report::<SmallRational>(&scene, &options, &probes),
+        Numbers::Exact => report::<BigRational>(&scene, &options, &probes),
+        Numbers::F64 => report::<f64>(&scene, &options, &probes),
+    }
+    .map_err(|e: SolveError| {
+        Failure::Run(anyhow::Error::from(e).context(format!("solving {:?}", scene.name)))
+    })?;
+    Ok(match run.format {
         Format::Text => render_text(&report),
         Format::Json => render_json(&report) + "\n",
     })
+}
+
+/// Solves with one number backend and reads the report off the solution.
+fn report<T: Number>(
+    scene: &Scene,
+    options: &SolveOptions,
+    probes: &[Probe],
+) -> Result<Report, SolveError> {
+    let solution = solve::<T>(&scene.network, &scene.name, options)?;
+    Ok(Report::new(&solution, probes))
 }
 
 /// `SEGMENT:X:T` → a probe, or problems naming the option and the part.

@@ -430,7 +430,7 @@ fn heavy_striker_staircase_until_the_bar_reflection_returns() {
             expected_force,
             "k = {k}"
         );
-        expected_force = expected_force / q("2");
+        expected_force /= q("2");
     }
     // At t = 4 the bar's reflection arrives: phi_2 = f_2(emitted at 0) = 3/4 against
     // f_1 = (1/2) 2^-8 = 1/512: tensile, separation at exactly 4.

@@ -47,8 +47,7 @@ fn assert_state(
     sc: &Scene,
     label: &str,
     seg: &str,
-    x: &str,
-    t: &str,
+    (x, t): (&str, &str),
     f: &str,
     phi: &str,
 ) {
@@ -190,7 +189,7 @@ fn example_1_contact_velocities() {
 #[test]
 fn table_1_segment_1_domains() {
     let (sc, sol) = example_1();
-    let d = |label, x, t, f, phi| assert_state(&sol, &sc, label, "rod1", x, t, f, phi);
+    let d = |label, x, t, f, phi| assert_state(&sol, &sc, label, "rod1", (x, t), f, phi);
     // Paper I0: 0.50 0.50 0.00 1.00 -- ok.
     d("I0", "1/20", "1/10", "1/2", "1/2");
     // I1: 0.50 0.25 -0.25 0.75 -- ok.
@@ -242,7 +241,7 @@ fn table_1_segment_1_domains() {
 #[test]
 fn table_1_segment_2_domains() {
     let (sc, sol) = example_1();
-    let d = |label, x, t, f, phi| assert_state(&sol, &sc, label, "rod2", x, t, f, phi);
+    let d = |label, x, t, f, phi| assert_state(&sol, &sc, label, "rod2", (x, t), f, phi);
     // II0: 0 0 0 0 -- ok.
     d("II0", "3/10", "1/10", "0", "0");
     // II1: 0.75 0.00 -0.75 0.75 -- ok.
@@ -295,7 +294,7 @@ fn table_1_segment_2_domains() {
 #[test]
 fn table_1_segment_3_domains() {
     let (sc, sol) = example_1();
-    let d = |label, x, t, f, phi| assert_state(&sol, &sc, label, "rod3", x, t, f, phi);
+    let d = |label, x, t, f, phi| assert_state(&sol, &sc, label, "rod3", (x, t), f, phi);
     d("III0", "3/10", "1/10", "0", "0");
     // III1: 1.13 0.00 -1.13 1.13 -- ok.
     d("III1", "1/5", "4/5", "9/8", "0");
@@ -493,8 +492,7 @@ fn fig_6_impact_durations() {
         let last = sol
             .transitions
             .iter()
-            .filter(|t| t.kind == TransitionKind::Separation)
-            .last()
+            .rfind(|t| t.kind == TransitionKind::Separation)
             .map(|t| t.time.clone())
             .unwrap();
         assert_eq!((first, last), (q(t1), q(t2)), "{}", table_2_file(c, l));

@@ -61,9 +61,10 @@ impl<T: Number> EventQueue<T> {
         self.heap.peek().map(|e| &e.time)
     }
 
-    /// Pops the next event if it happens exactly at `time`.
+    /// Pops the next event if it happens at the instant `time` (exactly, for
+    /// exact numbers; see [`Number::coincides`]).
     pub fn pop_at(&mut self, time: &T) -> Option<Event> {
-        if self.heap.peek()?.time.total_cmp(time) == Ordering::Equal {
+        if self.heap.peek()?.time.coincides(time) {
             self.heap.pop().map(|e| e.event)
         } else {
             None

@@ -287,7 +287,7 @@ impl<T: Number> Run<T> {
         for (k, line) in junction.outgoing.iter().enumerate() {
             let l = &mut self.lines[line.index()];
             // A front only where the outgoing value changes.
-            if *l.outgoing() != self.outgoing[k] {
+            if !l.outgoing().coincides(&self.outgoing[k]) {
                 let idle = !l.has_pending();
                 l.emit(t.clone(), self.outgoing[k].clone());
                 if idle {

@@ -18,9 +18,11 @@
 //! So this backend decides with a tolerance [`F64_TOLERANCE`] `= 1e-9`:
 //!
 //! - `sign(x)` is `Equal` when `|x| <= 1e-9` (absolute);
-//! - `total_cmp(a, b)` is `Equal` when `|a - b| <= 1e-9 max(1, |a|, |b|)`
-//!   (absolute near zero, relative for large times), else the order of
-//!   `f64::total_cmp`.
+//! - `coincides(a, b)` — two event times of one instant, or an outgoing
+//!   wave that did not change — when `|a - b| <= 1e-9 max(1, |a|, |b|)`
+//!   (absolute near zero, relative for large values);
+//! - `total_cmp` is `f64::total_cmp`, a strict total order, so the event
+//!   queue and sorts stay consistent.
 //!
 //! The absolute part assumes the scene is written in units where the values
 //! are of order one, as the model's relative units are (`c = 1`, `l = 1`,
@@ -34,14 +36,10 @@
 //! missed, a collision at a rate of `1e-10` is taken for a touch). No
 //! tolerance is right for every scene; the exact backends need none.
 //!
-//! `total_cmp` with a tolerance is not transitive for chains of values each
-//! within the tolerance of the next; the engine only uses it to group the
-//! events of one instant and to order event times, which are either equal in
-//! the model or separated by far more than `1e-9`.
-//!
-//! Equality (`==`, used by the engine to emit a front only where an outgoing
-//! value changes) is `f64`'s own and exact: a value that differs from the
-//! previous one by rounding noise emits a (harmless but costly) front.
+//! `coincides` is not transitive for chains of values each within the
+//! tolerance of the next; the engine groups an instant from its earliest
+//! event, so a chain cannot drift, and in the model event times are either
+//! equal or separated by far more than `1e-9`.
 //!
 //! [`to_rational`](Number::to_rational) is the exact binary fraction of the
 //! float; [`from_rational`](Number::from_rational) rounds to nearest.
@@ -82,6 +80,10 @@ impl Number for f64 {
     fn to_f64(&self) -> f64 {
         *self
     }
+    /// The shortest decimal that reads back as this float.
+    fn exact_text(&self) -> String {
+        format!("{self}")
+    }
 
     #[inline]
     fn plus(&self, rhs: &Self) -> Self {
@@ -106,12 +108,12 @@ impl Number for f64 {
 
     #[inline]
     fn total_cmp(&self, other: &Self) -> Ordering {
+        f64::total_cmp(self, other)
+    }
+    #[inline]
+    fn coincides(&self, other: &Self) -> bool {
         let scale = 1f64.max(f64::abs(*self)).max(f64::abs(*other));
-        if f64::abs(self - other) <= F64_TOLERANCE * scale {
-            Ordering::Equal
-        } else {
-            f64::total_cmp(self, other)
-        }
+        f64::abs(self - other) <= F64_TOLERANCE * scale
     }
     #[inline]
     fn sign(&self) -> Ordering {
@@ -135,19 +137,26 @@ mod tests {
         let x = 0.1 + 0.2 - 0.3;
         assert_ne!(x, 0.0);
         assert_eq!(x.sign(), Ordering::Equal);
-        assert_eq!(Number::total_cmp(&(0.1f64 + 0.2), &0.3), Ordering::Equal);
+        assert!((0.1f64 + 0.2).coincides(&0.3));
+        // The order itself stays strict, so queues and sorts are consistent.
+        assert_eq!(Number::total_cmp(&(0.1f64 + 0.2), &0.3), Ordering::Greater);
         assert_eq!(1e-8f64.sign(), Ordering::Greater);
         assert_eq!((-1e-8f64).sign(), Ordering::Less);
-        assert_eq!(Number::total_cmp(&1.0f64, &(1.0 + 1e-8)), Ordering::Less);
+        assert!(!1.0f64.coincides(&(1.0 + 1e-8)));
         // Relative for large times.
-        assert_eq!(Number::total_cmp(&1e6f64, &(1e6 + 1e-4)), Ordering::Equal);
-        assert_eq!(Number::total_cmp(&1e6f64, &(1e6 + 1e-2)), Ordering::Less);
+        assert!(1e6f64.coincides(&(1e6 + 1e-4)));
+        assert!(!1e6f64.coincides(&(1e6 + 1e-2)));
     }
 
     #[test]
     fn to_rational_is_the_exact_binary_fraction() {
         assert_eq!(0.5f64.to_rational(), parse_exact("1/2").unwrap());
-        assert_eq!(0.1f64.exact_text(), "3602879701896397/36028797018963968");
+        assert_eq!(
+            0.1f64.to_rational(),
+            parse_exact("3602879701896397/36028797018963968").unwrap()
+        );
+        // Reports print the shortest decimal that reads back as the float.
+        assert_eq!(0.1f64.exact_text(), "0.1");
         assert_eq!((-3.0f64).exact_text(), "-3");
         let r = parse_exact("1/3").unwrap();
         let x = f64::from_rational(&r);

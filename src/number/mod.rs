@@ -57,6 +57,14 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
     fn negated(&self) -> Self;
 
     fn total_cmp(&self, other: &Self) -> Ordering;
+
+    /// Whether two values stand for the same model value: two event times
+    /// for the same instant, or a new outgoing wave for no change (then no
+    /// front is emitted). Exact backends: equality. Inexact ones may allow a
+    /// tolerance here; `total_cmp` must stay a strict total order.
+    fn coincides(&self, other: &Self) -> bool {
+        self.total_cmp(other) == Ordering::Equal
+    }
     /// The sign of `self` compared with zero.
     fn sign(&self) -> Ordering;
 

@@ -8,26 +8,58 @@ use crate::network::SegmentId;
 use crate::number::Number;
 use crate::results::{Domain, Extreme, Solution};
 
-/// An exact number, serialized as `"p/q"` in lowest terms or `"p"`.
+/// A number of the report: its text in the backend's own notation (`"p/q"`
+/// in lowest terms or `"p"` for exact backends, the shortest round-trip
+/// decimal for `f64`), which is what JSON carries, and the exact value it
+/// stands for.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Exact(pub BigRational);
+pub struct Exact {
+    pub text: String,
+    pub value: BigRational,
+}
+
+impl Exact {
+    pub fn of<T: Number>(v: &T) -> Exact {
+        Exact {
+            text: v.exact_text(),
+            value: v.to_rational(),
+        }
+    }
+
+    /// An input value (always exact).
+    pub fn input(value: BigRational) -> Exact {
+        Exact {
+            text: value.exact_text(),
+            value,
+        }
+    }
+}
+
+impl std::fmt::Display for Exact {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
+}
 
 impl Serialize for Exact {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(&self.0.exact_text())
+        s.serialize_str(&self.text)
     }
 }
 
 fn exact<T: Number>(v: &T) -> Exact {
-    Exact(v.to_rational())
+    Exact::of(v)
 }
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Report {
     pub scene: String,
     pub until: Exact,
-    /// The number backend (`"exact"` for BigRational).
+    /// The number backend (`"exact"` BigRational, `"fast"` small-tier
+    /// exact, `"f64"`).
     pub numbers: &'static str,
+    /// Whether every number is exact.
+    pub exact: bool,
     pub events: Vec<EventRow>,
     pub constraints: Vec<ConstraintRow>,
     pub segments: Vec<SegmentRow>,
@@ -164,10 +196,11 @@ impl Report {
         let place = |d: &Domain<T>| {
             let (x, t) = d.inner_point();
             let (t_from, t_to) = d.time_span();
-            let x = x.to_rational();
             Place {
-                position: layout.as_ref().map(|l| Exact(&l[d.segment.index()] + &x)),
-                x: Exact(x),
+                position: layout
+                    .as_ref()
+                    .map(|l| exact(&T::from_rational(&l[d.segment.index()]).plus(&x))),
+                x: exact(&x),
                 t: exact(&t),
                 t_from: exact(&t_from),
                 t_to: exact(&t_to),
@@ -198,8 +231,8 @@ impl Report {
                 let st = sol.state_at(p.segment, &x, &t);
                 ProbeRow {
                     segment: net.segment(p.segment).name.clone(),
-                    x: Exact(p.x.clone()),
-                    t: Exact(p.t.clone()),
+                    x: Exact::input(p.x.clone()),
+                    t: Exact::input(p.t.clone()),
                     f: exact(&st.f),
                     phi: exact(&st.phi),
                     velocity: exact(&st.velocity),
@@ -213,6 +246,7 @@ impl Report {
             scene: sol.scene.clone(),
             until: exact(&sol.until),
             numbers: T::NAME,
+            exact: T::EXACT,
             events,
             constraints,
             segments,

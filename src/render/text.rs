@@ -4,6 +4,8 @@
 use std::fmt::Write;
 
 use comfy_table::{Table, presets};
+use num_rational::BigRational;
+use num_traits::{ToPrimitive, Zero};
 
 use crate::number::to_decimal;
 
@@ -14,11 +16,11 @@ const DIGITS: usize = 6;
 
 /// `"37/20 (1.850000)"`, or just `"3"` for an integer.
 fn both(e: &Exact) -> String {
-    let text = e.0.to_string();
-    if e.0.is_integer() {
+    let text = e.text.clone();
+    if e.value.is_integer() {
         text
     } else {
-        format!("{text} (≈{})", to_decimal(&e.0, DIGITS))
+        format!("{text} (≈{})", to_decimal(&e.value, DIGITS))
     }
 }
 
@@ -33,13 +35,20 @@ fn place(p: &Option<Place>) -> String {
             let global = p
                 .position
                 .as_ref()
-                .map(|g| format!(" (line {})", g.0))
+                .map(|g| format!(" (line {g})"))
                 .unwrap_or_default();
-            format!(
-                "x {}{global}, t {} in [{}, {}]",
-                p.x.0, p.t.0, p.t_from.0, p.t_to.0
-            )
+            format!("x {}{global}, t {} in [{}, {}]", p.x, p.t, p.t_from, p.t_to)
         }
+    }
+}
+
+/// How well an account balances: `exact` (or `VIOLATED`) for exact numbers,
+/// the size of the mismatch for inexact ones.
+fn balance(exact: bool, mismatch: &BigRational) -> String {
+    match (exact, mismatch.is_zero()) {
+        (_, true) => if exact { "exact" } else { "0" }.to_string(),
+        (true, false) => format!("VIOLATED by {mismatch}"),
+        (false, false) => format!("off by {:.3e}", mismatch.to_f64().unwrap_or(f64::NAN)),
     }
 }
 
@@ -65,8 +74,8 @@ pub fn render(r: &Report) -> String {
     let mut t = table(&["time", "decimal", "constraint", "event"]);
     for e in &r.events {
         t.add_row(vec![
-            e.time.0.to_string(),
-            to_decimal(&e.time.0, DIGITS),
+            e.time.text.clone(),
+            to_decimal(&e.time.value, DIGITS),
             e.constraint.clone(),
             e.kind.to_string(),
         ]);
@@ -132,22 +141,22 @@ pub fn render(r: &Report) -> String {
         "barriers and fixed ends",
         "balance",
     ]);
-    let energy_ok = r.energy.initial == r.energy.r#final;
+    let energy_gap = &r.energy.r#final.value - &r.energy.initial.value;
     t.add_row(vec![
         "energy".to_string(),
         both(&r.energy.initial),
         both(&r.energy.r#final),
         "0 (no work)".to_string(),
-        if energy_ok { "exact" } else { "VIOLATED" }.to_string(),
+        balance(r.exact, &energy_gap),
     ]);
     let m = &r.momentum;
-    let momentum_ok = m.initial.0.clone() + &m.external_impulse.0 == m.r#final.0;
+    let momentum_gap = &m.r#final.value - &m.initial.value - &m.external_impulse.value;
     t.add_row(vec![
         "momentum".to_string(),
         both(&m.initial),
         both(&m.r#final),
         both(&m.external_impulse),
-        if momentum_ok { "exact" } else { "VIOLATED" }.to_string(),
+        balance(r.exact, &momentum_gap),
     ]);
     let _ = writeln!(out, "{t}\n");
 

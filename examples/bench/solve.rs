@@ -39,7 +39,7 @@ fn grid(c: &mut Criterion, group: &str, scene: &scenes::BenchScene, resolutions:
 
 fn benches(c: &mut Criterion) {
     let seed = Scene::from_toml_str(
-        include_str!("scenes/seed-example-1.toml"),
+        include_str!("../scenes/seed-example-1.toml"),
         "seed-example-1.toml",
     )
     .unwrap();
