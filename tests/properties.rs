@@ -23,7 +23,7 @@ use exactwave::network::{End, Side};
 use exactwave::number::BigRational;
 use exactwave::scene::Scene;
 use proptest::prelude::*;
-use proptest::test_runner::Config;
+use proptest::test_runner::{Config, TestCaseError};
 
 /// Cases per property: `PROPTEST_CASES`, 32 by default. Failures are not
 /// persisted to files; a failure worth keeping becomes a named test in
@@ -33,8 +33,10 @@ fn config() -> Config {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(32);
+    // The naive comparisons skip scenes whose grid would be too fine.
     Config {
         cases,
+        max_global_rejects: 64 * cases,
         failure_persistence: None,
         ..Config::default()
     }
@@ -58,16 +60,14 @@ proptest! {
     /// midpoints and at `until` (every node kind is lossless, P-002).
     #[test]
     fn energy_is_conserved_exactly(spec in any_scene(&WILD)) {
-        let sol = spec.solve()?;
-        check_energy(&sol)?;
+        on_scene(&spec, spec.solve().and_then(|sol| check_energy(&sol)))?;
     }
 
     /// momentum(t) = momentum(0) + the impulse of barriers and fixed ends
     /// over [0, t], exactly.
     #[test]
     fn momentum_changes_exactly_by_the_external_impulse(spec in any_scene(&WILD)) {
-        let sol = spec.solve()?;
-        check_momentum(&sol)?;
+        on_scene(&spec, spec.solve().and_then(|sol| check_momentum(&sol)))?;
     }
 
     /// Gaps (from displacements) >= 0; closed: zero gap, compression or zero
@@ -75,8 +75,7 @@ proptest! {
     /// alternate from a collision.
     #[test]
     fn signorini_holds_at_every_check_time(spec in any_scene(&WILD)) {
-        let sol = spec.solve()?;
-        check_signorini(&sol)?;
+        on_scene(&spec, spec.solve().and_then(|sol| check_signorini(&sol)))?;
     }
 
     /// Splitting a segment into two welded pieces of the same properties
@@ -89,22 +88,7 @@ proptest! {
         fraction in fractions(),
     ) {
         let index = which.index(spec.segments.len());
-        let name = spec.segments[index].name.clone();
-        let refined = spec.split(index, &fraction);
-        let (a, b) = (spec.solve()?, refined.solve()?);
-        prop_assert_eq!(named_transitions(&a), named_transitions(&b), "refined:{:?}", refined);
-        let (ma, mb) = (maxima(&a), maxima(&b));
-        for (seg, values) in &ma {
-            if *seg == name {
-                let pa = &mb[&format!("{name}_a")];
-                let pb = &mb[&format!("{name}_b")];
-                prop_assert_eq!(&values.0, &max_opt(pa.0.clone(), pb.0.clone()), "max |strain| of split {}", name);
-                prop_assert_eq!(&values.1, &max_opt(pa.1.clone(), pb.1.clone()), "max |v| of split {}", name);
-            } else {
-                prop_assert_eq!(values, &mb[seg], "maxima of {}", seg);
-            }
-        }
-        prop_assert_eq!(a.energy_momentum_at(&a.until), b.energy_momentum_at(&b.until));
+        on_scene(&spec, refinement_case(&spec, index, &fraction))?;
     }
 
     /// The scene reflected in x (ends swapped, velocities negated, strains
@@ -112,57 +96,28 @@ proptest! {
     /// each end has the negated velocity and the same strain of its mirror.
     #[test]
     fn mirror_symmetry_holds(spec in any_scene(&WILD)) {
-        let mirror = spec.mirrored();
-        let (a, b) = (spec.solve()?, mirror.solve()?);
-        prop_assert_eq!(named_transitions(&a), named_transitions(&b));
-        prop_assert_eq!(maxima(&a), maxima(&b));
-        for t in check_times(&a) {
-            for s in a.network.segment_ids() {
-                for side in [Side::Left, Side::Right] {
-                    let here = a.end_state(End { segment: s, side }, &t);
-                    let there = b.end_state(End { segment: s, side: flip(side) }, &t);
-                    prop_assert_eq!(&here.velocity, &-there.velocity.clone(), "velocity at t = {}", text(&t));
-                    prop_assert_eq!(&here.strain, &there.strain, "strain at t = {}", text(&t));
-                }
-            }
-        }
-        let (ea, eb) = (a.energy_momentum_at(&a.until), b.energy_momentum_at(&b.until));
-        prop_assert_eq!(&ea.energy, &eb.energy);
-        prop_assert_eq!(&ea.momentum, &-eb.momentum.clone());
+        on_scene(&spec, mirror_case(&spec))?;
     }
 
     /// All lengths, gaps (and the horizon) times k: every transition time
     /// times k, the same maxima.
     #[test]
     fn scaling_lengths_scales_event_times(spec in any_scene(&WILD), k in factors()) {
-        let scaled = spec.scaled_lengths(&k);
-        let (a, b) = (spec.solve()?, scaled.solve()?);
-        let expected: Vec<NamedTransition> =
-            named_transitions(&a).into_iter().map(|(t, n, kind)| (t * &k, n, kind)).collect();
-        prop_assert_eq!(expected, named_transitions(&b));
-        prop_assert_eq!(maxima(&a), maxima(&b));
+        on_scene(&spec, length_scaling_case(&spec, &k))?;
     }
 
     /// All velocities, strains and gaps times k: the same transition times,
     /// every maximum times k.
     #[test]
     fn scaling_amplitudes_scales_states(spec in any_scene(&WILD), k in factors()) {
-        let scaled = spec.scaled_amplitudes(&k);
-        let (a, b) = (spec.solve()?, scaled.solve()?);
-        prop_assert_eq!(named_transitions(&a), named_transitions(&b));
-        let expected: Vec<_> = maxima(&a)
-            .into_iter()
-            .map(|(n, (e, v))| (n, (e.map(|x| x * &k), v.map(|x| x * &k))))
-            .collect();
-        prop_assert_eq!(expected, maxima(&b).into_iter().collect::<Vec<_>>());
+        on_scene(&spec, amplitude_scaling_case(&spec, &k))?;
     }
 
     /// The independent naive fixed-step method agrees exactly with the
     /// engine: transitions, every line value on the grid, maxima.
     #[test]
     fn naive_method_agrees_exactly(spec in any_scene(&TAME)) {
-        let sol = spec.solve()?;
-        let compared = check_against_naive(&spec, &sol, NAIVE_BUDGET)?;
+        let compared = on_scene(&spec, spec.solve().and_then(|sol| check_against_naive(&spec, &sol, NAIVE_BUDGET)))?;
         // A grid too fine for the budget is skipped, not failed.
         prop_assume!(compared, "naive grid too fine for this scene");
     }
@@ -170,10 +125,117 @@ proptest! {
     /// Generic rationals too, where the naive grid allows.
     #[test]
     fn naive_method_agrees_exactly_on_generic_rationals(spec in any_scene(&WILD)) {
-        let sol = spec.solve()?;
-        let compared = check_against_naive(&spec, &sol, NAIVE_BUDGET)?;
+        let compared = on_scene(&spec, spec.solve().and_then(|sol| check_against_naive(&spec, &sol, NAIVE_BUDGET)))?;
         prop_assume!(compared, "naive grid too fine for this scene");
     }
+}
+
+fn refinement_case(spec: &Spec, index: usize, fraction: &BigRational) -> Result<(), TestCaseError> {
+    let name = spec.segments[index].name.clone();
+    let refined = spec.split(index, fraction);
+    let (a, b) = (spec.solve()?, refined.solve()?);
+    prop_assert_eq!(
+        named_transitions(&a),
+        named_transitions(&b),
+        "split {} at {}",
+        name,
+        text(fraction)
+    );
+    let (ma, mb) = (maxima(&a), maxima(&b));
+    for (seg, values) in &ma {
+        if *seg == name {
+            let pa = &mb[&format!("{name}_a")];
+            let pb = &mb[&format!("{name}_b")];
+            prop_assert_eq!(
+                &values.0,
+                &max_opt(pa.0.clone(), pb.0.clone()),
+                "max |strain| of split {}",
+                name
+            );
+            prop_assert_eq!(
+                &values.1,
+                &max_opt(pa.1.clone(), pb.1.clone()),
+                "max |v| of split {}",
+                name
+            );
+        } else {
+            prop_assert_eq!(values, &mb[seg], "maxima of {} (split {})", seg, name);
+        }
+    }
+    prop_assert_eq!(
+        a.energy_momentum_at(&a.until),
+        b.energy_momentum_at(&b.until)
+    );
+    Ok(())
+}
+
+fn mirror_case(spec: &Spec) -> Result<(), TestCaseError> {
+    let mirror = spec.mirrored();
+    let (a, b) = (spec.solve()?, mirror.solve()?);
+    prop_assert_eq!(named_transitions(&a), named_transitions(&b));
+    prop_assert_eq!(maxima(&a), maxima(&b));
+    for t in check_times(&a) {
+        for s in a.network.segment_ids() {
+            for side in [Side::Left, Side::Right] {
+                let here = a.end_state(End { segment: s, side }, &t);
+                let there = b.end_state(
+                    End {
+                        segment: s,
+                        side: flip(side),
+                    },
+                    &t,
+                );
+                prop_assert_eq!(
+                    &here.velocity,
+                    &-there.velocity.clone(),
+                    "velocity at t = {}",
+                    text(&t)
+                );
+                prop_assert_eq!(&here.strain, &there.strain, "strain at t = {}", text(&t));
+            }
+        }
+    }
+    let (ea, eb) = (
+        a.energy_momentum_at(&a.until),
+        b.energy_momentum_at(&b.until),
+    );
+    prop_assert_eq!(&ea.energy, &eb.energy);
+    prop_assert_eq!(&ea.momentum, &-eb.momentum.clone());
+    Ok(())
+}
+
+fn length_scaling_case(spec: &Spec, k: &BigRational) -> Result<(), TestCaseError> {
+    let scaled = spec.scaled_lengths(k);
+    let (a, b) = (spec.solve()?, scaled.solve()?);
+    let expected: Vec<NamedTransition> = named_transitions(&a)
+        .into_iter()
+        .map(|(t, n, kind)| (t * k, n, kind))
+        .collect();
+    prop_assert_eq!(expected, named_transitions(&b), "lengths times {}", text(k));
+    prop_assert_eq!(maxima(&a), maxima(&b), "lengths times {}", text(k));
+    Ok(())
+}
+
+fn amplitude_scaling_case(spec: &Spec, k: &BigRational) -> Result<(), TestCaseError> {
+    let scaled = spec.scaled_amplitudes(k);
+    let (a, b) = (spec.solve()?, scaled.solve()?);
+    prop_assert_eq!(
+        named_transitions(&a),
+        named_transitions(&b),
+        "amplitudes times {}",
+        text(k)
+    );
+    let expected: Vec<_> = maxima(&a)
+        .into_iter()
+        .map(|(n, (e, v))| (n, (e.map(|x| x * k), v.map(|x| x * k))))
+        .collect();
+    prop_assert_eq!(
+        expected,
+        maxima(&b).into_iter().collect::<Vec<_>>(),
+        "amplitudes times {}",
+        text(k)
+    );
+    Ok(())
 }
 
 /// The seed's Example 1 scene, compared with the naive method over its whole
@@ -210,4 +272,38 @@ fn naive_method_agrees_on_the_seed_example() {
     check_energy(&sol).unwrap();
     check_momentum(&sol).unwrap();
     check_signorini(&sol).unwrap();
+}
+
+/// Replays a saved counterexample: `EXACTWAVE_REPLAY=scene.toml cargo test
+/// --test properties replay` runs every single-scene check on that file
+/// (does nothing when the variable is unset).
+#[test]
+fn replay_a_saved_counterexample() {
+    let Ok(path) = std::env::var("EXACTWAVE_REPLAY") else {
+        return;
+    };
+    let text = std::fs::read_to_string(&path).unwrap();
+    let scene = Scene::from_toml_str(&text, &path).unwrap();
+    let spec = spec_of_scene(&scene);
+    println!("{spec:?}");
+    let sol = spec.solve().unwrap();
+    for t in &sol.transitions {
+        println!(
+            "{} {} {}",
+            text_of(&t.time),
+            sol.network.node(t.node).name,
+            t.kind.as_str()
+        );
+    }
+    check_energy(&sol).unwrap();
+    check_momentum(&sol).unwrap();
+    check_signorini(&sol).unwrap();
+    println!(
+        "naive compared: {}",
+        check_against_naive(&spec, &sol, 2_000_000).unwrap()
+    );
+}
+
+fn text_of(r: &BigRational) -> String {
+    text(r)
 }

@@ -27,10 +27,7 @@ fn backend<T: Number>(c: &mut Criterion, group: &str, scene: &scenes::BenchScene
 fn grid(c: &mut Criterion, group: &str, scene: &scenes::BenchScene, resolutions: &[usize]) {
     let mut g = c.benchmark_group(group);
     for &res in resolutions {
-        let options = GridOptions {
-            cells_per_shortest: res,
-            until: Number::to_f64(&scene.until),
-        };
+        let options = GridOptions::new(res, Number::to_f64(&scene.until));
         g.bench_with_input(BenchmarkId::new("grid", res), &options, |b, o| {
             b.iter(|| solve_grid(&scene.network, o))
         });
@@ -51,6 +48,11 @@ fn benches(c: &mut Criterion) {
     };
     let cases = [
         ("seed-example-1", seed, &[10usize, 100, 1000][..]),
+        (
+            "seed-example-2",
+            scenes::seed_example_2(q(10)),
+            &[10usize, 100][..],
+        ),
         (
             "stepped-horn-50",
             scenes::stepped_horn(50, q(1)),

@@ -8,25 +8,63 @@
 //! results' are. The time step is the travel time of the shortest segment
 //! divided by the resolution, and every segment gets the whole number of
 //! cells that keeps its Courant number `c dt / h` at most 1 (exactly 1 when
-//! its travel time is a multiple of `dt`, where the scheme is exact inside a
-//! uniform segment). Leapfrog (central differences, velocities at half
-//! steps) advances it.
+//! its travel time is a multiple of `dt`, where the scheme is exact at the
+//! grid points inside a uniform segment and at welds). Leapfrog (central
+//! differences, velocities at half steps) advances it.
 //!
-//! Nodes: a weld is one shared grid node; a free end is a plain end node; a
-//! fixed end has its velocity held at 0. A contact is two grid nodes (the
-//! ends it joins), a barrier one node and a wall; both are enforced at the
-//! velocity level: after the free update, the non-negative impulse is
-//! applied that keeps the gap at the end of the step from going negative
-//! (so that it closes exactly to 0 when it would). A constraint is closed
-//! during a step when that impulse is positive. A collision is reported at
-//! the instant the gap, linear within the step, reaches zero; a separation
-//! where the impulse that would hold the constraint shut, interpolated
-//! linearly between two steps, crosses zero. This is not an exact path:
-//! times are good to about a step, maxima to the resolution.
+//! Nodes: a weld is one shared grid node (the half masses of the ends it
+//! joins, summed); a free end is a plain end node; a fixed end has its
+//! velocity held at 0. A contact is node-to-node: two end nodes (half masses)
+//! that move as one merged node while it is closed; a barrier holds its end
+//! node at `v = 0` while it is closed. Each step the constraint takes the
+//! *free* velocity of each end node (the velocity it would have for the
+//! coming step if nothing held it) and
+//! - closed: merges the two half masses (contact: their momentum-weighted
+//!   mean; barrier: 0) unless the merged node would carry tension — the free
+//!   gap rate positive — in which case it opens and the ends move freely
+//!   (zero force keeps it closed, as in MODEL.md);
+//! - open: moves the ends freely unless the gap, linear in the step at the
+//!   free rate, would reach zero within the step with a negative rate, in
+//!   which case it closes at that instant: an inelastic, momentum-conserving
+//!   merge, the step's velocity being the free one up to the instant and the
+//!   merged one after it (so the gap ends the step at 0).
+//!
+//! Collisions are reported at that instant, separations at the start of the
+//! first free step. Times are good to a step, maxima to a cell.
+//!
+//! The free velocity of an end node ([`EndUpdate`]): plain leapfrog takes
+//! `v + dt F / m`. At Courant number 1 that is exact only while the end's
+//! condition does not change: the end node and its neighbour form two
+//! interleaved lattices (odd and even `j + n`), each of which sees the end
+//! every other step, so the step after a switch puts the wrong condition on
+//! one of them and leaves a checkerboard on the end (a freed end spikes to
+//! 2 V and 0 on alternate steps, forever; in a scene with repeated contacts
+//! the spikes trip further switches — the earlier defect on the seed).
+//! [`EndUpdate::Characteristic`] (the default) takes instead twice the
+//! incoming wave averaged over the coming step, `2 w`, which the end cell
+//! holds exactly at Courant number 1 and leapfrog itself updates:
+//! `w_n = v_(n-1/2) - w_(n-1) + dt F_n / (2 m)` (the outgoing wave of the
+//! last step is `v - w`). While the condition does not change it equals
+//! leapfrog's `v + dt F / m`; at a switch it is the value leapfrog would have
+//! had with the right history. In a segment whose Courant number is below 1
+//! the cell holds less than a step and the end falls back to leapfrog's
+//! value.
 
 use crate::network::{Network, NodeId, NodeKind, Side};
-use crate::number::Number;
+use crate::number::{F64_TOLERANCE, Number};
 use crate::results::TransitionKind;
+
+/// The free velocity an end node under a contact or barrier takes (see the
+/// module documentation).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum EndUpdate {
+    /// Twice the incoming characteristic averaged over the step (exact at
+    /// Courant number 1 across switches).
+    #[default]
+    Characteristic,
+    /// Plain leapfrog `v + dt F / m` (checkerboards after every switch).
+    Leapfrog,
+}
 
 /// How to run the grid.
 #[derive(Debug, Clone, Copy)]
@@ -35,6 +73,25 @@ pub struct GridOptions {
     pub cells_per_shortest: usize,
     /// The horizon.
     pub until: f64,
+    /// The free velocity of constrained end nodes.
+    pub ends: EndUpdate,
+    /// Decisions treat a gap rate or a gap within this of zero as zero (a
+    /// force that is zero in the model comes out of floating point as a few
+    /// units in the last place, of either sign): the `f64` backend's
+    /// [`F64_TOLERANCE`] by default.
+    pub tolerance: f64,
+}
+
+impl GridOptions {
+    /// `cells_per_shortest` cells up to `until`, characteristic end update.
+    pub fn new(cells_per_shortest: usize, until: f64) -> Self {
+        GridOptions {
+            cells_per_shortest,
+            until,
+            ends: EndUpdate::Characteristic,
+            tolerance: F64_TOLERANCE,
+        }
+    }
 }
 
 /// A collision or separation found by the grid.
@@ -85,9 +142,27 @@ struct Cell {
     segment: usize,
 }
 
+/// An end node under a contact or barrier.
+struct EndNode {
+    /// Its grid node (its own: constrained ends are never shared).
+    g: usize,
+    /// The incoming wave averaged over the coming step.
+    w: f64,
+    /// Courant number 1 in its segment (the characteristic update applies).
+    courant_one: bool,
+}
+
 enum Enforce {
-    Contact { a: usize, b: usize },
-    Barrier { g: usize, side: Side },
+    /// `a`: the right end of the left segment, `b`: the left end of the right
+    /// one (indices into the end nodes).
+    Contact {
+        a: usize,
+        b: usize,
+    },
+    Barrier {
+        e: usize,
+        side: Side,
+    },
 }
 
 struct Constraint {
@@ -95,9 +170,6 @@ struct Constraint {
     enforce: Enforce,
     gap0: f64,
     closed: bool,
-    /// The impulse that would have held the constraint shut at the last
-    /// step, and that step's time.
-    last_hold: f64,
 }
 
 /// Runs the grid on a network up to `options.until`.
@@ -120,7 +192,7 @@ struct Constraint {
 ///     kind = "barrier"
 ///     ends = ["bar.right"]
 /// "#, "inline").unwrap();
-/// let sol = solve_grid(&scene.network, &GridOptions { cells_per_shortest: 100, until: 3.0 });
+/// let sol = solve_grid(&scene.network, &GridOptions::new(100, 3.0));
 /// // The exact contact lasts 2 L / c; the grid gets it to about a step.
 /// assert_eq!(sol.transitions.len(), 2);
 /// assert!((sol.transitions[1].time - 2.0).abs() <= 2.0 * sol.dt);
@@ -158,6 +230,7 @@ pub fn solve_grid(network: &Network, options: &GridOptions) -> GridSolution {
         }
     }
     let mut cells_per_segment = Vec::new();
+    let mut courant_one = Vec::new();
     let mut cells: Vec<Cell> = Vec::new();
     let mut mass: Vec<f64> = vec![0.0; count];
     // Initial velocity times mass, to average where segments meet.
@@ -165,8 +238,12 @@ pub fn solve_grid(network: &Network, options: &GridOptions) -> GridSolution {
     // Grid nodes of each segment, for the velocity maxima.
     let mut seg_nodes: Vec<Vec<usize>> = Vec::new();
     for (id, s) in network.segments() {
-        let n = ((taus[id.index()] / dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let ratio = taus[id.index()] / dt;
+        // Fewer, longer cells where the travel time is not a multiple of
+        // the step: `c dt / h <= 1` (more cells would be unstable).
+        let n = (ratio * (1.0 + 1e-12)).floor().max(1.0) as usize;
         cells_per_segment.push(n);
+        courant_one.push((ratio - n as f64).abs() <= 1e-9 * ratio);
         let h = f(&s.length) / n as f64;
         let ea = f(&s.modulus) * f(&s.area);
         let rho_a = f(&s.mass_per_length());
@@ -205,29 +282,51 @@ pub fn solve_grid(network: &Network, options: &GridOptions) -> GridSolution {
     let mut u: Vec<f64> = vec![0.0; count];
     let mut force: Vec<f64> = vec![0.0; count];
 
-    let mut constraints: Vec<Constraint> = network
-        .nodes()
-        .filter_map(|(id, node)| {
-            let gap0 = f(node.kind.gap()?);
-            let enforce = match node.kind {
-                NodeKind::Contact { .. } => Enforce::Contact {
-                    a: end_node[node.ends[0].segment.index()][side_ix(node.ends[0].side)],
-                    b: end_node[node.ends[1].segment.index()][side_ix(node.ends[1].side)],
-                },
-                _ => Enforce::Barrier {
-                    g: end_node[node.ends[0].segment.index()][side_ix(node.ends[0].side)],
-                    side: node.ends[0].side,
-                },
-            };
-            Some(Constraint {
-                node: id,
-                enforce,
-                gap0,
-                closed: false,
-                last_hold: 0.0,
-            })
-        })
-        .collect();
+    let mut ends: Vec<EndNode> = Vec::new();
+    let mut constrained = vec![false; count];
+    let mut end_of = |e: &crate::network::End| {
+        let g = end_node[e.segment.index()][side_ix(e.side)];
+        constrained[g] = true;
+        ends.push(EndNode {
+            g,
+            w: 0.0,
+            courant_one: courant_one[e.segment.index()]
+                && options.ends == EndUpdate::Characteristic,
+        });
+        ends.len() - 1
+    };
+    let mut constraints: Vec<Constraint> = Vec::new();
+    for (id, node) in network.nodes() {
+        let Some(gap) = node.kind.gap() else {
+            continue;
+        };
+        let enforce = match node.kind {
+            NodeKind::Contact { .. } => {
+                // `a` is the right end of its segment (the one on the left).
+                let (l, r) = if node.ends[0].side == Side::Right {
+                    (&node.ends[0], &node.ends[1])
+                } else {
+                    (&node.ends[1], &node.ends[0])
+                };
+                Enforce::Contact {
+                    a: end_of(l),
+                    b: end_of(r),
+                }
+            }
+            _ => Enforce::Barrier {
+                e: end_of(&node.ends[0]),
+                side: node.ends[0].side,
+            },
+        };
+        constraints.push(Constraint {
+            node: id,
+            enforce,
+            gap0: f(gap),
+            closed: false,
+        });
+    }
+    // The free (unconstrained) grid nodes, updated by plain leapfrog.
+    let plain: Vec<usize> = (0..count).filter(|&g| !constrained[g]).collect();
 
     let nseg = network.segment_count();
     let mut max_strain = vec![0.0f64; nseg];
@@ -255,87 +354,63 @@ pub fn solve_grid(network: &Network, options: &GridOptions) -> GridSolution {
         }
         // The first step advances the velocities by half a step.
         let h = if step == 0 { dt / 2.0 } else { dt };
-        for g in 0..count {
+        for &g in &plain {
             v[g] = if fixed[g] {
                 0.0
             } else {
                 v[g] + h * force[g] / mass[g]
             };
         }
-        for c in constraints.iter_mut() {
-            // `hold`: the impulse that brings the gap at t + dt to zero
-            // (positive = compressive).
-            let (gap, hold) = match c.enforce {
-                Enforce::Contact { a, b } => {
-                    let gap = c.gap0 + u[b] - u[a];
-                    let rel = v[b] - v[a];
-                    (gap, (-gap / dt - rel) / (1.0 / mass[a] + 1.0 / mass[b]))
-                }
-                Enforce::Barrier {
-                    g,
-                    side: Side::Right,
-                } => {
-                    let gap = c.gap0 - u[g];
-                    (gap, (v[g] - gap / dt) * mass[g])
-                }
-                Enforce::Barrier {
-                    g,
-                    side: Side::Left,
-                } => {
-                    let gap = c.gap0 + u[g];
-                    (gap, (-gap / dt - v[g]) * mass[g])
-                }
+        // The incoming wave of each constrained end, averaged over the step.
+        for e in ends.iter_mut() {
+            let (vg, a) = (v[e.g], dt * force[e.g] / mass[e.g]);
+            e.w = if step == 0 {
+                // Uniform initial state: (v -+ c eps) / 2.
+                vg / 2.0 + a / 4.0
+            } else if e.courant_one {
+                vg - e.w + a / 2.0
+            } else {
+                (vg + a) / 2.0
             };
-            // Zero keeps a closed constraint closed (MODEL.md's tie rule).
-            let closed = if c.closed { hold >= 0.0 } else { hold > 0.0 };
-            if closed && !c.closed {
-                // The gap, linear in the step at the free rate, reaches zero
-                // at t + gap / (-rate), within the step.
-                let rate = match c.enforce {
-                    Enforce::Contact { a, b } => v[b] - v[a],
-                    Enforce::Barrier {
-                        g,
-                        side: Side::Right,
-                    } => -v[g],
-                    Enforce::Barrier {
-                        g,
-                        side: Side::Left,
-                    } => v[g],
-                };
-                let at = if gap > 0.0 && rate < 0.0 {
-                    t + (gap / -rate).min(dt)
-                } else {
-                    t
-                };
-                transitions.push(GridTransition {
-                    time: at,
-                    node: c.node,
-                    kind: TransitionKind::Collision,
-                });
-            } else if !closed && c.closed {
-                let at = t - dt + dt * c.last_hold / (c.last_hold - hold);
-                transitions.push(GridTransition {
-                    time: at,
-                    node: c.node,
-                    kind: TransitionKind::Separation,
-                });
-            }
-            c.closed = closed;
-            c.last_hold = hold;
-            if closed && hold > 0.0 {
-                match c.enforce {
-                    Enforce::Contact { a, b } => {
-                        v[a] -= hold / mass[a];
-                        v[b] += hold / mass[b];
-                    }
-                    Enforce::Barrier {
-                        g,
-                        side: Side::Right,
-                    } => v[g] -= hold / mass[g],
-                    Enforce::Barrier {
-                        g,
-                        side: Side::Left,
-                    } => v[g] += hold / mass[g],
+        }
+        for c in constraints.iter_mut() {
+            match c.enforce {
+                Enforce::Contact { a, b } => {
+                    let (ga, gb) = (ends[a].g, ends[b].g);
+                    let (fa, fb) = (2.0 * ends[a].w, 2.0 * ends[b].w);
+                    let (ma, mb) = (mass[ga], mass[gb]);
+                    let merged = (ma * fa + mb * fb) / (ma + mb);
+                    let rate = fb - fa;
+                    let gap = c.gap0 + u[gb] - u[ga];
+                    let (va, vb) = step_velocities(
+                        c,
+                        gap,
+                        rate,
+                        (t, dt, options.tolerance),
+                        &mut transitions,
+                        (fa, merged),
+                        (fb, merged),
+                    );
+                    v[ga] = va;
+                    v[gb] = vb;
+                }
+                Enforce::Barrier { e, side } => {
+                    let g = ends[e].g;
+                    let free = 2.0 * ends[e].w;
+                    let (rate, gap) = match side {
+                        Side::Right => (-free, c.gap0 - u[g]),
+                        Side::Left => (free, c.gap0 + u[g]),
+                    };
+                    let (ve, _) = step_velocities(
+                        c,
+                        gap,
+                        rate,
+                        (t, dt, options.tolerance),
+                        &mut transitions,
+                        (free, 0.0),
+                        (0.0, 0.0),
+                    );
+                    v[g] = ve;
                 }
             }
         }
@@ -366,6 +441,50 @@ pub fn solve_grid(network: &Network, options: &GridOptions) -> GridSolution {
     }
 }
 
+/// Decides a constraint for the step from `t` to `t + dt` and returns the
+/// step's velocities of its (one or two) ends, each given as (free velocity,
+/// merged velocity). `rate` is the free gap rate: positive is tension when
+/// closed (MODEL.md: the two are the same condition).
+fn step_velocities(
+    c: &mut Constraint,
+    gap: f64,
+    rate: f64,
+    (t, dt, tol): (f64, f64, f64),
+    transitions: &mut Vec<GridTransition>,
+    (free_a, merged_a): (f64, f64),
+    (free_b, merged_b): (f64, f64),
+) -> (f64, f64) {
+    if c.closed {
+        // Zero force keeps it closed.
+        if rate > tol {
+            c.closed = false;
+            transitions.push(GridTransition {
+                time: t,
+                node: c.node,
+                kind: TransitionKind::Separation,
+            });
+            (free_a, free_b)
+        } else {
+            (merged_a, merged_b)
+        }
+    } else if rate < -tol && (gap <= tol * dt || gap + dt * rate < -tol * dt) {
+        // Closes at t + theta dt: free up to it, merged after it.
+        let theta = (gap / (-rate * dt)).clamp(0.0, 1.0);
+        c.closed = true;
+        transitions.push(GridTransition {
+            time: t + theta * dt,
+            node: c.node,
+            kind: TransitionKind::Collision,
+        });
+        (
+            theta * free_a + (1.0 - theta) * merged_a,
+            theta * free_b + (1.0 - theta) * merged_b,
+        )
+    } else {
+        (free_a, free_b)
+    }
+}
+
 fn side_ix(side: Side) -> usize {
     match side {
         Side::Left => 0,
@@ -376,6 +495,8 @@ fn side_ix(side: Side) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::baseline::{compare, extremes_f64, max_abs_difference};
+    use crate::number::BigRational;
     use crate::scene::Scene;
 
     fn scene(text: &str) -> Network {
@@ -404,18 +525,12 @@ mod tests {
     }
 
     /// A bar at V on a wall: contact for 2 L / c, strain V / c, and it leaves
-    /// at -V.
+    /// at -V; with no spike on the freed end node.
     #[test]
     fn bar_on_a_wall() {
         let net = scene(&BAR_ON_WALL.replace("GAP", "0"));
         for res in [10, 40, 160] {
-            let sol = solve_grid(
-                &net,
-                &GridOptions {
-                    cells_per_shortest: res,
-                    until: 3.0,
-                },
-            );
+            let sol = solve_grid(&net, &GridOptions::new(res, 3.0));
             assert_eq!(
                 kinds(&sol),
                 [TransitionKind::Collision, TransitionKind::Separation],
@@ -428,15 +543,33 @@ mod tests {
                 sol.transitions
             );
             assert!(
-                (sol.max_abs_strain[0] - 1.0).abs() < 0.05,
+                (sol.max_abs_strain[0] - 1.0).abs() < 1e-9,
                 "res {res}: {}",
                 sol.max_abs_strain[0]
             );
-            // The half-mass end node spikes for one step when it is let go
-            // (a grid artifact of the front passing it): up to 2 V.
             assert!(
-                sol.max_abs_velocity[0] >= 0.99 && sol.max_abs_velocity[0] <= 2.05,
-                "{}",
+                (sol.max_abs_velocity[0] - 1.0).abs() < 1e-9,
+                "res {res}: {}",
+                sol.max_abs_velocity[0]
+            );
+        }
+    }
+
+    /// Plain leapfrog end nodes (the earlier defect, kept as an option to
+    /// show it): the freed end node alternates between 2 V and 0 at every
+    /// resolution.
+    #[test]
+    fn plain_leapfrog_ends_checkerboard_after_a_switch() {
+        let net = scene(&BAR_ON_WALL.replace("GAP", "0"));
+        for res in [10, 40] {
+            let options = GridOptions {
+                ends: EndUpdate::Leapfrog,
+                ..GridOptions::new(res, 3.0)
+            };
+            let sol = solve_grid(&net, &options);
+            assert!(
+                (sol.max_abs_velocity[0] - 2.0).abs() < 1e-9,
+                "res {res}: {}",
                 sol.max_abs_velocity[0]
             );
         }
@@ -446,19 +579,17 @@ mod tests {
     #[test]
     fn bar_closing_a_gap() {
         let net = scene(&BAR_ON_WALL.replace("GAP", "0.25"));
-        let sol = solve_grid(
-            &net,
-            &GridOptions {
-                cells_per_shortest: 64,
-                until: 3.0,
-            },
-        );
-        assert_eq!(
-            kinds(&sol),
-            [TransitionKind::Collision, TransitionKind::Separation]
-        );
-        assert!((sol.transitions[0].time - 0.25).abs() <= 1e-9);
-        assert!((sol.transitions[1].time - 2.25).abs() <= 1.5 * sol.dt);
+        for res in [10, 64] {
+            let sol = solve_grid(&net, &GridOptions::new(res, 3.0));
+            assert_eq!(
+                kinds(&sol),
+                [TransitionKind::Collision, TransitionKind::Separation]
+            );
+            assert!((sol.transitions[0].time - 0.25).abs() <= 1e-9);
+            assert!((sol.transitions[1].time - 2.25).abs() <= 1.5 * sol.dt);
+            assert!((sol.max_abs_strain[0] - 1.0).abs() < 1e-9);
+            assert!((sol.max_abs_velocity[0] - 1.0).abs() < 1e-9);
+        }
     }
 
     /// Two equal rods: the striker stops, the target leaves at V after
@@ -490,13 +621,7 @@ mod tests {
             ends = ["b.right"]
         "#,
         );
-        let sol = solve_grid(
-            &net,
-            &GridOptions {
-                cells_per_shortest: 50,
-                until: 3.0,
-            },
-        );
+        let sol = solve_grid(&net, &GridOptions::new(50, 3.0));
         assert_eq!(
             kinds(&sol),
             [TransitionKind::Collision, TransitionKind::Separation]
@@ -508,49 +633,121 @@ mod tests {
         );
         for s in 0..2 {
             assert!(
-                (sol.max_abs_strain[s] - 0.5).abs() < 0.05,
+                (sol.max_abs_strain[s] - 0.5).abs() < 1e-9,
                 "{}",
                 sol.max_abs_strain[s]
+            );
+            assert!(
+                (sol.max_abs_velocity[s] - 1.0).abs() < 1e-9,
+                "{}",
+                sol.max_abs_velocity[s]
             );
         }
     }
 
-    /// The seed's Example 1: the grid finds the exact solver's sequence of
-    /// collisions and separations, each to within a few steps, and gets
-    /// closer as the grid is refined.
-    #[test]
-    #[ignore = "known defect: on the seed the grid chatters at the barrier after the re-contact at 1.85 and its maxima grow (see the issue 4 report)"]
-    fn seed_example_agrees_with_the_exact_solver_to_grid_accuracy() {
-        let scene = Scene::from_toml_str(
-            include_str!("../../examples/scenes/seed-example-1.toml"),
-            "seed",
-        )
-        .unwrap();
-        let until = crate::number::parse_exact("5").unwrap();
-        let exact = crate::engine::solve::<crate::number::BigRational>(
+    /// Errors against the exact solution at each resolution: (event-time
+    /// error, strain-maxima error, velocity-maxima error, outcome right).
+    fn errors(
+        file: &str,
+        name: &str,
+        until: &str,
+        resolutions: &[usize],
+    ) -> Vec<(f64, f64, f64, bool)> {
+        let scene = Scene::from_toml_str(file, name).unwrap();
+        let exact = crate::engine::solve::<BigRational>(
             &scene.network,
-            "seed",
-            &crate::engine::SolveOptions::until(until),
+            name,
+            &crate::engine::SolveOptions::until(crate::number::parse_exact(until).unwrap()),
         )
         .unwrap();
-        let mut last = f64::INFINITY;
-        for res in [20, 80] {
-            let sol = solve_grid(
-                &scene.network,
-                &GridOptions {
-                    cells_per_shortest: res,
-                    until: 5.0,
-                },
-            );
-            let cmp = super::super::compare(&exact, &sol.transitions);
-            assert!(cmp.outcome_right, "res {res}: {:?}", sol.transitions);
-            assert!(
-                cmp.max_time_error < 3.0 * sol.dt,
-                "res {res}: {}",
-                cmp.max_time_error
-            );
-            assert!(cmp.max_time_error <= last);
-            last = cmp.max_time_error;
+        let (strain, velocity) = extremes_f64(&exact);
+        resolutions
+            .iter()
+            .map(|&res| {
+                let sol = solve_grid(
+                    &scene.network,
+                    &GridOptions::new(res, until.parse().unwrap()),
+                );
+                let cmp = compare(&exact, &sol.transitions);
+                assert!(
+                    cmp.max_time_error <= 1.01 * sol.dt,
+                    "{name} res {res}: time error {} > dt {}",
+                    cmp.max_time_error,
+                    sol.dt
+                );
+                (
+                    cmp.max_time_error,
+                    max_abs_difference(&strain, &sol.max_abs_strain),
+                    max_abs_difference(&velocity, &sol.max_abs_velocity),
+                    cmp.outcome_right,
+                )
+            })
+            .collect()
+    }
+
+    /// Below this an error is rounding, not the method's.
+    const FLOOR: f64 = 1e-9;
+
+    /// The seed's Example 1 (its collision at 289/70 is off every grid, the
+    /// separation at 77/20 off the coarsest): the grid finds the exact
+    /// sequence of collisions and separations at every resolution, event
+    /// times within a step, and errors that do not grow as the grid is
+    /// refined. At Courant number 1 on a scene whose travel times are
+    /// multiples of the step it is exact up to rounding from 40 cells on.
+    #[test]
+    fn seed_example_agrees_with_the_exact_solver_to_grid_accuracy() {
+        let e = errors(
+            include_str!("../../examples/scenes/seed-example-1.toml"),
+            "seed-1",
+            "5",
+            &[10, 40, 160],
+        );
+        for (k, &(time, strain, velocity, right)) in e.iter().enumerate() {
+            assert!(right, "{e:?}");
+            assert!(strain < FLOOR && velocity < FLOOR, "{e:?}");
+            if k > 0 {
+                assert!(time <= e[k - 1].0.max(FLOOR), "{e:?}");
+            }
         }
+        // 77/20 is a step off at 10 cells (dt = 1/50), on the grid at 40.
+        assert!(e[0].0 > 0.5 * 0.02 - FLOOR, "{e:?}");
+        assert!(e[1].0 < FLOOR, "{e:?}");
+    }
+
+    /// The seed's Example 2 (contact and barrier times with denominators 35,
+    /// 65, 2065, …, off every grid): errors shrink with the step, at least
+    /// in proportion. Its last contact lasts 92/90545 (about 1/984, from
+    /// 29996/6965 to 56/13): a grid of step 1/200 (40 cells) merges it away
+    /// and gets the outcome wrong; the heavy test resolves it.
+    #[test]
+    fn seed_example_2_agrees_with_the_exact_solver_to_grid_accuracy() {
+        let e = errors(
+            include_str!("../../examples/scenes/seed-example-2.toml"),
+            "seed-2",
+            "10",
+            &[10, 40],
+        );
+        assert!(e[1].0 <= e[0].0 / 4.0 + FLOOR, "{e:?}");
+        assert!(e[1].1 <= e[0].1 / 4.0 + FLOOR, "{e:?}");
+        assert!(e[1].2 <= e[0].2 / 4.0 + FLOOR, "{e:?}");
+        assert!(!e[1].3, "the micro-contact is below the step: {e:?}");
+    }
+
+    /// Heavy (several seconds in debug): run with
+    /// `EXACTWAVE_HEAVY_TESTS=1 cargo test --lib baseline`. At 400 cells
+    /// (step 1/2000) the grid resolves the seed's Example 2 completely.
+    #[test]
+    fn seed_example_2_outcome_right_when_resolved() {
+        if std::env::var_os("EXACTWAVE_HEAVY_TESTS").is_none() {
+            return;
+        }
+        let e = errors(
+            include_str!("../../examples/scenes/seed-example-2.toml"),
+            "seed-2",
+            "10",
+            &[400],
+        );
+        assert!(e[0].3, "{e:?}");
+        assert!(e[0].0 < 5e-4 && e[0].1 < 1e-2, "{e:?}");
     }
 }

@@ -60,6 +60,61 @@ pub fn seed_example_1(until: BigRational) -> BenchScene {
     scene(&format!("seed-example-1 (until {until})"), b, until, false)
 }
 
+/// The seed's Example 2 (as `examples/scenes/seed-example-2.toml`): the
+/// striker of Example 1 on a stepped rod of lengths 3/5 and 1/5 (areas 3
+/// and 1) resting on a barrier. Its event times have denominators 35, 65,
+/// 2065 and more (off every grid), and its last contact lasts 92/90545.
+pub fn seed_example_2(until: BigRational) -> BenchScene {
+    let mut b = NetworkBuilder::new();
+    b.segment(Segment::new("rod1", q(1, 5), q(9, 1)).with_velocity(q(1, 1)));
+    b.segment(Segment::new("rod2", q(3, 5), q(3, 1)));
+    b.segment(Segment::new("rod3", q(1, 5), q(1, 1)));
+    b.node("striker_tail", NodeKind::Free, &[("rod1", Side::Left)]);
+    b.node(
+        "contact",
+        contact(q(0, 1)),
+        &[("rod1", Side::Right), ("rod2", Side::Left)],
+    );
+    b.node(
+        "step",
+        NodeKind::Weld,
+        &[("rod2", Side::Right), ("rod3", Side::Left)],
+    );
+    b.node("barrier", barrier(q(0, 1)), &[("rod3", Side::Right)]);
+    scene(&format!("seed-example-2 (until {until})"), b, until, false)
+}
+
+/// Growing denominators: a striker of length 1/3 (area 2, `V0 = 1`)
+/// across a gap of 1/7 to a rod of lengths 1/5 + 2/7 (areas 3, 5) whose far
+/// end is 1/11 from a barrier. Travel times share no grid (a grid step that
+/// divides 1/3, 1/5 and 2/7 is 1/105 of the shortest), impedance ratios are
+/// 2:3:5, and every gap closure lands at a new rational instant, so
+/// numerators and denominators grow with time.
+pub fn growing_denominators(until: BigRational) -> BenchScene {
+    let mut b = NetworkBuilder::new();
+    b.segment(Segment::new("striker", q(1, 3), q(2, 1)).with_velocity(q(1, 1)));
+    b.segment(Segment::new("rod_a", q(1, 5), q(3, 1)));
+    b.segment(Segment::new("rod_b", q(2, 7), q(5, 1)));
+    b.node("tail", NodeKind::Free, &[("striker", Side::Left)]);
+    b.node(
+        "contact",
+        contact(q(1, 7)),
+        &[("striker", Side::Right), ("rod_a", Side::Left)],
+    );
+    b.node(
+        "step",
+        NodeKind::Weld,
+        &[("rod_a", Side::Right), ("rod_b", Side::Left)],
+    );
+    b.node("barrier", barrier(q(1, 11)), &[("rod_b", Side::Right)]);
+    scene(
+        &format!("growing denominators (until {until})"),
+        b,
+        until,
+        false,
+    )
+}
+
 /// A horn of `n` welded segments of length `1/n`, areas `2n, 2n - 1, …,
 /// n + 1`, struck at its wide end by a rod of length 1/5 and area `2n` at
 /// `V0 = 1`, its narrow end on a barrier. Impedance steps of odd ratio: the
@@ -213,9 +268,11 @@ pub fn nano_separation() -> BenchScene {
 pub fn all() -> Vec<BenchScene> {
     vec![
         seed_example_1(q(6, 1)),
-        seed_example_1(q(300, 1)),
+        seed_example_2(q(10, 1)),
         stepped_horn(50, q(2, 1)),
         newtons_cradle(5, q(3, 1)),
+        seed_example_1(q(300, 1)),
+        growing_denominators(q(10, 1)),
         simultaneous_arrivals(),
         grazing_touch(),
         micro_contact(),

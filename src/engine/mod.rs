@@ -1,6 +1,6 @@
 //! The engine: exact event-driven d'Alembert propagation.
 //!
-//! Each segment is a pair of delay lines ([`line`]); nodes scatter the waves
+//! Each segment is a pair of delay lines ([`line`](mod@line)); nodes scatter the waves
 //! that reach them ([`junction`]); a queue of exact times ([`queue`]) holds
 //! the closed set of [`event::Event`]s. The engine does no I/O.
 

@@ -18,7 +18,9 @@ use super::queue::EventQueue;
 pub struct SolveOptions {
     /// The horizon; events at exactly `until` are included.
     pub until: BigRational,
-    /// The most events (front arrivals plus gap closures) the run may process.
+    /// The most events (front arrivals plus gap closures) the run may process:
+    /// finitely many happen in finite time (P-005), but their number can
+    /// grow fast, so a run is bounded all the same.
     pub max_events: u64,
 }
 
@@ -180,7 +182,7 @@ impl<T: Number> Run<T> {
                 n.kind.gap().map(|g| ConstraintState {
                     // Every constraint starts open with its initial gap; the
                     // t = 0 decision closes those with zero gap under
-                    // compression, which is MODEL.md's starting rule.
+                    // compression, which is MODEL.md's starting rule (P-004).
                     closed: false,
                     gap: T::from_rational(g),
                     since: T::zero(),
@@ -233,7 +235,9 @@ impl<T: Number> Run<T> {
             // Any pending gap closure was computed from the old rate: void it.
             state.generation += 1;
             if state.closed {
-                // Opens exactly when the closed force would be tensile; zero keeps it closed.
+                // Opens exactly when the closed force would be tensile; zero
+                // keeps it closed. Its open rate is then > 0 (P-004), so it
+                // cannot close again at this instant.
                 if force.is_positive() {
                     state.closed = false;
                     state.gap = T::zero();

@@ -45,8 +45,14 @@ impl Number for BigRational {
     fn negated(&self) -> Self {
         -self
     }
+    /// By cross-multiplication (denominators are positive): several times
+    /// faster than `Ratio`'s own `cmp`, which expands continued fractions
+    /// with a big division per step, and the event queue compares a lot.
     fn total_cmp(&self, other: &Self) -> Ordering {
-        self.cmp(other)
+        if self.denom() == other.denom() {
+            return self.numer().cmp(other.numer());
+        }
+        (self.numer() * other.denom()).cmp(&(other.numer() * self.denom()))
     }
     fn sign(&self) -> Ordering {
         if Zero::is_zero(self) {
@@ -70,6 +76,28 @@ mod tests {
         assert_eq!(r.exact_text(), "3/2");
         assert_eq!(parse_exact("-8/4").unwrap().exact_text(), "-2");
         assert_eq!(<BigRational as Number>::zero().exact_text(), "0");
+    }
+
+    #[test]
+    fn cross_multiplied_order_agrees_with_ratio_order() {
+        let values = [
+            "-7/3",
+            "-2",
+            "-1/3",
+            "0",
+            "1/4",
+            "1/3",
+            "2/6",
+            "5/2",
+            "1000000000000000000001/3",
+            "333333333333333333334",
+        ];
+        for a in values {
+            for b in values {
+                let (x, y) = (parse_exact(a).unwrap(), parse_exact(b).unwrap());
+                assert_eq!(Number::total_cmp(&x, &y), x.cmp(&y), "{a} vs {b}");
+            }
+        }
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //!
 //! Two layers, as a command-line tool turns raw flags into checked arguments:
 //! [`raw`] is what serde reads (every field optional, unknown keys kept), and
-//! [`validate`] turns it into a [`Network`] or a list of every problem found.
+//! validation (`validate.rs`) turns it into a [`Network`] or a list of every problem found.
 
 mod error;
 pub mod raw;
@@ -58,7 +58,8 @@ impl Scene {
             .expect("the embedded seed scene is valid")
     }
 
-    /// Reads, parses and validates a scene file.
+    /// Reads, parses and validates a scene file. A scene without a `name`
+    /// is named after its file (`tests/bar.toml` → `bar`).
     pub fn from_file(path: impl AsRef<std::path::Path>) -> Result<Scene, SceneError> {
         let path = path.as_ref();
         let origin = path.display().to_string();
@@ -66,6 +67,13 @@ impl Scene {
             origin: origin.clone(),
             source,
         })?;
-        Self::from_toml_str(&text, &origin)
+        let mut scene = Self::from_toml_str(&text, &origin)?;
+        if scene.name.is_empty() {
+            scene.name = path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+        }
+        Ok(scene)
     }
 }

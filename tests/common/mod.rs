@@ -187,6 +187,19 @@ impl Spec {
         self.solve_with_budget(200_000)
     }
 
+    /// Reads `until` as a multiple of the shortest travel time and sets the
+    /// horizon to that multiple.
+    pub fn horizon_in_tau_min(mut self) -> Spec {
+        let tau_min = self
+            .segments
+            .iter()
+            .map(|s| &s.length / &s.wave_speed)
+            .min()
+            .expect("a segment");
+        self.until = &self.until * tau_min * int(horizon_scale());
+        self
+    }
+
     pub fn with_until(&self, until: BigRational) -> Spec {
         Spec {
             until,
@@ -306,6 +319,52 @@ impl fmt::Display for Spec {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.to_toml())
     }
+}
+
+/// `EXACTWAVE_DEPTH` (default 1): multiplies the generated horizons, for
+/// deep runs (`EXACTWAVE_DEPTH=3 PROPTEST_CASES=500 cargo test --release
+/// --test properties`). The number of fronts grows exponentially with it.
+pub fn horizon_scale() -> i64 {
+    std::env::var("EXACTWAVE_DEPTH")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .filter(|k| *k >= 1)
+        .unwrap_or(1)
+}
+
+/// The spec of a parsed scene (its `until` is required).
+pub fn spec_of_scene(scene: &Scene) -> Spec {
+    let mut spec = Spec::new(
+        &scene.name,
+        scene.until.clone().expect("the scene names its horizon"),
+    );
+    for (_, s) in scene.network.segments() {
+        spec.segments.push(s.clone());
+    }
+    for (_, n) in scene.network.nodes() {
+        let ends = n
+            .ends
+            .iter()
+            .map(|e| (scene.network.segment(e.segment).name.clone(), e.side))
+            .collect();
+        spec.nodes.push(NodeSpec {
+            name: n.name.clone(),
+            kind: n.kind.clone(),
+            ends,
+        });
+    }
+    spec
+}
+
+/// Adds the scene's TOML to a failure, so that the message names the exact
+/// scene that failed (whatever proptest prints as the shrunk input).
+pub fn on_scene<T>(spec: &Spec, result: Result<T, TestCaseError>) -> Result<T, TestCaseError> {
+    result.map_err(|e| match e {
+        TestCaseError::Fail(reason) => {
+            TestCaseError::fail(format!("{reason}\nin the scene:{spec:?}"))
+        }
+        other => other,
+    })
 }
 
 /// A segment with every property given.
@@ -545,6 +604,10 @@ pub struct Palette {
     pub velocities: &'static [(i64, i64)],
     pub strains: &'static [(i64, i64)],
     pub gaps: &'static [(i64, i64)],
+    /// The horizon as a multiple of the shortest travel time of the scene:
+    /// that bounds how many scatterings deep the solution goes, hence its
+    /// number of fronts (which grows like 2^(until / tau_min) with generic
+    /// travel times).
     pub untils: &'static [(i64, i64)],
 }
 
@@ -558,7 +621,7 @@ pub static TAME: Palette = Palette {
     velocities: &[(0, 1), (1, 1), (-1, 1), (1, 2), (-1, 2), (2, 1)],
     strains: &[(0, 1), (-1, 2), (1, 4), (-1, 1)],
     gaps: &[(0, 1), (1, 4), (1, 8), (1, 2), (1, 1)],
-    untils: &[(2, 1), (1, 1), (3, 1), (3, 2), (5, 2)],
+    untils: &[(4, 1), (2, 1), (6, 1), (3, 1), (11, 2)],
 };
 
 /// Generic rationals: travel times with unrelated denominators.
@@ -570,7 +633,7 @@ pub static WILD: Palette = Palette {
     velocities: &[(0, 1), (1, 1), (-1, 1), (1, 3), (-2, 5), (3, 2)],
     strains: &[(0, 1), (-1, 3), (1, 5), (-3, 4)],
     gaps: &[(0, 1), (1, 3), (1, 10), (2, 7)],
-    untils: &[(2, 1), (1, 1), (3, 1), (3, 2), (5, 3)],
+    untils: &[(4, 1), (2, 1), (6, 1), (3, 1), (9, 2)],
 };
 
 fn pick(values: &'static [(i64, i64)]) -> impl Strategy<Value = BigRational> {
@@ -638,7 +701,7 @@ pub fn chain_strategy(p: &'static Palette) -> impl Strategy<Value = Spec> {
         pick(p.untils),
     )
         .prop_map(|(bodies, left, right, gaps, until)| {
-            build_chain(bodies, left, right, gaps, until)
+            build_chain(bodies, left, right, gaps, until).horizon_in_tau_min()
         })
 }
 
@@ -734,7 +797,7 @@ pub fn branched_strategy(p: &'static Palette) -> impl Strategy<Value = Spec> {
         prop::collection::vec(arm_strategy(p), 3..=4),
         pick(p.untils),
     )
-        .prop_map(|(arms, until)| build_branched(arms, until))
+        .prop_map(|(arms, until)| build_branched(arms, until).horizon_in_tau_min())
 }
 
 /// Assembles a branched network: arm `i` has segments `a{i}s{j}`, welds

@@ -109,7 +109,8 @@ pub fn solve_naive(
             .segments()
             .map(|(_, s)| (&s.length / &s.wave_speed / &h).to_integer())
             .sum();
-        let work = (&steps + 1u32) * (cells + BigInt::from(network.node_count()));
+        let lines = BigInt::from(network.segment_count() + network.node_count());
+        let work = (&steps + 1u32) * lines + cells;
         let work = work.to_u128().unwrap_or(u128::MAX);
         if work > budget as u128 {
             return Err(NaiveError::TooFine { h, work });
@@ -296,31 +297,33 @@ fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
     // Maxima over the state cells: f slot a (emitted during [a h, (a+1) h),
     // a >= -n the initial content) meets phi slot b in a cell of positive
     // area inside 0 < x < L, 0 < t < until exactly when |b - a| <= n and
-    // -n <= a + b + 1 <= 2 steps - n.
+    // -n <= a + b + 1 <= 2 steps - n. For each a the admissible b form a
+    // range, so the largest |phi - f| and |phi + f| come from the range's
+    // largest and smallest phi (range queries on a sparse table).
     let mut max_abs_strain = Vec::with_capacity(nseg);
     let mut max_abs_velocity = Vec::with_capacity(nseg);
     for (id, s) in network.segments() {
         let i = id.index();
         let n = cells[i] as i64;
         let k = steps as i64;
+        let table = RangeTable::new(&phi[i][..(n + k) as usize]);
         let mut me: Option<BigRational> = None;
         let mut mv: Option<BigRational> = None;
         for a in -n..k {
-            for b in (a - n).max(-n)..=(a + n).min(k - 1) {
-                let sum = a + b + 1;
-                if sum < -n || sum > 2 * k - n {
-                    continue;
-                }
-                let fv = &f[i][(a + n) as usize];
-                let pv = &phi[i][(b + n) as usize];
-                let e = ((pv - fv) / &s.wave_speed).abs();
-                let v = (fv + pv).abs();
-                if me.as_ref().is_none_or(|m| e > *m) {
-                    me = Some(e);
-                }
-                if mv.as_ref().is_none_or(|m| v > *m) {
-                    mv = Some(v);
-                }
+            let lo = (a - n).max(-n - 1 - a).max(-n);
+            let hi = (a + n).min(k - 1).min(2 * k - n - 1 - a);
+            if lo > hi {
+                continue;
+            }
+            let (pmin, pmax) = table.min_max((lo + n) as usize, (hi + n) as usize);
+            let fv = &f[i][(a + n) as usize];
+            let e = (pmax - fv).max(fv - pmin) / &s.wave_speed;
+            let v = (pmax + fv).max(-(pmin + fv));
+            if me.as_ref().is_none_or(|m| e > *m) {
+                me = Some(e);
+            }
+            if mv.as_ref().is_none_or(|m| v > *m) {
+                mv = Some(v);
             }
         }
         max_abs_strain.push(me);
@@ -336,4 +339,45 @@ fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
         max_abs_strain,
         max_abs_velocity,
     })
+}
+
+/// Range minimum and maximum over a fixed slice (a sparse table).
+struct RangeTable {
+    min: Vec<Vec<BigRational>>,
+    max: Vec<Vec<BigRational>>,
+}
+
+impl RangeTable {
+    fn new(values: &[BigRational]) -> Self {
+        let mut min = vec![values.to_vec()];
+        let mut max = vec![values.to_vec()];
+        let mut width = 1;
+        while 2 * width <= values.len() {
+            let (pmin, pmax) = (min.last().expect("a level"), max.last().expect("a level"));
+            let count = values.len() + 1 - 2 * width;
+            let nmin = (0..count)
+                .map(|j| pmin[j].clone().min(pmin[j + width].clone()))
+                .collect();
+            let nmax = (0..count)
+                .map(|j| pmax[j].clone().max(pmax[j + width].clone()))
+                .collect();
+            min.push(nmin);
+            max.push(nmax);
+            width *= 2;
+        }
+        RangeTable { min, max }
+    }
+
+    /// Smallest and largest value in `lo..=hi`.
+    fn min_max(&self, lo: usize, hi: usize) -> (&BigRational, &BigRational) {
+        let len = hi - lo + 1;
+        let level = (usize::BITS - 1 - len.leading_zeros()) as usize;
+        let other = hi + 1 - (1 << level);
+        let mn = &self.min[level];
+        let mx = &self.max[level];
+        (
+            std::cmp::min(&mn[lo], &mn[other]),
+            std::cmp::max(&mx[lo], &mx[other]),
+        )
+    }
 }
