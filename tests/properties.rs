@@ -15,6 +15,12 @@
 //! ```text
 //! PROPTEST_CASES=2000 cargo test --release --test properties
 //! ```
+//!
+//! (about 4 minutes on two cores). Generated horizons are a few shortest
+//! travel times; `EXACTWAVE_DEPTH=2` (or 3) multiplies them, at a cost that
+//! grows exponentially. A failing scene saved to a file is replayed through
+//! every single-scene check with
+//! `EXACTWAVE_REPLAY=FILE.toml cargo test --test properties replay -- --nocapture`.
 
 mod common;
 

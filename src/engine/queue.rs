@@ -9,7 +9,27 @@ use super::event::Event;
 
 struct Entry<T> {
     time: T,
+    /// `time` rounded to `f64`, to settle most comparisons without exact
+    /// arithmetic.
+    approx: f64,
     event: Event,
+}
+
+/// Relative separation beyond which two `f64` approximations of exact
+/// values are surely in the order of the values: a conversion is off by a
+/// few units in the last place (about `1e-16` relative), far below this.
+const SURE: f64 = 1e-12;
+
+/// The order of two times, from their approximations when these are far
+/// enough apart to be sure, else exactly. It is always the exact order, so
+/// it is a consistent total order for the heap.
+fn time_order<T: Number>(a: &T, a_approx: f64, b: &T, b_approx: f64) -> Ordering {
+    let scale = a_approx.abs().max(b_approx.abs());
+    if (a_approx - b_approx).abs() > SURE * scale && scale.is_finite() {
+        a_approx.total_cmp(&b_approx)
+    } else {
+        a.total_cmp(b)
+    }
 }
 
 impl<T: Number> PartialEq for Entry<T> {
@@ -27,9 +47,7 @@ impl<T: Number> Ord for Entry<T> {
     /// Reversed, so that the max-heap pops the earliest time first, and for
     /// equal times the smallest event.
     fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .time
-            .total_cmp(&self.time)
+        time_order(&other.time, other.approx, &self.time, self.approx)
             .then_with(|| other.event.cmp(&self.event))
     }
 }
@@ -53,7 +71,12 @@ impl<T: Number> EventQueue<T> {
     }
 
     pub fn push(&mut self, time: T, event: Event) {
-        self.heap.push(Entry { time, event });
+        let approx = time.to_f64();
+        self.heap.push(Entry {
+            time,
+            approx,
+            event,
+        });
     }
 
     /// The earliest time in the queue.
@@ -86,6 +109,31 @@ mod tests {
     use crate::engine::line::LineId;
     use crate::network::NodeId;
     use num_rational::BigRational;
+
+    /// The approximate shortcut never changes the exact order: times closer
+    /// than the shortcut's threshold are compared exactly.
+    #[test]
+    fn approximate_shortcut_keeps_the_exact_order() {
+        let q = |s: &str| crate::number::parse_exact(s).unwrap();
+        let times = [
+            "1/3",
+            "333333333333333333/1000000000000000000",
+            "1/3",
+            "0",
+            "10000000000000000000001/10000000000000000000000",
+            "1",
+        ];
+        for a in times {
+            for b in times {
+                let (x, y) = (q(a), q(b));
+                assert_eq!(
+                    time_order(&x, x.to_f64(), &y, y.to_f64()),
+                    x.cmp(&y),
+                    "{a} vs {b}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn pops_by_time_then_tie_order() {

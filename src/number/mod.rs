@@ -8,6 +8,7 @@
 
 mod decimal;
 mod float;
+mod gcd;
 mod parse;
 mod rational;
 mod small;

@@ -7,6 +7,7 @@ use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
 use super::Number;
+use super::gcd;
 
 impl Number for BigRational {
     const NAME: &'static str = "exact";
@@ -30,17 +31,25 @@ impl Number for BigRational {
     fn to_f64(&self) -> f64 {
         num_traits::ToPrimitive::to_f64(self).unwrap_or(f64::NAN)
     }
+    // The field operations reduce with the Lehmer gcd of `super::gcd`
+    // (Knuth's trick for sums, cross-gcds for products) and build the
+    // already reduced result with `new_raw`: the same value `Ratio`'s
+    // operators give, without num-bigint's bit-at-a-time gcd.
     fn plus(&self, rhs: &Self) -> Self {
-        self + rhs
+        let (n, d) = gcd::add(self.numer(), self.denom(), rhs.numer(), rhs.denom());
+        BigRational::new_raw(n, d)
     }
     fn minus(&self, rhs: &Self) -> Self {
-        self - rhs
+        let (n, d) = gcd::sub(self.numer(), self.denom(), rhs.numer(), rhs.denom());
+        BigRational::new_raw(n, d)
     }
     fn times(&self, rhs: &Self) -> Self {
-        self * rhs
+        let (n, d) = gcd::mul(self.numer(), self.denom(), rhs.numer(), rhs.denom());
+        BigRational::new_raw(n, d)
     }
     fn divided_by(&self, rhs: &Self) -> Self {
-        self / rhs
+        let (n, d) = gcd::div(self.numer(), self.denom(), rhs.numer(), rhs.denom());
+        BigRational::new_raw(n, d)
     }
     fn negated(&self) -> Self {
         -self
@@ -49,10 +58,7 @@ impl Number for BigRational {
     /// faster than `Ratio`'s own `cmp`, which expands continued fractions
     /// with a big division per step, and the event queue compares a lot.
     fn total_cmp(&self, other: &Self) -> Ordering {
-        if self.denom() == other.denom() {
-            return self.numer().cmp(other.numer());
-        }
-        (self.numer() * other.denom()).cmp(&(other.numer() * self.denom()))
+        gcd::cmp(self.numer(), self.denom(), other.numer(), other.denom())
     }
     fn sign(&self) -> Ordering {
         if Zero::is_zero(self) {

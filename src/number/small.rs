@@ -11,7 +11,11 @@
 //!   allocation.
 //! - **big**: a boxed [`BigRational`], used only when a value does not fit
 //!   the small tier. Every result of the big tier that fits again is
-//!   demoted.
+//!   demoted. Its arithmetic does not go through `Ratio`'s operators (they
+//!   reduce with num-bigint 0.4's bit-at-a-time gcd, which dominated scenes
+//!   whose numbers grow) but through the same tricks on the big numerator
+//!   and denominator, with Lehmer's gcd (`super::gcd`), and builds the
+//!   result with `Ratio::new_raw`.
 //!
 //! The representation is canonical — a value is small exactly when it fits —
 //! so derived equality is value equality, and every result is the same
@@ -25,7 +29,12 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
+/// A big-tier operation on `(numerator, positive denominator)` pairs in
+/// lowest terms, giving one in lowest terms.
+type BigOp = fn(&BigInt, &BigInt, &BigInt, &BigInt) -> (BigInt, BigInt);
+
 use super::Number;
+use super::gcd::{self, gcd_u64};
 
 /// An exact rational with an allocation-free `i64/i64` tier and a
 /// `BigRational` tier for values that outgrow it.
@@ -46,29 +55,6 @@ pub enum SmallRational {
     Small { n: i64, d: i64 },
     /// A value that does not fit the small tier (never one that does).
     Big(Box<BigRational>),
-}
-
-/// Binary (Stein) gcd of two machine words; `gcd(0, b) = b`.
-#[inline]
-fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
 }
 
 /// `gcd(t, g)` for a wide `t` and a word `g > 0`.
@@ -123,16 +109,60 @@ impl SmallRational {
         }
     }
 
-    /// The operation on the big tier, for any operand that is big.
+    /// From a fraction in lowest terms with a positive denominator,
+    /// demoting when it fits.
+    fn from_reduced_big(n: BigInt, d: BigInt) -> Self {
+        if let (Some(sn), Some(sd)) = (n.to_i64(), d.to_i64())
+            && sn != i64::MIN
+        {
+            return SmallRational::Small { n: sn, d: sd };
+        }
+        SmallRational::Big(Box::new(BigRational::new_raw(n, d)))
+    }
+
+    /// The operation on the big tier, for any operand that is big: on the
+    /// numerators and denominators directly, reduced with the fast gcd of
+    /// [`gcd`] (not `Ratio`'s operators, which reduce with num-bigint's
+    /// bit-at-a-time gcd, some twice).
     #[inline(never)]
-    fn big_op(&self, rhs: &Self, op: fn(&BigRational, &BigRational) -> BigRational) -> Self {
-        let result = match (self, rhs) {
-            (SmallRational::Big(a), SmallRational::Big(b)) => op(a, b),
-            (SmallRational::Big(a), b) => op(a, &b.to_big()),
-            (a, SmallRational::Big(b)) => op(&a.to_big(), b),
-            (a, b) => op(&a.to_big(), &b.to_big()),
+    fn big_op(&self, rhs: &Self, op: BigOp) -> Self {
+        let (n, d) = match (self, rhs) {
+            (SmallRational::Big(x), SmallRational::Big(y)) => {
+                op(x.numer(), x.denom(), y.numer(), y.denom())
+            }
+            (SmallRational::Big(x), &SmallRational::Small { n, d }) => {
+                op(x.numer(), x.denom(), &BigInt::from(n), &BigInt::from(d))
+            }
+            (&SmallRational::Small { n, d }, SmallRational::Big(y)) => {
+                op(&BigInt::from(n), &BigInt::from(d), y.numer(), y.denom())
+            }
+            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => op(
+                &BigInt::from(a),
+                &BigInt::from(b),
+                &BigInt::from(c),
+                &BigInt::from(d),
+            ),
         };
-        Self::from_big(result)
+        Self::from_reduced_big(n, d)
+    }
+
+    /// The order when either operand is big.
+    #[inline(never)]
+    fn big_cmp(&self, other: &Self) -> Ordering {
+        match (self, other) {
+            (SmallRational::Big(x), SmallRational::Big(y)) => {
+                gcd::cmp(x.numer(), x.denom(), y.numer(), y.denom())
+            }
+            (SmallRational::Big(x), &SmallRational::Small { n, d }) => {
+                gcd::cmp(x.numer(), x.denom(), &BigInt::from(n), &BigInt::from(d))
+            }
+            (&SmallRational::Small { n, d }, SmallRational::Big(y)) => {
+                gcd::cmp(&BigInt::from(n), &BigInt::from(d), y.numer(), y.denom())
+            }
+            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
+                (i128::from(a) * i128::from(d)).cmp(&(i128::from(c) * i128::from(b)))
+            }
+        }
     }
 
     #[inline]
@@ -201,6 +231,7 @@ impl Number for SmallRational {
             SmallRational::Small { n, d } if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => {
                 *n as f64 / *d as f64
             }
+            SmallRational::Big(r) => ToPrimitive::to_f64(&**r).unwrap_or(f64::NAN),
             other => ToPrimitive::to_f64(&other.to_big()).unwrap_or(f64::NAN),
         }
     }
@@ -211,7 +242,7 @@ impl Number for SmallRational {
             (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
                 Self::add_small(a, b, c, d)
             }
-            _ => self.big_op(rhs, |x, y| x + y),
+            _ => self.big_op(rhs, gcd::add),
         }
     }
     #[inline]
@@ -220,7 +251,7 @@ impl Number for SmallRational {
             (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
                 Self::add_small(a, b, -c, d)
             }
-            _ => self.big_op(rhs, |x, y| x - y),
+            _ => self.big_op(rhs, gcd::sub),
         }
     }
     #[inline]
@@ -229,7 +260,7 @@ impl Number for SmallRational {
             (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
                 Self::mul_small(a, b, c, d)
             }
-            _ => self.big_op(rhs, |x, y| x * y),
+            _ => self.big_op(rhs, gcd::mul),
         }
     }
     #[inline]
@@ -241,7 +272,7 @@ impl Number for SmallRational {
                 let (rn, rd) = if c < 0 { (-d, -c) } else { (d, c) };
                 Self::mul_small(a, b, rn, rd)
             }
-            _ => self.big_op(rhs, |x, y| x / y),
+            _ => self.big_op(rhs, gcd::div),
         }
     }
     #[inline]
@@ -262,9 +293,7 @@ impl Number for SmallRational {
                     (i128::from(a) * i128::from(d)).cmp(&(i128::from(c) * i128::from(b)))
                 }
             }
-            (SmallRational::Big(a), SmallRational::Big(b)) => a.cmp(b),
-            (SmallRational::Big(a), b) => (**a).cmp(&b.to_big()),
-            (a, SmallRational::Big(b)) => a.to_big().cmp(b),
+            _ => self.big_cmp(other),
         }
     }
     #[inline]
