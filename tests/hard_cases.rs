@@ -556,3 +556,45 @@ fn touching_without_force_starts_open_and_stays_touching() {
         cross_check(&spec, &sol);
     }
 }
+
+/// The seed's own slip on a simultaneous arrival (P-007). In Example 1, at
+/// t = 53/20 two fronts reach the closed contact together: `f1 = -5/32` from
+/// the striker's tail and `phi2 = -3/8` from the step. Applied together
+/// (MODEL.md), the contact moves at `V = 2 (9 (-5/32) + 3 (-3/8)) / 12 =
+/// -27/64` and emits `phi1 = V - f1 = -17/64` and `f2 = V - phi2 = -3/64`.
+/// The paper's domains I23/I24 carry `phi = -0.46` and `v = -0.62`, the
+/// values of a decision taken with a stale `phi2 = -0.76`: the two arrivals
+/// taken in sequence.
+#[test]
+fn seed_simultaneous_arrival_at_53_20_is_one_decision() {
+    let scene = exactwave::scene::Scene::seed_example_1();
+    let sol = exactwave::engine::solve::<BigRational>(
+        &scene.network,
+        &scene.name,
+        &exactwave::engine::SolveOptions::until(q("6")),
+    )
+    .unwrap();
+    let t = q("53/20");
+    let striker = sol.end_state(end(&sol, "rod1", Side::Right), &t);
+    let struck = sol.end_state(end(&sol, "rod2", Side::Left), &t);
+    assert_eq!(
+        (striker.f.clone(), striker.phi.clone()),
+        (q("-5/32"), q("-17/64"))
+    );
+    assert_eq!(
+        (struck.f.clone(), struck.phi.clone()),
+        (q("-3/64"), q("-3/8"))
+    );
+    assert_eq!(striker.velocity, q("-27/64"));
+    assert_eq!(struck.velocity, q("-27/64"));
+    // Just before, the contact saw f1 = -1/32 and phi2 = -3/4.
+    let before = sol.end_state(end(&sol, "rod2", Side::Left), &q("263/100"));
+    assert_eq!(before.phi, q("-3/4"));
+    // Taken in sequence, the tail's front alone against that stale phi2
+    // gives V = 2 (9 (-5/32) + 3 (-3/4)) / 12 = -39/64 and phi1 = -29/64
+    // (-0.45; the paper prints -0.46 and v = -0.62 from rounded inputs),
+    // which is not the state of the x-t plane.
+    let stale_v = (q("9") * q("-5/32") + q("3") * before.phi.clone()) * q("2") / q("12");
+    assert_eq!(stale_v, q("-39/64"));
+    assert_ne!(&stale_v - q("-5/32"), striker.phi);
+}

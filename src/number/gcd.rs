@@ -420,7 +420,7 @@ mod tests {
         assert_eq!(gcd(&n(12), &n(18)), n(6));
         assert_eq!(gcd(&n(1), &pow2(500)), n(1));
         assert_eq!(gcd(&pow2(300), &pow2(200)), pow2(200));
-        let big = (pow2(1000) - 1u32) * 3u32;
+        let big = (pow2(1001) - 1u32) * 3u32; // 2^1001 - 1 = 1 (mod 3)
         assert_eq!(gcd(&big, &big), big);
         assert_eq!(gcd(&big, &n(9)), n(3));
         assert_eq!(gcd(&(&big << 70u32), &(&big << 5u32)), &big << 5u32);
