@@ -29,7 +29,6 @@
 use std::cmp::Ordering;
 
 use num_bigint::{BigInt, BigUint, Sign};
-use num_integer::Integer;
 use num_traits::{One, Zero};
 
 /// Binary (Stein) gcd of two machine words; `gcd(0, b) = b`.
@@ -64,11 +63,22 @@ pub fn gcd(a: &BigUint, b: &BigUint) -> BigUint {
     if b.is_zero() {
         return a.clone();
     }
+    // One of them a word: gcd(a, w) = gcd(a mod w, w), no allocation.
+    if b.bits() <= 64 || a.bits() <= 64 {
+        let (long, short) = if b.bits() <= 64 { (a, b) } else { (b, a) };
+        let w = short.iter_u64_digits().next().unwrap_or(0);
+        if long.bits() <= 64 {
+            let l = long.iter_u64_digits().next().unwrap_or(0);
+            return BigUint::from(gcd_u64(l, w));
+        }
+        let mut r: u128 = 0;
+        for limb in long.iter_u64_digits().rev() {
+            r = ((r << 64) | u128::from(limb)) % u128::from(w);
+        }
+        return BigUint::from(gcd_u64(r as u64, w));
+    }
     let mut u = a.to_u64_digits();
     let mut v = b.to_u64_digits();
-    if u.len() == 1 && v.len() == 1 {
-        return BigUint::from(gcd_u64(u[0], v[0]));
-    }
     // gcd(a, b) = 2^min(i, j) gcd(a / 2^i, b / 2^j).
     let tu = trailing_zeros(&u);
     let tv = trailing_zeros(&v);
@@ -152,7 +162,7 @@ fn rem_word(x: &[u64], w: u64) -> u64 {
     r as u64
 }
 
-/// The 63 bits of `x` starting at bit `s` (`x >> s` must be below `2^63`).
+/// The bits of `x` from bit `s` on (`x >> s` must fit a word).
 #[inline]
 fn window(x: &[u64], s: u64) -> u64 {
     let word = (s / 64) as usize;
@@ -166,73 +176,115 @@ fn window(x: &[u64], s: u64) -> u64 {
     }
 }
 
-/// `out = a x + b y` where `a b <= 0` and the result is known to be
-/// non-negative and no longer than `x` (`x.len() >= y.len()`).
-fn lin_comb(out: &mut Vec<u64>, x: &[u64], y: &[u64], a: i64, b: i64) {
-    // Write it as p * pos - m * neg with p, m >= 0.
-    let (pos, p, neg, m) = if b <= 0 {
-        (x, a.unsigned_abs(), y, b.unsigned_abs())
-    } else {
-        (y, b.unsigned_abs(), x, a.unsigned_abs())
-    };
-    let (p, m) = (u128::from(p), u128::from(m));
-    out.clear();
-    let n = x.len();
-    let (mut c1, mut c2, mut borrow) = (0u128, 0u128, false);
-    for i in 0..n {
-        let s = p * u128::from(pos.get(i).copied().unwrap_or(0)) + c1;
-        let t = m * u128::from(neg.get(i).copied().unwrap_or(0)) + c2;
-        c1 = s >> 64;
-        c2 = t >> 64;
-        let (r, b1) = (s as u64).overflowing_sub(t as u64);
-        let (r, b2) = r.overflowing_sub(u64::from(borrow));
-        borrow = b1 || b2;
-        out.push(r);
-    }
-    debug_assert_eq!(c1, c2 + u128::from(borrow), "linear combination overflowed");
-    normalize(out);
+/// One row `a x + b y` (`a b <= 0`) of a cosequence applied limb by limb:
+/// written as `p pos - m neg` with `p, m >= 0`, with its two carries and
+/// its borrow.
+struct Row {
+    x_pos: bool,
+    p: u128,
+    m: u128,
+    c1: u128,
+    c2: u128,
+    borrow: bool,
 }
 
-/// One Lehmer simulation on the leading bits `xh >= yh` (below `2^63`):
+impl Row {
+    fn new(a: i64, b: i64) -> Self {
+        let x_pos = b <= 0;
+        let (p, m) = if x_pos { (a, b) } else { (b, a) };
+        Row {
+            x_pos,
+            p: u128::from(p.unsigned_abs()),
+            m: u128::from(m.unsigned_abs()),
+            c1: 0,
+            c2: 0,
+            borrow: false,
+        }
+    }
+
+    #[inline(always)]
+    fn step(&mut self, xi: u64, yi: u64) -> u64 {
+        let (pi, ni) = if self.x_pos { (xi, yi) } else { (yi, xi) };
+        let s = self.p * u128::from(pi) + self.c1;
+        let t = self.m * u128::from(ni) + self.c2;
+        self.c1 = s >> 64;
+        self.c2 = t >> 64;
+        let (r, b1) = (s as u64).overflowing_sub(t as u64);
+        let (r, b2) = r.overflowing_sub(u64::from(self.borrow));
+        self.borrow = b1 || b2;
+        r
+    }
+
+    /// Whether the result had no carry out (it is non-negative and fits).
+    fn done(&self) -> bool {
+        self.c1 == self.c2 + u128::from(self.borrow)
+    }
+}
+
+/// `(u, v) <- (a u + b v, c u + d v)` in one pass, where `u >= v`, `a b <=
+/// 0`, `c d <= 0` and both results are known to be non-negative and no
+/// larger than `u` (they are remainders of Euclid's sequence).
+fn apply_cosequence(u: &mut Vec<u64>, v: &mut Vec<u64>, (a, b, c, d): (i64, i64, i64, i64)) {
+    let (mut r1, mut r2) = (Row::new(a, b), Row::new(c, d));
+    v.resize(u.len(), 0);
+    for (ui, vi) in u.iter_mut().zip(v.iter_mut()) {
+        let (x, y) = (*ui, *vi);
+        *ui = r1.step(x, y);
+        *vi = r2.step(x, y);
+    }
+    debug_assert!(r1.done() && r2.done(), "linear combination overflowed");
+    normalize(u);
+    normalize(v);
+}
+
+/// One Lehmer simulation on the leading bits `xh >= yh` (below `2^62`):
 /// the cosequence `(A, B, C, D)` of the quotients that are certain, or
 /// `None` when not even the first one is.
 #[inline]
 fn lehmer_cosequence(xh: u64, yh: u64) -> Option<(i64, i64, i64, i64)> {
     // Knuth's Algorithm L: the true ratio of the current pair lies between
-    // (xh + A) / (yh + C) and (xh + B) / (yh + D); a quotient is accepted
-    // when both ends give it. All of these sums stay in 0..=2^63.
-    let (mut x, mut y) = (i128::from(xh), i128::from(yh));
-    let (mut a, mut b, mut c, mut d) = (1i128, 0i128, 0i128, 1i128);
+    // (x + A) / (y + C) and (x + B) / (y + D); a quotient is accepted when
+    // both ends give it. (x, y) run through Euclid's remainders of
+    // (xh, yh), so every cofactor is at most xh < 2^62 in magnitude
+    // (continuant bound) and none of the sums below overflows; the one
+    // product that could, q (y + D), is checked.
+    debug_assert!(xh < 1 << 62 && yh <= xh);
+    let (mut x, mut y) = (xh as i64, yh as i64);
+    let (mut a, mut b, mut c, mut d) = (1i64, 0i64, 0i64, 1i64);
     loop {
         let (d1, d2) = (y + c, y + d);
-        let (n1, n2) = (x + a, x + b);
-        if d1 <= 0 || d2 <= 0 || n1 < 0 || n2 < 0 {
+        if d1 <= 0 || d2 <= 0 {
             break;
         }
-        let q = (n1 as u64) / (d1 as u64);
-        if q != (n2 as u64) / (d2 as u64) {
+        let n1 = x + a;
+        // q = n1 / d1, by subtraction for the common small quotients.
+        let mut r = n1 - d1;
+        if r < 0 {
             break;
         }
-        let q = i128::from(q);
+        let q = if r < d1 {
+            1
+        } else {
+            r -= d1;
+            if r < d1 { 2 } else { n1 / d1 }
+        };
+        // The other end must give the same quotient.
+        let Some(qd2) = q.checked_mul(d2) else {
+            break;
+        };
+        let r2 = x + b - qd2;
+        if r2 < 0 || r2 >= d2 {
+            break;
+        }
         (a, c) = (c, a - q * c);
         (b, d) = (d, b - q * d);
         (x, y) = (y, x - q * y);
     }
-    if b == 0 {
-        return None;
-    }
-    Some((
-        i64::try_from(a).ok()?,
-        i64::try_from(b).ok()?,
-        i64::try_from(c).ok()?,
-        i64::try_from(d).ok()?,
-    ))
+    if b == 0 { None } else { Some((a, b, c, d)) }
 }
 
 /// Lehmer's gcd on normalized non-zero limbs.
 fn gcd_odd_limbs(mut u: Vec<u64>, mut v: Vec<u64>) -> Vec<u64> {
-    let mut s1 = Vec::with_capacity(u.len().max(v.len()));
-    let mut s2 = Vec::with_capacity(u.len().max(v.len()));
     loop {
         if cmp_limbs(&u, &v) == Ordering::Less {
             std::mem::swap(&mut u, &mut v);
@@ -250,18 +302,13 @@ fn gcd_odd_limbs(mut u: Vec<u64>, mut v: Vec<u64>) -> Vec<u64> {
             };
             return vec![gcd_u64(r, w)];
         }
-        // Both have at least two limbs: the top 63 bits of u and the same
+        // Both have at least two limbs: the top 62 bits of u and the same
         // bits of v.
         let bits = 64 * u.len() as u64 - u64::from(u[u.len() - 1].leading_zeros());
-        let s = bits - 63;
+        let s = bits - 62;
         let (xh, yh) = (window(&u, s), window(&v, s));
         match lehmer_cosequence(xh, yh) {
-            Some((a, b, c, d)) => {
-                lin_comb(&mut s1, &u, &v, a, b);
-                lin_comb(&mut s2, &u, &v, c, d);
-                std::mem::swap(&mut u, &mut s1);
-                std::mem::swap(&mut v, &mut s2);
-            }
+            Some(cosequence) => apply_cosequence(&mut u, &mut v, cosequence),
             None => {
                 // One full division step: (u, v) <- (v, u mod v).
                 let r = from_limbs(&u) % from_limbs(&v);
@@ -391,7 +438,7 @@ fn gcd_euclid(a: &BigUint, b: &BigUint) -> BigUint {
             let r = (&u % w).iter_u64_digits().next().unwrap_or(0);
             return BigUint::from(gcd_u64(r, w));
         }
-        let r = u.mod_floor(&v);
+        let r = &u % &v;
         u = v;
         v = r;
     }
@@ -401,6 +448,7 @@ fn gcd_euclid(a: &BigUint, b: &BigUint) -> BigUint {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use num_integer::Integer;
     use proptest::prelude::*;
 
     fn reference(a: &BigUint, b: &BigUint) -> BigUint {

@@ -471,7 +471,42 @@ mod tests {
             (0..edges.len()).prop_map(move |i| edges[i].clone()),
             (-1000i64..1000, 1i64..1000).prop_map(|(n, d)| BigRational::new(n.into(), d.into())),
             (any::<i64>(), 1i64..=i64::MAX).prop_map(|(n, d)| BigRational::new(n.into(), d.into())),
+            big_value_strategy(),
         ]
+    }
+
+    /// An integer of up to `limbs` random 64-bit limbs, of either sign.
+    fn big_int(limbs: usize) -> impl Strategy<Value = BigInt> {
+        (
+            proptest::collection::vec(any::<u32>(), 0..2 * limbs),
+            any::<bool>(),
+        )
+            .prop_map(|(digits, negative)| {
+                let m = BigInt::from(num_bigint::BigUint::new(digits));
+                if negative { -m } else { m }
+            })
+    }
+
+    /// Big values of up to ~700 bits whose numerators and denominators
+    /// share large factors with each other's and with other values' (a
+    /// common base to powers of small primes, as the scenes' denominators
+    /// do), so that every gcd path of the big tier is exercised.
+    fn big_value_strategy() -> impl Strategy<Value = BigRational> {
+        let primes = [2u32, 3, 5, 7, 11, 13, 97, 65_537];
+        let smooth =
+            proptest::collection::vec((0..primes.len(), 0u32..60), 0..6).prop_map(move |factors| {
+                factors.iter().fold(BigInt::from(1), |acc, &(i, e)| {
+                    acc * BigInt::from(primes[i]).pow(e)
+                })
+            });
+        (big_int(6), big_int(6), smooth.clone(), smooth).prop_filter_map(
+            "zero denominator",
+            |(n, d, f, g)| {
+                let d = d.abs() * &g + 1u32;
+                let n = n * f * &g;
+                Some(BigRational::new(n, d * g))
+            },
+        )
     }
 
     proptest! {
@@ -528,6 +563,40 @@ mod tests {
             }
             prop_assert!(canonical(&fx.plus(&fy)) && canonical(&fx.minus(&fy)) && canonical(&fx.times(&fy)));
             prop_assert_eq!(fx.total_cmp(&fy), x.cmp(&y));
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        /// Single operations on big operands (hundreds of bits), and on
+        /// big and small ones mixed, against `Ratio`'s own operators.
+        #[test]
+        fn big_operations_agree(x in big_value_strategy(), y in big_value_strategy(), k in value_strategy()) {
+            for (x, y) in [(&x, &y), (&x, &k), (&k, &y), (&x, &x), (&x, &-&x)] {
+                let (fx, fy) = (SmallRational::from_rational(x), SmallRational::from_rational(y));
+                for (f, r) in [
+                    (fx.plus(&fy), x + y),
+                    (fx.minus(&fy), x - y),
+                    (fx.times(&fy), x * y),
+                ] {
+                    prop_assert_eq!(f.to_rational(), r.clone());
+                    prop_assert!(canonical(&f), "not canonical: {:?}", f);
+                }
+                // The reference backend's own (fast-gcd) operators, too.
+                prop_assert_eq!(x.plus(y), x + y);
+                prop_assert_eq!(x.minus(y), x - y);
+                prop_assert_eq!(x.times(y), x * y);
+                if !Zero::is_zero(y) {
+                    let f = fx.divided_by(&fy);
+                    prop_assert_eq!(f.to_rational(), x / y);
+                    prop_assert!(canonical(&f));
+                    prop_assert_eq!(x.divided_by(y), x / y);
+                }
+                prop_assert_eq!(fx.total_cmp(&fy), x.cmp(y));
+                prop_assert_eq!(Number::total_cmp(x, y), x.cmp(y));
+                prop_assert_eq!(fx.to_f64().to_bits(), Number::to_f64(x).to_bits());
+            }
         }
     }
 }
