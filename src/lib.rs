@@ -25,8 +25,13 @@
 //! # Code map
 //!
 //! - [`number`]: the [`number::Number`] trait the engine is generic over
-//!   (field operations, a total order, a sign), its exact reference
-//!   instance `BigRational`, exact parsing of `"37/20"` / `"0.2"` and exact
+//!   (field operations, a total order, a sign, and `coincides` for
+//!   inexact backends), with three instances: `BigRational` (the
+//!   reference), [`number::SmallRational`] (exact in machine words,
+//!   promoted to big integers only when a result does not fit; the CLI's
+//!   default) and `f64` (with a documented tolerance). `gcd.rs` holds the
+//!   Lehmer gcd and reduced rational operations both exact backends use on
+//!   big numbers. Also exact parsing of `"37/20"` / `"0.2"` and exact
 //!   decimal rendering.
 //! - [`network`]: the rod network. Segments are the edges and nodes
 //!   (junctions and constraints) the vertices of a petgraph graph, behind
@@ -48,6 +53,9 @@
 //!   per-segment extremes, energy, momentum, impulses and gaps.
 //! - [`render`]: a [`render::Report`] read off a solution, printed as text
 //!   tables or as JSON (the stable machine interface).
+//! - [`baseline`]: what exactwave is measured against — a finite-difference
+//!   grid method (lumped-mass leapfrog) and the fixed benchmark scenes. No
+//!   other module uses it.
 //! - `main.rs`: the `exactwave` command line (clap), the only place with I/O
 //!   and with `anyhow`.
 //!
@@ -68,6 +76,9 @@
 //!   momentum accounts recompute from those histories rather than trusting
 //!   the engine's bookkeeping (P-002, P-006).
 //! - Rendering reads only results.
+//! - Exact backends agree bit for bit: `SmallRational` and `BigRational`
+//!   give identical histories (checked by proptests on the arithmetic and
+//!   by the speed report on every benchmark scene).
 //!
 //! # Example
 //!

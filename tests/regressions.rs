@@ -44,3 +44,29 @@ fn a_voided_gap_closure_never_fires() {
     assert_eq!(sol.gap_at(wall, &q("2")), Some(q("1/5")));
     assert_eq!(sol.stats.gap_closures, 0);
 }
+
+/// In floating point, a front of one line and a front of the other that
+/// meet exactly in the model can miss each other by a rounding error; the
+/// domain enumeration must not turn that into a sliver domain pairing
+/// waves that never coexist (it did: the f64 maxima of a stepped horn were
+/// off by 1e-2 through such slivers). Every segment has as many domains in
+/// f64 as in exact arithmetic, and the same extremes up to rounding.
+#[test]
+fn f64_rounding_opens_no_sliver_domains() {
+    use exactwave::number::Number;
+    let horn = exactwave::baseline::scenes::stepped_horn(30, q("2"));
+    let options = SolveOptions::until(horn.until.clone());
+    let exact = solve::<BigRational>(&horn.network, "horn", &options).unwrap();
+    let float = solve::<f64>(&horn.network, "horn", &options).unwrap();
+    for s in horn.network.segment_ids() {
+        assert_eq!(
+            exact.domain_count(s),
+            float.domain_count(s),
+            "segment {}",
+            s.index()
+        );
+        let e = exact.extremes(s).max_abs_strain.unwrap().value.to_f64();
+        let f = float.extremes(s).max_abs_strain.unwrap().value;
+        assert!((e - f).abs() < 1e-12, "segment {}: {e} vs {f}", s.index());
+    }
+}

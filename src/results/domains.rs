@@ -139,6 +139,13 @@ fn twice_area<T: Number>(poly: &[(T, T)]) -> T {
     })
 }
 
+/// `a < b`, and not merely by rounding: for exact numbers plain `<`; an
+/// inexact backend's [`Number::coincides`] keeps slivers that rounding
+/// opens between pieces that meet exactly from passing for domains.
+fn before<T: Number>(a: &T, b: &T) -> bool {
+    a.total_cmp(b) == Ordering::Less && !a.coincides(b)
+}
+
 /// A domain before its polygon is built: the indices of its two pieces and
 /// their intervals of emission time.
 struct Cell<'a, T> {
@@ -172,22 +179,22 @@ impl<T: Number> Solution<T> {
         let top = T::from_integer(2).times(&self.until).minus(tau);
         let mut first = 0;
         for (i, (a1, a2, f)) in f_pieces.iter().enumerate() {
-            if a1.total_cmp(a2).is_ge() {
+            if !before(a1, a2) {
                 continue;
             }
             let low = a1.minus(tau);
-            while first < phi_pieces.len() && phi_pieces[first].1.total_cmp(&low).is_le() {
+            while first < phi_pieces.len() && !before(&low, &phi_pieces[first].1) {
                 first += 1;
             }
             let high = a2.plus(tau);
             for (j, (b1, b2, phi)) in phi_pieces.iter().enumerate().skip(first) {
-                if b1.total_cmp(&high).is_ge() {
+                if !before(b1, &high) {
                     break;
                 }
-                if b1.total_cmp(b2).is_ge()
-                    || b2.total_cmp(&low).is_le()
-                    || a1.plus(b1).total_cmp(&top).is_ge()
-                    || a2.plus(b2).total_cmp(&lo).is_le()
+                if !before(b1, b2)
+                    || !before(&low, b2)
+                    || !before(&a1.plus(b1), &top)
+                    || !before(&lo, &a2.plus(b2))
                 {
                     continue;
                 }
