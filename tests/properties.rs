@@ -119,6 +119,14 @@ proptest! {
         on_scene(&spec, amplitude_scaling_case(&spec, &k))?;
     }
 
+    /// The fast exact backend (`SmallRational`, machine words promoted to
+    /// big integers when needed) gives bit-identical results to
+    /// `BigRational`: every transition and every emission of every line.
+    #[test]
+    fn fast_backend_is_bit_identical_to_bigrational(spec in any_scene(&WILD)) {
+        on_scene(&spec, fast_identity_case(&spec))?;
+    }
+
     /// The independent naive fixed-step method agrees exactly with the
     /// engine: transitions, every line value on the grid, maxima.
     #[test]
@@ -134,6 +142,54 @@ proptest! {
         let compared = on_scene(&spec, spec.solve().and_then(|sol| check_against_naive(&spec, &sol, NAIVE_BUDGET)))?;
         prop_assume!(compared, "naive grid too fine for this scene");
     }
+}
+
+fn fast_identity_case(spec: &Spec) -> Result<(), TestCaseError> {
+    use exactwave::engine::{SolveOptions, solve};
+    use exactwave::number::{Number, SmallRational};
+    let exact = spec.solve()?;
+    let scene = spec.scene();
+    let options = SolveOptions {
+        until: spec.until.clone(),
+        max_events: 200_000,
+    };
+    let fast = solve::<SmallRational>(&scene.network, &scene.name, &options)
+        .map_err(|e| TestCaseError::fail(format!("fast backend stopped: {e}")))?;
+    let times = |v: &[exactwave::results::Transition<BigRational>]| -> Vec<(String, usize, bool)> {
+        v.iter()
+            .map(|t| {
+                (
+                    t.time.exact_text(),
+                    t.node.index(),
+                    t.kind == exactwave::results::TransitionKind::Collision,
+                )
+            })
+            .collect()
+    };
+    let fast_times: Vec<(String, usize, bool)> = fast
+        .transitions
+        .iter()
+        .map(|t| {
+            (
+                t.time.exact_text(),
+                t.node.index(),
+                t.kind == exactwave::results::TransitionKind::Collision,
+            )
+        })
+        .collect();
+    prop_assert_eq!(times(&exact.transitions), fast_times);
+    prop_assert_eq!(exact.lines.len(), fast.lines.len());
+    for (a, b) in exact.lines.iter().zip(&fast.lines) {
+        prop_assert_eq!(&a.initial, &b.initial.to_rational());
+        let a: Vec<(BigRational, BigRational)> = a.emissions.clone();
+        let b: Vec<(BigRational, BigRational)> = b
+            .emissions
+            .iter()
+            .map(|(t, v)| (t.to_rational(), v.to_rational()))
+            .collect();
+        prop_assert_eq!(a, b);
+    }
+    Ok(())
 }
 
 fn refinement_case(spec: &Spec, index: usize, fraction: &BigRational) -> Result<(), TestCaseError> {

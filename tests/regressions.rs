@@ -70,3 +70,34 @@ fn f64_rounding_opens_no_sliver_domains() {
         assert!((e - f).abs() < 1e-12, "segment {}: {e} vs {f}", s.index());
     }
 }
+
+/// The fast backend promotes to big integers when a result outgrows
+/// machine words and demotes when it fits again; through a stepped horn
+/// whose numbers reach hundreds of bits it must still agree with
+/// `BigRational` bit for bit, emission by emission.
+#[test]
+fn fast_backend_is_bit_identical_where_numbers_outgrow_machine_words() {
+    use exactwave::number::{Number, SmallRational};
+    let horn = exactwave::baseline::scenes::stepped_horn(20, q("2"));
+    let options = SolveOptions::until(horn.until.clone());
+    let exact = solve::<BigRational>(&horn.network, "horn", &options).unwrap();
+    let fast = solve::<SmallRational>(&horn.network, "horn", &options).unwrap();
+    let widest = exact
+        .lines
+        .iter()
+        .flat_map(|l| l.emissions.iter())
+        .map(|(_, v)| v.denom().bits())
+        .max()
+        .unwrap();
+    assert!(
+        widest > 128,
+        "the scene must leave the small tier (widest {widest} bits)"
+    );
+    assert_eq!(exact.transitions.len(), fast.transitions.len());
+    for (a, b) in exact.lines.iter().zip(&fast.lines) {
+        assert_eq!(a.emissions.len(), b.emissions.len());
+        for (x, y) in a.emissions.iter().zip(&b.emissions) {
+            assert_eq!((&x.0, &x.1), (&y.0.to_rational(), &y.1.to_rational()));
+        }
+    }
+}
