@@ -309,23 +309,7 @@ fn naive_method_agrees_on_the_seed_example() {
         "seed",
     )
     .unwrap();
-    let until = scene.until.clone().unwrap();
-    let mut spec = Spec::new(&scene.name, until);
-    for (_, s) in scene.network.segments() {
-        spec.segments.push(s.clone());
-    }
-    for (_, n) in scene.network.nodes() {
-        let ends = n
-            .ends
-            .iter()
-            .map(|e| (scene.network.segment(e.segment).name.clone(), e.side))
-            .collect();
-        spec.nodes.push(NodeSpec {
-            name: n.name.clone(),
-            kind: n.kind.clone(),
-            ends,
-        });
-    }
+    let spec = spec_of_scene(&scene);
     let sol = spec.solve().unwrap();
     assert!(
         check_against_naive(&spec, &sol, 1_000_000).unwrap(),

@@ -37,51 +37,35 @@ fn scene(name: &str, b: NetworkBuilder, until: BigRational, hard: bool) -> Bench
     }
 }
 
-/// The seed's Example 1 (as `examples/scenes/seed-example-1.toml`): a rod
-/// of length 1/5 and area 9 at `V0 = 1` strikes a stepped rod (areas 3, 1,
-/// lengths 2/5) resting on a barrier.
-pub fn seed_example_1(until: BigRational) -> BenchScene {
-    let mut b = NetworkBuilder::new();
-    b.segment(Segment::new("rod1", q(1, 5), q(9, 1)).with_velocity(q(1, 1)));
-    b.segment(Segment::new("rod2", q(2, 5), q(3, 1)));
-    b.segment(Segment::new("rod3", q(2, 5), q(1, 1)));
-    b.node("striker_tail", NodeKind::Free, &[("rod1", Side::Left)]);
-    b.node(
-        "contact",
-        contact(q(0, 1)),
-        &[("rod1", Side::Right), ("rod2", Side::Left)],
-    );
-    b.node(
-        "step",
-        NodeKind::Weld,
-        &[("rod2", Side::Right), ("rod3", Side::Left)],
-    );
-    b.node("barrier", barrier(q(0, 1)), &[("rod3", Side::Right)]);
-    scene(&format!("seed-example-1 (until {until})"), b, until, false)
+/// A scene file of the seed (embedded, so that the benchmark scenes are
+/// exactly the published ones), with its horizon replaced.
+fn seed_file(text: &str, label: &str, until: BigRational) -> BenchScene {
+    let scene = crate::scene::Scene::from_toml_str(text, label).expect("the seed scenes are valid");
+    BenchScene {
+        name: format!("{label} (until {until})"),
+        network: scene.network,
+        until,
+        hard: false,
+    }
 }
 
-/// The seed's Example 2 (as `examples/scenes/seed-example-2.toml`): the
+/// The seed's Example 1 (`examples/scenes/seed-example-1.toml`): a rod of
+/// length 1/5 and area 9 at `V0 = 1` strikes a stepped rod (areas 3, 1,
+/// lengths 2/5) resting on a barrier.
+pub fn seed_example_1(until: BigRational) -> BenchScene {
+    seed_file(crate::scene::SEED_EXAMPLE_1, "seed-example-1", until)
+}
+
+/// The seed's Example 2 (`examples/scenes/seed-example-2.toml`): the
 /// striker of Example 1 on a stepped rod of lengths 3/5 and 1/5 (areas 3
 /// and 1) resting on a barrier. Its event times have denominators 35, 65,
 /// 2065 and more (off every grid), and its last contact lasts 92/90545.
 pub fn seed_example_2(until: BigRational) -> BenchScene {
-    let mut b = NetworkBuilder::new();
-    b.segment(Segment::new("rod1", q(1, 5), q(9, 1)).with_velocity(q(1, 1)));
-    b.segment(Segment::new("rod2", q(3, 5), q(3, 1)));
-    b.segment(Segment::new("rod3", q(1, 5), q(1, 1)));
-    b.node("striker_tail", NodeKind::Free, &[("rod1", Side::Left)]);
-    b.node(
-        "contact",
-        contact(q(0, 1)),
-        &[("rod1", Side::Right), ("rod2", Side::Left)],
-    );
-    b.node(
-        "step",
-        NodeKind::Weld,
-        &[("rod2", Side::Right), ("rod3", Side::Left)],
-    );
-    b.node("barrier", barrier(q(0, 1)), &[("rod3", Side::Right)]);
-    scene(&format!("seed-example-2 (until {until})"), b, until, false)
+    seed_file(
+        include_str!("../../examples/scenes/seed-example-2.toml"),
+        "seed-example-2",
+        until,
+    )
 }
 
 /// Growing denominators: a striker of length 1/3 (area 2, `V0 = 1`)

@@ -148,9 +148,7 @@ mod tests {
     use super::*;
     use num_rational::BigRational;
 
-    fn q(s: &str) -> BigRational {
-        crate::number::parse_exact(s).unwrap()
-    }
+    use crate::number::q;
 
     fn weld(z: &[&str], w: &[&str]) -> Vec<BigRational> {
         let z: Vec<BigRational> = z.iter().map(|s| q(s)).collect();

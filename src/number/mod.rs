@@ -103,3 +103,9 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
         }
     }
 }
+
+/// Test shorthand: an exact number from its text.
+#[cfg(test)]
+pub(crate) fn q(text: &str) -> BigRational {
+    parse_exact(text).expect("a valid number in a test")
+}

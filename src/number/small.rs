@@ -316,12 +316,9 @@ impl Number for SmallRational {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::number::parse_exact;
     use proptest::prelude::*;
 
-    fn q(s: &str) -> BigRational {
-        parse_exact(s).unwrap()
-    }
+    use crate::number::q;
     fn s(x: &str) -> SmallRational {
         SmallRational::from_rational(&q(x))
     }

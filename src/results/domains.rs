@@ -310,9 +310,7 @@ mod tests {
     use super::*;
     use num_rational::BigRational;
 
-    fn q(s: &str) -> BigRational {
-        crate::number::parse_exact(s).unwrap()
-    }
+    use crate::number::q;
 
     /// The domains of a segment tile its strip `[0, L] x [0, until]`: their
     /// areas add up to `L * until` exactly, so none is missed or counted

@@ -49,11 +49,8 @@ impl<T: Number> History<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use num_rational::BigRational;
 
-    fn q(s: &str) -> BigRational {
-        crate::number::parse_exact(s).unwrap()
-    }
+    use crate::number::q;
 
     #[test]
     fn history_is_right_continuous_and_integrates_pieces() {
