@@ -287,3 +287,53 @@ fn a_run_over_its_event_budget_stops_with_a_clear_error() {
         "{err}"
     );
 }
+
+mod never_panics {
+    //! Whatever the text, loading a scene returns a result: no panic.
+    use super::GOOD;
+    use exactwave::scene::Scene;
+    use proptest::prelude::*;
+
+    /// Values of every TOML type and of every shape the fields expect.
+    fn value() -> impl Strategy<Value = String> {
+        prop_oneof![
+            Just("\"0\"".to_string()),
+            Just("\"-1/0\"".to_string()),
+            Just("\"1e999999\"".to_string()),
+            Just("\"rod1.left\"".to_string()),
+            Just("[\"rod1.right\", \"rod1.right\"]".to_string()),
+            Just("[]".to_string()),
+            Just("[1, 2]".to_string()),
+            Just("{ a = 1 }".to_string()),
+            Just("0.5".to_string()),
+            Just("-7".to_string()),
+            Just("true".to_string()),
+            "\"[a-z0-9./ -]{0,8}\"",
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+
+        /// Every `key = value` line of a valid scene replaced by another
+        /// value: still no panic.
+        #[test]
+        fn any_field_value_is_handled(line in 0usize..60, replacement in value()) {
+            let lines: Vec<&str> = GOOD.lines().collect();
+            let mut text = String::new();
+            for (i, l) in lines.iter().enumerate() {
+                match l.split_once(" = ") {
+                    Some((key, _)) if i == line % lines.len() => text.push_str(&format!("{key} = {replacement}\n")),
+                    _ => text.push_str(&format!("{l}\n")),
+                }
+            }
+            let _ = Scene::from_toml_str(&text, "fuzz");
+        }
+
+        /// Arbitrary text: no panic.
+        #[test]
+        fn arbitrary_text_is_handled(text in "[\\[\\]a-z0-9=\".,/ \n-]{0,200}") {
+            let _ = Scene::from_toml_str(&text, "fuzz");
+        }
+    }
+}

@@ -101,7 +101,9 @@ pub fn solve<T: Number>(
     let mut marked: Vec<bool> = vec![false; network.node_count()];
     let mut events: u64 = 0;
     while let Some(t) = run.queue.next_time().cloned() {
-        if t.total_cmp(&until) == Ordering::Greater {
+        // Events at exactly `until` are included (an inexact backend's
+        // rounding must not push them out).
+        if t.total_cmp(&until) == Ordering::Greater && !t.coincides(&until) {
             break;
         }
         // Every event of the instant first, then the decisions (MODEL.md).

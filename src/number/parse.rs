@@ -15,6 +15,8 @@ pub enum ParseNumberError {
     ZeroDenominator(String),
     #[error("{0:?} is not an exact number (write \"3\", \"37/20\", \"0.2\" or \"1.5e-3\")")]
     Malformed(String),
+    #[error("{0:?} has an exponent beyond ±{MAX_EXPONENT}")]
+    ExponentOutOfRange(String),
 }
 
 /// Parses an exact number.
@@ -41,7 +43,22 @@ pub fn parse_exact(text: &str) -> Result<BigRational, ParseNumberError> {
         }
         return Ok(BigRational::new(n, d));
     }
-    parse_decimal(s).ok_or_else(malformed)
+    match parse_decimal(s) {
+        Some(Decimal::Value(q)) => Ok(q),
+        Some(Decimal::ExponentOutOfRange) => {
+            Err(ParseNumberError::ExponentOutOfRange(text.to_string()))
+        }
+        None => Err(malformed()),
+    }
+}
+
+/// The largest decimal exponent accepted: `1e1000` has 3,322 bits, already
+/// far beyond any physical scene; `1e999999` would take megabytes.
+pub const MAX_EXPONENT: i64 = 1000;
+
+enum Decimal {
+    Value(BigRational),
+    ExponentOutOfRange,
 }
 
 fn parse_unsigned(s: &str) -> Option<BigInt> {
@@ -65,7 +82,7 @@ fn parse_integer(s: &str) -> Option<BigInt> {
     Some(if neg { -n } else { n })
 }
 
-fn parse_decimal(s: &str) -> Option<BigRational> {
+fn parse_decimal(s: &str) -> Option<Decimal> {
     let (neg, rest) = split_sign(s);
     let (mantissa, exponent) = match rest.find(['e', 'E']) {
         Some(i) => (&rest[..i], Some(&rest[i + 1..])),
@@ -86,11 +103,17 @@ fn parse_decimal(s: &str) -> Option<BigRational> {
     let mut exp: i64 = -(frac_part.len() as i64);
     if let Some(e) = exponent {
         let (eneg, edigits) = split_sign(e);
-        if edigits.is_empty() || !all_digits(edigits) || edigits.len() > 6 {
+        if edigits.is_empty() || !all_digits(edigits) {
             return None;
         }
-        let e: i64 = edigits.parse().ok()?;
+        let e: i64 = match edigits.parse() {
+            Ok(e) if e <= MAX_EXPONENT => e,
+            _ => return Some(Decimal::ExponentOutOfRange),
+        };
         exp += if eneg { -e } else { e };
+    }
+    if exp.abs() > MAX_EXPONENT + 100_000 {
+        return Some(Decimal::ExponentOutOfRange);
     }
     let ten = BigInt::from(10);
     let value = if exp >= 0 {
@@ -98,7 +121,7 @@ fn parse_decimal(s: &str) -> Option<BigRational> {
     } else {
         BigRational::new(digits, ten.pow((-exp) as u32))
     };
-    Some(if neg { -value } else { value })
+    Some(Decimal::Value(if neg { -value } else { value }))
 }
 
 #[cfg(test)]
@@ -133,6 +156,23 @@ mod tests {
         assert_eq!(
             parse_exact("1/0"),
             Err(ParseNumberError::ZeroDenominator("1/0".into()))
+        );
+    }
+
+    /// Exponents are bounded so that a typo cannot ask for a megabyte number.
+    #[test]
+    fn exponents_are_bounded() {
+        assert_eq!(
+            parse_exact("1e999999"),
+            Err(ParseNumberError::ExponentOutOfRange("1e999999".into()))
+        );
+        assert_eq!(
+            parse_exact("1e1000").unwrap(),
+            BigRational::from_integer(BigInt::from(10).pow(1000))
+        );
+        assert_eq!(
+            parse_exact("-2.5e-1000").unwrap(),
+            BigRational::new((-25).into(), BigInt::from(10).pow(1001))
         );
     }
 }
