@@ -16,7 +16,7 @@
 //! PROPTEST_CASES=2000 cargo test --release --test properties
 //! ```
 //!
-//! (about 4 minutes on two cores). Generated horizons are a few shortest
+//! (about 2 minutes of test time on two cores, after the build). Generated horizons are a few shortest
 //! travel times; `EXACTWAVE_DEPTH=2` (or 3) multiplies them, at a cost that
 //! grows exponentially. A failing scene saved to a file is replayed through
 //! every single-scene check with
