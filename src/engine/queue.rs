@@ -25,7 +25,9 @@ const SURE: f64 = 1e-12;
 /// it is a consistent total order for the heap.
 fn time_order<T: Number>(a: &T, a_approx: f64, b: &T, b_approx: f64) -> Ordering {
     let scale = a_approx.abs().max(b_approx.abs());
-    if (a_approx - b_approx).abs() > SURE * scale && scale.is_finite() {
+    // Normal and finite: subnormal conversions lose their relative precision.
+    let trusted = scale.is_finite() && scale >= f64::MIN_POSITIVE;
+    if trusted && (a_approx - b_approx).abs() > SURE * scale {
         a_approx.total_cmp(&b_approx)
     } else {
         a.total_cmp(b)
@@ -108,14 +110,17 @@ mod tests {
     use super::*;
     use crate::engine::line::LineId;
     use crate::network::NodeId;
+    use crate::number::q;
     use num_rational::BigRational;
 
     /// The approximate shortcut never changes the exact order: times closer
     /// than the shortcut's threshold are compared exactly.
     #[test]
     fn approximate_shortcut_keeps_the_exact_order() {
-        let q = |s: &str| crate::number::parse_exact(s).unwrap();
         let times = [
+            "1e-320",
+            "1.1e-320",
+            "1e-400",
             "1/3",
             "333333333333333333/1000000000000000000",
             "1/3",
@@ -137,7 +142,6 @@ mod tests {
 
     #[test]
     fn pops_by_time_then_tie_order() {
-        let q = |s: &str| crate::number::parse_exact(s).unwrap();
         let mut queue: EventQueue<BigRational> = EventQueue::new();
         queue.push(
             q("1/3"),

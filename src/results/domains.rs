@@ -12,7 +12,7 @@ use std::cmp::Ordering;
 use crate::network::SegmentId;
 use crate::number::Number;
 
-use super::{History, Solution};
+use super::{History, Solution, strain_of, velocity_of};
 
 /// One state domain: constant `f` and `phi` over a convex polygon of the
 /// x–t plane (x from the segment's left end), of positive area.
@@ -31,13 +31,14 @@ pub struct Domain<T> {
 }
 
 impl<T: Number> Domain<T> {
+    /// `f + phi`.
     pub fn velocity(&self) -> T {
-        self.f.plus(&self.phi)
+        velocity_of(&self.f, &self.phi)
     }
 
     /// `(phi - f) / c`.
     pub fn strain(&self, wave_speed: &T) -> T {
-        self.phi.minus(&self.f).divided_by(wave_speed)
+        strain_of(&self.f, &self.phi, wave_speed)
     }
 
     /// A point strictly inside the domain: the mean of its vertices.
@@ -89,16 +90,13 @@ pub struct SegmentExtremes<T> {
 }
 
 /// The constant pieces of a history over `[lo, hi]`: `(start, end, value)`.
+/// With `lo = -tau` (before every emission) piece `i` follows the `i`-th
+/// emission, as [`Domain::f_piece`] counts them.
 fn pieces<'a, T: Number>(h: &'a History<T>, lo: &T, hi: &T) -> Vec<(T, T, &'a T)> {
     let mut out = Vec::with_capacity(h.emissions.len() + 1);
-    let mut start = lo.clone();
-    let mut value = &h.initial;
-    for (t, v) in &h.emissions {
-        out.push((start, t.clone(), value));
-        start = t.clone();
-        value = v;
-    }
-    out.push((start, hi.clone(), value));
+    h.for_each_piece(lo, hi, |a, b, value| {
+        out.push((a.clone(), b.clone(), value))
+    });
     out
 }
 
@@ -276,8 +274,8 @@ impl<T: Number> Solution<T> {
         let mut strain: Option<Extreme<T>> = None;
         let mut velocity: Option<Extreme<T>> = None;
         self.for_each_cell(s, |cell| {
-            let e = cell.phi.minus(cell.f).divided_by(c).abs();
-            let v = cell.f.plus(cell.phi).abs();
+            let e = strain_of(cell.f, cell.phi, c).abs();
+            let v = velocity_of(cell.f, cell.phi).abs();
             if strain
                 .as_ref()
                 .is_none_or(|m| e.total_cmp(&m.value) == Ordering::Greater)

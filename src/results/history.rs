@@ -26,9 +26,10 @@ impl<T: Number> History<T> {
         }
     }
 
-    /// `∫_a^b g(value(s)) ds` for `a <= b`, summing over the constant pieces.
-    pub fn integrate(&self, a: &T, b: &T, g: impl Fn(&T) -> T) -> T {
-        let mut total = T::zero();
+    /// Calls `visit(start, end, value)` for each constant piece of the
+    /// history over `[a, b]` (`a <= b`), in time order: the value at `a` up
+    /// to the first emission after `a`, and so on up to `b`.
+    pub fn for_each_piece<'a>(&'a self, a: &T, b: &T, mut visit: impl FnMut(&T, &T, &'a T)) {
         let mut from = a.clone();
         let mut value = self.at(a);
         let start = self
@@ -38,11 +39,20 @@ impl<T: Number> History<T> {
             if t.total_cmp(b).is_ge() {
                 break;
             }
-            total = total.plus(&g(value).times(&t.minus(&from)));
+            visit(&from, t, value);
             from = t.clone();
             value = v;
         }
-        total.plus(&g(value).times(&b.minus(&from)))
+        visit(&from, b, value);
+    }
+
+    /// `∫_a^b g(value(s)) ds` for `a <= b`, summing over the constant pieces.
+    pub fn integrate(&self, a: &T, b: &T, g: impl Fn(&T) -> T) -> T {
+        let mut total = T::zero();
+        self.for_each_piece(a, b, |from, to, value| {
+            total = total.plus(&g(value).times(&to.minus(from)));
+        });
+        total
     }
 }
 

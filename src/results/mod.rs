@@ -21,6 +21,16 @@ pub use summary::ConstraintSummary;
 use crate::network::{Network, NodeId, Segment, SegmentId};
 use crate::number::Number;
 
+/// Particle velocity from the two waves: `v = f + phi` (MODEL.md).
+pub fn velocity_of<T: Number>(f: &T, phi: &T) -> T {
+    f.plus(phi)
+}
+
+/// Strain from the two waves: `eps = (phi - f) / c`, compression < 0.
+pub fn strain_of<T: Number>(f: &T, phi: &T, wave_speed: &T) -> T {
+    phi.minus(f).divided_by(wave_speed)
+}
+
 /// What happened to a constraint at an instant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum TransitionKind {

@@ -3,7 +3,7 @@
 use crate::network::{End, SegmentId, Side};
 use crate::number::Number;
 
-use super::Solution;
+use super::{Solution, strain_of, velocity_of};
 
 /// The state at a section `x` (from the segment's left end) at time `t`.
 /// On a front the state just after `t` is given (histories are
@@ -47,8 +47,8 @@ impl<T: Number> Solution<T> {
             .integrate(&a0, &a, id)
             .plus(&self.phi_line(s).integrate(&b0, &b, id));
         SectionState {
-            velocity: f.plus(&phi),
-            strain: phi.minus(&f).divided_by(&k.wave_speed),
+            velocity: velocity_of(&f, &phi),
+            strain: strain_of(&f, &phi, &k.wave_speed),
             force: k.impedance.times(&phi.minus(&f)),
             f,
             phi,
