@@ -1,7 +1,7 @@
 //! Building a [`Network`] from segments and nodes named by their ends,
 //! checking everything at once.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use num_rational::BigRational;
 use petgraph::graph::{DiGraph, NodeIndex};
@@ -89,13 +89,13 @@ impl NetworkBuilder {
             problems.extend(s.problems(&seg_item(&s.name)));
         }
 
-        let mut node_names: BTreeMap<&str, usize> = BTreeMap::new();
+        let mut node_names: BTreeSet<&str> = BTreeSet::new();
         // Which node holds each end, to find ends used twice or never.
         let mut holder: BTreeMap<End, &str> = BTreeMap::new();
         let mut resolved: Vec<Vec<End>> = Vec::new();
         for (name, kind, ends) in &self.nodes {
             let item = node_item(name);
-            if node_names.insert(name, 0).is_some() {
+            if !node_names.insert(name) {
                 problems.push(Problem::new(
                     item.clone(),
                     Some("name"),
