@@ -255,8 +255,15 @@ impl<T: Number> Solution<T> {
     /// ordered by right-going piece, then left-going piece.
     pub fn domains(&self, s: SegmentId) -> Vec<Domain<T>> {
         let mut out = Vec::new();
-        self.for_each_cell(s, |cell| out.push(self.domain_of(s, &cell)));
+        self.for_each_domain(s, |d| out.push(d));
         out
+    }
+
+    /// Calls `visit` for every state domain of a segment, in the order of
+    /// [`domains`](Self::domains), building one polygon at a time: a listing
+    /// of many domains streams without holding them all.
+    pub fn for_each_domain(&self, s: SegmentId, mut visit: impl FnMut(Domain<T>)) {
+        self.for_each_cell(s, |cell| visit(self.domain_of(s, &cell)));
     }
 
     /// How many state domains [`domains`](Self::domains) would return,
