@@ -3,7 +3,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use crate::number::Number;
+use crate::number::{Number, order_by_approx};
 
 use super::event::Event;
 
@@ -13,25 +13,6 @@ struct Entry<T> {
     /// arithmetic.
     approx: f64,
     event: Event,
-}
-
-/// Relative separation beyond which two `f64` approximations of exact
-/// values are surely in the order of the values: a conversion is off by a
-/// few units in the last place (about `1e-16` relative), far below this.
-const SURE: f64 = 1e-12;
-
-/// The order of two times, from their approximations when these are far
-/// enough apart to be sure, else exactly. It is always the exact order, so
-/// it is a consistent total order for the heap.
-fn time_order<T: Number>(a: &T, a_approx: f64, b: &T, b_approx: f64) -> Ordering {
-    let scale = a_approx.abs().max(b_approx.abs());
-    // Normal and finite: subnormal conversions lose their relative precision.
-    let trusted = scale.is_finite() && scale >= f64::MIN_POSITIVE;
-    if trusted && (a_approx - b_approx).abs() > SURE * scale {
-        a_approx.total_cmp(&b_approx)
-    } else {
-        a.total_cmp(b)
-    }
 }
 
 impl<T: Number> PartialEq for Entry<T> {
@@ -49,7 +30,7 @@ impl<T: Number> Ord for Entry<T> {
     /// Reversed, so that the max-heap pops the earliest time first, and for
     /// equal times the smallest event.
     fn cmp(&self, other: &Self) -> Ordering {
-        time_order(&other.time, other.approx, &self.time, self.approx)
+        order_by_approx(&other.time, other.approx, &self.time, self.approx)
             .then_with(|| other.event.cmp(&self.event))
     }
 }
@@ -132,7 +113,7 @@ mod tests {
             for b in times {
                 let (x, y) = (q(a), q(b));
                 assert_eq!(
-                    time_order(&x, x.to_f64(), &y, y.to_f64()),
+                    order_by_approx(&x, x.to_f64(), &y, y.to_f64()),
                     x.cmp(&y),
                     "{a} vs {b}"
                 );

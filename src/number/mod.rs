@@ -104,6 +104,27 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
     }
 }
 
+/// Relative separation beyond which two `f64` approximations of exact
+/// values are surely in the order of the values: a conversion is off by a
+/// few units in the last place (about `1e-16` relative), far below this.
+const SURE: f64 = 1e-12;
+
+/// The order of two numbers, from their `f64` approximations
+/// ([`Number::to_f64`]) when these are far enough apart to be sure, else
+/// from [`Number::total_cmp`]. It is always the exact order, so it is a
+/// consistent total order, and most comparisons of big exact numbers cost a
+/// float comparison.
+pub(crate) fn order_by_approx<T: Number>(a: &T, a_approx: f64, b: &T, b_approx: f64) -> Ordering {
+    let scale = a_approx.abs().max(b_approx.abs());
+    // Normal and finite: subnormal conversions lose their relative precision.
+    let trusted = scale.is_finite() && scale >= f64::MIN_POSITIVE;
+    if trusted && (a_approx - b_approx).abs() > SURE * scale {
+        a_approx.total_cmp(&b_approx)
+    } else {
+        a.total_cmp(b)
+    }
+}
+
 /// Test shorthand: an exact number from its text.
 #[cfg(test)]
 pub(crate) fn q(text: &str) -> BigRational {

@@ -209,7 +209,10 @@ impl Report {
         let segments = net
             .segments()
             .map(|(id, s)| {
-                let ex = sol.extremes(id);
+                // One index of the segment's domains serves the count and
+                // the maxima.
+                let domains = sol.segment_domains(id);
+                let ex = domains.extremes();
                 let value = |e: &Option<Extreme<T>>| e.as_ref().map(|e| exact(&e.value));
                 let at = |e: &Option<Extreme<T>>| e.as_ref().map(|e| place(&e.domain));
                 SegmentRow {
@@ -218,7 +221,7 @@ impl Report {
                     max_abs_strain_at: at(&ex.max_abs_strain),
                     max_abs_velocity: value(&ex.max_abs_velocity),
                     max_abs_velocity_at: at(&ex.max_abs_velocity),
-                    domains: sol.domain_count(id),
+                    domains: domains.len(),
                 }
             })
             .collect();

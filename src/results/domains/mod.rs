@@ -6,13 +6,30 @@
 //! non-empty intersection of two such bands with the strip `0 <= x <= L`,
 //! `0 <= t <= until`: in the `(xi, eta)` plane, a rectangle clipped by four
 //! half-planes, which is a convex polygon with exact vertices.
+//!
+//! [`SegmentDomains`] indexes the domains of a segment without building
+//! them (`cells`); the per-segment extremes are read off that index with
+//! range queries (`extremes`, `range_arg`), so that neither counting nor
+//! the maxima visit every domain. `reference` keeps the plain enumeration
+//! of every pair of pieces, the slow reference both are checked against
+//! (P-009).
+
+mod cells;
+mod extremes;
+mod range_arg;
+mod reference;
+
+pub use cells::SegmentDomains;
+pub use extremes::{Extreme, SegmentExtremes};
+
+use cells::Cell;
 
 use std::cmp::Ordering;
 
 use crate::network::SegmentId;
 use crate::number::Number;
 
-use super::{History, Solution, strain_of, velocity_of};
+use super::{Solution, strain_of, velocity_of};
 
 /// One state domain: constant `f` and `phi` over a convex polygon of the
 /// x–t plane (x from the segment's left end), of positive area.
@@ -74,32 +91,6 @@ impl<T: Number> Domain<T> {
     }
 }
 
-/// Where an extreme value is reached: the value and one domain reaching it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Extreme<T> {
-    pub value: T,
-    pub domain: Domain<T>,
-}
-
-/// The largest `|strain|` and `|velocity|` of a segment over its domains.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SegmentExtremes<T> {
-    pub segment: SegmentId,
-    pub max_abs_strain: Option<Extreme<T>>,
-    pub max_abs_velocity: Option<Extreme<T>>,
-}
-
-/// The constant pieces of a history over `[lo, hi]`: `(start, end, value)`.
-/// With `lo = -tau` (before every emission) piece `i` follows the `i`-th
-/// emission, as [`Domain::f_piece`] counts them.
-fn pieces<'a, T: Number>(h: &'a History<T>, lo: &T, hi: &T) -> Vec<(T, T, &'a T)> {
-    let mut out = Vec::with_capacity(h.emissions.len() + 1);
-    h.for_each_piece(lo, hi, |a, b, value| {
-        out.push((a.clone(), b.clone(), value))
-    });
-    out
-}
-
 /// Clips a polygon in the `(xi, eta)` plane to `a xi + b eta <= c`
 /// (Sutherland–Hodgman, exact).
 fn clip<T: Number>(poly: &[(T, T)], a: i64, b: i64, c: &T) -> Vec<(T, T)> {
@@ -137,79 +128,9 @@ fn twice_area<T: Number>(poly: &[(T, T)]) -> T {
     })
 }
 
-/// `a < b`, and not merely by rounding: for exact numbers plain `<`; an
-/// inexact backend's [`Number::coincides`] keeps slivers that rounding
-/// opens between pieces that meet exactly from passing for domains.
-fn before<T: Number>(a: &T, b: &T) -> bool {
-    a.total_cmp(b) == Ordering::Less && !a.coincides(b)
-}
-
-/// A domain before its polygon is built: the indices of its two pieces and
-/// their intervals of emission time.
-struct Cell<'a, T> {
-    f_piece: usize,
-    phi_piece: usize,
-    f: &'a T,
-    phi: &'a T,
-    xi: (&'a T, &'a T),
-    eta: (&'a T, &'a T),
-}
-
 impl<T: Number> Solution<T> {
-    /// Calls `visit` for every pair of pieces whose bands meet in a region of
-    /// positive area of the strip, in right-going then left-going order.
-    ///
-    /// Both the open rectangle of the two bands and the strip are convex, so
-    /// they share an open region exactly when their projections overlap as
-    /// open intervals on each edge normal: `xi`, `eta` (the pieces are
-    /// clipped to the strip's range `[-tau, until]` on those),
-    /// `eta - xi` in `(-tau, tau)` (the window of the inner loop) and
-    /// `xi + eta` in `(-tau, 2 until - tau)`.
-    fn for_each_cell(&self, s: SegmentId, mut visit: impl FnMut(Cell<'_, T>)) {
-        if !self.until.is_positive() {
-            return; // the strip has no area
-        }
-        let tau = &self.constants(s).tau;
-        let lo = T::zero().minus(tau);
-        let hi = self.until.clone();
-        let f_pieces = pieces(self.f_line(s), &lo, &hi);
-        let phi_pieces = pieces(self.phi_line(s), &lo, &hi);
-        let top = T::from_integer(2).times(&self.until).minus(tau);
-        let mut first = 0;
-        for (i, (a1, a2, f)) in f_pieces.iter().enumerate() {
-            if !before(a1, a2) {
-                continue;
-            }
-            let low = a1.minus(tau);
-            while first < phi_pieces.len() && !before(&low, &phi_pieces[first].1) {
-                first += 1;
-            }
-            let high = a2.plus(tau);
-            for (j, (b1, b2, phi)) in phi_pieces.iter().enumerate().skip(first) {
-                if !before(b1, &high) {
-                    break;
-                }
-                if !before(b1, b2)
-                    || !before(&low, b2)
-                    || !before(&a1.plus(b1), &top)
-                    || !before(&lo, &a2.plus(b2))
-                {
-                    continue;
-                }
-                visit(Cell {
-                    f_piece: i,
-                    phi_piece: j,
-                    f,
-                    phi,
-                    xi: (a1, a2),
-                    eta: (b1, b2),
-                });
-            }
-        }
-    }
-
     /// The polygon of a cell, clipped exactly to the strip, in `(x, t)`.
-    fn domain_of(&self, s: SegmentId, cell: &Cell<'_, T>) -> Domain<T> {
+    pub(crate) fn domain_of(&self, s: SegmentId, cell: &Cell<'_, T>) -> Domain<T> {
         let k = self.constants(s);
         let tau = &k.tau;
         let two = T::from_integer(2);
@@ -262,51 +183,14 @@ impl<T: Number> Solution<T> {
     /// Calls `visit` for every state domain of a segment, in the order of
     /// [`domains`](Self::domains), building one polygon at a time: a listing
     /// of many domains streams without holding them all.
-    pub fn for_each_domain(&self, s: SegmentId, mut visit: impl FnMut(Domain<T>)) {
-        self.for_each_cell(s, |cell| visit(self.domain_of(s, &cell)));
+    pub fn for_each_domain(&self, s: SegmentId, visit: impl FnMut(Domain<T>)) {
+        self.segment_domains(s).for_each(visit);
     }
 
     /// How many state domains [`domains`](Self::domains) would return,
-    /// without building their polygons.
+    /// without building them.
     pub fn domain_count(&self, s: SegmentId) -> usize {
-        let mut n = 0;
-        self.for_each_cell(s, |_| n += 1);
-        n
-    }
-
-    /// The extremes of one segment over its domains (the first domain in
-    /// [`domains`](Self::domains) order that reaches each maximum).
-    pub fn extremes(&self, s: SegmentId) -> SegmentExtremes<T> {
-        let c = &self.constants(s).wave_speed;
-        let mut strain: Option<Extreme<T>> = None;
-        let mut velocity: Option<Extreme<T>> = None;
-        self.for_each_cell(s, |cell| {
-            let e = strain_of(cell.f, cell.phi, c).abs();
-            let v = velocity_of(cell.f, cell.phi).abs();
-            if strain
-                .as_ref()
-                .is_none_or(|m| e.total_cmp(&m.value) == Ordering::Greater)
-            {
-                strain = Some(Extreme {
-                    value: e,
-                    domain: self.domain_of(s, &cell),
-                });
-            }
-            if velocity
-                .as_ref()
-                .is_none_or(|m| v.total_cmp(&m.value) == Ordering::Greater)
-            {
-                velocity = Some(Extreme {
-                    value: v,
-                    domain: self.domain_of(s, &cell),
-                });
-            }
-        });
-        SegmentExtremes {
-            segment: s,
-            max_abs_strain: strain,
-            max_abs_velocity: velocity,
-        }
+        self.segment_domains(s).len()
     }
 }
 
@@ -330,6 +214,8 @@ mod tests {
             for s in scene.network.segment_ids() {
                 let domains = sol.domains(s);
                 assert_eq!(domains.len(), sol.domain_count(s));
+                assert_eq!(domains, sol.domains_by_enumeration(s));
+                assert_eq!(sol.extremes(s), sol.extremes_by_enumeration(s));
                 let total: BigRational = domains.iter().map(|d| d.area()).sum();
                 assert_eq!(
                     total,

@@ -1,0 +1,204 @@
+//! Which pairs of pieces of a segment's two line histories form state
+//! domains: for every right-going piece, one contiguous run of left-going
+//! pieces, found by binary search (P-009).
+
+use std::cmp::Ordering;
+
+use crate::network::SegmentId;
+use crate::number::{Number, order_by_approx};
+
+use super::super::{History, Solution};
+
+/// A non-empty constant piece of one line's history within the strip's
+/// range of emission times `[-tau, until]`.
+pub(crate) struct Piece<'a, T> {
+    /// 0 for the initial value, `i` after the `i`-th emission.
+    pub(crate) index: usize,
+    pub(crate) start: T,
+    pub(crate) end: T,
+    pub(crate) value: &'a T,
+    /// `start` and `end` as floats, for cheap comparisons.
+    start_approx: f64,
+    end_approx: f64,
+}
+
+/// A domain before its polygon is built: the indices of its two pieces and
+/// their intervals of emission time.
+pub(crate) struct Cell<'a, T> {
+    pub(crate) f_piece: usize,
+    pub(crate) phi_piece: usize,
+    pub(crate) f: &'a T,
+    pub(crate) phi: &'a T,
+    pub(crate) xi: (&'a T, &'a T),
+    pub(crate) eta: (&'a T, &'a T),
+}
+
+/// `a < b`, and not merely by rounding: for exact numbers plain `<`; an
+/// inexact backend's [`Number::coincides`] keeps slivers that rounding
+/// opens between pieces that meet exactly from passing for domains.
+pub(crate) fn before<T: Number>(a: &T, b: &T) -> bool {
+    a.total_cmp(b) == Ordering::Less && !a.coincides(b)
+}
+
+/// [`before`] for exact numbers through their float approximations.
+fn before_exact<T: Number>(a: &T, a_approx: f64, b: &T, b_approx: f64) -> bool {
+    order_by_approx(a, a_approx, b, b_approx) == Ordering::Less
+}
+
+/// The constant pieces of a history over `[lo, hi]`, with the index
+/// [`super::Domain::f_piece`] counts them by (piece `i` follows the `i`-th
+/// emission when `lo` is before every emission).
+pub(crate) fn pieces<'a, T: Number>(h: &'a History<T>, lo: &T, hi: &T) -> Vec<(T, T, &'a T)> {
+    let mut out = Vec::with_capacity(h.emissions.len() + 1);
+    h.for_each_piece(lo, hi, |a, b, value| {
+        out.push((a.clone(), b.clone(), value))
+    });
+    out
+}
+
+/// The state domains of one segment, indexed but not built: for each
+/// right-going piece, the run of left-going pieces it forms a domain with.
+/// Counting them, listing them and finding the extremes over them all start
+/// from this index, which takes `O((n_f + n_phi) log n_phi)` work.
+pub struct SegmentDomains<'a, T> {
+    pub(crate) solution: &'a Solution<T>,
+    pub(crate) segment: SegmentId,
+    /// Non-empty right-going pieces.
+    pub(crate) f: Vec<Piece<'a, T>>,
+    /// Non-empty left-going pieces.
+    pub(crate) phi: Vec<Piece<'a, T>>,
+    /// Per right-going piece (in `f` order), the run `[from, to)` of `phi`
+    /// it forms domains with (empty when `to <= from`).
+    pub(crate) runs: Vec<(usize, usize)>,
+}
+
+fn non_empty<'a, T: Number>(pieces: Vec<(T, T, &'a T)>) -> Vec<Piece<'a, T>> {
+    pieces
+        .into_iter()
+        .enumerate()
+        .filter(|(_, (a, b, _))| before(a, b))
+        .map(|(index, (start, end, value))| Piece {
+            index,
+            start_approx: start.to_f64(),
+            end_approx: end.to_f64(),
+            start,
+            end,
+            value,
+        })
+        .collect()
+}
+
+impl<T: Number> Solution<T> {
+    /// The state domains of a segment with positive area in `0 < t <
+    /// until`, indexed (see [`SegmentDomains`]).
+    pub fn segment_domains(&self, s: SegmentId) -> SegmentDomains<'_, T> {
+        let tau = &self.constants(s).tau;
+        let lo = T::zero().minus(tau);
+        let hi = self.until.clone();
+        let mut index = SegmentDomains {
+            solution: self,
+            segment: s,
+            f: Vec::new(),
+            phi: Vec::new(),
+            runs: Vec::new(),
+        };
+        if !self.until.is_positive() {
+            return index; // the strip has no area
+        }
+        index.f = non_empty(pieces(self.f_line(s), &lo, &hi));
+        index.phi = non_empty(pieces(self.phi_line(s), &lo, &hi));
+        let top = T::from_integer(2).times(&self.until).minus(tau);
+        index.runs = index.f.iter().map(|p| index.run(p, tau, &lo, &top)).collect();
+        index
+    }
+}
+
+impl<'a, T: Number> SegmentDomains<'a, T> {
+    /// The left-going pieces whose band meets the band of `f` in a region
+    /// of positive area of the strip. Both the open rectangle of the two
+    /// bands and the strip are convex, so they share an open region exactly
+    /// when their projections overlap as open intervals on each edge
+    /// normal: `eta - xi` in `(-tau, tau)` and `xi + eta` in
+    /// `(-tau, 2 until - tau)` (the pieces already lie in the strip's range
+    /// of `xi` and `eta`). Each of the four conditions holds on a prefix or
+    /// a suffix of the (increasing) left-going pieces, so together they
+    /// hold on one run; the corner conditions at `t = 0` and `t = until`
+    /// move that run's ends against the others, so each end is found by
+    /// its own search rather than by a sliding window.
+    fn run(&self, f: &Piece<'a, T>, tau: &T, lo: &T, top: &T) -> (usize, usize) {
+        let (a1, a2) = (&f.start, &f.end);
+        let phi = &self.phi;
+        // eta_end > xi_start - tau  and  xi_end + eta_end > -tau
+        let low = a1.minus(tau);
+        let corner_low = lo.minus(a2);
+        // eta_start < xi_end + tau  and  xi_start + eta_start < 2 until - tau
+        let high = a2.plus(tau);
+        let corner_high = top.minus(a1);
+        let (from, to) = if T::EXACT {
+            let (low_x, corner_low_x) = (low.to_f64(), corner_low.to_f64());
+            let (high_x, corner_high_x) = (high.to_f64(), corner_high.to_f64());
+            (
+                phi.partition_point(|p| !before_exact(&low, low_x, &p.end, p.end_approx))
+                    .max(phi.partition_point(|p| {
+                        !before_exact(&corner_low, corner_low_x, &p.end, p.end_approx)
+                    })),
+                phi.partition_point(|p| before_exact(&p.start, p.start_approx, &high, high_x))
+                    .min(phi.partition_point(|p| {
+                        before_exact(&p.start, p.start_approx, &corner_high, corner_high_x)
+                    })),
+            )
+        } else {
+            // Rounded sums are compared as the enumeration compares them,
+            // so an inexact backend finds exactly the domains it lists.
+            (
+                phi.partition_point(|p| !before(&low, &p.end))
+                    .max(phi.partition_point(|p| !before(lo, &a2.plus(&p.end)))),
+                phi.partition_point(|p| before(&p.start, &high))
+                    .min(phi.partition_point(|p| before(&a1.plus(&p.start), top))),
+            )
+        };
+        (from, to)
+    }
+
+    /// The segment these domains belong to.
+    pub fn segment(&self) -> SegmentId {
+        self.segment
+    }
+
+    /// How many state domains the segment has.
+    pub fn len(&self) -> usize {
+        self.runs
+            .iter()
+            .map(|&(from, to)| to.saturating_sub(from))
+            .sum()
+    }
+
+    /// Whether the segment has no state domain (`until = 0`).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The cell of right-going piece `i` and left-going piece `j` (both in
+    /// the order of the non-empty pieces).
+    pub(crate) fn cell(&self, i: usize, j: usize) -> Cell<'_, T> {
+        let (f, phi) = (&self.f[i], &self.phi[j]);
+        Cell {
+            f_piece: f.index,
+            phi_piece: phi.index,
+            f: f.value,
+            phi: phi.value,
+            xi: (&f.start, &f.end),
+            eta: (&phi.start, &phi.end),
+        }
+    }
+
+    /// Calls `visit` for every domain, ordered by right-going piece, then
+    /// left-going piece, building one polygon at a time.
+    pub fn for_each(&self, mut visit: impl FnMut(super::Domain<T>)) {
+        for (i, &(from, to)) in self.runs.iter().enumerate() {
+            for j in from..to {
+                visit(self.solution.domain_of(self.segment, &self.cell(i, j)));
+            }
+        }
+    }
+}

@@ -1,0 +1,109 @@
+//! The largest |strain| and |velocity| of a segment, read off the indexed
+//! domains with range queries (P-009).
+//!
+//! For one right-going piece `f`, the domains it forms are one run of
+//! left-going pieces. `|phi - f|` and `|f + phi|` are largest over a run at
+//! the run's largest or smallest `phi` (each is monotone in `phi`, also
+//! after rounding), so one arg-max and one arg-min query per right-going
+//! piece give its best domain, and only the winners' polygons are built.
+
+use std::cmp::Ordering;
+
+use crate::network::SegmentId;
+use crate::number::Number;
+
+use super::super::{Solution, strain_of, velocity_of};
+use super::range_arg::{Extreme as Which, RangeArg};
+use super::{Domain, SegmentDomains};
+
+/// Where an extreme value is reached: the value and one domain reaching it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Extreme<T> {
+    pub value: T,
+    pub domain: Domain<T>,
+}
+
+/// The largest `|strain|` and `|velocity|` of a segment over its domains.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SegmentExtremes<T> {
+    pub segment: SegmentId,
+    pub max_abs_strain: Option<Extreme<T>>,
+    pub max_abs_velocity: Option<Extreme<T>>,
+}
+
+impl<T: Number> SegmentDomains<'_, T> {
+    /// The extremes over these domains: the first domain in listing order
+    /// reaching each maximum, as [`Solution::extremes_by_enumeration`]
+    /// finds it, in `O(n log n)` comparisons.
+    pub fn extremes(&self) -> SegmentExtremes<T> {
+        let values: Vec<&T> = self.phi.iter().map(|p| p.value).collect();
+        let approx: Vec<f64> = values.iter().map(|v| v.to_f64()).collect();
+        let max = RangeArg::new(&values, &approx, Which::Max);
+        let min = RangeArg::new(&values, &approx, Which::Min);
+        let c = &self.solution.constants(self.segment).wave_speed;
+        // Exact: `|phi - f|` orders the domains as `|phi - f| / c` does, so
+        // the division waits for the winner. Rounded: divide as the
+        // enumeration does, so that ties fall the same way.
+        let strain_key = |f: &T, phi: &T| {
+            if T::EXACT {
+                phi.minus(f).abs()
+            } else {
+                strain_of(f, phi, c).abs()
+            }
+        };
+        let velocity_key = |f: &T, phi: &T| velocity_of(f, phi).abs();
+        let extreme = |key: &dyn Fn(&T, &T) -> T, value: &dyn Fn(&T, &T) -> T| {
+            self.best(&values, &max, &min, key).map(|(i, j)| {
+                let cell = self.cell(i, j);
+                Extreme {
+                    value: value(cell.f, cell.phi),
+                    domain: self.solution.domain_of(self.segment, &cell),
+                }
+            })
+        };
+        SegmentExtremes {
+            segment: self.segment,
+            max_abs_strain: extreme(&strain_key, &|f, phi| strain_of(f, phi, c).abs()),
+            max_abs_velocity: extreme(&velocity_key, &velocity_key),
+        }
+    }
+
+    /// The first domain `(i, j)` in listing order with the largest `key`.
+    fn best(
+        &self,
+        values: &[&T],
+        max: &RangeArg<'_, T>,
+        min: &RangeArg<'_, T>,
+        key: &dyn Fn(&T, &T) -> T,
+    ) -> Option<(usize, usize)> {
+        let mut best: Option<(usize, T)> = None;
+        for (i, &(from, to)) in self.runs.iter().enumerate() {
+            if to <= from {
+                continue;
+            }
+            let f = self.f[i].value;
+            let here = key(f, values[max.query(from, to)]).max_of(key(f, values[min.query(from, to)]));
+            if best
+                .as_ref()
+                .is_none_or(|(_, b)| here.total_cmp(b) == Ordering::Greater)
+            {
+                best = Some((i, here));
+            }
+        }
+        let (i, value) = best?;
+        // The first piece of the run reaching it (the queries found one).
+        let (from, to) = self.runs[i];
+        let f = self.f[i].value;
+        (from..to)
+            .find(|&j| key(f, values[j]).total_cmp(&value) == Ordering::Equal)
+            .map(|j| (i, j))
+    }
+}
+
+impl<T: Number> Solution<T> {
+    /// The extremes of one segment over its domains (the first domain in
+    /// [`domains`](Self::domains) order that reaches each maximum).
+    pub fn extremes(&self, s: SegmentId) -> SegmentExtremes<T> {
+        self.segment_domains(s).extremes()
+    }
+}
