@@ -160,24 +160,36 @@ fn run_scene(scene: Scene, run: &RunOptions, probes: &[String]) -> Result<String
         Numbers::Fast => report::<SmallRational>(&scene, &options, &probes),
         Numbers::Exact => report::<BigRational>(&scene, &options, &probes),
         Numbers::F64 => report::<f64>(&scene, &options, &probes),
-    }
-    .map_err(|e: SolveError| {
-        Failure::Run(anyhow::Error::from(e).context(format!("solving {:?}", scene.name)))
-    })?;
-    Ok(match run.format {
+    };
+    let text = match run.format {
         Format::Text => render_text(&report),
         Format::Json => render_json(&report) + "\n",
-    })
+    };
+    match &report.stopped {
+        None => Ok(text),
+        Some(why) => {
+            // What was solved is still printed, then the run fails.
+            print!("{text}");
+            Err(Failure::Run(
+                anyhow::anyhow!("{why}; raise --max-events or shorten --until")
+                    .context(format!("solving {:?}", scene.name)),
+            ))
+        }
+    }
 }
 
-/// Solves with one number backend and reads the report off the solution.
-fn report<T: Number>(
-    scene: &Scene,
-    options: &SolveOptions,
-    probes: &[Probe],
-) -> Result<Report, SolveError> {
-    let solution = solve::<T>(&scene.network, &scene.name, options)?;
-    Ok(Report::new(&solution, probes))
+/// Solves with one number backend and reads the report off the solution
+/// (off the partial solution, marked incomplete, when the budget ran out).
+fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) -> Report {
+    match solve::<T>(&scene.network, &scene.name, options) {
+        Ok(solution) => Report::new(&solution, probes),
+        Err(e) => {
+            let SolveError::EventBudget { partial, .. } = &e;
+            let solved = partial.until.to_rational();
+            let within: Vec<Probe> = probes.iter().filter(|p| p.t <= solved).cloned().collect();
+            Report::new(partial, &within).stopped(e.to_string())
+        }
+    }
 }
 
 /// `SEGMENT:X:T` → a probe, or problems naming the option and the part.

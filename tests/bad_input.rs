@@ -279,13 +279,24 @@ fn a_run_over_its_event_budget_stops_with_a_clear_error() {
         max_events: 50,
     };
     let err = solve::<BigRational>(&scene.network, "good", &options).unwrap_err();
-    let SolveError::EventBudget { limit, .. } = &err;
+    let SolveError::EventBudget {
+        limit,
+        reached,
+        partial,
+        ..
+    } = &err;
     assert_eq!(*limit, 50);
     assert!(
         err.to_string()
-            .contains("raise --max-events or shorten --until"),
+            .contains("the work budget of 50 events ran out"),
         "{err}"
     );
+    // Exactly the budget's events were processed, and what was solved is
+    // kept: up to the last instant completed, strictly before the instant
+    // at which the budget ran out.
+    assert_eq!(partial.stats.arrivals + partial.stats.gap_closures, 50);
+    assert!(partial.until < parse_exact(reached).unwrap());
+    assert!(partial.until > parse_exact("0").unwrap());
 }
 
 mod never_panics {

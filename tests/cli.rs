@@ -214,9 +214,32 @@ fn the_event_budget_stops_a_run_with_status_1() {
     ]);
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
-    assert!(err.contains("stopped after 1000 events"), "{err}");
+    assert!(
+        err.contains("the work budget of 1000 events ran out"),
+        "{err}"
+    );
     assert!(
         err.contains("raise --max-events or shorten --until"),
         "{err}"
     );
+    // What was solved is still reported, marked incomplete.
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("Collisions and separations"), "{out}");
+    let o = exactwave(&[
+        "solve",
+        &example("seed-example-1.toml"),
+        "--until",
+        "100000",
+        "--max-events",
+        "1000",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(report["complete"], false);
+    assert!(report["stopped"].as_str().unwrap().contains("ran out"));
+    let work = &report["work"];
+    let events = work["front_arrivals"].as_u64().unwrap() + work["gap_closures"].as_u64().unwrap();
+    assert_eq!(events, 1000);
 }

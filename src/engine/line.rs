@@ -54,6 +54,9 @@ pub struct DelayLine<T> {
     pub(crate) history: History<T>,
     /// Emissions `[0, arrived)` have reached the far end.
     pub(crate) arrived: usize,
+    /// When the next pending front reaches the far end (its emission time
+    /// plus `tau`, as scheduled), with its `f64` approximation.
+    pub(crate) next_arrival: Option<(T, f64)>,
 }
 
 impl<T: Number> DelayLine<T> {
@@ -64,6 +67,7 @@ impl<T: Number> DelayLine<T> {
                 emissions: Vec::new(),
             },
             arrived: 0,
+            next_arrival: None,
         }
     }
 

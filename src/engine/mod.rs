@@ -10,4 +10,4 @@ pub mod line;
 pub mod queue;
 mod solver;
 
-pub use solver::{SolveError, SolveOptions, solve};
+pub use solver::{Progress, SolveError, SolveOptions, solve, solve_with_progress};

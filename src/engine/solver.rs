@@ -5,7 +5,7 @@ use std::cmp::Ordering;
 use num_rational::BigRational;
 
 use crate::network::{Network, NodeId};
-use crate::number::Number;
+use crate::number::{Number, order_by_approx};
 use crate::results::{SegmentConstants, Solution, Stats, Transition, TransitionKind};
 
 use super::event::Event;
@@ -36,19 +36,43 @@ impl SolveOptions {
     }
 }
 
-/// Why a run stopped without a result.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum SolveError {
+/// Why a run stopped before its horizon.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum SolveError<T> {
+    /// The work budget ran out. The solution up to the last instant that
+    /// was completely solved is kept (`partial.until` is that instant).
     #[error(
-        "stopped after {limit} events at t = {reached} (before the horizon {until}); \
-         raise --max-events or shorten --until"
+        "the work budget of {limit} events ran out at t = {reached}, before the horizon {until}; \
+         the results hold up to t = {solved}"
     )]
     EventBudget {
         limit: u64,
+        /// The instant at which the budget ran out.
         reached: String,
+        /// The requested horizon.
         until: String,
+        /// The last instant completely solved.
+        solved: String,
+        /// Everything up to `solved`.
+        partial: Box<Solution<T>>,
     },
 }
+
+/// What a long run tells a front end as it goes (the engine does no I/O:
+/// a command line draws a progress bar from these calls).
+pub trait Progress {
+    /// Called every few thousand events with the simulated time reached,
+    /// the horizon and the events processed so far.
+    fn solving(&self, reached: f64, until: f64, events: u64);
+}
+
+/// No progress reports.
+impl Progress for () {
+    fn solving(&self, _: f64, _: f64, _: u64) {}
+}
+
+/// How many events pass between two progress reports.
+const PROGRESS_EVERY: u64 = 1 << 12;
 
 /// The state of one unilateral constraint between its decisions. While open,
 /// the gap is `gap + rate (t - since)`.
@@ -92,14 +116,27 @@ pub fn solve<T: Number>(
     network: &Network,
     scene: &str,
     options: &SolveOptions,
-) -> Result<Solution<T>, SolveError> {
+) -> Result<Solution<T>, SolveError<T>> {
+    solve_with_progress(network, scene, options, &())
+}
+
+/// [`solve`], reporting progress to `progress` as it goes.
+pub fn solve_with_progress<T: Number>(
+    network: &Network,
+    scene: &str,
+    options: &SolveOptions,
+    progress: &dyn Progress,
+) -> Result<Solution<T>, SolveError<T>> {
     let mut run = Run::<T>::new(network);
     let until = T::from_rational(&options.until);
+    let until_approx = until.to_f64();
     run.decide_all_at_zero();
     let mut dirty: Vec<NodeId> = Vec::new();
     let mut snapped: Vec<bool> = vec![false; network.node_count()];
     let mut marked: Vec<bool> = vec![false; network.node_count()];
     let mut events: u64 = 0;
+    // The last instant whose events and decisions are all done.
+    let mut solved = T::zero();
     while let Some(t) = run.queue.next_time().cloned() {
         // Events at exactly `until` are included (an inexact backend's
         // rounding must not push them out).
@@ -108,40 +145,54 @@ pub fn solve<T: Number>(
         }
         // Every event of the instant first, then the decisions (MODEL.md).
         while let Some(event) = run.queue.pop_at(&t) {
+            if let Event::GapClosure { node, generation } = event
+                && run.constraints[node.index()]
+                    .as_ref()
+                    .is_none_or(|c| c.generation != generation)
+            {
+                // Voided by a later decision: nothing happens, and it is no
+                // work of the model's.
+                continue;
+            }
             events += 1;
             if events > options.max_events {
+                let partial = run.finish(network, scene, solved.to_rational());
                 return Err(SolveError::EventBudget {
                     limit: options.max_events,
                     reached: t.exact_text(),
                     until: options.until.to_string(),
+                    solved: partial.until.exact_text(),
+                    partial: Box::new(partial),
                 });
             }
             let node = match event {
                 Event::Arrival { line } => {
                     run.stats.arrivals += 1;
-                    let l = &mut run.lines[line.index()];
-                    l.arrive();
-                    if let Some(next) = l.next_pending() {
+                    run.lines[line.index()].arrive();
+                    let next = run.lines[line.index()].next_pending().cloned();
+                    run.lines[line.index()].next_arrival = None;
+                    if let Some(next) = next {
                         let at = next.plus(&run.tau[line.segment().index()]);
-                        run.queue.push(at, Event::Arrival { line });
+                        schedule_arrival(&mut run.lines, &mut run.queue, line, at);
                     }
                     run.target[line.index()]
                 }
-                Event::GapClosure { node, generation } => {
-                    if run.constraints[node.index()]
-                        .as_ref()
-                        .is_some_and(|c| c.generation == generation)
-                    {
-                        run.stats.gap_closures += 1;
-                        snapped[node.index()] = true;
-                    }
+                Event::GapClosure { node, .. } => {
+                    run.stats.gap_closures += 1;
+                    snapped[node.index()] = true;
                     node
                 }
             };
+            if events.is_multiple_of(PROGRESS_EVERY) {
+                progress.solving(t.to_f64(), until_approx, events);
+            }
             if !marked[node.index()] {
                 marked[node.index()] = true;
                 dirty.push(node);
             }
+        }
+        if dirty.is_empty() {
+            continue; // only voided closures at this instant
         }
         run.stats.instants += 1;
         dirty.sort_unstable();
@@ -151,6 +202,7 @@ pub fn solve<T: Number>(
             marked[node.index()] = false;
         }
         dirty.clear();
+        solved = t;
     }
     Ok(run.finish(network, scene, options.until.clone()))
 }
@@ -272,7 +324,11 @@ impl<T: Number> Run<T> {
                         kind: TransitionKind::Collision,
                     });
                 } else {
-                    if rate.is_negative() {
+                    // A closure is scheduled only if it can come before
+                    // the node's next arrival: that arrival makes the node
+                    // decide again, from a new rate, and schedule anew.
+                    let next = earliest_arrival(&junction.incoming, &self.lines);
+                    if rate.is_negative() && may_close_by(&gap, &rate, t, next) {
                         let at = t.plus(&gap.divided_by(&rate.negated()));
                         self.queue.push(
                             at,
@@ -298,7 +354,7 @@ impl<T: Number> Run<T> {
                 l.emit(t.clone(), self.outgoing[k].clone());
                 if idle {
                     let at = t.plus(&self.tau[line.segment().index()]);
-                    self.queue.push(at, Event::Arrival { line: *line });
+                    schedule_arrival(&mut self.lines, &mut self.queue, *line, at);
                 }
                 self.stats.fronts += 1;
             }
@@ -327,4 +383,41 @@ impl<T: Number> Run<T> {
             stats: self.stats,
         }
     }
+}
+
+/// Queues the arrival of a line's next pending front at `at`.
+fn schedule_arrival<T: Number>(
+    lines: &mut [DelayLine<T>],
+    queue: &mut EventQueue<T>,
+    line: LineId,
+    at: T,
+) {
+    let approx = at.to_f64();
+    lines[line.index()].next_arrival = Some((at.clone(), approx));
+    queue.push(at, Event::Arrival { line });
+}
+
+/// The earliest scheduled arrival on any of these lines.
+fn earliest_arrival<'a, T: Number>(
+    incoming: &[LineId],
+    lines: &'a [DelayLine<T>],
+) -> Option<&'a (T, f64)> {
+    incoming
+        .iter()
+        .filter_map(|l| lines[l.index()].next_arrival.as_ref())
+        .min_by(|a, b| order_by_approx(&a.0, a.1, &b.0, b.1))
+}
+
+/// Whether a gap closing at `rate < 0` from `gap` at `t` may reach zero by
+/// the arrival `next` (always, when nothing is on its way). Decided from
+/// `f64` approximations only when they are far enough apart to be sure;
+/// otherwise `true`, and the exact closing time is scheduled (a closure
+/// after the arrival is voided by the arrival's decision).
+fn may_close_by<T: Number>(gap: &T, rate: &T, t: &T, next: Option<&(T, f64)>) -> bool {
+    let Some((_, next)) = next else {
+        return true;
+    };
+    let at = t.to_f64() + gap.to_f64() / -rate.to_f64();
+    let scale = at.abs().max(next.abs()).max(1.0);
+    !(at.is_finite() && next.is_finite() && at - next > 1e-9 * scale)
 }

@@ -67,6 +67,11 @@ pub struct Report {
     pub momentum: MomentumRow,
     pub probes: Vec<ProbeRow>,
     pub work: WorkRow,
+    /// Whether the run reached its horizon; `false` when it stopped on its
+    /// work budget, and then `until` is the last instant solved.
+    pub complete: bool,
+    /// Why the run stopped early, when it did.
+    pub stopped: Option<String>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -162,6 +167,13 @@ pub struct Probe {
 }
 
 impl Report {
+    /// Marks the report as that of a run stopped early, and why.
+    pub fn stopped(mut self, why: String) -> Report {
+        self.complete = false;
+        self.stopped = Some(why);
+        self
+    }
+
     /// Reads every figure off a solution (and the state at each probe).
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
         let net = &sol.network;
@@ -175,8 +187,10 @@ impl Report {
                 kind: t.kind.as_str(),
             })
             .collect();
+        // One walk of every line history serves all the impulses.
+        let impulses = sol.impulses_at(&sol.until);
         let constraints = sol
-            .constraint_summaries()
+            .constraint_summaries_with(&impulses)
             .into_iter()
             .map(|c| {
                 let node = net.node(c.node);
@@ -225,7 +239,7 @@ impl Report {
                 }
             })
             .collect();
-        let account = sol.account();
+        let account = sol.account_with(&impulses);
         let probes = probes
             .iter()
             .map(|p| {
@@ -263,6 +277,8 @@ impl Report {
                 external_impulse: exact(&account.external_impulse),
             },
             probes,
+            complete: true,
+            stopped: None,
             work: WorkRow {
                 front_arrivals: sol.stats.arrivals,
                 gap_closures: sol.stats.gap_closures,

@@ -2,7 +2,7 @@
 //! line histories, so that the balances are real checks of the node rules
 //! (P-002 energy, P-006 momentum).
 
-use crate::network::{End, NodeId, NodeKind, Side};
+use crate::network::{End, NodeId, NodeKind, SegmentId, Side};
 use crate::number::Number;
 
 use super::Solution;
@@ -52,38 +52,18 @@ impl<T: Number> Solution<T> {
     /// `∫_0^t N ds` at a segment end (tension > 0). At a right end `N = Z
     /// (phi(s) - f(s - tau))`, at a left end `N = Z (phi(s - tau) - f(s))`.
     pub fn end_impulse(&self, end: End, t: &T) -> T {
-        let k = self.constants(end.segment);
-        let zero = T::zero();
-        let delayed_from = zero.minus(&k.tau);
-        let delayed_to = t.minus(&k.tau);
-        let id = |v: &T| v.clone();
-        let (f, phi) = (self.f_line(end.segment), self.phi_line(end.segment));
-        let net = match end.side {
-            Side::Right => {
-                phi.integrate(&zero, t, id)
-                    .minus(&f.integrate(&delayed_from, &delayed_to, id))
-            }
-            Side::Left => phi
-                .integrate(&delayed_from, &delayed_to, id)
-                .minus(&f.integrate(&zero, t, id)),
-        };
-        k.impedance.times(&net)
+        let s = end.segment;
+        let lines = [
+            LineIntegrals::of(self, self.f_line(s), s, t),
+            LineIntegrals::of(self, self.phi_line(s), s, t),
+        ];
+        end_impulse(self, &lines, end)
     }
 
     /// Momentum a node gives the rods over `[0, t]`: `+∫N` through a right
     /// end, `−∫N` through a left end, summed over its ends.
     pub fn node_impulse(&self, node: NodeId, t: &T) -> T {
-        self.network
-            .node(node)
-            .ends
-            .iter()
-            .fold(T::zero(), |acc, e| {
-                let i = self.end_impulse(*e, t);
-                match e.side {
-                    Side::Right => acc.plus(&i),
-                    Side::Left => acc.minus(&i),
-                }
-            })
+        self.impulses_at(t).node(self, node)
     }
 
     /// The compressive impulse a constraint transmitted over `[0, t]`
@@ -95,12 +75,24 @@ impl<T: Number> Solution<T> {
 
     /// Momentum given by barriers and fixed ends over `[0, t]`.
     pub fn external_impulse(&self, t: &T) -> T {
-        self.network
-            .nodes()
-            .filter(|(_, n)| matches!(n.kind, NodeKind::Fixed | NodeKind::Barrier { .. }))
-            .fold(T::zero(), |acc, (id, _)| {
-                acc.plus(&self.node_impulse(id, t))
-            })
+        self.impulses_at(t).external(self)
+    }
+
+    /// The integrals every impulse over `[0, t]` needs, from one walk of
+    /// each line history.
+    pub fn impulses_at(&self, t: &T) -> Impulses<T> {
+        Impulses {
+            lines: self
+                .network
+                .segment_ids()
+                .flat_map(|s| {
+                    [
+                        LineIntegrals::of(self, self.f_line(s), s, t),
+                        LineIntegrals::of(self, self.phi_line(s), s, t),
+                    ]
+                })
+                .collect(),
+        }
     }
 
     /// The gap of a constraint at time `t`, from the displacements of its
@@ -121,10 +113,113 @@ impl<T: Number> Solution<T> {
 
     /// The energy and momentum account over `[0, until]`.
     pub fn account(&self) -> Account<T> {
+        self.account_with(&self.impulses_at(&self.until))
+    }
+
+    /// [`account`](Self::account), with the impulses over `[0, until]`
+    /// already walked.
+    pub fn account_with(&self, impulses: &Impulses<T>) -> Account<T> {
         Account {
             initial: self.energy_momentum_at(&T::zero()),
             at_until: self.energy_momentum_at(&self.until),
-            external_impulse: self.external_impulse(&self.until),
+            external_impulse: impulses.external(self),
         }
+    }
+}
+
+/// `F(x) = ∫_{-tau}^{x} value` of one line at the three points the
+/// impulses over `[0, t]` need.
+#[derive(Debug, Clone)]
+struct LineIntegrals<T> {
+    to_zero: T,
+    to_t_less_tau: T,
+    to_t: T,
+}
+
+impl<T: Number> LineIntegrals<T> {
+    fn of(sol: &Solution<T>, line: &super::History<T>, s: SegmentId, t: &T) -> Self {
+        let tau = &sol.constants(s).tau;
+        let from = T::zero().minus(tau);
+        let zero = T::zero();
+        let t_less_tau = t.minus(tau);
+        let (to_zero, to_t_less_tau, to_t) = if t_less_tau.total_cmp(&zero).is_le() {
+            let [a, b, c] = three(line.integrals_to(&from, &[&t_less_tau, &zero, t]));
+            (b, a, c)
+        } else {
+            let [a, b, c] = three(line.integrals_to(&from, &[&zero, &t_less_tau, t]));
+            (a, b, c)
+        };
+        LineIntegrals {
+            to_zero,
+            to_t_less_tau,
+            to_t,
+        }
+    }
+}
+
+fn three<T>(v: Vec<T>) -> [T; 3] {
+    v.try_into()
+        .unwrap_or_else(|_| unreachable!("three checkpoints"))
+}
+
+/// `∫_0^t N ds` at one end, from the integrals of its segment's two lines
+/// (`lines[0]` right-going, `lines[1]` left-going).
+fn end_impulse<T: Number>(sol: &Solution<T>, lines: &[LineIntegrals<T>], end: End) -> T {
+    let [f, phi] = lines else {
+        unreachable!("a segment has two lines")
+    };
+    // ∫_0^t of a line, and ∫_{-tau}^{t - tau} of it.
+    let over_run = |l: &LineIntegrals<T>| l.to_t.minus(&l.to_zero);
+    let delayed = |l: &LineIntegrals<T>| l.to_t_less_tau.clone();
+    let net = match end.side {
+        Side::Right => over_run(phi).minus(&delayed(f)),
+        Side::Left => delayed(phi).minus(&over_run(f)),
+    };
+    sol.constants(end.segment).impedance.times(&net)
+}
+
+/// Every impulse over `[0, t]`, read off one walk of each line history
+/// ([`Solution::impulses_at`]).
+#[derive(Debug, Clone)]
+pub struct Impulses<T> {
+    /// Per line, in [`Solution::lines`] order.
+    lines: Vec<LineIntegrals<T>>,
+}
+
+impl<T: Number> Impulses<T> {
+    /// `∫_0^t N ds` at a segment end (tension > 0).
+    pub fn end(&self, sol: &Solution<T>, end: End) -> T {
+        let s = end.segment.index();
+        end_impulse(sol, &self.lines[2 * s..2 * s + 2], end)
+    }
+
+    /// Momentum a node gave the rods: `+∫N` through a right end, `−∫N`
+    /// through a left end, summed over its ends.
+    pub fn node(&self, sol: &Solution<T>, node: NodeId) -> T {
+        sol.network
+            .node(node)
+            .ends
+            .iter()
+            .fold(T::zero(), |acc, e| {
+                let i = self.end(sol, *e);
+                match e.side {
+                    Side::Right => acc.plus(&i),
+                    Side::Left => acc.minus(&i),
+                }
+            })
+    }
+
+    /// The compressive impulse a constraint transmitted (`∫ -N ds >= 0`,
+    /// the force at its first end).
+    pub fn transmitted(&self, sol: &Solution<T>, node: NodeId) -> T {
+        self.end(sol, sol.network.node(node).ends[0]).negated()
+    }
+
+    /// Momentum given by barriers and fixed ends.
+    pub fn external(&self, sol: &Solution<T>) -> T {
+        sol.network
+            .nodes()
+            .filter(|(_, n)| matches!(n.kind, NodeKind::Fixed | NodeKind::Barrier { .. }))
+            .fold(T::zero(), |acc, (id, _)| acc.plus(&self.node(sol, id)))
     }
 }

@@ -46,6 +46,24 @@ impl<T: Number> History<T> {
         visit(&from, b, value);
     }
 
+    /// `∫_from^c value(s) ds` for each checkpoint `c` (in increasing order,
+    /// none before `from`), in one walk over the pieces.
+    pub fn integrals_to(&self, from: &T, checkpoints: &[&T]) -> Vec<T> {
+        let mut out = Vec::with_capacity(checkpoints.len());
+        let Some(last) = checkpoints.last() else {
+            return out;
+        };
+        let mut total = T::zero();
+        let mut next = checkpoints.iter().peekable();
+        self.for_each_piece(from, last, |a, b, value| {
+            while let Some(c) = next.next_if(|c| c.total_cmp(b).is_le()) {
+                out.push(total.plus(&value.times(&c.minus(a))));
+            }
+            total = total.plus(&value.times(&b.minus(a)));
+        });
+        out
+    }
+
     /// `∫_a^b g(value(s)) ds` for `a <= b`, summing over the constant pieces.
     pub fn integrate(&self, a: &T, b: &T, g: impl Fn(&T) -> T) -> T {
         let mut total = T::zero();
@@ -75,5 +93,11 @@ mod tests {
         assert_eq!(h.integrate(&q("-1"), &q("1"), |v| v.clone()), q("2"));
         // ∫ v^2 over [1/4, 3/4] = 9/4 + 1/4
         assert_eq!(h.integrate(&q("1/4"), &q("3/4"), |v| v.times(v)), q("5/2"));
+        // One walk: to -1 (nothing), to 0 (1), to 1/4 (1 + 3/4), to 1 (2).
+        let (a, b, c, d) = (q("-1"), q("0"), q("1/4"), q("1"));
+        assert_eq!(
+            h.integrals_to(&a, &[&a, &b, &c, &d]),
+            [q("0"), q("1"), q("7/4"), q("2")]
+        );
     }
 }

@@ -12,8 +12,8 @@ mod history;
 mod probe;
 mod summary;
 
-pub use account::{Account, EnergyMomentum};
-pub use domains::{Domain, Extreme, SegmentExtremes};
+pub use account::{Account, EnergyMomentum, Impulses};
+pub use domains::{Domain, Extreme, SegmentDomains, SegmentExtremes};
 pub use history::History;
 pub use probe::SectionState;
 pub use summary::ConstraintSummary;

@@ -3,7 +3,7 @@
 use crate::network::NodeId;
 use crate::number::Number;
 
-use super::{Solution, TransitionKind};
+use super::{Impulses, Solution, TransitionKind};
 
 /// What one contact or barrier did over `[0, until]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +22,12 @@ pub struct ConstraintSummary<T> {
 impl<T: Number> Solution<T> {
     /// One summary per contact and barrier, in network order.
     pub fn constraint_summaries(&self) -> Vec<ConstraintSummary<T>> {
+        self.constraint_summaries_with(&self.impulses_at(&self.until))
+    }
+
+    /// [`constraint_summaries`](Self::constraint_summaries), with the
+    /// impulses over `[0, until]` already walked.
+    pub fn constraint_summaries_with(&self, impulses: &Impulses<T>) -> Vec<ConstraintSummary<T>> {
         self.network
             .nodes()
             .filter(|(_, n)| n.kind.is_constraint())
@@ -36,7 +42,7 @@ impl<T: Number> Solution<T> {
                     last_separation: of(TransitionKind::Separation)
                         .last()
                         .map(|t| t.time.clone()),
-                    impulse: self.transmitted_impulse(id, &self.until),
+                    impulse: impulses.transmitted(self, id),
                     closed_at_until: last.is_some_and(|t| t.kind == TransitionKind::Collision),
                 }
             })
