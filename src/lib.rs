@@ -9,8 +9,9 @@
 //! method, so a piecewise-constant state stays piecewise constant and every
 //! amplitude and event time is a rational number (P-003): the engine only
 //! adds, multiplies, divides and compares. The physics, sign conventions and
-//! switching rules are those of `shared/MODEL.md`; their derivations are in
-//! `proofs/` (ids `P-001-…`).
+//! switching rules are those of P-000 (`proofs/P-000-model.md`, the model
+//! in the project's words); their derivations are in `proofs/` (ids
+//! `P-001-…`).
 //!
 //! ```text
 //! scene file ──raw──▶ scene::raw ──validate──▶ network::Network
@@ -65,7 +66,7 @@
 //!   value it produces is exact.
 //! - All events of one instant are applied before any node decides, and a
 //!   node decides once per instant from its updated incoming waves
-//!   (MODEL.md). The tie order of the queue fixes the order of the work,
+//!   (P-000, Switching rules). The tie order of the queue fixes the order of the work,
 //!   never a result; iteration order is deterministic everywhere (scene
 //!   order of segments and nodes, `Vec`s and `BTreeMap`s, no hashing).
 //! - A front is stored only where an outgoing value changes: zero-amplitude

@@ -1,6 +1,6 @@
 //! Classic closed forms of longitudinal impact, checked with exact equality.
 //!
-//! Conventions (MODEL.md, P-001): `v = f + phi`, `c eps = phi - f`,
+//! Conventions (P-000, P-001): `v = f + phi`, `c eps = phi - f`,
 //! `N = Z (phi - f)` with tension > 0, `Z = E A / c`, `rho A = Z / c`.
 //! A striker with uniform velocity `V0` and no strain has `f = phi = V0 / 2`.
 //! Every expected value below is derived by hand in the comment above it.
@@ -191,7 +191,7 @@ fn equal_impedance_different_materials_exchange_velocity() {
 
 /// Equal impedance, bar longer in transit time: the force is `-Z V0/2` for
 /// exactly `2 L1/c1` and then exactly 0, but the ends keep touching (zero
-/// force keeps a contact closed, MODEL.md) until the bar's reflection returns
+/// force keeps a contact closed, P-000) until the bar's reflection returns
 /// at `2 L2/c2`.
 #[test]
 fn equal_impedance_force_lasts_two_striker_transits_then_ties_at_zero() {

@@ -3,7 +3,7 @@
 //! independent naive method (`tests/common/naive.rs`) and the balance and
 //! Signorini checks.
 //!
-//! Conventions (MODEL.md): `f` right-going, `phi` left-going, `v = f + phi`,
+//! Conventions (P-000): `f` right-going, `phi` left-going, `v = f + phi`,
 //! `c eps = phi - f`, `N = Z (phi - f)`; a free end emits what arrives, a
 //! fixed end its negative; a weld emits `V - w_k` with
 //! `V = 2 sum(Z w) / sum(Z)`. Every rod below has `E = c = 1`, so `Z = A`
@@ -560,7 +560,7 @@ fn touching_without_force_starts_open_and_stays_touching() {
 /// The seed's own slip on a simultaneous arrival (P-007). In Example 1, at
 /// t = 53/20 two fronts reach the closed contact together: `f1 = -5/32` from
 /// the striker's tail and `phi2 = -3/8` from the step. Applied together
-/// (MODEL.md), the contact moves at `V = 2 (9 (-5/32) + 3 (-3/8)) / 12 =
+/// (P-000, Switching rules), the contact moves at `V = 2 (9 (-5/32) + 3 (-3/8)) / 12 =
 /// -27/64` and emits `phi1 = V - f1 = -17/64` and `f2 = V - phi2 = -3/64`.
 /// The paper's domains I23/I24 carry `phi = -0.46` and `v = -0.62`, the
 /// values of a decision taken with a stale `phi2 = -0.76`: the two arrivals

@@ -1,9 +1,9 @@
-//! The seed paper (shared/seed/000_ff1d858344b5e945.txt) checked exactly.
+//! The seed paper (cited in the README) checked exactly.
 //!
 //! Example 1: striker rod1 (l1 = 1/5, A1 = 9, V0 = 1) on a stepped rod rod2
 //! (l2 = 2/5, A2 = 3) + rod3 (l3 = 2/5, A3 = 1) resting on a barrier at x = 1;
 //! E = c = 1, so Z = A and times are the paper's t/(l/a). Conventions
-//! (MODEL.md, P-001): v = f + phi, eps = phi - f, N = Z (phi - f).
+//! (P-000, P-001): v = f + phi, eps = phi - f, N = Z (phi - f).
 //!
 //! Each Table 1 domain is checked at a hand-chosen point inside it: in a
 //! segment the right-going wave at (x, t) is the one its left end emitted at
@@ -384,7 +384,7 @@ fn table_2_file(c: (&str, &str, &str), lambda: &str) -> String {
 }
 
 /// Repeated collisions: collisions after the first, at the contact and at
-/// the barrier, summed (MODEL.md). Horizon 10 (the counts are the same with
+/// the barrier, summed (P-000, Impact measures). Horizon 10 (the counts are the same with
 /// horizon 40 in the independent solver of P-007).
 fn repeated(sc: &Scene, sol: &Solution<BigRational>) -> usize {
     ["contact", "barrier"]

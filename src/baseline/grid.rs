@@ -22,7 +22,7 @@
 //! - closed: merges the two half masses (contact: their momentum-weighted
 //!   mean; barrier: 0) unless the merged node would carry tension — the free
 //!   gap rate positive — in which case it opens and the ends move freely
-//!   (zero force keeps it closed, as in MODEL.md);
+//!   (zero force keeps it closed, as in P-000);
 //! - open: moves the ends freely unless the gap, linear in the step at the
 //!   free rate, would reach zero within the step with a negative rate, in
 //!   which case it closes at that instant: an inelastic, momentum-conserving
@@ -444,7 +444,7 @@ pub fn solve_grid(network: &Network, options: &GridOptions) -> GridSolution {
 /// Decides a constraint for the step from `t` to `t + dt` and returns the
 /// step's velocities of its (one or two) ends, each given as (free velocity,
 /// merged velocity). `rate` is the free gap rate: positive is tension when
-/// closed (MODEL.md: the two are the same condition).
+/// closed (P-004: the two are the same condition).
 fn step_velocities(
     c: &mut Constraint,
     gap: f64,

@@ -135,7 +135,7 @@ pub fn stepped_horn(n: usize, until: BigRational) -> BenchScene {
 /// Newton's cradle: `k` equal rods of length 1/5 touching (zero gaps), the
 /// first at `V0 = 1`. Numbers stay small. It is also a case of zero-force
 /// ties: each rod comes to rest with its contact force exactly zero, and
-/// the contact stays closed (MODEL.md); only the last one opens.
+/// the contact stays closed (P-000, Switching rules); only the last one opens.
 pub fn newtons_cradle(k: usize, until: BigRational) -> BenchScene {
     let mut b = NetworkBuilder::new();
     let names: Vec<String> = (1..=k).map(|i| format!("ball{i}")).collect();

@@ -7,7 +7,7 @@ use super::line::LineId;
 /// An event of the queue. The derived order is the deterministic tie order
 /// between events of one instant (arrivals first, by line, then gap
 /// closures, by node); it never changes a result, because every event of an
-/// instant is applied before any node decides (MODEL.md), but it fixes the
+/// instant is applied before any node decides (P-000, Switching rules), but it fixes the
 /// order of the work.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Event {

@@ -1,4 +1,4 @@
-//! The scattering rules of MODEL.md as pure functions of the incoming waves.
+//! The scattering rules of P-000 (Nodes) as pure functions of the incoming waves.
 //!
 //! Every rule maps the incoming waves `w_k` of a node to its outgoing waves;
 //! each is lossless (P-002) and follows from force balance and velocity

@@ -1,6 +1,6 @@
 //! A delay line: one direction of travel in one segment.
 //!
-//! A segment of travel time `tau` is a pair of delay lines (MODEL.md). What a
+//! A segment of travel time `tau` is a pair of delay lines (P-000, Segments). What a
 //! line's near end emits at time `s` reaches its far end at `s + tau`. The
 //! line keeps every emission, so its contents at any time — and so the whole
 //! wave state of the segment — can be read back from it afterwards.

@@ -106,7 +106,7 @@ pub fn solve<T: Number>(
         if t.total_cmp(&until) == Ordering::Greater && !t.coincides(&until) {
             break;
         }
-        // Every event of the instant first, then the decisions (MODEL.md).
+        // Every event of the instant first, then the decisions (P-000, Switching rules).
         while let Some(event) = run.queue.pop_at(&t) {
             events += 1;
             if events > options.max_events {
@@ -184,7 +184,7 @@ impl<T: Number> Run<T> {
                 n.kind.gap().map(|g| ConstraintState {
                     // Every constraint starts open with its initial gap; the
                     // t = 0 decision closes those with zero gap under
-                    // compression, which is MODEL.md's starting rule (P-004).
+                    // compression, which is P-000's starting rule (P-004).
                     closed: false,
                     gap: T::from_rational(g),
                     since: T::zero(),

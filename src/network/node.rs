@@ -1,4 +1,4 @@
-//! Nodes: what a segment end is attached to (MODEL.md, "Nodes").
+//! Nodes: what a segment end is attached to (P-000, Nodes).
 
 use std::fmt;
 

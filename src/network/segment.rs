@@ -1,4 +1,4 @@
-//! A segment: a uniform piece of rod, and the quantities MODEL.md derives
+//! A segment: a uniform piece of rod, and the quantities P-000 derives
 //! from it.
 
 use num_rational::BigRational;

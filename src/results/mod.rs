@@ -21,7 +21,7 @@ pub use summary::ConstraintSummary;
 use crate::network::{Network, NodeId, Segment, SegmentId};
 use crate::number::Number;
 
-/// Particle velocity from the two waves: `v = f + phi` (MODEL.md).
+/// Particle velocity from the two waves: `v = f + phi` (P-000, Segments).
 pub fn velocity_of<T: Number>(f: &T, phi: &T) -> T {
     f.plus(phi)
 }

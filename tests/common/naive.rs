@@ -7,7 +7,7 @@
 //! time and the horizon. A segment of travel time `n h` is two shift
 //! registers of `n` cells: what an end emits during `[k h, (k+1) h)` comes
 //! out at the far end during `[(k+n) h, (k+n+1) h)`. At every grid instant
-//! `k h`, every node applies MODEL.md's rules to the cells now arriving (all
+//! `k h`, every node applies P-000's rules to the cells now arriving (all
 //! arrivals of the instant are therefore applied before any decision) and
 //! fills the cell it emits. An open constraint's gap is integrated exactly,
 //! one step at a time.
