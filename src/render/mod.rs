@@ -2,9 +2,11 @@
 //! `Solution`), never the engine.
 
 mod report;
+#[cfg(feature = "text")]
 mod text;
 
 pub use report::{ConstraintRow, EventRow, Exact, Place, Probe, ProbeRow, Report, SegmentRow};
+#[cfg(feature = "text")]
 pub use text::render as render_text;
 
 /// The report as pretty JSON: the stable machine interface.
