@@ -180,6 +180,78 @@ fn contact_joining_two_right_ends_is_refused() {
 }
 
 #[test]
+fn padded_numbers_are_refused_not_trimmed() {
+    let text = GOOD
+        .replace("length = \"0.2\"", "length = \"  0.2 \"")
+        .replace("until = \"3\"", "until = \"3 \"");
+    assert_problems(
+        &text,
+        &[
+            r#"scene: until "3 " has spaces around it: write "3""#,
+            r#"segment "rod1": length "  0.2 " has spaces around it: write "0.2""#,
+        ],
+    );
+}
+
+#[test]
+fn contact_joining_a_segments_own_two_ends_is_refused() {
+    let text = r#"
+[[segment]]
+name = "ring"
+length = "1"
+area = "1"
+[[node]]
+name = "slit"
+kind = "contact"
+ends = ["ring.right", "ring.left"]
+"#;
+    assert_problems(
+        text,
+        &[
+            r#"node "slit": ends must join two different segments for a contact, got both ends of "ring""#,
+        ],
+    );
+}
+
+/// Documented, not refused: the model is linear (P-000, Segments), so a
+/// strain of -1 or less is solved like any other amplitude; refusing it would
+/// make a valid scene invalid once its amplitudes are scaled. By hand, a
+/// free-free bar (c = 1) at rest with strain `e` has `f = -e/2`, `phi = e/2`;
+/// each free end reflects what arrives, so where the two reflections cross
+/// `f = e/2`, `phi = -e/2` and the strain is `phi - f = -e`: max |strain| is
+/// `|e|`, i.e. 1 for `e = -1` and 3 for `e = -3`.
+#[test]
+fn a_strain_of_minus_one_or_less_is_solved_linearly() {
+    let scene = |strain: &str| {
+        format!(
+            r#"
+[[segment]]
+name = "bar"
+length = "1"
+area = "1"
+strain = "{strain}"
+[[node]]
+name = "tail"
+kind = "free"
+ends = ["bar.left"]
+[[node]]
+name = "end"
+kind = "free"
+ends = ["bar.right"]
+"#
+        )
+    };
+    for (strain, max) in [("-1", "1"), ("-3", "3")] {
+        let scene = Scene::from_toml_str(&scene(strain), "test").unwrap();
+        let options = SolveOptions::until(parse_exact("4").unwrap());
+        let sol = solve::<BigRational>(&scene.network, &scene.name, &options).unwrap();
+        let bar = scene.network.find_segment("bar").unwrap();
+        let got = sol.extremes(bar).max_abs_strain.unwrap().value;
+        assert_eq!(got, parse_exact(max).unwrap(), "strain {strain}");
+    }
+}
+
+#[test]
 fn weld_with_one_end_is_refused() {
     let text = GOOD.replace("kind = \"free\"", "kind = \"weld\"");
     assert_problems(

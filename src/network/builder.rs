@@ -232,6 +232,11 @@ fn arity_problems(item: &Item, kind: &NodeKind, ends: &[(String, Side)]) -> Vec<
             "must join a right end to a left end for a contact, got two {} ends",
             ends[0].1.as_str()
         )),
+        // A body cannot hit itself along its own axis.
+        NodeKind::Contact { .. } if ends[0].0 == ends[1].0 => wrong(format!(
+            "must join two different segments for a contact, got both ends of {:?}",
+            ends[0].0
+        )),
         _ => Vec::new(),
     }
 }

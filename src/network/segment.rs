@@ -18,7 +18,8 @@ pub struct Segment {
     pub wave_speed: BigRational,
     /// Initial uniform particle velocity.
     pub velocity: BigRational,
-    /// Initial uniform strain (compression < 0).
+    /// Initial uniform strain (compression < 0). Any value is accepted: the
+    /// model is linear (P-000, Segments), so -1 or less is solved too.
     pub strain: BigRational,
 }
 

@@ -37,6 +37,15 @@ impl Checker<'_> {
     /// An exact number written as a string (or a TOML integer).
     fn number(&mut self, field: &str, value: Option<&Value>) -> Option<BigRational> {
         match value? {
+            // Padding is refused rather than trimmed: a scene file is read
+            // to the letter, and `" 1 "` is more likely a slip than a number.
+            Value::String(s) if s.trim() != s => {
+                self.problem(
+                    Some(field),
+                    format!("{s:?} has spaces around it: write {:?}", s.trim()),
+                );
+                None
+            }
             Value::String(s) => match parse_exact(s) {
                 Ok(q) => Some(q),
                 Err(e) => {
