@@ -1,49 +1,95 @@
 //! The `exactwave` command line: `exactwave` solves the seed's Example 1;
-//! `exactwave solve SCENE.toml` solves a scene file.
+//! `exactwave solve SCENE.toml` solves a scene file; `completions` and `man`
+//! generate shell completions and the manual page.
+//!
+//! Every command produces its whole output as text first, then [`emit`]
+//! writes it once, so that a closed pipe or an unwritable `-o` file is one
+//! clean failure rather than a half-written report. A failure is a
+//! [`Failure`]: its exit status (2 for bad input, 1 for a run that could not
+//! finish) and the problems it lists, printed as text or, with
+//! `--format json`, as one JSON object on stderr.
 
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
-use exactwave::engine::{SolveError, SolveOptions, solve};
+use exactwave::engine::{SolveError, SolveOptions};
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{Probe, Report, render_json, render_text};
-use exactwave::scene::{Scene, SceneError};
+use exactwave::scene::{SEED_EXAMPLE_1_ORIGIN, Scene, SceneError};
+
+const EXAMPLES: &str = "\
+Examples:
+  exactwave                                   solve the seed paper's Example 1
+  exactwave solve scene.toml                  text report
+  exactwave solve scene.toml --format json    the machine interface
+  exactwave solve scene.toml --until 37/20    override the scene's horizon
+  exactwave solve scene.toml --probe rod2:0.1:1.9
+                                              the state at x = 0.1 of rod2, t = 1.9
+  cat scene.toml | exactwave solve -          read the scene from stdin
+  exactwave solve scene.toml -o report.json --format json
+                                              write the report to a file
+  exactwave completions bash > exactwave.bash shell completions
+  exactwave man > exactwave.1                 the manual page
+
+Exit status: 0 on success, 2 for bad input (every problem is listed, each
+naming its item and field), 1 when a run stops on its event budget.";
 
 #[derive(Parser)]
 #[command(
     name = "exactwave",
     version,
-    about = "Exact longitudinal waves in rod systems: collisions, separations, extreme strains, energy and momentum, with no rounding."
+    about = "Exact longitudinal waves in rod systems: collisions, separations, extreme strains, energy and momentum, with no rounding.",
+    long_about = "Exact longitudinal waves in rod systems: collisions, separations, extreme \
+strains, energy and momentum, with no rounding.\n\n\
+With no command, `exactwave` solves the seed paper's Example 1 (a uniform rod \
+striking a stepped rod that rests on a rigid barrier) and prints the text report.",
+    after_help = EXAMPLES
 )]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
 }
 
+/// The subcommands. Each has its own arguments struct and one arm in
+/// [`run`]; a new subcommand adds a variant and an arm, nothing else.
 #[derive(Subcommand)]
 enum Command {
     /// Solve a scene file exactly and report.
+    #[command(after_help = EXAMPLES)]
     Solve(SolveArgs),
+    /// Print a shell completion script to stdout.
+    Completions {
+        /// The shell to complete for.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff) to stdout.
+    Man,
 }
 
 #[derive(clap::Args)]
 struct SolveArgs {
-    /// The scene file (TOML).
-    scene: std::path::PathBuf,
+    /// The scene file (TOML), or `-` to read it from stdin.
+    scene: PathBuf,
     /// Horizon, an exact number ("6", "37/20", "0.5"); overrides the scene's `until`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     until: Option<String>,
-    /// Output format.
+    /// Output format (errors too: with `json` they are a JSON object on stderr).
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
+    /// Write the report to FILE instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    output: Option<PathBuf>,
     /// Stop with an error after this many events (front arrivals and gap closures).
     #[arg(long, default_value_t = SolveOptions::DEFAULT_MAX_EVENTS)]
     max_events: u64,
     /// Report the state at a section: SEGMENT:X:T, with X from the segment's left end (repeatable).
-    #[arg(long = "probe", value_name = "SEGMENT:X:T")]
+    #[arg(long = "probe", value_name = "SEGMENT:X:T", allow_hyphen_values = true)]
     probes: Vec<String>,
     /// Number backend: `fast` (exact, machine words promoted to big integers when needed),
     /// `exact` (BigRational throughout; the reference) or `f64` (floating point, with a tolerance).
@@ -58,21 +104,110 @@ enum Numbers {
     F64,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum Format {
     Text,
     Json,
 }
 
-/// A failure and the exit status it gets: 2 for bad input, 1 otherwise.
-enum Failure {
-    BadInput(anyhow::Error),
-    Run(anyhow::Error),
+/// Why a command failed: the exit status, the error (its chain is the text
+/// message), the file it concerns and the individual problems, if any.
+struct Failure {
+    status: u8,
+    error: anyhow::Error,
+    file: Option<String>,
+    problems: Vec<Problem>,
+}
+
+impl Failure {
+    /// Bad input (exit 2) without a list of problems.
+    fn bad_input(error: impl Into<anyhow::Error>) -> Self {
+        Failure {
+            status: 2,
+            error: error.into(),
+            file: None,
+            problems: Vec::new(),
+        }
+    }
+
+    /// A scene that could not be loaded (exit 2), with its problems.
+    fn scene(error: SceneError) -> Self {
+        Failure {
+            status: 2,
+            file: Some(error.origin().to_string()),
+            problems: error.problems().to_vec(),
+            error: error.into(),
+        }
+    }
+
+    /// The JSON form, for scripts: `{"error", "exit_status", "file",
+    /// "problems": [{"item", "field", "message"}]}`; an error that is not a
+    /// list of problems is one problem without item or field.
+    fn to_json(&self) -> String {
+        let problems: Vec<serde_json::Value> = if self.problems.is_empty() {
+            vec![serde_json::json!({
+                "item": null,
+                "field": null,
+                "message": format!("{:#}", self.error),
+            })]
+        } else {
+            self.problems
+                .iter()
+                .map(|p| {
+                    serde_json::json!({
+                        "item": p.item.to_string(),
+                        "field": p.field,
+                        "message": p.message,
+                    })
+                })
+                .collect()
+        };
+        let object = serde_json::json!({
+            "error": format!("{:#}", self.error),
+            "exit_status": self.status,
+            "file": self.file,
+            "problems": problems,
+        });
+        serde_json::to_string_pretty(&object).expect("a JSON value always serializes")
+    }
+}
+
+/// What a command produced and where it goes.
+struct Output {
+    text: String,
+    to: Option<PathBuf>,
+}
+
+impl Output {
+    fn stdout(text: String) -> Self {
+        Output { text, to: None }
+    }
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let outcome = match cli.command {
+    let format = match &cli.command {
+        Some(Command::Solve(args)) => args.format,
+        _ => Format::Text,
+    };
+    let outcome = run(cli.command).and_then(|out| emit(&out));
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            let text = match format {
+                Format::Text => format!("error: {:#}", failure.error),
+                Format::Json => failure.to_json(),
+            };
+            // Nothing more can be done if stderr is closed too.
+            let _ = writeln!(std::io::stderr(), "{text}");
+            ExitCode::from(failure.status)
+        }
+    }
+}
+
+/// Dispatches one command to its output.
+fn run(command: Option<Command>) -> Result<Output, Failure> {
+    match command {
         None => {
             let run = RunOptions {
                 until: None,
@@ -80,22 +215,53 @@ fn main() -> ExitCode {
                 max_events: SolveOptions::DEFAULT_MAX_EVENTS,
                 numbers: Numbers::Fast,
             };
-            run_scene(Scene::seed_example_1(), &run, &[])
+            let text = run_scene(&Scene::seed_example_1(), SEED_EXAMPLE_1_ORIGIN, &run, &[])?;
+            Ok(Output::stdout(text))
         }
         Some(Command::Solve(args)) => solve_file(args),
-    };
-    match outcome {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
+        Some(Command::Completions { shell }) => {
+            let mut buf = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "exactwave", &mut buf);
+            Ok(Output::stdout(utf8(buf)))
         }
-        Err(Failure::BadInput(e)) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
+        Some(Command::Man) => {
+            let mut buf = Vec::new();
+            clap_mangen::Man::new(Cli::command())
+                .render(&mut buf)
+                .expect("writing to a Vec cannot fail");
+            Ok(Output::stdout(utf8(buf)))
         }
-        Err(Failure::Run(e)) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(1)
+    }
+}
+
+fn utf8(buf: Vec<u8>) -> String {
+    String::from_utf8(buf).expect("clap generates UTF-8")
+}
+
+/// Writes the output once. A closed stdout (`exactwave … | head -1`) is a
+/// quiet success: the reader has all it wanted.
+fn emit(out: &Output) -> Result<(), Failure> {
+    match &out.to {
+        Some(path) => std::fs::write(path, &out.text).map_err(|e| {
+            Failure::bad_input(
+                anyhow::Error::from(e)
+                    .context(format!("cannot write the report to {}", path.display())),
+            )
+        }),
+        None => {
+            let mut stdout = std::io::stdout().lock();
+            match stdout
+                .write_all(out.text.as_bytes())
+                .and_then(|()| stdout.flush())
+            {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure {
+                    status: 1,
+                    error: anyhow::Error::from(e).context("cannot write to stdout"),
+                    file: None,
+                    problems: Vec::new(),
+                }),
+                _ => Ok(()),
+            }
         }
     }
 }
@@ -108,19 +274,43 @@ struct RunOptions {
     numbers: Numbers,
 }
 
-fn solve_file(args: SolveArgs) -> Result<String, Failure> {
-    let scene =
-        Scene::from_file(&args.scene).map_err(|e: SceneError| Failure::BadInput(e.into()))?;
+/// The origin label of a scene read from stdin.
+const STDIN_ORIGIN: &str = "<stdin>";
+
+fn solve_file(args: SolveArgs) -> Result<Output, Failure> {
+    let (scene, origin) = if args.scene == Path::new("-") {
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| Failure::bad_input(anyhow::Error::from(e).context("cannot read stdin")))?;
+        let mut scene = Scene::from_toml_str(&text, STDIN_ORIGIN).map_err(Failure::scene)?;
+        if scene.name.is_empty() {
+            scene.name = "stdin".to_string();
+        }
+        (scene, STDIN_ORIGIN.to_string())
+    } else {
+        let scene = Scene::from_file(&args.scene).map_err(Failure::scene)?;
+        (scene, args.scene.display().to_string())
+    };
     let run = RunOptions {
         until: args.until,
         format: args.format,
         max_events: args.max_events,
         numbers: args.numbers,
     };
-    run_scene(scene, &run, &args.probes)
+    let text = run_scene(&scene, &origin, &run, &args.probes)?;
+    Ok(Output {
+        text,
+        to: args.output,
+    })
 }
 
-fn run_scene(scene: Scene, run: &RunOptions, probes: &[String]) -> Result<String, Failure> {
+fn run_scene(
+    scene: &Scene,
+    origin: &str,
+    run: &RunOptions,
+    probes: &[String],
+) -> Result<String, Failure> {
     let mut problems = Vec::new();
     let until = match run.until.as_deref() {
         Some(text) => match parse_exact(text) {
@@ -146,23 +336,28 @@ fn run_scene(scene: Scene, run: &RunOptions, probes: &[String]) -> Result<String
     };
     let probes: Vec<Probe> = probes
         .iter()
-        .filter_map(|p| parse_probe(&scene, p, until.as_ref(), &mut problems))
+        .filter_map(|p| parse_probe(scene, p, until.as_ref(), &mut problems))
         .collect();
-    if !problems.is_empty() {
-        return Err(Failure::BadInput(Problems(problems).into()));
-    }
-    let until = until.expect("checked above");
-    let options = SolveOptions {
-        until,
-        max_events: run.max_events,
+    // Problems of the options and of the scene's horizon are reported like
+    // those of the file: under its name.
+    let Some(until) = until.filter(|_| problems.is_empty()) else {
+        return Err(Failure::scene(SceneError::Invalid {
+            origin: origin.to_string(),
+            problems: Problems(problems),
+        }));
     };
+    let mut options = SolveOptions::until(until);
+    options.max_events = run.max_events;
     let report = match run.numbers {
-        Numbers::Fast => report::<SmallRational>(&scene, &options, &probes),
-        Numbers::Exact => report::<BigRational>(&scene, &options, &probes),
-        Numbers::F64 => report::<f64>(&scene, &options, &probes),
+        Numbers::Fast => report::<SmallRational>(scene, &options, &probes),
+        Numbers::Exact => report::<BigRational>(scene, &options, &probes),
+        Numbers::F64 => report::<f64>(scene, &options, &probes),
     }
-    .map_err(|e: SolveError| {
-        Failure::Run(anyhow::Error::from(e).context(format!("solving {:?}", scene.name)))
+    .map_err(|e: SolveError| Failure {
+        status: 1,
+        error: anyhow::Error::from(e).context(format!("solving {:?}", scene.name)),
+        file: Some(origin.to_string()),
+        problems: Vec::new(),
     })?;
     Ok(match run.format {
         Format::Text => render_text(&report),
@@ -176,7 +371,7 @@ fn report<T: Number>(
     options: &SolveOptions,
     probes: &[Probe],
 ) -> Result<Report, SolveError> {
-    let solution = solve::<T>(&scene.network, &scene.name, options)?;
+    let solution = scene.solve::<T>(options)?;
     Ok(Report::new(&solution, probes))
 }
 

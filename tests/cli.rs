@@ -1,7 +1,12 @@
 //! The `exactwave` binary: the README's first command, `solve` in both
-//! formats, probes, and the exit status of every kind of failure.
+//! formats, probes, stdin and `-o`, closed pipes, errors as text and JSON,
+//! completions and the man page, and the exit status of every kind of
+//! failure.
 
-use std::process::{Command, Output};
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+use assert_cmd::cargo::cargo_bin_cmd;
 
 fn exactwave(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_exactwave"))
@@ -195,8 +200,11 @@ fn a_missing_horizon_is_an_error_not_a_default() {
     );
     let o = exactwave(&["solve", &path]);
     assert_eq!(o.status.code(), Some(2));
+    // Named under the file, like every problem of the scene.
     assert!(
-        stderr(&o).contains("scene: until is missing: give it in the scene or with --until"),
+        stderr(&o).contains(&format!(
+            "{path}: 1 problem:\nscene: until is missing: give it in the scene or with --until"
+        )),
         "{}",
         stderr(&o)
     );
@@ -219,4 +227,200 @@ fn the_event_budget_stops_a_run_with_status_1() {
         err.contains("raise --max-events or shorten --until"),
         "{err}"
     );
+}
+
+#[test]
+fn a_closed_pipe_is_a_quiet_exit() {
+    // The reading end is closed before the binary writes (it is still
+    // waiting for its scene on stdin), as `exactwave solve … | head -1` does
+    // once head has its line.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_exactwave"))
+        .args(["solve", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let scene = std::fs::read_to_string(example("seed-example-1.toml")).unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    stdin.write_all(scene.as_bytes()).unwrap();
+    drop(stdin);
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stderr(&o), "");
+}
+
+#[test]
+fn a_negative_until_reaches_the_validator() {
+    let o = exactwave(&["solve", &example("seed-example-1.toml"), "--until", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.contains("option --until: must be >= 0, got -1"),
+        "{err}"
+    );
+    assert!(!err.contains("unexpected argument"), "{err}");
+}
+
+#[test]
+fn a_scene_on_stdin_solves_like_the_file() {
+    let path = example("seed-example-1.toml");
+    let scene = std::fs::read_to_string(&path).unwrap();
+    let from_stdin = cargo_bin_cmd!("exactwave")
+        .args(["solve", "-", "--format", "json"])
+        .write_stdin(scene.clone())
+        .output()
+        .unwrap();
+    assert!(from_stdin.status.success(), "{}", stderr(&from_stdin));
+    let from_file = exactwave(&["solve", &path, "--format", "json"]);
+    assert_eq!(stdout(&from_stdin), stdout(&from_file));
+    // An unnamed scene on stdin is called "stdin"; its errors name <stdin>.
+    let unnamed = scene.replace("name = \"seed example 1\"", "");
+    assert_ne!(unnamed, scene, "the example names itself");
+    let o = cargo_bin_cmd!("exactwave")
+        .args(["solve", "-", "--format", "json"])
+        .write_stdin(unnamed)
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["scene"], "stdin");
+    let o = cargo_bin_cmd!("exactwave")
+        .args(["solve", "-"])
+        .write_stdin("until = 1.5\n")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("error: <stdin>: 2 problems:"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn output_option_writes_the_report_to_a_file() {
+    let path = example("seed-example-1.toml");
+    let out = temp_scene("report.json", "");
+    let o = exactwave(&["solve", &path, "--format", "json", "-o", &out]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "");
+    let written = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(
+        written,
+        stdout(&exactwave(&["solve", &path, "--format", "json"]))
+    );
+
+    let o = exactwave(&["solve", &path, "--output", "/nonexistent/dir/report.txt"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("cannot write the report to /nonexistent/dir/report.txt"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn help_says_a_bare_exactwave_solves_example_1_and_shows_examples() {
+    let o = exactwave(&["--help"]);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    assert!(
+        text.contains("With no command, `exactwave` solves the seed paper's Example 1"),
+        "{text}"
+    );
+    assert!(text.contains("Examples:"), "{text}");
+    assert!(
+        text.contains("cat scene.toml | exactwave solve -"),
+        "{text}"
+    );
+    let o = exactwave(&["solve", "--help"]);
+    assert!(stdout(&o).contains("Examples:"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("-o, --output <FILE>"), "{}", stdout(&o));
+}
+
+#[test]
+fn with_json_format_errors_are_a_json_object_on_stderr() {
+    let path = temp_scene(
+        "bad-json.toml",
+        "until = \"1\"\n[[segment]]\nname = \"rod2\"\nlength = \"-1/5\"\narea = \"abc\"\n",
+    );
+    let o = exactwave(&["solve", &path, "--format", "json"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stdout(&o), "");
+    let v: serde_json::Value = serde_json::from_str(&stderr(&o)).expect("JSON on stderr");
+    assert_eq!(v["exit_status"], 2);
+    assert_eq!(v["file"], path.as_str());
+    let problems: Vec<(String, String, String)> = v["problems"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            let s = |k: &str| p[k].as_str().unwrap_or("").to_string();
+            (s("item"), s("field"), s("message"))
+        })
+        .collect();
+    let want = |item: &str, field: &str, message: &str| {
+        (item.to_string(), field.to_string(), message.to_string())
+    };
+    assert_eq!(
+        problems,
+        [
+            // In the order found: the number as read, then the network.
+            want(
+                r#"segment "rod2""#,
+                "area",
+                r#""abc" is not an exact number (write "3", "37/20", "0.2" or "1.5e-3")"#
+            ),
+            want(r#"segment "rod2""#, "length", "must be > 0, got -1/5"),
+            want(r#"segment "rod2""#, "", "left end is attached to no node"),
+            want(r#"segment "rod2""#, "", "right end is attached to no node"),
+        ]
+    );
+
+    // An error that is not a list of problems is one problem without item.
+    let o = exactwave(&["solve", "/nonexistent/scene.toml", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(2));
+    let v: serde_json::Value = serde_json::from_str(&stderr(&o)).expect("JSON on stderr");
+    assert_eq!(v["problems"][0]["item"], serde_json::Value::Null);
+    assert!(
+        v["problems"][0]["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("cannot read scene file /nonexistent/scene.toml"),
+        "{v}"
+    );
+
+    // A run that stops on its budget: exit 1, JSON too.
+    let o = exactwave(&[
+        "solve",
+        &example("seed-example-1.toml"),
+        "--until",
+        "100000",
+        "--max-events",
+        "1000",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stderr(&o)).expect("JSON on stderr");
+    assert_eq!(v["exit_status"], 1);
+}
+
+#[test]
+fn completions_and_the_man_page_are_generated() {
+    for shell in ["bash", "zsh", "fish", "elvish", "powershell"] {
+        let o = exactwave(&["completions", shell]);
+        assert!(o.status.success(), "{shell}: {}", stderr(&o));
+        assert!(stdout(&o).contains("exactwave"), "{shell}");
+        // Subcommands and their options are completed.
+        assert!(stdout(&o).contains("max-events"), "{shell}");
+    }
+    let o = exactwave(&["completions", "tcsh"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = exactwave(&["man"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let man = stdout(&o);
+    assert!(man.contains(".TH exactwave 1"), "{man}");
+    assert!(man.contains("seed paper"), "{man}");
 }

@@ -19,6 +19,15 @@ pub enum SceneError {
 }
 
 impl SceneError {
+    /// The file path or label the error is about.
+    pub fn origin(&self) -> &str {
+        match self {
+            SceneError::Read { origin, .. }
+            | SceneError::Syntax { origin, .. }
+            | SceneError::Invalid { origin, .. } => origin,
+        }
+    }
+
     /// The individual problems of an invalid scene (empty for read and syntax
     /// errors).
     pub fn problems(&self) -> &[crate::network::Problem] {

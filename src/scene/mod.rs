@@ -14,7 +14,10 @@ pub use seed::{SEED_EXAMPLE_1, SEED_EXAMPLE_1_ORIGIN};
 
 use num_rational::BigRational;
 
+use crate::engine::{SolveError, SolveOptions, solve};
 use crate::network::Network;
+use crate::number::Number;
+use crate::results::Solution;
 
 /// A validated scene: a name, an optional horizon and the rod network.
 #[derive(Debug, Clone)]
@@ -50,6 +53,23 @@ impl Scene {
             origin: origin.to_string(),
             problems,
         })
+    }
+
+    /// Solves the scene with the number type `T`: the library's entry point.
+    ///
+    /// ```
+    /// use exactwave::engine::SolveOptions;
+    /// use exactwave::number::SmallRational;
+    /// use exactwave::scene::Scene;
+    ///
+    /// let scene = Scene::seed_example_1();
+    /// let options = SolveOptions::until(scene.until.clone().unwrap());
+    /// let solution = scene.solve::<SmallRational>(&options).unwrap();
+    /// // Impact, separation, second collision and the barrier's two events.
+    /// assert_eq!(solution.transitions.len(), 8);
+    /// ```
+    pub fn solve<T: Number>(&self, options: &SolveOptions) -> Result<Solution<T>, SolveError> {
+        solve::<T>(&self.network, &self.name, options)
     }
 
     /// The seed paper's Example 1 (embedded).
