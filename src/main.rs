@@ -19,7 +19,7 @@ use num_rational::BigRational;
 use exactwave::engine::{SolveError, SolveOptions};
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::{Number, SmallRational, parse_exact};
-use exactwave::render::{Probe, Report, render_json, render_text};
+use exactwave::render::{Probe, Report, TextOptions, render_json, render_text_with};
 use exactwave::scene::{SEED_EXAMPLE_1_ORIGIN, Scene, SceneError};
 
 const EXAMPLES: &str = "\
@@ -214,6 +214,7 @@ fn run(command: Option<Command>) -> Result<Output, Failure> {
                 format: Format::Text,
                 max_events: SolveOptions::DEFAULT_MAX_EVENTS,
                 numbers: Numbers::Fast,
+                layout: TextOptions::for_stdout(),
             };
             let text = run_scene(&Scene::seed_example_1(), SEED_EXAMPLE_1_ORIGIN, &run, &[])?;
             Ok(Output::stdout(text))
@@ -272,6 +273,8 @@ struct RunOptions {
     format: Format,
     max_events: u64,
     numbers: Numbers,
+    /// The terminal's width on a terminal, a fixed one in a file or a pipe.
+    layout: TextOptions,
 }
 
 /// The origin label of a scene read from stdin.
@@ -297,6 +300,10 @@ fn solve_file(args: SolveArgs) -> Result<Output, Failure> {
         format: args.format,
         max_events: args.max_events,
         numbers: args.numbers,
+        layout: match args.output {
+            Some(_) => TextOptions::default(),
+            None => TextOptions::for_stdout(),
+        },
     };
     let text = run_scene(&scene, &origin, &run, &args.probes)?;
     Ok(Output {
@@ -360,7 +367,7 @@ fn run_scene(
         problems: Vec::new(),
     })?;
     Ok(match run.format {
-        Format::Text => render_text(&report),
+        Format::Text => render_text_with(&report, &run.layout),
         Format::Json => render_json(&report) + "\n",
     })
 }

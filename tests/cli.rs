@@ -41,15 +41,94 @@ fn no_arguments_solves_the_seed_example_1_with_exact_times() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     assert!(text.contains("seed example 1"), "{text}");
+    assert!(text.contains("solved exactly up to t = 6"), "{text}");
     // The second collision, which the paper rounds to 1.84.
     assert!(
-        text.contains("│ 37/20  ┆ 1.850000 ┆ contact    ┆ collision  │"),
+        text.contains("│ 37/20 = 1.85     ┆ contact    ┆ collision  │"),
         "{text}"
     );
+    // 289/70 = 4.128571428…: six significant digits, marked rounded.
+    assert!(text.contains("│ 289/70 ≈ 4.12857 ┆ barrier"), "{text}");
     assert!(
-        text.contains("│ energy   ┆ 9/10 (≈0.900000) ┆ 9/10 (≈0.900000)"),
+        text.contains("│ energy   ┆ 9/10 = 0.9 ┆ 9/10 = 0.9 "),
         "{text}"
     );
+}
+
+#[test]
+fn text_report_fits_100_columns_off_a_terminal_and_echoes_the_segments() {
+    let text = stdout(&exactwave(&[]));
+    let widest = text.lines().map(|l| l.chars().count()).max().unwrap();
+    assert!(widest <= 100, "{widest} columns:\n{text}");
+    // Z = E A / c and tau = L / c of the seed's rods (E = c = 1): the areas
+    // 9, 3, 1 and the lengths 0.2, 0.4, 0.4.
+    for row in [
+        "│ rod1    ┆ 9                     ┆ 1/5 = 0.2 ",
+        "│ rod2    ┆ 3                     ┆ 2/5 = 0.4 ",
+        "│ rod3    ┆ 1                     ┆ 2/5 = 0.4 ",
+    ] {
+        assert!(text.contains(row), "{row}\n{text}");
+    }
+    // Where the maxima are reached, each with its decimal: rod1's |strain|
+    // 23/64 at x = 19/120, t = 101/40 (tests/seed_paper.rs derives them).
+    assert!(text.contains("23/64 ="), "{text}");
+    assert!(text.contains("19/120 ≈"), "{text}");
+    assert!(text.contains("101/40 = 2.525"), "{text}");
+    // The work counters say what they count.
+    assert!(
+        text.contains("a grazing touch counts a gap closure but"),
+        "{text}"
+    );
+}
+
+#[test]
+fn text_report_with_f64_says_approximately() {
+    let o = exactwave(&["solve", &example("seed-example-1.toml"), "--numbers", "f64"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("solved approximately up to t = 6"), "{text}");
+    assert!(!text.contains("exactly"), "{text}");
+    assert!(!text.contains("exact rationals"), "{text}");
+}
+
+/// A steel bar in SI units, free at both ends: c = 5000 m/s, L = 0.06 m, so
+/// tau = 0.06 / 5000 = 3/250000 s = 1.2e-5 s; Z = E A / c = 2.1e11 · 1e-4 /
+/// 5000 = 4200. No constraint: the event and constraint tables are empty.
+#[test]
+fn text_report_prints_si_scales_in_scientific_notation_and_empty_tables_as_none() {
+    let path = temp_scene(
+        "si-bar.toml",
+        r#"
+name = "steel bar"
+until = "0.0001"
+[[segment]]
+name = "bar"
+length = "0.06"
+area = "1e-4"
+modulus = "2.1e11"
+wave_speed = "5000"
+velocity = "1"
+[[node]]
+name = "left"
+kind = "free"
+ends = ["bar.left"]
+[[node]]
+name = "right"
+kind = "free"
+ends = ["bar.right"]
+"#,
+    );
+    let o = exactwave(&["solve", &path]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("up to t = 1/10000 = 0.0001"), "{text}");
+    assert!(text.contains("│ bar     ┆ 4200 "), "{text}");
+    assert!(text.contains("3/250000 = 1.2e-5"), "{text}");
+    assert!(
+        text.contains("Collisions and separations\nnone\n"),
+        "{text}"
+    );
+    assert!(text.contains("Constraints\nnone\n"), "{text}");
 }
 
 #[test]

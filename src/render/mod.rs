@@ -7,7 +7,7 @@ mod text;
 
 pub use report::{ConstraintRow, EventRow, Exact, Place, Probe, ProbeRow, Report, SegmentRow};
 #[cfg(feature = "text")]
-pub use text::render as render_text;
+pub use text::{TextOptions, render as render_text, render_with as render_text_with};
 
 /// The report as pretty JSON: the stable machine interface.
 pub fn render_json(report: &Report) -> String {

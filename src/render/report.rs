@@ -109,6 +109,10 @@ pub struct Place {
 #[derive(Debug, Clone, Serialize)]
 pub struct SegmentRow {
     pub name: String,
+    /// `Z = E A / c`, from the scene (P-000, Segments).
+    pub impedance: Exact,
+    /// `tau = L / c`, from the scene.
+    pub travel_time: Exact,
     /// `None` when no domain has positive area (`until = 0`).
     pub max_abs_strain: Option<Exact>,
     pub max_abs_strain_at: Option<Place>,
@@ -214,6 +218,8 @@ impl Report {
                 let at = |e: &Option<Extreme<T>>| e.as_ref().map(|e| place(&e.domain));
                 SegmentRow {
                     name: s.name.clone(),
+                    impedance: Exact::input(s.impedance()),
+                    travel_time: Exact::input(s.travel_time()),
                     max_abs_strain: value(&ex.max_abs_strain),
                     max_abs_strain_at: at(&ex.max_abs_strain),
                     max_abs_velocity: value(&ex.max_abs_velocity),

@@ -1,43 +1,178 @@
-//! The text report: readable tables with each exact value and its decimal
-//! side by side.
+//! The text report: readable tables, each exact value with its decimal
+//! beside it, laid out to fit a given width.
 
 use std::fmt::Write;
 
-use comfy_table::{Table, presets};
+use comfy_table::{ContentArrangement, Table, presets};
+use num_bigint::BigInt;
+use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::{ToPrimitive, Zero};
-
-use crate::number::to_decimal;
+use num_traits::{Signed, ToPrimitive, Zero};
 
 use super::report::{Exact, Place, Report};
 
-/// Decimal digits printed beside exact values.
-const DIGITS: usize = 6;
+/// How the text report is laid out.
+///
+/// ```
+/// use exactwave::render::{Report, TextOptions, render_text_with};
+/// use exactwave::engine::SolveOptions;
+/// use exactwave::number::BigRational;
+/// use exactwave::scene::Scene;
+///
+/// let scene = Scene::seed_example_1();
+/// let solution = scene
+///     .solve::<BigRational>(&SolveOptions::until(scene.until.clone().unwrap()))
+///     .unwrap();
+/// let text = render_text_with(&Report::new(&solution, &[]), &TextOptions::width(80));
+/// assert!(text.lines().all(|line| line.chars().count() <= 80));
+/// assert!(text.contains("37/20 = 1.85"));
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct TextOptions {
+    /// The most columns a table may take; cells wrap to fit.
+    pub width: u16,
+}
 
-/// `"37/20 (1.850000)"`, or just `"3"` for an integer.
-fn both(e: &Exact) -> String {
-    let text = e.text.clone();
-    if e.value.is_integer() {
-        text
-    } else {
-        format!("{text} (≈{})", to_decimal(&e.value, DIGITS))
+impl TextOptions {
+    /// The width used when the output is not a terminal: stable, so that a
+    /// report written to a file or a pipe does not depend on the terminal
+    /// it was run from.
+    pub const DEFAULT_WIDTH: u16 = 100;
+
+    /// Below this, tables would wrap every word; a narrower terminal gets
+    /// lines that wrap instead.
+    pub const MIN_WIDTH: u16 = 60;
+
+    /// Tables at most `width` columns wide (at least [`Self::MIN_WIDTH`]).
+    pub fn width(width: u16) -> Self {
+        TextOptions {
+            width: width.max(Self::MIN_WIDTH),
+        }
+    }
+
+    /// The terminal's width when stdout is a terminal, else
+    /// [`Self::DEFAULT_WIDTH`].
+    pub fn for_stdout() -> Self {
+        let probe = Table::new();
+        match probe.width() {
+            Some(w) if probe.is_tty() => Self::width(w),
+            _ => Self::default(),
+        }
     }
 }
 
-fn opt(e: &Option<Exact>) -> String {
-    e.as_ref().map_or_else(|| "—".to_string(), both)
+impl Default for TextOptions {
+    fn default() -> Self {
+        Self::width(Self::DEFAULT_WIDTH)
+    }
 }
 
-fn place(p: &Option<Place>) -> String {
-    match p {
-        None => "—".to_string(),
-        Some(p) => {
-            let global = p
-                .position
-                .as_ref()
-                .map(|g| format!(" (line {g})"))
-                .unwrap_or_default();
-            format!("x {}{global}, t {} in [{}, {}]", p.x, p.t, p.t_from, p.t_to)
+/// Significant digits of the decimals printed beside exact values.
+const DIGITS: u32 = 6;
+
+/// `|r|`'s decimal exponent range printed positionally: `1e-4 <= |r| < 1e6`;
+/// outside it, scientific notation (`1.2e-5`), so that SI-unit scenes do
+/// not print `0.000012`-like runs of zeros or drop every digit.
+const POSITIONAL: std::ops::Range<i64> = -4..6;
+
+/// `10^k` as a rational, `k` of either sign.
+fn pow10(k: i64) -> BigRational {
+    let p = BigInt::from(10).pow(k.unsigned_abs() as u32);
+    if k >= 0 {
+        BigRational::from_integer(p)
+    } else {
+        BigRational::new(BigInt::from(1), p)
+    }
+}
+
+/// `r` to [`DIGITS`] significant digits, rounded half away from zero, with
+/// trailing zeros dropped; computed in integers, so that no value passes
+/// through `f64`. The flag says whether the decimal is `r` exactly.
+fn significant(r: &BigRational) -> (String, bool) {
+    if r.is_zero() {
+        return ("0".to_string(), true);
+    }
+    let a = r.abs();
+    // The exponent e with 10^e <= a < 10^(e+1), from the digit counts
+    // (off by at most one), then corrected.
+    let len = |n: &BigInt| n.to_string().len() as i64;
+    let mut e = len(a.numer()) - len(a.denom());
+    while a < pow10(e) {
+        e -= 1;
+    }
+    while a >= pow10(e + 1) {
+        e += 1;
+    }
+    let scaled = &a * pow10(i64::from(DIGITS) - 1 - e);
+    let (q, rem) = scaled.numer().div_rem(scaled.denom());
+    let exact = rem.is_zero();
+    let mut m = if rem * 2 >= *scaled.denom() { q + 1 } else { q };
+    if m >= BigInt::from(10).pow(DIGITS) {
+        // Rounding carried into a new digit (999999.5 → 1000000).
+        m /= 10;
+        e += 1;
+    }
+    let all = m.to_string();
+    let digits = all.trim_end_matches('0');
+    let sign = if r.is_negative() { "-" } else { "" };
+    let text = if POSITIONAL.contains(&e) {
+        if e < 0 {
+            let zeros = "0".repeat((-e - 1) as usize);
+            format!("{sign}0.{zeros}{digits}")
+        } else {
+            let int = (e + 1) as usize;
+            if digits.len() <= int {
+                format!("{sign}{digits:0<int$}")
+            } else {
+                format!("{sign}{}.{}", &digits[..int], &digits[int..])
+            }
+        }
+    } else {
+        let (first, rest) = digits.split_at(1);
+        let dot = if rest.is_empty() { "" } else { "." };
+        format!("{sign}{first}{dot}{rest}e{e}")
+    };
+    (text, exact)
+}
+
+/// How one number is printed: `"37/20 = 1.85"`, `"1/3 ≈ 0.333333"`, `"3"`
+/// for an exact report; the decimal alone for an inexact (`f64`) one, whose
+/// header says that every figure is approximate.
+struct Style {
+    exact: bool,
+}
+
+impl Style {
+    fn num(&self, e: &Exact) -> String {
+        let (decimal, is_exact) = significant(&e.value);
+        if !self.exact {
+            decimal
+        } else if e.value.is_integer() {
+            e.text.clone()
+        } else if is_exact {
+            format!("{} = {decimal}", e.text)
+        } else {
+            format!("{} ≈ {decimal}", e.text)
+        }
+    }
+
+    fn opt(&self, e: &Option<Exact>) -> String {
+        e.as_ref().map_or_else(|| "—".to_string(), |e| self.num(e))
+    }
+
+    /// The cells of a place where an extreme is reached: x, position, t and
+    /// the domain's time span.
+    fn place(&self, p: &Option<Place>) -> [String; 4] {
+        let dash = || "—".to_string();
+        match p {
+            None => [dash(), dash(), dash(), dash()],
+            Some(p) => [
+                self.num(&p.x),
+                p.position.as_ref().map_or_else(dash, |g| self.num(g)),
+                self.num(&p.t),
+                format!("{} to {}", self.num(&p.t_from), self.num(&p.t_to)),
+            ],
         }
     }
 }
@@ -52,144 +187,338 @@ fn balance(exact: bool, mismatch: &BigRational) -> String {
     }
 }
 
-fn table(header: &[&str]) -> Table {
+/// A titled table, or the title and "none" when it has no rows.
+fn section(
+    out: &mut String,
+    title: &str,
+    options: &TextOptions,
+    header: &[&str],
+    rows: Vec<Vec<String>>,
+) {
+    let _ = writeln!(out, "{title}");
+    if rows.is_empty() {
+        let _ = writeln!(out, "none\n");
+        return;
+    }
     let mut t = Table::new();
-    t.load_style(presets::UTF8_FULL_CONDENSED);
-    t.set_header(header.to_vec());
-    t
+    t.load_style(presets::UTF8_FULL_CONDENSED)
+        .set_content_arrangement(ContentArrangement::Dynamic)
+        .set_width(options.width)
+        .set_header(header.to_vec());
+    for row in rows {
+        t.add_row(row);
+    }
+    let _ = writeln!(out, "{t}\n");
 }
 
-/// Renders the whole report.
+/// Renders the whole report at [`TextOptions::DEFAULT_WIDTH`].
 pub fn render(r: &Report) -> String {
+    render_with(r, &TextOptions::default())
+}
+
+/// Renders the whole report with the given layout.
+pub fn render_with(r: &Report, options: &TextOptions) -> String {
+    let s = Style { exact: r.exact };
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "exactwave — {} — solved exactly up to t = {} (numbers: {})\n",
-        r.scene,
-        both(&r.until),
-        r.numbers
+    // Short lines: every line of the report fits TextOptions::MIN_WIDTH
+    // except table cells' own words and the scene's name.
+    if r.exact {
+        let _ = writeln!(
+            out,
+            "exactwave — {} — solved exactly up to t = {}",
+            r.scene,
+            s.num(&r.until)
+        );
+        let _ = writeln!(
+            out,
+            "numbers: {}, exact rationals (= exact decimal, ≈ rounded)",
+            r.numbers
+        );
+    } else {
+        let _ = writeln!(
+            out,
+            "exactwave — {} — solved approximately up to t = {}",
+            r.scene,
+            s.num(&r.until)
+        );
+        let _ = writeln!(
+            out,
+            "numbers: {}, floating point: every figure is approximate",
+            r.numbers
+        );
+    }
+    let _ = writeln!(out);
+
+    let rows = r
+        .segments
+        .iter()
+        .map(|seg| {
+            vec![
+                seg.name.clone(),
+                s.num(&seg.impedance),
+                s.num(&seg.travel_time),
+                seg.domains.to_string(),
+            ]
+        })
+        .collect();
+    section(
+        &mut out,
+        "Segments (from the scene)",
+        options,
+        &[
+            "segment",
+            "impedance Z = E A / c",
+            "travel time tau = L / c",
+            "state domains",
+        ],
+        rows,
     );
 
-    let _ = writeln!(out, "Collisions and separations");
-    let mut t = table(&["time", "decimal", "constraint", "event"]);
-    for e in &r.events {
-        t.add_row(vec![
-            e.time.text.clone(),
-            to_decimal(&e.time.value, DIGITS),
-            e.constraint.clone(),
-            e.kind.to_string(),
-        ]);
-    }
-    let _ = writeln!(out, "{t}\n");
-
-    let _ = writeln!(out, "Constraints");
-    let mut t = table(&[
-        "name",
-        "kind",
-        "collisions",
-        "repeated",
-        "separations",
-        "first collision",
-        "last separation",
-        "impulse",
-        "closed at end",
-    ]);
-    for c in &r.constraints {
-        t.add_row(vec![
-            c.name.clone(),
-            c.node_kind.to_string(),
-            c.collisions.to_string(),
-            c.repeated_collisions.to_string(),
-            c.separations.to_string(),
-            opt(&c.first_collision),
-            opt(&c.last_separation),
-            both(&c.impulse),
-            if c.closed_at_until { "yes" } else { "no" }.to_string(),
-        ]);
-    }
-    let _ = writeln!(out, "{t}\n");
-
-    let _ = writeln!(
-        out,
-        "Segments (extremes over all state domains; x from the segment's left end)"
+    let rows = r
+        .events
+        .iter()
+        .map(|e| vec![s.num(&e.time), e.constraint.clone(), e.kind.to_string()])
+        .collect();
+    section(
+        &mut out,
+        "Collisions and separations",
+        options,
+        &["time", "constraint", "event"],
+        rows,
     );
-    let mut t = table(&[
-        "segment",
-        "max |strain|",
-        "reached at",
-        "max |velocity|",
-        "reached at",
-        "domains",
-    ]);
-    for s in &r.segments {
-        t.add_row(vec![
-            s.name.clone(),
-            opt(&s.max_abs_strain),
-            place(&s.max_abs_strain_at),
-            opt(&s.max_abs_velocity),
-            place(&s.max_abs_velocity_at),
-            s.domains.to_string(),
-        ]);
-    }
-    let _ = writeln!(out, "{t}\n");
 
-    let _ = writeln!(out, "Energy and momentum");
-    let mut t = table(&[
-        "quantity",
-        "t = 0",
-        "t = until",
-        "barriers and fixed ends",
-        "balance",
-    ]);
+    let rows = r
+        .constraints
+        .iter()
+        .map(|c| {
+            vec![
+                c.name.clone(),
+                c.node_kind.to_string(),
+                c.collisions.to_string(),
+                c.repeated_collisions.to_string(),
+                c.separations.to_string(),
+                if c.closed_at_until { "yes" } else { "no" }.to_string(),
+            ]
+        })
+        .collect();
+    section(
+        &mut out,
+        "Constraints",
+        options,
+        &[
+            "name",
+            "kind",
+            "collisions",
+            "repeated (after the first)",
+            "separations",
+            "closed at until",
+        ],
+        rows,
+    );
+    let rows = r
+        .constraints
+        .iter()
+        .map(|c| {
+            vec![
+                c.name.clone(),
+                s.opt(&c.first_collision),
+                s.opt(&c.last_separation),
+                s.num(&c.impulse),
+            ]
+        })
+        .collect();
+    section(
+        &mut out,
+        "Constraint times and impulses",
+        options,
+        &[
+            "name",
+            "first collision",
+            "last separation",
+            "impulse ∫ −N dt (compressive)",
+        ],
+        rows,
+    );
+
+    let extremes = [("strain", "max |strain|"), ("velocity", "max |velocity|")];
+    for (quantity, column) in extremes {
+        let rows = r
+            .segments
+            .iter()
+            .map(|seg| {
+                let (value, at) = if quantity == "strain" {
+                    (&seg.max_abs_strain, &seg.max_abs_strain_at)
+                } else {
+                    (&seg.max_abs_velocity, &seg.max_abs_velocity_at)
+                };
+                let [x, position, t, span] = s.place(at);
+                vec![seg.name.clone(), s.opt(value), x, position, t, span]
+            })
+            .collect();
+        section(
+            &mut out,
+            &format!("Maximum |{quantity}| over every state domain, and where"),
+            options,
+            &[
+                "segment",
+                column,
+                "x (from its left end)",
+                "position (along the line)",
+                "t",
+                "domain's time span",
+            ],
+            rows,
+        );
+    }
+
     let energy_gap = &r.energy.r#final.value - &r.energy.initial.value;
-    t.add_row(vec![
-        "energy".to_string(),
-        both(&r.energy.initial),
-        both(&r.energy.r#final),
-        "0 (no work)".to_string(),
-        balance(r.exact, &energy_gap),
-    ]);
     let m = &r.momentum;
     let momentum_gap = &m.r#final.value - &m.initial.value - &m.external_impulse.value;
-    t.add_row(vec![
-        "momentum".to_string(),
-        both(&m.initial),
-        both(&m.r#final),
-        both(&m.external_impulse),
-        balance(r.exact, &momentum_gap),
-    ]);
-    let _ = writeln!(out, "{t}\n");
+    let rows = vec![
+        vec![
+            "energy".to_string(),
+            s.num(&r.energy.initial),
+            s.num(&r.energy.r#final),
+            "0 (no work)".to_string(),
+            balance(r.exact, &energy_gap),
+        ],
+        vec![
+            "momentum".to_string(),
+            s.num(&m.initial),
+            s.num(&m.r#final),
+            s.num(&m.external_impulse),
+            balance(r.exact, &momentum_gap),
+        ],
+    ];
+    section(
+        &mut out,
+        "Energy and momentum",
+        options,
+        &[
+            "quantity",
+            "t = 0",
+            "t = until",
+            "from barriers and fixed ends",
+            "balance",
+        ],
+        rows,
+    );
 
     if !r.probes.is_empty() {
-        let _ = writeln!(out, "Probes");
-        let mut t = table(&[
-            "segment",
-            "x",
-            "t",
-            "velocity",
-            "strain",
-            "force",
-            "displacement",
-        ]);
-        for p in &r.probes {
-            t.add_row(vec![
-                p.segment.clone(),
-                both(&p.x),
-                both(&p.t),
-                both(&p.velocity),
-                both(&p.strain),
-                both(&p.force),
-                both(&p.displacement),
-            ]);
-        }
-        let _ = writeln!(out, "{t}\n");
+        let rows = r
+            .probes
+            .iter()
+            .map(|p| {
+                vec![
+                    p.segment.clone(),
+                    s.num(&p.x),
+                    s.num(&p.t),
+                    s.num(&p.velocity),
+                    s.num(&p.strain),
+                    s.num(&p.force),
+                    s.num(&p.displacement),
+                ]
+            })
+            .collect();
+        section(
+            &mut out,
+            "Probes (the state just after t at section x)",
+            options,
+            &[
+                "segment",
+                "x",
+                "t",
+                "velocity",
+                "strain",
+                "force",
+                "displacement",
+            ],
+            rows,
+        );
     }
 
     let w = &r.work;
-    let _ = writeln!(
-        out,
-        "Work: {} front arrivals, {} gap closures, {} fronts emitted, {} instants.",
-        w.front_arrivals, w.gap_closures, w.fronts_emitted, w.instants
+    let count = |label: &str, n: u64, meaning: &str| {
+        vec![label.to_string(), n.to_string(), meaning.to_string()]
+    };
+    let rows = vec![
+        count(
+            "front arrivals",
+            w.front_arrivals,
+            "fronts that reached a node",
+        ),
+        count(
+            "gap closures",
+            w.gap_closures,
+            "times an open gap reached zero while closing; the node then decides \
+             from that instant's waves, so a grazing touch counts a gap closure \
+             but no collision",
+        ),
+        count(
+            "fronts emitted",
+            w.fronts_emitted,
+            "changes of an outgoing wave",
+        ),
+        count(
+            "instants",
+            w.instants,
+            "distinct times at which nodes decided (t = 0 included)",
+        ),
+    ];
+    section(
+        &mut out,
+        "Work done by the solver",
+        options,
+        &["counter", "count", "meaning"],
+        rows,
     );
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_exact;
+
+    fn sig(text: &str) -> (String, bool) {
+        significant(&parse_exact(text).unwrap())
+    }
+
+    /// Expected values by hand: six significant digits, half away from
+    /// zero, trailing zeros dropped.
+    #[test]
+    fn decimals_have_six_significant_digits() {
+        assert_eq!(sig("37/20"), ("1.85".into(), true));
+        assert_eq!(sig("23/64"), ("0.359375".into(), true));
+        assert_eq!(sig("1/3"), ("0.333333".into(), false));
+        assert_eq!(sig("2/3"), ("0.666667".into(), false));
+        assert_eq!(sig("-1/1000"), ("-0.001".into(), true));
+        assert_eq!(sig("0.0001"), ("0.0001".into(), true));
+        assert_eq!(sig("2000000/3"), ("666667".into(), false));
+        assert_eq!(sig("120"), ("120".into(), true));
+        assert_eq!(sig("0"), ("0".into(), true));
+    }
+
+    #[test]
+    fn small_and_large_decimals_are_scientific() {
+        // An SI-unit travel time: 12 µs.
+        assert_eq!(sig("0.000012"), ("1.2e-5".into(), true));
+        assert_eq!(sig("-1/7000000"), ("-1.42857e-7".into(), false));
+        assert_eq!(sig("1234567"), ("1.23457e6".into(), false));
+        assert_eq!(sig("2e11"), ("2e11".into(), true));
+    }
+
+    #[test]
+    fn rounding_that_carries_gains_a_digit() {
+        // 999999.5 rounds to 1000000, which has seven digits: 1e6.
+        assert_eq!(sig("999999.5"), ("1e6".into(), false));
+        // 0.09999996 rounds to 0.1 (exponent -2 becomes -1).
+        assert_eq!(sig("0.09999996"), ("0.1".into(), false));
+    }
+
+    #[test]
+    fn width_has_a_floor() {
+        assert_eq!(TextOptions::width(10).width, TextOptions::MIN_WIDTH);
+        assert_eq!(TextOptions::width(120).width, 120);
+    }
 }
