@@ -12,8 +12,16 @@ use super::line::LineId;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Event {
     /// The next pending front of a delay line reaches the line's far end.
-    Arrival { line: LineId },
+    Arrival {
+        /// The line whose front arrives.
+        line: LineId,
+    },
     /// An open constraint's gap reaches zero, if `generation` is still the
     /// constraint's current one (a later decision may have rescheduled it).
-    GapClosure { node: NodeId, generation: u32 },
+    GapClosure {
+        /// The constraint.
+        node: NodeId,
+        /// Its decision count when the closure was scheduled.
+        generation: u32,
+    },
 }

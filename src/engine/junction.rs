@@ -13,34 +13,47 @@ use super::line::LineId;
 /// number type.
 #[derive(Debug, Clone)]
 pub struct Junction<T> {
+    /// The scattering rule.
     pub rule: Rule<T>,
+    /// The ends attached, in the node's order.
     pub ends: Vec<End>,
+    /// The line bringing waves to each end (same order).
     pub incoming: Vec<LineId>,
+    /// The line taking waves away from each end (same order).
     pub outgoing: Vec<LineId>,
 }
 
+/// A node's scattering rule with its coefficients (P-001).
 #[derive(Debug, Clone)]
 pub enum Rule<T> {
+    /// Outgoing = incoming.
     Free,
+    /// Outgoing = −incoming.
     Fixed,
     /// `coef[k] = 2 Z_k / sum(Z)`, so that `V = sum(coef[k] w_k)`.
     Weld {
+        /// One per end.
         coef: Vec<T>,
     },
     /// `coef` as for a weld of the two ends; `stiffness = 2 Z_0 Z_1 / (Z_0 +
     /// Z_1)`, so that the closed force is `stiffness (w_1 - w_0)`.
     Contact {
+        /// One per end: right end of the left body, then left end of the right body.
         coef: [T; 2],
+        /// The positive factor between the closed force and the open gap rate (P-004).
         stiffness: T,
     },
     /// Wall on the side `side` faces; `twice_z = 2 Z`.
     Barrier {
+        /// The end's side.
         side: Side,
+        /// `2 Z` of the end's segment.
         twice_z: T,
     },
 }
 
 impl<T: Number> Junction<T> {
+    /// The junction of node `id`, its coefficients in `T`.
     pub fn new(network: &Network, id: NodeId) -> Self {
         let node = network.node(id);
         let z: Vec<T> = node

@@ -25,6 +25,7 @@ impl LineId {
         LineId(2 * end.segment.0 + u32::from(end.side == Side::Left))
     }
 
+    /// The segment this line belongs to.
     pub fn segment(self) -> SegmentId {
         SegmentId(self.0 / 2)
     }
@@ -42,6 +43,7 @@ impl LineId {
         }
     }
 
+    /// The position among all lines, from 0 (two per segment).
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -57,6 +59,7 @@ pub struct DelayLine<T> {
 }
 
 impl<T: Number> DelayLine<T> {
+    /// A line whose whole length carries `initial` at t = 0.
     pub fn new(initial: T) -> Self {
         DelayLine {
             history: History {
@@ -88,10 +91,12 @@ impl<T: Number> DelayLine<T> {
         self.history.emissions.get(self.arrived).map(|(t, _)| t)
     }
 
+    /// Whether a front emitted earlier is still in flight.
     pub fn has_pending(&self) -> bool {
         self.arrived < self.history.emissions.len()
     }
 
+    /// The near end starts emitting `value` at `time` (a front).
     pub fn emit(&mut self, time: T, value: T) {
         self.history.emissions.push((time, value));
     }

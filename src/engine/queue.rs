@@ -66,12 +66,14 @@ impl<T: Number> Default for EventQueue<T> {
 }
 
 impl<T: Number> EventQueue<T> {
+    /// An empty queue.
     pub fn new() -> Self {
         EventQueue {
             heap: BinaryHeap::new(),
         }
     }
 
+    /// Schedules `event` at `time`.
     pub fn push(&mut self, time: T, event: Event) {
         let approx = time.to_f64();
         self.heap.push(Entry {
@@ -96,10 +98,12 @@ impl<T: Number> EventQueue<T> {
         }
     }
 
+    /// How many events are scheduled.
     pub fn len(&self) -> usize {
         self.heap.len()
     }
 
+    /// Whether no event is scheduled.
     pub fn is_empty(&self) -> bool {
         self.heap.is_empty()
     }

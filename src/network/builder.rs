@@ -38,10 +38,12 @@ pub struct NetworkBuilder {
 }
 
 impl NetworkBuilder {
+    /// An empty builder.
     pub fn new() -> Self {
         Self::default()
     }
 
+    /// Adds a segment (checked, with everything else, by [`build`](Self::build)).
     pub fn segment(&mut self, segment: Segment) -> &mut Self {
         self.segments.push(segment);
         self

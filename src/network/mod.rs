@@ -28,12 +28,14 @@ pub struct SegmentId(pub(crate) u32);
 pub struct NodeId(pub(crate) u32);
 
 impl SegmentId {
+    /// The position in scene order, from 0 (an index into per-segment vectors).
     pub fn index(self) -> usize {
         self.0 as usize
     }
 }
 
 impl NodeId {
+    /// The position in scene order, from 0 (an index into per-node vectors).
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -47,18 +49,22 @@ pub struct Network {
 }
 
 impl Network {
+    /// How many segments.
     pub fn segment_count(&self) -> usize {
         self.graph.edge_count()
     }
 
+    /// How many nodes.
     pub fn node_count(&self) -> usize {
         self.graph.node_count()
     }
 
+    /// A segment by id.
     pub fn segment(&self, id: SegmentId) -> &Segment {
         &self.graph[EdgeIndex::new(id.index())]
     }
 
+    /// A node by id.
     pub fn node(&self, id: NodeId) -> &Node {
         &self.graph[NodeIndex::new(id.index())]
     }
@@ -73,10 +79,12 @@ impl Network {
         (0..self.node_count() as u32).map(NodeId)
     }
 
+    /// Segments with their ids, in scene order.
     pub fn segments(&self) -> impl Iterator<Item = (SegmentId, &Segment)> + '_ {
         self.segment_ids().map(|id| (id, self.segment(id)))
     }
 
+    /// Nodes with their ids, in scene order.
     pub fn nodes(&self) -> impl Iterator<Item = (NodeId, &Node)> + '_ {
         self.node_ids().map(|id| (id, self.node(id)))
     }
@@ -96,12 +104,14 @@ impl Network {
         )
     }
 
+    /// The segment of that name.
     pub fn find_segment(&self, name: &str) -> Option<SegmentId> {
         self.segments()
             .find(|(_, s)| s.name == name)
             .map(|(id, _)| id)
     }
 
+    /// The node of that name.
     pub fn find_node(&self, name: &str) -> Option<NodeId> {
         self.nodes().find(|(_, n)| n.name == name).map(|(id, _)| id)
     }

@@ -9,11 +9,14 @@ use super::SegmentId;
 /// Which end of a segment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Side {
+    /// The end at `x = 0`.
     Left,
+    /// The end at `x = L`.
     Right,
 }
 
 impl Side {
+    /// `"left"` or `"right"`, as in scene files (`"rod1.right"`).
     pub fn as_str(self) -> &'static str {
         match self {
             Side::Left => "left",
@@ -25,7 +28,9 @@ impl Side {
 /// One end of one segment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct End {
+    /// The segment.
     pub segment: SegmentId,
+    /// Which of its ends.
     pub side: Side,
 }
 
@@ -41,10 +46,16 @@ pub enum NodeKind {
     Weld,
     /// Unilateral constraint between a right end (`ends[0]`) and a left end
     /// (`ends[1]`), with an initial gap `>= 0`.
-    Contact { gap: BigRational },
+    Contact {
+        /// The initial gap, `>= 0`.
+        gap: BigRational,
+    },
     /// Unilateral constraint between one end and a rigid wall on the side
     /// that end faces, with an initial gap `>= 0`.
-    Barrier { gap: BigRational },
+    Barrier {
+        /// The initial gap, `>= 0`.
+        gap: BigRational,
+    },
 }
 
 impl NodeKind {
@@ -82,7 +93,9 @@ impl fmt::Display for NodeKind {
 /// A node of the network: a junction or a constraint.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Node {
+    /// Unique among the nodes.
     pub name: String,
+    /// What it does to the waves.
     pub kind: NodeKind,
     /// The ends attached here, in a fixed order (for a contact: the right end
     /// of the left body, then the left end of the right body).

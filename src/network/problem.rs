@@ -52,13 +52,16 @@ impl fmt::Display for Item {
 /// One problem: `segment "rod2": length must be > 0, got -1/5`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Problem {
+    /// The item it is about.
     pub item: Item,
     /// The offending field (`length`, `ends`, …), if the problem has one.
     pub field: Option<String>,
+    /// What is wrong, in words that follow the field: `must be > 0, got -1/5`.
     pub message: String,
 }
 
 impl Problem {
+    /// A problem of `item` (and `field`, if any).
     pub fn new(item: Item, field: Option<&str>, message: impl Into<String>) -> Self {
         Problem {
             item,

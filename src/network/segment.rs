@@ -11,10 +11,15 @@ use super::problem::{Item, Problem};
 /// are > 0.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Segment {
+    /// Unique among the segments.
     pub name: String,
+    /// Length `L`.
     pub length: BigRational,
+    /// Cross-section area `A`.
     pub area: BigRational,
+    /// Young's modulus `E`.
     pub modulus: BigRational,
+    /// Wave speed `c`.
     pub wave_speed: BigRational,
     /// Initial uniform particle velocity.
     pub velocity: BigRational,

@@ -14,11 +14,14 @@ use crate::results::{Domain, Extreme, Solution};
 /// stands for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Exact {
+    /// The number in the backend's notation (what JSON carries).
     pub text: String,
+    /// The exact value it stands for (of the float itself, for `f64`).
     pub value: BigRational,
 }
 
 impl Exact {
+    /// A number of the solution's type.
     pub fn of<T: Number>(v: &T) -> Exact {
         Exact {
             text: v.exact_text(),
@@ -51,44 +54,65 @@ fn exact<T: Number>(v: &T) -> Exact {
     Exact::of(v)
 }
 
+/// Everything the text and JSON reports print.
 #[derive(Debug, Clone, Serialize)]
 pub struct Report {
+    /// The scene's name.
     pub scene: String,
+    /// The horizon.
     pub until: Exact,
     /// The number backend (`"exact"` BigRational, `"fast"` small-tier
     /// exact, `"f64"`).
     pub numbers: &'static str,
     /// Whether every number is exact.
     pub exact: bool,
+    /// Every collision and separation, by time, then constraint name.
     pub events: Vec<EventRow>,
+    /// One row per unilateral constraint, in scene order.
     pub constraints: Vec<ConstraintRow>,
+    /// One row per segment, in scene order.
     pub segments: Vec<SegmentRow>,
+    /// The energy account.
     pub energy: EnergyRow,
+    /// The momentum account.
     pub momentum: MomentumRow,
+    /// One row per requested probe.
     pub probes: Vec<ProbeRow>,
+    /// What the solver did.
     pub work: WorkRow,
 }
 
+/// A collision or separation.
 #[derive(Debug, Clone, Serialize)]
 pub struct EventRow {
+    /// When it happened.
     pub time: Exact,
+    /// The constraint's name.
     pub constraint: String,
+    /// `"collision"` (open → closed) or `"separation"` (closed → open).
     pub kind: &'static str,
 }
 
+/// What one unilateral constraint did up to `until`.
 #[derive(Debug, Clone, Serialize)]
 pub struct ConstraintRow {
+    /// The constraint's name.
     pub name: String,
     /// `"contact"` or `"barrier"`.
     pub node_kind: &'static str,
+    /// Open → closed transitions (one at t = 0 if it starts closed).
     pub collisions: usize,
+    /// Closed → open transitions.
     pub separations: usize,
     /// Collisions after the first.
     pub repeated_collisions: usize,
+    /// The first collision, if any.
     pub first_collision: Option<Exact>,
+    /// The last separation, if any.
     pub last_separation: Option<Exact>,
     /// Compressive impulse transmitted over `[0, until]` (`∫ -N dt`).
     pub impulse: Exact,
+    /// Whether it is closed at `until`.
     pub closed_at_until: bool,
 }
 
@@ -100,68 +124,100 @@ pub struct Place {
     /// Along the whole line of bodies (`x = 0` at its left end), when the
     /// network is a line.
     pub position: Option<Exact>,
+    /// A time inside the domain (`t_from < t < t_to`).
     pub t: Exact,
-    /// The time span of that domain.
+    /// The start of that domain's time span.
     pub t_from: Exact,
+    /// The end of that domain's time span.
     pub t_to: Exact,
 }
 
 #[derive(Debug, Clone, Serialize)]
+/// What one segment reached up to `until`.
 pub struct SegmentRow {
+    /// The segment's name.
     pub name: String,
     /// `Z = E A / c`, from the scene (P-000, Segments).
     pub impedance: Exact,
     /// `tau = L / c`, from the scene.
     pub travel_time: Exact,
-    /// `None` when no domain has positive area (`until = 0`).
+    /// Max |strain| over its domains; `None` when no domain has positive
+    /// area (`until = 0`).
     pub max_abs_strain: Option<Exact>,
+    /// Where the max |strain| is reached.
     pub max_abs_strain_at: Option<Place>,
+    /// Max |velocity|; `None` as for the strain.
     pub max_abs_velocity: Option<Exact>,
+    /// Where it is reached.
     pub max_abs_velocity_at: Option<Place>,
     /// Number of state domains of positive area.
     pub domains: usize,
 }
 
 #[derive(Debug, Clone, Serialize)]
+/// Energy at the start and at `until`: equal, the model is lossless (P-002).
 pub struct EnergyRow {
+    /// At t = 0.
     pub initial: Exact,
+    /// At `until`.
     pub r#final: Exact,
 }
 
 #[derive(Debug, Clone, Serialize)]
+/// Momentum at the start and at `until`, and what the supports gave (P-006).
 pub struct MomentumRow {
+    /// At t = 0.
     pub initial: Exact,
+    /// At `until`.
     pub r#final: Exact,
     /// Given by barriers and fixed ends; `final = initial + external_impulse`.
     pub external_impulse: Exact,
 }
 
 #[derive(Debug, Clone, Serialize)]
+/// The state just after `t` at section `x` of a segment.
 pub struct ProbeRow {
+    /// The segment's name.
     pub segment: String,
+    /// The section, from the segment's left end.
     pub x: Exact,
+    /// The time.
     pub t: Exact,
+    /// The right-going wave `f`.
     pub f: Exact,
+    /// The left-going wave `phi`.
     pub phi: Exact,
+    /// `v = f + phi`.
     pub velocity: Exact,
+    /// `eps = (phi - f) / c`.
     pub strain: Exact,
+    /// `N = Z (phi - f)`, tension > 0.
     pub force: Exact,
+    /// The displacement since t = 0.
     pub displacement: Exact,
 }
 
 #[derive(Debug, Clone, Serialize)]
+/// The solver's work counters (see the text report for what each counts).
 pub struct WorkRow {
+    /// Fronts that reached a node.
     pub front_arrivals: u64,
+    /// Gap closures that fired; a grazing touch counts one but is no collision.
     pub gap_closures: u64,
+    /// Fronts emitted (changes of an outgoing wave).
     pub fronts_emitted: u64,
+    /// Distinct instants at which nodes decided, t = 0 included.
     pub instants: u64,
 }
 
 /// A request for the state at one section and time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Probe {
+    /// The segment.
     pub segment: SegmentId,
+    /// The section, from its left end (`0 <= x <= L`).
     pub x: BigRational,
+    /// The time (`0 <= t <= until`).
     pub t: BigRational,
 }
 

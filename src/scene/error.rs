@@ -5,17 +5,33 @@ use crate::network::Problems;
 /// A scene that could not be read, parsed or validated. `origin` is the file
 /// path (or a label such as `<embedded seed example 1>`).
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum SceneError {
+    /// The file could not be read.
     #[error("cannot read scene file {origin}")]
     Read {
+        /// The file path.
         origin: String,
+        /// Why it could not be read.
         #[source]
         source: std::io::Error,
     },
+    /// The text is not TOML of the scene's shape.
     #[error("{origin}: not a valid TOML scene: {message}")]
-    Syntax { origin: String, message: String },
+    Syntax {
+        /// The file path or label.
+        origin: String,
+        /// The TOML parser's message, pointing at the line.
+        message: String,
+    },
+    /// The scene was read but is not valid: every problem found.
     #[error("{origin}: {} problem{}:\n{problems}", .problems.0.len(), if .problems.0.len() == 1 { "" } else { "s" })]
-    Invalid { origin: String, problems: Problems },
+    Invalid {
+        /// The file path or label.
+        origin: String,
+        /// Each problem, naming its item and field.
+        problems: Problems,
+    },
 }
 
 impl SceneError {

@@ -22,9 +22,11 @@ use crate::results::Solution;
 /// A validated scene: a name, an optional horizon and the rod network.
 #[derive(Debug, Clone)]
 pub struct Scene {
+    /// The scene's name: its `name`, else the file's name.
     pub name: String,
     /// The horizon written in the file, if any (`--until` overrides it).
     pub until: Option<BigRational>,
+    /// The validated rod network.
     pub network: Network,
 }
 
