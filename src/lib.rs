@@ -60,6 +60,17 @@
 //! - `main.rs`: the `exactwave` command line (clap), the only place with I/O
 //!   and with `anyhow`.
 //!
+//! # Features
+//!
+//! - `cli` (default): the `exactwave` binary and what only it uses (clap,
+//!   anyhow, shell completions, the man page); implies `text`.
+//! - `text`: the text report (`render::render_text`, tables by
+//!   comfy-table).
+//!
+//! A library user who wants neither depends on the crate with
+//! `default-features = false`: JSON reports ([`render::render_json`]) and
+//! everything else remain.
+//!
 //! # Invariants
 //!
 //! - The engine does no I/O and never rounds: with an exact `Number`, every
@@ -84,13 +95,13 @@
 //! # Example
 //!
 //! ```
-//! use exactwave::engine::{solve, SolveOptions};
+//! use exactwave::engine::SolveOptions;
 //! use exactwave::number::{BigRational, Number};
 //! use exactwave::scene::Scene;
 //!
 //! let scene = Scene::seed_example_1();
 //! let until = scene.until.clone().unwrap();
-//! let sol = solve::<BigRational>(&scene.network, &scene.name, &SolveOptions::until(until)).unwrap();
+//! let sol = scene.solve::<BigRational>(&SolveOptions::until(until)).unwrap();
 //! let contact = scene.network.find_node("contact").unwrap();
 //! let times: Vec<String> = sol.transitions_of(contact).map(|t| t.time.exact_text()).collect();
 //! // Impact at 0, separation at 4/5, the second collision at exactly 37/20.

@@ -503,3 +503,69 @@ fn completions_and_the_man_page_are_generated() {
     assert!(man.contains(".TH exactwave 1"), "{man}");
     assert!(man.contains("seed paper"), "{man}");
 }
+
+/// Whether `part` is found in `whole`: every key of an object with a
+/// matching value, every element of an array matching some element.
+fn is_part_of(part: &serde_json::Value, whole: &serde_json::Value) -> bool {
+    use serde_json::Value;
+    match (part, whole) {
+        (Value::Object(p), Value::Object(w)) => p
+            .iter()
+            .all(|(k, v)| w.get(k).is_some_and(|wv| is_part_of(v, wv))),
+        (Value::Array(p), Value::Array(w)) => {
+            p.iter().all(|pv| w.iter().any(|wv| is_part_of(pv, wv)))
+        }
+        _ => part == whole,
+    }
+}
+
+/// The README's abridged JSON report is what the binary prints, row for row.
+#[test]
+fn readme_json_report_is_part_of_the_real_one() {
+    let readme =
+        std::fs::read_to_string(format!("{}/README.md", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let section = readme.split("## The JSON report").nth(1).unwrap();
+    let block = section.split("```json").nth(1).unwrap();
+    let block = block.split("```").next().unwrap();
+    let documented: serde_json::Value = serde_json::from_str(block).expect("README JSON parses");
+    let o = exactwave(&["solve", &example("seed-example-1.toml"), "--format", "json"]);
+    let actual: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(
+        is_part_of(&documented, &actual),
+        "README:\n{documented:#}\nactual:\n{actual:#}"
+    );
+}
+
+/// Every command line of the README's command-line section runs as written
+/// (on the seed's Example 1; lines with shell redirections are run by the
+/// tests above).
+#[test]
+fn readme_command_lines_run_as_written() {
+    let readme =
+        std::fs::read_to_string(format!("{}/README.md", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let section = readme.split("## The command line").nth(1).unwrap();
+    let block = section.split("```sh").nth(1).unwrap();
+    let block = block.split("```").next().unwrap();
+    let scene = example("seed-example-1.toml");
+    let report = temp_scene("readme-report.txt", "");
+    let mut ran = 0;
+    for line in block.lines() {
+        let command = line.split('#').next().unwrap().trim();
+        if command.is_empty() || command.contains(['<', '>', '|']) {
+            continue;
+        }
+        let words: Vec<&str> = command
+            .split_whitespace()
+            .map(|w| match w {
+                "SCENE.toml" => scene.as_str(),
+                "report.txt" => report.as_str(),
+                w => w,
+            })
+            .collect();
+        assert_eq!(words[0], "exactwave", "{line}");
+        let o = exactwave(&words[1..]);
+        assert!(o.status.success(), "{line}: {}", stderr(&o));
+        ran += 1;
+    }
+    assert!(ran >= 8, "only {ran} README lines ran");
+}
