@@ -108,6 +108,11 @@
 //! assert_eq!(times, ["0", "4/5", "37/20", "14/5"]);
 //! ```
 
+/// The README's Rust blocks run as doctests, so that it cannot drift.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
+
 pub mod baseline;
 pub mod engine;
 pub mod network;
