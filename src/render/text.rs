@@ -9,7 +9,7 @@ use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
-use super::report::{Exact, Place, Report};
+use super::report::{Exact, Place, Report, SegmentRow};
 
 /// How the text report is laid out.
 ///
@@ -187,6 +187,9 @@ fn balance(exact: bool, mismatch: &BigRational) -> String {
     }
 }
 
+/// Reads a segment's maximum of one quantity and where it is reached.
+type ExtremeOf = fn(&SegmentRow) -> (&Option<Exact>, &Option<Place>);
+
 /// A titled table, or the title and "none" when it has no rows.
 fn section(
     out: &mut String,
@@ -340,17 +343,20 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
         rows,
     );
 
-    let extremes = [("strain", "max |strain|"), ("velocity", "max |velocity|")];
-    for (quantity, column) in extremes {
+    let extremes: [(&str, ExtremeOf); 2] = [
+        ("strain", |seg| {
+            (&seg.max_abs_strain, &seg.max_abs_strain_at)
+        }),
+        ("velocity", |seg| {
+            (&seg.max_abs_velocity, &seg.max_abs_velocity_at)
+        }),
+    ];
+    for (quantity, extreme) in extremes {
         let rows = r
             .segments
             .iter()
             .map(|seg| {
-                let (value, at) = if quantity == "strain" {
-                    (&seg.max_abs_strain, &seg.max_abs_strain_at)
-                } else {
-                    (&seg.max_abs_velocity, &seg.max_abs_velocity_at)
-                };
+                let (value, at) = extreme(seg);
                 let [x, position, t, span] = s.place(at);
                 vec![seg.name.clone(), s.opt(value), x, position, t, span]
             })
@@ -361,7 +367,7 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
             options,
             &[
                 "segment",
-                column,
+                &format!("max |{quantity}|"),
                 "x (from its left end)",
                 "position (along the line)",
                 "t",
