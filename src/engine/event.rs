@@ -7,13 +7,21 @@ use super::line::LineId;
 /// An event of the queue. The derived order is the deterministic tie order
 /// between events of one instant (arrivals first, by line, then gap
 /// closures, by node); it never changes a result, because every event of an
-/// instant is applied before any node decides (MODEL.md), but it fixes the
+/// instant is applied before any node decides (P-000, Switching rules), but it fixes the
 /// order of the work.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Event {
     /// The next pending front of a delay line reaches the line's far end.
-    Arrival { line: LineId },
+    Arrival {
+        /// The line whose front arrives.
+        line: LineId,
+    },
     /// An open constraint's gap reaches zero, if `generation` is still the
     /// constraint's current one (a later decision may have rescheduled it).
-    GapClosure { node: NodeId, generation: u32 },
+    GapClosure {
+        /// The constraint.
+        node: NodeId,
+        /// Its decision count when the closure was scheduled.
+        generation: u32,
+    },
 }
