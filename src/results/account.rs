@@ -2,6 +2,8 @@
 //! line histories, so that the balances are real checks of the node rules
 //! (P-002 energy, P-006 momentum).
 
+use std::cell::OnceCell;
+
 use crate::network::{End, NodeId, NodeKind, SegmentId, Side};
 use crate::number::Number;
 
@@ -40,8 +42,12 @@ impl<T: Number> Solution<T> {
             let mut sq = T::zero();
             let mut lin = T::zero();
             for line in [self.f_line(s), self.phi_line(s)] {
-                sq = sq.plus(&line.integrate(&from, t, |v| v.times(v)));
-                lin = lin.plus(&line.integrate(&from, t, |v| v.clone()));
+                let sq_line = line
+                    .integrals_of(&from, &[t], |v| v.times(v))
+                    .swap_remove(0);
+                let lin_line = line.integrals_to(&from, &[t]).swap_remove(0);
+                sq = sq.plus(&sq_line);
+                lin = lin.plus(&lin_line);
             }
             energy = energy.plus(&weight.times(&sq));
             momentum = momentum.plus(&weight.times(&lin));
@@ -63,7 +69,7 @@ impl<T: Number> Solution<T> {
     /// Momentum a node gives the rods over `[0, t]`: `+∫N` through a right
     /// end, `−∫N` through a left end, summed over its ends.
     pub fn node_impulse(&self, node: NodeId, t: &T) -> T {
-        self.impulses_at(t).node(self, node)
+        self.impulses_at(t).node(node)
     }
 
     /// The compressive impulse a constraint transmitted over `[0, t]`
@@ -75,22 +81,17 @@ impl<T: Number> Solution<T> {
 
     /// Momentum given by barriers and fixed ends over `[0, t]`.
     pub fn external_impulse(&self, t: &T) -> T {
-        self.impulses_at(t).external(self)
+        self.impulses_at(t).external()
     }
 
-    /// The integrals every impulse over `[0, t]` needs, from one walk of
-    /// each line history.
-    pub fn impulses_at(&self, t: &T) -> Impulses<T> {
+    /// The impulses over `[0, t]`: each segment's two line histories are
+    /// walked once, when an impulse first needs them.
+    pub fn impulses_at(&self, t: &T) -> Impulses<'_, T> {
         Impulses {
-            lines: self
-                .network
-                .segment_ids()
-                .flat_map(|s| {
-                    [
-                        LineIntegrals::of(self, self.f_line(s), s, t),
-                        LineIntegrals::of(self, self.phi_line(s), s, t),
-                    ]
-                })
+            solution: self,
+            t: t.clone(),
+            segments: (0..self.network.segment_count())
+                .map(|_| OnceCell::new())
                 .collect(),
         }
     }
@@ -118,11 +119,11 @@ impl<T: Number> Solution<T> {
 
     /// [`account`](Self::account), with the impulses over `[0, until]`
     /// already walked.
-    pub fn account_with(&self, impulses: &Impulses<T>) -> Account<T> {
+    pub fn account_with(&self, impulses: &Impulses<'_, T>) -> Account<T> {
         Account {
             initial: self.energy_momentum_at(&T::zero()),
             at_until: self.energy_momentum_at(&self.until),
-            external_impulse: impulses.external(self),
+            external_impulse: impulses.external(),
         }
     }
 }
@@ -178,30 +179,40 @@ fn end_impulse<T: Number>(sol: &Solution<T>, lines: &[LineIntegrals<T>], end: En
     sol.constants(end.segment).impedance.times(&net)
 }
 
-/// Every impulse over `[0, t]`, read off one walk of each line history
-/// ([`Solution::impulses_at`]).
+/// Every impulse over `[0, t]`, read off at most one walk of each line
+/// history ([`Solution::impulses_at`]).
 #[derive(Debug, Clone)]
-pub struct Impulses<T> {
-    /// Per line, in [`Solution::lines`] order.
-    lines: Vec<LineIntegrals<T>>,
+pub struct Impulses<'a, T> {
+    solution: &'a Solution<T>,
+    t: T,
+    /// Per segment, the integrals of its right- and left-going lines, once
+    /// walked.
+    segments: Vec<OnceCell<[LineIntegrals<T>; 2]>>,
 }
 
-impl<T: Number> Impulses<T> {
+impl<T: Number> Impulses<'_, T> {
     /// `∫_0^t N ds` at a segment end (tension > 0).
-    pub fn end(&self, sol: &Solution<T>, end: End) -> T {
-        let s = end.segment.index();
-        end_impulse(sol, &self.lines[2 * s..2 * s + 2], end)
+    pub fn end(&self, end: End) -> T {
+        let (sol, s) = (self.solution, end.segment);
+        let lines = self.segments[s.index()].get_or_init(|| {
+            [
+                LineIntegrals::of(sol, sol.f_line(s), s, &self.t),
+                LineIntegrals::of(sol, sol.phi_line(s), s, &self.t),
+            ]
+        });
+        end_impulse(sol, lines, end)
     }
 
     /// Momentum a node gave the rods: `+∫N` through a right end, `−∫N`
     /// through a left end, summed over its ends.
-    pub fn node(&self, sol: &Solution<T>, node: NodeId) -> T {
-        sol.network
+    pub fn node(&self, node: NodeId) -> T {
+        self.solution
+            .network
             .node(node)
             .ends
             .iter()
             .fold(T::zero(), |acc, e| {
-                let i = self.end(sol, *e);
+                let i = self.end(*e);
                 match e.side {
                     Side::Right => acc.plus(&i),
                     Side::Left => acc.minus(&i),
@@ -211,15 +222,16 @@ impl<T: Number> Impulses<T> {
 
     /// The compressive impulse a constraint transmitted (`∫ -N ds >= 0`,
     /// the force at its first end).
-    pub fn transmitted(&self, sol: &Solution<T>, node: NodeId) -> T {
-        self.end(sol, sol.network.node(node).ends[0]).negated()
+    pub fn transmitted(&self, node: NodeId) -> T {
+        self.end(self.solution.network.node(node).ends[0]).negated()
     }
 
     /// Momentum given by barriers and fixed ends.
-    pub fn external(&self, sol: &Solution<T>) -> T {
-        sol.network
+    pub fn external(&self) -> T {
+        self.solution
+            .network
             .nodes()
             .filter(|(_, n)| matches!(n.kind, NodeKind::Fixed | NodeKind::Barrier { .. }))
-            .fold(T::zero(), |acc, (id, _)| acc.plus(&self.node(sol, id)))
+            .fold(T::zero(), |acc, (id, _)| acc.plus(&self.node(id)))
     }
 }

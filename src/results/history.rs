@@ -49,18 +49,34 @@ impl<T: Number> History<T> {
     /// `∫_from^c value(s) ds` for each checkpoint `c` (in increasing order,
     /// none before `from`), in one walk over the pieces.
     pub fn integrals_to(&self, from: &T, checkpoints: &[&T]) -> Vec<T> {
+        self.integrals_of(from, checkpoints, |v| v.clone())
+    }
+
+    /// `∫_from^c g(value(s)) ds` for each checkpoint `c`, as
+    /// [`integrals_to`](Self::integrals_to).
+    pub fn integrals_of(&self, from: &T, checkpoints: &[&T], g: impl Fn(&T) -> T) -> Vec<T> {
+        // Summed by parts: over pieces `[s_k, s_{k+1})` of value `v_k`,
+        // `∫_from^c = v(c) c - v(from) from - Σ s_k (v_k - v_{k-1})` over the
+        // emissions in `(from, c]`: one product and one sum per emission,
+        // and no difference of two (large) times. The sum is pairwise:
+        // event times bring new denominators, and adding each term to a
+        // grown total would make every addition as costly as the total.
         let mut out = Vec::with_capacity(checkpoints.len());
-        let Some(last) = checkpoints.last() else {
-            return out;
-        };
-        let mut total = T::zero();
-        let mut next = checkpoints.iter().peekable();
-        self.for_each_piece(from, last, |a, b, value| {
-            while let Some(c) = next.next_if(|c| c.total_cmp(b).is_le()) {
-                out.push(total.plus(&value.times(&c.minus(a))));
+        let mut jumps = PairwiseSum::default(); // Σ s_k (v_k - v_{k-1})
+        let mut value = g(self.at(from));
+        let start = value.times(from);
+        let first = self
+            .emissions
+            .partition_point(|(t, _)| t.total_cmp(from).is_le());
+        let mut emissions = self.emissions[first..].iter().peekable();
+        for c in checkpoints {
+            while let Some((s, v)) = emissions.next_if(|(s, _)| s.total_cmp(c).is_le()) {
+                let v = g(v);
+                jumps.push(s.times(&v.minus(&value)));
+                value = v;
             }
-            total = total.plus(&value.times(&b.minus(a)));
-        });
+            out.push(value.times(c).minus(&start).minus(&jumps.total()));
+        }
         out
     }
 
@@ -71,6 +87,44 @@ impl<T: Number> History<T> {
             total = total.plus(&g(value).times(&to.minus(from)));
         });
         total
+    }
+}
+
+/// An exact sum built as a balanced tree of additions: terms of similar
+/// size are added first, so a long sum of terms whose denominators differ
+/// costs about a sorting pass of additions, not one addition of the whole
+/// total per term. Exact arithmetic is associative: the value is that of the
+/// plain running sum.
+#[derive(Debug, Clone)]
+pub(crate) struct PairwiseSum<T> {
+    /// Partial sums of `2^level` terms each, levels decreasing.
+    stack: Vec<(u32, T)>,
+}
+
+impl<T> Default for PairwiseSum<T> {
+    fn default() -> Self {
+        PairwiseSum { stack: Vec::new() }
+    }
+}
+
+impl<T: Number> PairwiseSum<T> {
+    pub(crate) fn push(&mut self, term: T) {
+        let mut item = (0, term);
+        while let Some((level, _)) = self.stack.last()
+            && *level == item.0
+        {
+            let (level, top) = self.stack.pop().expect("just seen");
+            item = (level + 1, top.plus(&item.1));
+        }
+        self.stack.push(item);
+    }
+
+    /// The sum of every term so far.
+    pub(crate) fn total(&self) -> T {
+        self.stack
+            .iter()
+            .rev()
+            .fold(T::zero(), |acc, (_, v)| acc.plus(v))
     }
 }
 
@@ -99,5 +153,17 @@ mod tests {
             h.integrals_to(&a, &[&a, &b, &c, &d]),
             [q("0"), q("1"), q("7/4"), q("2")]
         );
+    }
+
+    #[test]
+    fn a_pairwise_sum_is_the_running_sum() {
+        let mut sum = PairwiseSum::default();
+        let mut running = q("0");
+        for k in 1..=37 {
+            let term = q(&format!("{}/{}", k * k - 20, 2 * k + 1));
+            running += &term;
+            sum.push(term);
+            assert_eq!(sum.total(), running, "after {k} terms");
+        }
     }
 }

@@ -27,7 +27,10 @@ impl<T: Number> Solution<T> {
 
     /// [`constraint_summaries`](Self::constraint_summaries), with the
     /// impulses over `[0, until]` already walked.
-    pub fn constraint_summaries_with(&self, impulses: &Impulses<T>) -> Vec<ConstraintSummary<T>> {
+    pub fn constraint_summaries_with(
+        &self,
+        impulses: &Impulses<'_, T>,
+    ) -> Vec<ConstraintSummary<T>> {
         self.network
             .nodes()
             .filter(|(_, n)| n.kind.is_constraint())
@@ -42,7 +45,7 @@ impl<T: Number> Solution<T> {
                     last_separation: of(TransitionKind::Separation)
                         .last()
                         .map(|t| t.time.clone()),
-                    impulse: impulses.transmitted(self, id),
+                    impulse: impulses.transmitted(id),
                     closed_at_until: last.is_some_and(|t| t.kind == TransitionKind::Collision),
                 }
             })

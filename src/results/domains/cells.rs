@@ -5,7 +5,7 @@
 use std::cmp::Ordering;
 
 use crate::network::SegmentId;
-use crate::number::{Number, order_by_approx};
+use crate::number::Number;
 
 use super::super::{History, Solution};
 
@@ -40,9 +40,39 @@ pub(crate) fn before<T: Number>(a: &T, b: &T) -> bool {
     a.total_cmp(b) == Ordering::Less && !a.coincides(b)
 }
 
-/// [`before`] for exact numbers through their float approximations.
-fn before_exact<T: Number>(a: &T, a_approx: f64, b: &T, b_approx: f64) -> bool {
-    order_by_approx(a, a_approx, b, b_approx) == Ordering::Less
+/// A bound known by an approximation, computed exactly only when a
+/// comparison with it is too close to call from the approximations.
+struct Lazy<T, F> {
+    approx: f64,
+    /// The magnitude the approximation's error is relative to.
+    scale: f64,
+    value: Option<T>,
+    exact: F,
+}
+
+impl<T: Number, F: Fn() -> T> Lazy<T, F> {
+    /// `approx` is the bound computed in `f64` from `terms` (each a
+    /// correctly rounded conversion): its error is a few units in the last
+    /// place of the largest term.
+    fn new(approx: f64, terms: &[f64], exact: F) -> Self {
+        let scale = terms.iter().fold(approx.abs(), |m, t| m.max(t.abs()));
+        Lazy {
+            approx,
+            scale,
+            value: None,
+            exact,
+        }
+    }
+
+    /// The order of `x` against the bound.
+    fn cmp(&mut self, x: &T, x_approx: f64) -> Ordering {
+        let scale = self.scale.max(x_approx.abs());
+        let trusted = scale.is_finite() && scale >= f64::MIN_POSITIVE;
+        if trusted && (x_approx - self.approx).abs() > 1e-12 * scale {
+            return x_approx.total_cmp(&self.approx);
+        }
+        x.total_cmp(self.value.get_or_insert_with(&self.exact))
+    }
 }
 
 /// The constant pieces of a history over `[lo, hi]`, with the index
@@ -70,22 +100,30 @@ pub struct SegmentDomains<'a, T> {
     /// Per right-going piece (in `f` order), the run `[from, to)` of `phi`
     /// it forms domains with (empty when `to <= from`).
     pub(crate) runs: Vec<(usize, usize)>,
+    /// `until - tau`: right-going pieces ending by then meet no domain
+    /// clipped by `t = until`.
+    last_full: T,
 }
 
 fn non_empty<'a, T: Number>(pieces: Vec<(T, T, &'a T)>) -> Vec<Piece<'a, T>> {
-    pieces
-        .into_iter()
-        .enumerate()
-        .filter(|(_, (a, b, _))| before(a, b))
-        .map(|(index, (start, end, value))| Piece {
-            index,
-            start_approx: start.to_f64(),
-            end_approx: end.to_f64(),
-            start,
-            end,
-            value,
-        })
-        .collect()
+    let mut out = Vec::with_capacity(pieces.len());
+    // Consecutive pieces share their boundary: one conversion each.
+    let mut start_approx = pieces.first().map_or(0.0, |p| p.0.to_f64());
+    for (index, (start, end, value)) in pieces.into_iter().enumerate() {
+        let end_approx = end.to_f64();
+        if before(&start, &end) {
+            out.push(Piece {
+                index,
+                start_approx,
+                end_approx,
+                start,
+                end,
+                value,
+            });
+        }
+        start_approx = end_approx;
+    }
+    out
 }
 
 impl<T: Number> Solution<T> {
@@ -101,6 +139,7 @@ impl<T: Number> Solution<T> {
             f: Vec::new(),
             phi: Vec::new(),
             runs: Vec::new(),
+            last_full: self.until.minus(tau),
         };
         if !self.until.is_positive() {
             return index; // the strip has no area
@@ -132,35 +171,43 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
     fn run(&self, f: &Piece<'a, T>, tau: &T, lo: &T, top: &T) -> (usize, usize) {
         let (a1, a2) = (&f.start, &f.end);
         let phi = &self.phi;
-        // eta_end > xi_start - tau  and  xi_end + eta_end > -tau
-        let low = a1.minus(tau);
-        let corner_low = lo.minus(a2);
-        // eta_start < xi_end + tau  and  xi_start + eta_start < 2 until - tau
-        let high = a2.plus(tau);
-        let corner_high = top.minus(a1);
-        let (from, to) = if T::EXACT {
-            let (low_x, corner_low_x) = (low.to_f64(), corner_low.to_f64());
-            let (high_x, corner_high_x) = (high.to_f64(), corner_high.to_f64());
-            (
-                phi.partition_point(|p| !before_exact(&low, low_x, &p.end, p.end_approx))
-                    .max(phi.partition_point(|p| {
-                        !before_exact(&corner_low, corner_low_x, &p.end, p.end_approx)
-                    })),
-                phi.partition_point(|p| before_exact(&p.start, p.start_approx, &high, high_x))
-                    .min(phi.partition_point(|p| {
-                        before_exact(&p.start, p.start_approx, &corner_high, corner_high_x)
-                    })),
-            )
-        } else {
+        if !T::EXACT {
             // Rounded sums are compared as the enumeration compares them,
             // so an inexact backend finds exactly the domains it lists.
-            (
+            let low = a1.minus(tau);
+            let high = a2.plus(tau);
+            return (
                 phi.partition_point(|p| !before(&low, &p.end))
                     .max(phi.partition_point(|p| !before(lo, &a2.plus(&p.end)))),
                 phi.partition_point(|p| before(&p.start, &high))
                     .min(phi.partition_point(|p| before(&a1.plus(&p.start), top))),
-            )
-        };
+            );
+        }
+        // Exact: each bound is a sum known first by its approximation and
+        // computed only when a comparison is too close to call (P-009).
+        let tau_x = tau.to_f64();
+        // (A) eta_end > xi_start - tau
+        let mut low = Lazy::new(f.start_approx - tau_x, &[f.start_approx, tau_x], || {
+            a1.minus(tau)
+        });
+        let mut from = phi.partition_point(|p| low.cmp(&p.end, p.end_approx).is_le());
+        // (B) eta_start < xi_end + tau
+        let mut high = Lazy::new(f.end_approx + tau_x, &[f.end_approx, tau_x], || {
+            a2.plus(tau)
+        });
+        let mut to = phi.partition_point(|p| high.cmp(&p.start, p.start_approx).is_lt());
+        // (C) xi_end + eta_end > -tau: implied by (A) unless the piece
+        // starts before t = 0 (a1 + a2 >= 0 otherwise).
+        if a1.is_negative() {
+            let corner = lo.minus(a2);
+            from = from.max(phi.partition_point(|p| p.end.total_cmp(&corner).is_le()));
+        }
+        // (D) xi_start + eta_start < 2 until - tau: implied by (B) unless
+        // the piece ends after until - tau (a2 <= until - tau otherwise).
+        if a2.total_cmp(&self.last_full).is_gt() {
+            let corner = top.minus(a1);
+            to = to.min(phi.partition_point(|p| p.start.total_cmp(&corner).is_lt()));
+        }
         (from, to)
     }
 

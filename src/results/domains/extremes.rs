@@ -52,46 +52,85 @@ impl<T: Number> SegmentDomains<'_, T> {
             }
         };
         let velocity_key = |f: &T, phi: &T| velocity_of(f, phi).abs();
-        let extreme = |key: &dyn Fn(&T, &T) -> T, value: &dyn Fn(&T, &T) -> T| {
-            self.best(&values, &max, &min, key).map(|(i, j)| {
-                let cell = self.cell(i, j);
-                Extreme {
-                    value: value(cell.f, cell.phi),
-                    domain: self.solution.domain_of(self.segment, &cell),
-                }
-            })
+        let tables = Tables {
+            values: &values,
+            approx: &approx,
+            f_approx: self.f.iter().map(|p| p.value.to_f64()).collect(),
+            max: &max,
+            min: &min,
         };
+        let extreme =
+            |key: &dyn Fn(&T, &T) -> T, key_x: fn(f64, f64) -> f64, value: &dyn Fn(&T, &T) -> T| {
+                self.best(&tables, key, key_x).map(|(i, j)| {
+                    let cell = self.cell(i, j);
+                    Extreme {
+                        value: value(cell.f, cell.phi),
+                        domain: self.solution.domain_of(self.segment, &cell),
+                    }
+                })
+            };
         SegmentExtremes {
             segment: self.segment,
-            max_abs_strain: extreme(&strain_key, &|f, phi| strain_of(f, phi, c).abs()),
-            max_abs_velocity: extreme(&velocity_key, &velocity_key),
+            max_abs_strain: extreme(&strain_key, |f, phi| (phi - f).abs(), &|f, phi| {
+                strain_of(f, phi, c).abs()
+            }),
+            max_abs_velocity: extreme(&velocity_key, |f, phi| (f + phi).abs(), &velocity_key),
         }
     }
 
     /// The first domain `(i, j)` in listing order with the largest `key`.
+    /// With exact numbers, `key_x` (the key of the values' approximations)
+    /// skips the pieces whose best is surely below the best so far, so that
+    /// exact keys are computed only where the best may change.
     fn best(
         &self,
-        values: &[&T],
-        max: &RangeArg<'_, T>,
-        min: &RangeArg<'_, T>,
+        tables: &Tables<'_, T>,
         key: &dyn Fn(&T, &T) -> T,
+        key_x: fn(f64, f64) -> f64,
     ) -> Option<(usize, usize)> {
-        let mut best: Option<(usize, T)> = None;
+        let Tables {
+            values,
+            approx,
+            f_approx,
+            max,
+            min,
+        } = tables;
+        let mut best: Option<(usize, T, f64)> = None;
         for (i, &(from, to)) in self.runs.iter().enumerate() {
             if to <= from {
                 continue;
             }
+            let (hi, lo) = (max.query(from, to), min.query(from, to));
+            if T::EXACT
+                && let Some((_, _, best_x)) = &best
+            {
+                let fx = f_approx[i];
+                let here_x = key_x(fx, approx[hi]).max(key_x(fx, approx[lo]));
+                // The approximate keys are off by a few units in the last
+                // place of the largest value involved.
+                let scale = fx
+                    .abs()
+                    .max(approx[hi].abs())
+                    .max(approx[lo].abs())
+                    .max(best_x.abs());
+                if scale.is_finite()
+                    && scale >= f64::MIN_POSITIVE
+                    && here_x < best_x - 1e-12 * scale
+                {
+                    continue;
+                }
+            }
             let f = self.f[i].value;
-            let here =
-                key(f, values[max.query(from, to)]).max_of(key(f, values[min.query(from, to)]));
+            let here = key(f, values[hi]).max_of(key(f, values[lo]));
             if best
                 .as_ref()
-                .is_none_or(|(_, b)| here.total_cmp(b) == Ordering::Greater)
+                .is_none_or(|(_, b, _)| here.total_cmp(b) == Ordering::Greater)
             {
-                best = Some((i, here));
+                let here_x = here.to_f64();
+                best = Some((i, here, here_x));
             }
         }
-        let (i, value) = best?;
+        let (i, value, _) = best?;
         // The first piece of the run reaching it (the queries found one).
         let (from, to) = self.runs[i];
         let f = self.f[i].value;
@@ -99,6 +138,16 @@ impl<T: Number> SegmentDomains<'_, T> {
             .find(|&j| key(f, values[j]).total_cmp(&value) == Ordering::Equal)
             .map(|j| (i, j))
     }
+}
+
+/// The range tables over one segment's left-going values, and the
+/// approximations of both lines' values.
+struct Tables<'a, T> {
+    values: &'a [&'a T],
+    approx: &'a [f64],
+    f_approx: Vec<f64>,
+    max: &'a RangeArg<'a, T>,
+    min: &'a RangeArg<'a, T>,
 }
 
 impl<T: Number> Solution<T> {
