@@ -28,11 +28,11 @@
 //! - [`number`]: the [`number::Number`] trait the engine is generic over
 //!   (field operations, a total order, a sign, and `coincides` for
 //!   inexact backends), with three instances: `BigRational` (the
-//!   reference), [`number::SmallRational`] (exact in machine words,
-//!   promoted to big integers only when a result does not fit; the CLI's
-//!   default) and `f64` (with a documented tolerance). `gcd.rs` holds the
-//!   Lehmer gcd and reduced rational operations both exact backends use on
-//!   big numbers. Also exact parsing of `"37/20"` / `"0.2"` and exact
+//!   reference, with num-rational's own operators), [`number::SmallRational`]
+//!   (exact in machine words, promoted to dashu's big rationals only when
+//!   a result does not fit; the CLI's default) and `f64` (with a documented
+//!   tolerance). The two exact backends share no arithmetic, so their
+//!   bit-for-bit agreement is a real cross-check. Also exact parsing of `"37/20"` / `"0.2"` and exact
 //!   decimal rendering.
 //! - [`network`]: the rod network. Segments are the edges and nodes
 //!   (junctions and constraints) the vertices of a petgraph graph, behind

@@ -8,7 +8,6 @@
 
 mod decimal;
 mod float;
-mod gcd;
 mod parse;
 mod rational;
 mod small;

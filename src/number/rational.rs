@@ -7,7 +7,6 @@ use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
 use super::Number;
-use super::gcd;
 
 impl Number for BigRational {
     const NAME: &'static str = "exact";
@@ -31,34 +30,26 @@ impl Number for BigRational {
     fn to_f64(&self) -> f64 {
         num_traits::ToPrimitive::to_f64(self).unwrap_or(f64::NAN)
     }
-    // The field operations reduce with the Lehmer gcd of `super::gcd`
-    // (Knuth's trick for sums, cross-gcds for products) and build the
-    // already reduced result with `new_raw`: the same value `Ratio`'s
-    // operators give, without num-bigint's bit-at-a-time gcd.
+    // num-rational's own operators and order, on purpose: this backend is
+    // the reference the fast one is checked against bit for bit, so it
+    // shares no arithmetic with it.
     fn plus(&self, rhs: &Self) -> Self {
-        let (n, d) = gcd::add(self.numer(), self.denom(), rhs.numer(), rhs.denom());
-        BigRational::new_raw(n, d)
+        self + rhs
     }
     fn minus(&self, rhs: &Self) -> Self {
-        let (n, d) = gcd::sub(self.numer(), self.denom(), rhs.numer(), rhs.denom());
-        BigRational::new_raw(n, d)
+        self - rhs
     }
     fn times(&self, rhs: &Self) -> Self {
-        let (n, d) = gcd::mul(self.numer(), self.denom(), rhs.numer(), rhs.denom());
-        BigRational::new_raw(n, d)
+        self * rhs
     }
     fn divided_by(&self, rhs: &Self) -> Self {
-        let (n, d) = gcd::div(self.numer(), self.denom(), rhs.numer(), rhs.denom());
-        BigRational::new_raw(n, d)
+        self / rhs
     }
     fn negated(&self) -> Self {
         -self
     }
-    /// By cross-multiplication (denominators are positive): several times
-    /// faster than `Ratio`'s own `cmp`, which expands continued fractions
-    /// with a big division per step, and the event queue compares a lot.
     fn total_cmp(&self, other: &Self) -> Ordering {
-        gcd::cmp(self.numer(), self.denom(), other.numer(), other.denom())
+        self.cmp(other)
     }
     fn sign(&self) -> Ordering {
         if Zero::is_zero(self) {
@@ -82,28 +73,6 @@ mod tests {
         assert_eq!(r.exact_text(), "3/2");
         assert_eq!(parse_exact("-8/4").unwrap().exact_text(), "-2");
         assert_eq!(<BigRational as Number>::zero().exact_text(), "0");
-    }
-
-    #[test]
-    fn cross_multiplied_order_agrees_with_ratio_order() {
-        let values = [
-            "-7/3",
-            "-2",
-            "-1/3",
-            "0",
-            "1/4",
-            "1/3",
-            "2/6",
-            "5/2",
-            "1000000000000000000001/3",
-            "333333333333333333334",
-        ];
-        for a in values {
-            for b in values {
-                let (x, y) = (parse_exact(a).unwrap(), parse_exact(b).unwrap());
-                assert_eq!(Number::total_cmp(&x, &y), x.cmp(&y), "{a} vs {b}");
-            }
-        }
     }
 
     #[test]

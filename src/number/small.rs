@@ -9,35 +9,40 @@
 //!   gcd on machine words: addition with Knuth's gcd trick (TAOCP 4.5.1),
 //!   multiplication with cross-gcds, comparison by cross-multiplication. No
 //!   allocation.
-//! - **big**: a boxed [`BigRational`], used only when a value does not fit
-//!   the small tier. Every result of the big tier that fits again is
-//!   demoted. Its arithmetic does not go through `Ratio`'s operators (they
-//!   reduce with num-bigint 0.4's bit-at-a-time gcd, which dominated scenes
-//!   whose numbers grow) but through the same tricks on the big numerator
-//!   and denominator, with Lehmer's gcd (`super::gcd`), and builds the
-//!   result with `Ratio::new_raw`.
+//! - **big**: a boxed [`dashu_ratio::RBig`], used only when a value does
+//!   not fit the small tier. Every result of the big tier that fits again is
+//!   demoted. dashu's rationals were measured inside the solver against
+//!   num-rational's operators and a hand-written Lehmer gcd (the speed
+//!   report, "big numbers"): it is the fastest of the maintained crates
+//!   with a licence the crate can take (MIT or Apache-2.0).
 //!
 //! The representation is canonical — a value is small exactly when it fits —
 //! so derived equality is value equality, and every result is the same
-//! reduced fraction `BigRational` gives: the two backends agree bit for bit
-//! (the tests below check it on random operation sequences, overflow
-//! boundaries included).
+//! reduced fraction `BigRational` gives: the two backends — two independent
+//! arithmetics, machine words with dashu here, num-rational's own
+//! operators there — agree bit for bit (the tests below check it on random
+//! operation sequences, overflow boundaries included, and the property
+//! suite on whole solutions).
 
 use std::cmp::Ordering;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{Signed, ToPrimitive, Zero};
+use num_traits::ToPrimitive;
 
-/// A big-tier operation on `(numerator, positive denominator)` pairs in
-/// lowest terms, giving one in lowest terms.
-type BigOp = fn(&BigInt, &BigInt, &BigInt, &BigInt) -> (BigInt, BigInt);
+use dashu_base::Sign as DashuSign;
+use dashu_int::{IBig, UBig};
+use dashu_ratio::RBig;
+use num_bigint::Sign;
+use num_integer::gcd as gcd_u64;
 
 use super::Number;
-use super::gcd::{self, gcd_u64};
+
+/// A big-tier operation.
+type BigOp = fn(&RBig, &RBig) -> RBig;
 
 /// An exact rational with an allocation-free `i64/i64` tier and a
-/// `BigRational` tier for values that outgrow it.
+/// big tier (dashu's `RBig`) for values that outgrow it.
 ///
 /// ```
 /// use exactwave::number::{Number, SmallRational, BigRational, parse_exact};
@@ -54,7 +59,7 @@ pub enum SmallRational {
     /// `n / d` in lowest terms, `d > 0`, `n != i64::MIN`.
     Small { n: i64, d: i64 },
     /// A value that does not fit the small tier (never one that does).
-    Big(Box<BigRational>),
+    Big(Box<RBig>),
 }
 
 /// `gcd(t, g)` for a wide `t` and a word `g > 0`.
@@ -83,16 +88,16 @@ impl SmallRational {
                 d: d as i64,
             }
         } else {
-            SmallRational::Big(Box::new(BigRational::new_raw(
-                BigInt::from(n),
-                BigInt::from(d),
+            SmallRational::Big(Box::new(RBig::from_parts(
+                IBig::from(n),
+                UBig::from(d as u128),
             )))
         }
     }
 
-    /// From a reduced `BigRational`, demoting when it fits.
-    fn from_big(r: BigRational) -> Self {
-        if let (Some(n), Some(d)) = (r.numer().to_i64(), r.denom().to_i64())
+    /// From a reduced big rational, demoting when it fits.
+    fn from_rbig(r: RBig) -> Self {
+        if let (Ok(n), Ok(d)) = (i64::try_from(r.numerator()), i64::try_from(r.denominator()))
             && n != i64::MIN
         {
             return SmallRational::Small { n, d };
@@ -100,69 +105,26 @@ impl SmallRational {
         SmallRational::Big(Box::new(r))
     }
 
-    fn to_big(&self) -> BigRational {
+    /// Either tier as a big rational (a small value is widened).
+    fn to_rbig(&self) -> std::borrow::Cow<'_, RBig> {
         match self {
             SmallRational::Small { n, d } => {
-                BigRational::new_raw(BigInt::from(*n), BigInt::from(*d))
+                std::borrow::Cow::Owned(RBig::from_parts(IBig::from(*n), UBig::from(*d as u64)))
             }
-            SmallRational::Big(r) => (**r).clone(),
+            SmallRational::Big(r) => std::borrow::Cow::Borrowed(r),
         }
     }
 
-    /// From a fraction in lowest terms with a positive denominator,
-    /// demoting when it fits.
-    fn from_reduced_big(n: BigInt, d: BigInt) -> Self {
-        if let (Some(sn), Some(sd)) = (n.to_i64(), d.to_i64())
-            && sn != i64::MIN
-        {
-            return SmallRational::Small { n: sn, d: sd };
-        }
-        SmallRational::Big(Box::new(BigRational::new_raw(n, d)))
-    }
-
-    /// The operation on the big tier, for any operand that is big: on the
-    /// numerators and denominators directly, reduced with the fast gcd of
-    /// [`gcd`] (not `Ratio`'s operators, which reduce with num-bigint's
-    /// bit-at-a-time gcd, some twice).
+    /// The operation on the big tier, for any operand that is big.
     #[inline(never)]
     fn big_op(&self, rhs: &Self, op: BigOp) -> Self {
-        let (n, d) = match (self, rhs) {
-            (SmallRational::Big(x), SmallRational::Big(y)) => {
-                op(x.numer(), x.denom(), y.numer(), y.denom())
-            }
-            (SmallRational::Big(x), &SmallRational::Small { n, d }) => {
-                op(x.numer(), x.denom(), &BigInt::from(n), &BigInt::from(d))
-            }
-            (&SmallRational::Small { n, d }, SmallRational::Big(y)) => {
-                op(&BigInt::from(n), &BigInt::from(d), y.numer(), y.denom())
-            }
-            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => op(
-                &BigInt::from(a),
-                &BigInt::from(b),
-                &BigInt::from(c),
-                &BigInt::from(d),
-            ),
-        };
-        Self::from_reduced_big(n, d)
+        Self::from_rbig(op(&self.to_rbig(), &rhs.to_rbig()))
     }
 
     /// The order when either operand is big.
     #[inline(never)]
     fn big_cmp(&self, other: &Self) -> Ordering {
-        match (self, other) {
-            (SmallRational::Big(x), SmallRational::Big(y)) => {
-                gcd::cmp(x.numer(), x.denom(), y.numer(), y.denom())
-            }
-            (SmallRational::Big(x), &SmallRational::Small { n, d }) => {
-                gcd::cmp(x.numer(), x.denom(), &BigInt::from(n), &BigInt::from(d))
-            }
-            (&SmallRational::Small { n, d }, SmallRational::Big(y)) => {
-                gcd::cmp(&BigInt::from(n), &BigInt::from(d), y.numer(), y.denom())
-            }
-            (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
-                (i128::from(a) * i128::from(d)).cmp(&(i128::from(c) * i128::from(b)))
-            }
-        }
+        self.to_rbig().as_ref().cmp(other.to_rbig().as_ref())
     }
 
     #[inline]
@@ -213,16 +175,45 @@ impl Number for SmallRational {
     }
     fn from_integer(n: i64) -> Self {
         if n == i64::MIN {
-            SmallRational::Big(Box::new(BigRational::from_integer(BigInt::from(n))))
+            SmallRational::Big(Box::new(RBig::from(n)))
         } else {
             SmallRational::Small { n, d: 1 }
         }
     }
     fn from_rational(r: &BigRational) -> Self {
-        Self::from_big(r.clone())
+        if let (Some(n), Some(d)) = (r.numer().to_i64(), r.denom().to_i64())
+            && n != i64::MIN
+        {
+            return SmallRational::Small { n, d };
+        }
+        // Already in lowest terms: the parts carry over as they are.
+        let (sign, magnitude) = r.numer().to_bytes_le();
+        let sign = if sign == Sign::Minus {
+            DashuSign::Negative
+        } else {
+            DashuSign::Positive
+        };
+        let numerator = IBig::from_parts(sign, UBig::from_le_bytes(&magnitude));
+        let denominator = UBig::from_le_bytes(&r.denom().to_bytes_le().1);
+        Self::from_rbig(RBig::from_parts(numerator, denominator))
     }
     fn to_rational(&self) -> BigRational {
-        self.to_big()
+        match self {
+            SmallRational::Small { n, d } => {
+                BigRational::new_raw(BigInt::from(*n), BigInt::from(*d))
+            }
+            SmallRational::Big(r) => {
+                let (sign, magnitude) = r.numerator().clone().into_parts();
+                let sign = if sign == DashuSign::Negative {
+                    Sign::Minus
+                } else {
+                    Sign::Plus
+                };
+                let numerator = BigInt::from_bytes_le(sign, &magnitude.to_le_bytes());
+                let denominator = BigInt::from_bytes_le(Sign::Plus, &r.denominator().to_le_bytes());
+                BigRational::new_raw(numerator, denominator)
+            }
+        }
     }
     fn to_f64(&self) -> f64 {
         match self {
@@ -231,8 +222,8 @@ impl Number for SmallRational {
             SmallRational::Small { n, d } if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => {
                 *n as f64 / *d as f64
             }
-            SmallRational::Big(r) => ToPrimitive::to_f64(&**r).unwrap_or(f64::NAN),
-            other => ToPrimitive::to_f64(&other.to_big()).unwrap_or(f64::NAN),
+            SmallRational::Big(r) => r.to_f64().value(),
+            other => other.to_rbig().to_f64().value(),
         }
     }
 
@@ -242,7 +233,7 @@ impl Number for SmallRational {
             (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
                 Self::add_small(a, b, c, d)
             }
-            _ => self.big_op(rhs, gcd::add),
+            _ => self.big_op(rhs, |a, b| a + b),
         }
     }
     #[inline]
@@ -251,7 +242,7 @@ impl Number for SmallRational {
             (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
                 Self::add_small(a, b, -c, d)
             }
-            _ => self.big_op(rhs, gcd::sub),
+            _ => self.big_op(rhs, |a, b| a - b),
         }
     }
     #[inline]
@@ -260,7 +251,7 @@ impl Number for SmallRational {
             (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
                 Self::mul_small(a, b, c, d)
             }
-            _ => self.big_op(rhs, gcd::mul),
+            _ => self.big_op(rhs, |a, b| a * b),
         }
     }
     #[inline]
@@ -272,14 +263,14 @@ impl Number for SmallRational {
                 let (rn, rd) = if c < 0 { (-d, -c) } else { (d, c) };
                 Self::mul_small(a, b, rn, rd)
             }
-            _ => self.big_op(rhs, gcd::div),
+            _ => self.big_op(rhs, |a, b| a / b),
         }
     }
     #[inline]
     fn negated(&self) -> Self {
         match self {
             SmallRational::Small { n, d } => SmallRational::Small { n: -n, d: *d },
-            SmallRational::Big(r) => Self::from_big(-&**r),
+            SmallRational::Big(r) => Self::from_rbig(-&**r),
         }
     }
 
@@ -300,15 +291,7 @@ impl Number for SmallRational {
     fn sign(&self) -> Ordering {
         match self {
             SmallRational::Small { n, .. } => n.cmp(&0),
-            SmallRational::Big(r) => {
-                if Zero::is_zero(&**r) {
-                    Ordering::Equal
-                } else if Signed::is_positive(&**r) {
-                    Ordering::Greater
-                } else {
-                    Ordering::Less
-                }
-            }
+            SmallRational::Big(r) => r.numerator().signum().cmp(&IBig::ZERO),
         }
     }
 }
@@ -316,6 +299,7 @@ impl Number for SmallRational {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use num_traits::{Signed, Zero};
     use proptest::prelude::*;
 
     use crate::number::q;
@@ -337,13 +321,10 @@ mod tests {
     }
 
     #[test]
-    fn binary_gcd() {
-        assert_eq!(gcd_u64(0, 0), 0);
-        assert_eq!(gcd_u64(0, 7), 7);
-        assert_eq!(gcd_u64(12, 18), 6);
-        assert_eq!(gcd_u64(u64::MAX, u64::MAX - 1), 1);
-        assert_eq!(gcd_u64(1 << 40, 3 << 20), 1 << 20);
+    fn wide_gcd() {
         assert_eq!(gcd_wide(-(1i128 << 100), 1 << 10), 1 << 10);
+        assert_eq!(gcd_wide(3 * (1i128 << 90), 6), 6);
+        assert_eq!(gcd_wide(7, 1), 1);
     }
 
     #[test]
@@ -580,15 +561,10 @@ mod tests {
                     prop_assert_eq!(f.to_rational(), r.clone());
                     prop_assert!(canonical(&f), "not canonical: {:?}", f);
                 }
-                // The reference backend's own (fast-gcd) operators, too.
-                prop_assert_eq!(x.plus(y), x + y);
-                prop_assert_eq!(x.minus(y), x - y);
-                prop_assert_eq!(x.times(y), x * y);
                 if !Zero::is_zero(y) {
                     let f = fx.divided_by(&fy);
                     prop_assert_eq!(f.to_rational(), x / y);
                     prop_assert!(canonical(&f));
-                    prop_assert_eq!(x.divided_by(y), x / y);
                 }
                 prop_assert_eq!(fx.total_cmp(&fy), x.cmp(y));
                 prop_assert_eq!(Number::total_cmp(x, y), x.cmp(y));
