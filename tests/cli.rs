@@ -289,6 +289,20 @@ fn a_missing_horizon_is_an_error_not_a_default() {
     );
 }
 
+/// Example 1 far beyond what 1000 events can solve, with a JSON report.
+fn over_budget_in_json() -> Output {
+    exactwave(&[
+        "solve",
+        &example("seed-example-1.toml"),
+        "--until",
+        "100000",
+        "--max-events",
+        "1000",
+        "--format",
+        "json",
+    ])
+}
+
 #[test]
 fn the_event_budget_stops_a_run_with_status_1() {
     let o = exactwave(&[
@@ -312,16 +326,7 @@ fn the_event_budget_stops_a_run_with_status_1() {
     // What was solved is still reported, marked incomplete.
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(out.contains("Collisions and separations"), "{out}");
-    let o = exactwave(&[
-        "solve",
-        &example("seed-example-1.toml"),
-        "--until",
-        "100000",
-        "--max-events",
-        "1000",
-        "--format",
-        "json",
-    ]);
+    let o = over_budget_in_json();
     assert_eq!(o.status.code(), Some(1));
     let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(report["complete"], false);
@@ -494,16 +499,7 @@ fn with_json_format_errors_are_a_json_object_on_stderr() {
     );
 
     // A run that stops on its budget: exit 1, JSON too.
-    let o = exactwave(&[
-        "solve",
-        &example("seed-example-1.toml"),
-        "--until",
-        "100000",
-        "--max-events",
-        "1000",
-        "--format",
-        "json",
-    ]);
+    let o = over_budget_in_json();
     assert_eq!(o.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_str(&stderr(&o)).expect("JSON on stderr");
     assert_eq!(v["exit_status"], 1);
