@@ -12,6 +12,8 @@ use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{Probe, Report, render_json, render_text};
 use exactwave::scene::{Scene, SceneError};
 
+mod commands;
+
 #[derive(Parser)]
 #[command(
     name = "exactwave",
@@ -27,6 +29,10 @@ struct Cli {
 enum Command {
     /// Solve a scene file exactly and report.
     Solve(SolveArgs),
+    /// Every state domain of every segment, exact, in the seed's labels.
+    Domains(commands::DomainsArgs),
+    /// The exact history of one quantity at one section (a strain gauge).
+    History(commands::HistoryArgs),
 }
 
 #[derive(clap::Args)]
@@ -83,6 +89,8 @@ fn main() -> ExitCode {
             run_scene(Scene::seed_example_1(), &run, &[])
         }
         Some(Command::Solve(args)) => solve_file(args),
+        Some(Command::Domains(args)) => commands::domains(args),
+        Some(Command::History(args)) => commands::history(args),
     };
     match outcome {
         Ok(text) => {
@@ -122,28 +130,7 @@ fn solve_file(args: SolveArgs) -> Result<String, Failure> {
 
 fn run_scene(scene: Scene, run: &RunOptions, probes: &[String]) -> Result<String, Failure> {
     let mut problems = Vec::new();
-    let until = match run.until.as_deref() {
-        Some(text) => match parse_exact(text) {
-            Ok(u) if u < BigRational::from_integer(0.into()) => {
-                let message = format!("must be >= 0, got {u}");
-                problems.push(Problem::new(Item::Option("--until".into()), None, message));
-                None
-            }
-            Ok(u) => Some(u),
-            Err(e) => {
-                let message = e.to_string();
-                problems.push(Problem::new(Item::Option("--until".into()), None, message));
-                None
-            }
-        },
-        None => {
-            if scene.until.is_none() {
-                let message = "is missing: give it in the scene or with --until";
-                problems.push(Problem::new(Item::Scene, Some("until"), message));
-            }
-            scene.until.clone()
-        }
-    };
+    let until = horizon(&scene, run.until.as_deref(), &mut problems);
     let probes: Vec<Probe> = probes
         .iter()
         .filter_map(|p| parse_probe(&scene, p, until.as_ref(), &mut problems))
@@ -168,6 +155,33 @@ fn run_scene(scene: Scene, run: &RunOptions, probes: &[String]) -> Result<String
         Format::Text => render_text(&report),
         Format::Json => render_json(&report) + "\n",
     })
+}
+
+/// The horizon: `--until` if given, else the scene's; problems if neither
+/// or if malformed.
+fn horizon(scene: &Scene, until: Option<&str>, problems: &mut Vec<Problem>) -> Option<BigRational> {
+    match until {
+        Some(text) => match parse_exact(text) {
+            Ok(u) if u < BigRational::from_integer(0.into()) => {
+                let message = format!("must be >= 0, got {u}");
+                problems.push(Problem::new(Item::Option("--until".into()), None, message));
+                None
+            }
+            Ok(u) => Some(u),
+            Err(e) => {
+                let message = e.to_string();
+                problems.push(Problem::new(Item::Option("--until".into()), None, message));
+                None
+            }
+        },
+        None => {
+            if scene.until.is_none() {
+                let message = "is missing: give it in the scene or with --until";
+                problems.push(Problem::new(Item::Scene, Some("until"), message));
+            }
+            scene.until.clone()
+        }
+    }
 }
 
 /// Solves with one number backend and reads the report off the solution.
@@ -197,10 +211,23 @@ fn parse_probe(
         ));
         return None;
     };
-    let mut ok = true;
+    let section = parse_section(scene, &item, segment, x, problems);
+    let t = parse_time(&item, "T", t, until, problems);
+    let ((segment, x), t) = (section?, t?);
+    Some(Probe { segment, x, t })
+}
+
+/// `SEGMENT` and `X` of a section → the segment and `x`, or problems
+/// naming the option and the part.
+fn parse_section(
+    scene: &Scene,
+    item: &Item,
+    segment: &str,
+    x: &str,
+    problems: &mut Vec<Problem>,
+) -> Option<(exactwave::network::SegmentId, BigRational)> {
     let mut bad = |field: &str, message: String| {
         problems.push(Problem::new(item.clone(), Some(field), message));
-        ok = false;
     };
     let id = scene.network.find_segment(segment);
     if id.is_none() {
@@ -210,31 +237,37 @@ fn parse_probe(
         );
     }
     let x = parse_exact(x).map_err(|e| bad("X", e.to_string())).ok();
-    let t = parse_exact(t).map_err(|e| bad("T", e.to_string())).ok();
-    let zero = BigRational::from_integer(0.into());
-    if let (Some(id), Some(x)) = (id, &x) {
-        let length = &scene.network.segment(id).length;
-        if *x < zero || x > length {
-            bad(
-                "X",
-                format!("must be within the segment, 0 <= X <= {length}, got {x}"),
-            );
-        }
-    }
-    if let (Some(t), Some(until)) = (&t, until)
-        && (*t < zero || t > until)
-    {
+    let (id, x) = (id?, x?);
+    let length = &scene.network.segment(id).length;
+    if x < BigRational::from_integer(0.into()) || x > *length {
         bad(
-            "T",
-            format!("must be within the solved time, 0 <= T <= {until}, got {t}"),
+            "X",
+            format!("must be within the segment, 0 <= X <= {length}, got {x}"),
         );
-    }
-    if !ok {
         return None;
     }
-    Some(Probe {
-        segment: id?,
-        x: x?,
-        t: t?,
-    })
+    Some((id, x))
+}
+
+/// A time within `[0, until]`, or a problem naming the option and field.
+fn parse_time(
+    item: &Item,
+    field: &str,
+    t: &str,
+    until: Option<&BigRational>,
+    problems: &mut Vec<Problem>,
+) -> Option<BigRational> {
+    let mut bad = |message: String| {
+        problems.push(Problem::new(item.clone(), Some(field), message));
+    };
+    let t = parse_exact(t).map_err(|e| bad(e.to_string())).ok()?;
+    if let Some(until) = until
+        && (t < BigRational::from_integer(0.into()) || t > *until)
+    {
+        bad(format!(
+            "must be within the solved time, 0 <= {field} <= {until}, got {t}"
+        ));
+        return None;
+    }
+    Some(t)
 }

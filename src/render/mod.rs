@@ -1,10 +1,16 @@
 //! Renderers: they read only results (a [`Report`] built from a
 //! `Solution`), never the engine.
 
+mod domain_table;
+mod history;
 mod report;
+mod table;
 mod text;
 
+pub use domain_table::{DomainRow, for_each_domain_row, write_domains_json, write_domains_table};
+pub use history::{SectionHistory, StepRow};
 pub use report::{ConstraintRow, EventRow, Exact, Place, Probe, ProbeRow, Report, SegmentRow};
+pub use table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
 pub use text::render as render_text;
 
 /// The report as pretty JSON: the stable machine interface.

@@ -7,15 +7,23 @@
 //! functions here, so the renderers need nothing but a `Solution`.
 
 mod account;
+mod bodies;
 mod domains;
+mod gauge;
 mod history;
+mod ordered;
 mod probe;
+mod profile;
 mod summary;
 
 pub use account::{Account, EnergyMomentum};
+pub use bodies::{Body, BodyState, Restitution, bodies};
 pub use domains::{Domain, Extreme, SegmentExtremes};
+pub use gauge::{Quantity, Step};
 pub use history::History;
+pub use ordered::domain_label;
 pub use probe::SectionState;
+pub use profile::ProfilePiece;
 pub use summary::ConstraintSummary;
 
 use crate::network::{Network, NodeId, Segment, SegmentId};

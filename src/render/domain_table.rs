@@ -1,0 +1,183 @@
+//! The state-domain table: every domain of positive area in `0 < t <
+//! until`, per segment in time order with the seed's labels (P-081), with
+//! `f`, `phi`, strain, velocity, force and its exact polygon. Written as it
+//! is produced: one segment's domains are held once (to sort them), each
+//! row is converted and written on its own.
+
+use std::io::{self, Write};
+
+use serde::Serialize;
+use serde::ser::{SerializeSeq, SerializeStruct, Serializer};
+
+use crate::network::SegmentId;
+use crate::number::Number;
+use crate::results::{Domain, Solution, domain_label};
+
+use super::report::Exact;
+use super::table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
+
+/// One row of the domain table, exact.
+#[derive(Debug, Clone, Serialize)]
+pub struct DomainRow {
+    pub label: String,
+    pub f: Exact,
+    pub phi: Exact,
+    pub strain: Exact,
+    pub velocity: Exact,
+    pub force: Exact,
+    /// `(x, t)` around the polygon, x from the segment's left end.
+    pub vertices: Vec<[Exact; 2]>,
+}
+
+impl DomainRow {
+    pub fn of<T: Number>(sol: &Solution<T>, label: String, d: &Domain<T>) -> DomainRow {
+        let k = sol.constants(d.segment);
+        DomainRow {
+            label,
+            f: Exact::of(&d.f),
+            phi: Exact::of(&d.phi),
+            strain: Exact::of(&d.strain(&k.wave_speed)),
+            velocity: Exact::of(&d.velocity()),
+            force: Exact::of(&k.impedance.times(&d.phi.minus(&d.f))),
+            vertices: d
+                .vertices
+                .iter()
+                .map(|(x, t)| [Exact::of(x), Exact::of(t)])
+                .collect(),
+        }
+    }
+}
+
+/// Calls `visit` with the rows of one segment, in label order.
+pub fn for_each_domain_row<T: Number>(
+    sol: &Solution<T>,
+    s: SegmentId,
+    mut visit: impl FnMut(DomainRow) -> io::Result<()>,
+) -> io::Result<()> {
+    for (k, d) in sol.domains_in_time_order(s).iter().enumerate() {
+        visit(DomainRow::of(sol, domain_label(s, k), d))?;
+    }
+    Ok(())
+}
+
+/// The JSON document `{"segments": [{"name", "domains": [...]}]}`,
+/// serialized lazily.
+struct Listing<'a, T> {
+    sol: &'a Solution<T>,
+    segments: &'a [SegmentId],
+}
+
+struct SegmentDomains<'a, T> {
+    sol: &'a Solution<T>,
+    segment: SegmentId,
+}
+
+struct Rows<'a, T>(&'a Solution<T>, SegmentId);
+
+impl<T: Number> Serialize for Listing<'_, T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut st = s.serialize_struct("Listing", 1)?;
+        let segments: Vec<SegmentDomains<'_, T>> = self
+            .segments
+            .iter()
+            .map(|&segment| SegmentDomains {
+                sol: self.sol,
+                segment,
+            })
+            .collect();
+        st.serialize_field("segments", &segments)?;
+        st.end()
+    }
+}
+
+impl<T: Number> Serialize for SegmentDomains<'_, T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut st = s.serialize_struct("Segment", 2)?;
+        st.serialize_field("name", &self.sol.network.segment(self.segment).name)?;
+        st.serialize_field("domains", &Rows(self.sol, self.segment))?;
+        st.end()
+    }
+}
+
+impl<T: Number> Serialize for Rows<'_, T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut seq = s.serialize_seq(None)?;
+        let mut failure = None;
+        let _ = for_each_domain_row(self.0, self.1, |row| {
+            if failure.is_none()
+                && let Err(e) = seq.serialize_element(&row)
+            {
+                failure = Some(e);
+            }
+            Ok(())
+        });
+        if let Some(e) = failure {
+            return Err(e);
+        }
+        seq.end()
+    }
+}
+
+/// Writes the domain listing of `segments` as JSON (pretty, one key per
+/// line), streaming row by row.
+pub fn write_domains_json<T: Number>(
+    sol: &Solution<T>,
+    segments: &[SegmentId],
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, &Listing { sol, segments })?;
+    writeln!(out)
+}
+
+const COLUMNS: [Column; 8] = [
+    Column::text("segment"),
+    Column::text("domain"),
+    Column::number("f"),
+    Column::number("φ"),
+    Column::number("ε"),
+    Column::number("v"),
+    Column::number("N"),
+    Column::text("vertices (x, t)"),
+];
+
+/// Writes the domain table of `segments` in a text format; `progress` is
+/// told how many rows have been written so far.
+pub fn write_domains_table<T: Number>(
+    sol: &Solution<T>,
+    segments: &[SegmentId],
+    format: TableFormat,
+    style: NumberStyle,
+    out: &mut dyn Write,
+    progress: &mut dyn FnMut(u64),
+) -> io::Result<()> {
+    let title = format!(
+        "State domains of {}, 0 < t < {} (x from each segment's left end)",
+        sol.scene,
+        sol.until.exact_text()
+    );
+    let mut w = TableWriter::begin(out, format, style, &title, &COLUMNS)?;
+    let mut written = 0;
+    for (i, &s) in segments.iter().enumerate() {
+        if i > 0 {
+            w.rule()?;
+        }
+        let name = &sol.network.segment(s).name;
+        for_each_domain_row(sol, s, |r| {
+            let cells = [
+                Cell::Text(name.clone()),
+                Cell::Text(r.label),
+                Cell::Number(r.f),
+                Cell::Number(r.phi),
+                Cell::Number(r.strain),
+                Cell::Number(r.velocity),
+                Cell::Number(r.force),
+                Cell::Points(r.vertices.into_iter().map(|[x, t]| (x, t)).collect()),
+            ];
+            w.row(&cells)?;
+            written += 1;
+            progress(written);
+            Ok(())
+        })?;
+    }
+    w.end()
+}

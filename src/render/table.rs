@@ -1,0 +1,318 @@
+//! Tables for publication: Markdown, LaTeX (booktabs) and CSV, with exact
+//! fractions, decimals rounded to `N` places, or both side by side.
+//!
+//! A [`TableWriter`] writes its header when it begins and each row as it is
+//! given, so a long listing streams.
+
+use std::io::{self, Write};
+
+use crate::number::to_decimal;
+
+use super::report::Exact;
+
+/// The text form of a table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TableFormat {
+    /// GitHub-flavoured Markdown.
+    Markdown,
+    /// A LaTeX `tabular` with booktabs rules.
+    Latex,
+    /// RFC 4180 CSV (the title is not written).
+    Csv,
+}
+
+/// How numbers are written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NumberStyle {
+    /// Exact: `p/q` or `p`.
+    Exact,
+    /// Rounded half away from zero to this many places.
+    Decimal(usize),
+    /// The exact value, then its decimal, in two columns.
+    Both(usize),
+}
+
+/// A column: its name, and whether it holds numbers (then [`NumberStyle::Both`]
+/// gives it a decimal twin).
+#[derive(Debug, Clone, Copy)]
+pub struct Column {
+    pub name: &'static str,
+    pub numeric: bool,
+}
+
+impl Column {
+    pub const fn text(name: &'static str) -> Column {
+        Column {
+            name,
+            numeric: false,
+        }
+    }
+    pub const fn number(name: &'static str) -> Column {
+        Column {
+            name,
+            numeric: true,
+        }
+    }
+}
+
+/// One cell.
+#[derive(Debug, Clone)]
+pub enum Cell {
+    Text(String),
+    Number(Exact),
+    /// Points `(x, t)`, written in the style's first form.
+    Points(Vec<(Exact, Exact)>),
+    /// No value (`—`; empty in CSV).
+    Missing,
+}
+
+impl Cell {
+    pub fn opt(value: Option<&Exact>) -> Cell {
+        value.map_or(Cell::Missing, |v| Cell::Number(v.clone()))
+    }
+}
+
+/// Writes one table row by row.
+pub struct TableWriter<'w> {
+    out: &'w mut dyn Write,
+    format: TableFormat,
+    style: NumberStyle,
+    numeric: Vec<bool>,
+}
+
+impl<'w> TableWriter<'w> {
+    /// Writes the title (not in CSV) and the header.
+    pub fn begin(
+        out: &'w mut dyn Write,
+        format: TableFormat,
+        style: NumberStyle,
+        title: &str,
+        columns: &[Column],
+    ) -> io::Result<Self> {
+        let mut names: Vec<String> = Vec::new();
+        for c in columns {
+            names.push(c.name.to_string());
+            if c.numeric && matches!(style, NumberStyle::Both(_)) {
+                names.push(format!("{} ≈", c.name));
+            }
+        }
+        let w = TableWriter {
+            out,
+            format,
+            style,
+            numeric: columns.iter().map(|c| c.numeric).collect(),
+        };
+        match format {
+            TableFormat::Markdown => {
+                writeln!(w.out, "**{}**\n", markdown_escape(title))?;
+                let cells: Vec<String> = names.iter().map(|n| markdown_escape(n)).collect();
+                writeln!(w.out, "| {} |", cells.join(" | "))?;
+                let mut rule = Vec::new();
+                for c in columns {
+                    let r = if c.numeric { "---:" } else { "---" };
+                    rule.push(r);
+                    if c.numeric && matches!(style, NumberStyle::Both(_)) {
+                        rule.push(r);
+                    }
+                }
+                writeln!(w.out, "|{}|", rule.join("|"))?;
+            }
+            TableFormat::Latex => {
+                let mut spec = String::new();
+                for c in columns {
+                    let s = if c.numeric { "r" } else { "l" };
+                    spec.push_str(s);
+                    if c.numeric && matches!(style, NumberStyle::Both(_)) {
+                        spec.push_str(s);
+                    }
+                }
+                writeln!(w.out, "% {}", title.replace('\n', " "))?;
+                writeln!(w.out, "\\begin{{tabular}}{{{spec}}}\n\\toprule")?;
+                let cells: Vec<String> = names.iter().map(|n| latex_escape(n)).collect();
+                writeln!(w.out, "{} \\\\\n\\midrule", cells.join(" & "))?;
+            }
+            TableFormat::Csv => csv_record(w.out, &names)?,
+        }
+        Ok(w)
+    }
+
+    /// Writes one row (one cell per column given to [`begin`](Self::begin)).
+    pub fn row(&mut self, cells: &[Cell]) -> io::Result<()> {
+        debug_assert_eq!(cells.len(), self.numeric.len(), "one cell per column");
+        let mut texts: Vec<String> = Vec::with_capacity(cells.len() * 2);
+        for (cell, numeric) in cells.iter().zip(&self.numeric) {
+            let both = matches!(self.style, NumberStyle::Both(_)) && *numeric;
+            match (cell, self.style) {
+                (Cell::Number(e), NumberStyle::Both(n)) => {
+                    texts.push(self.exact(e));
+                    texts.push(self.decimal(e, n));
+                }
+                (Cell::Number(e), NumberStyle::Decimal(n)) => texts.push(self.decimal(e, n)),
+                (Cell::Number(e), NumberStyle::Exact) => texts.push(self.exact(e)),
+                (other, _) => {
+                    texts.push(self.plain(other));
+                    if both {
+                        texts.push(self.plain(&Cell::Missing));
+                    }
+                }
+            }
+        }
+        match self.format {
+            TableFormat::Markdown => writeln!(self.out, "| {} |", texts.join(" | ")),
+            TableFormat::Latex => writeln!(self.out, "{} \\\\", texts.join(" & ")),
+            TableFormat::Csv => csv_record(self.out, &texts),
+        }
+    }
+
+    /// A rule between groups of rows (LaTeX `\midrule`; nothing elsewhere).
+    pub fn rule(&mut self) -> io::Result<()> {
+        match self.format {
+            TableFormat::Latex => writeln!(self.out, "\\midrule"),
+            _ => Ok(()),
+        }
+    }
+
+    /// Closes the table.
+    pub fn end(self) -> io::Result<()> {
+        match self.format {
+            TableFormat::Markdown => writeln!(self.out),
+            TableFormat::Latex => writeln!(self.out, "\\bottomrule\n\\end{{tabular}}\n"),
+            TableFormat::Csv => Ok(()),
+        }
+    }
+
+    fn exact(&self, e: &Exact) -> String {
+        match self.format {
+            TableFormat::Latex => latex_number(&e.text),
+            _ => e.text.clone(),
+        }
+    }
+
+    fn decimal(&self, e: &Exact, places: usize) -> String {
+        let d = to_decimal(&e.value, places);
+        match self.format {
+            TableFormat::Latex => format!("${d}$"),
+            _ => d,
+        }
+    }
+
+    fn plain(&self, cell: &Cell) -> String {
+        match (cell, self.format) {
+            (Cell::Missing, TableFormat::Csv) => String::new(),
+            (Cell::Missing, TableFormat::Latex) => "---".to_string(),
+            (Cell::Missing, TableFormat::Markdown) => "—".to_string(),
+            (Cell::Text(t), TableFormat::Markdown) => markdown_escape(t),
+            (Cell::Text(t), TableFormat::Latex) => latex_escape(t),
+            (Cell::Text(t), TableFormat::Csv) => t.clone(),
+            (Cell::Points(points), _) => {
+                let num = |e: &Exact| match self.style {
+                    NumberStyle::Decimal(n) => to_decimal(&e.value, n),
+                    _ => e.text.clone(),
+                };
+                let list: Vec<String> = points
+                    .iter()
+                    .map(|(x, t)| format!("({}, {})", num(x), num(t)))
+                    .collect();
+                let text = list.join(" ");
+                match self.format {
+                    TableFormat::Latex => format!("${text}$"),
+                    _ => text,
+                }
+            }
+            (Cell::Number(e), _) => self.exact(e),
+        }
+    }
+}
+
+/// One CSV record, quoted by the csv crate, written at once.
+fn csv_record(out: &mut dyn Write, fields: &[String]) -> io::Result<()> {
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    csv.write_record(fields)?;
+    let bytes = csv.into_inner().map_err(|e| e.into_error())?;
+    out.write_all(&bytes)
+}
+
+/// `|` would end a Markdown cell.
+fn markdown_escape(text: &str) -> String {
+    text.replace('|', "\\|")
+}
+
+/// LaTeX's special characters in running text.
+fn latex_escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for ch in text.chars() {
+        match ch {
+            '\\' => out.push_str("\\textbackslash{}"),
+            '&' | '%' | '$' | '#' | '_' | '{' | '}' => {
+                out.push('\\');
+                out.push(ch);
+            }
+            '~' => out.push_str("\\textasciitilde{}"),
+            '^' => out.push_str("\\textasciicircum{}"),
+            '≈' => out.push_str("$\\approx$"),
+            _ => out.push(ch),
+        }
+    }
+    out
+}
+
+/// `-3/4` as `$-\tfrac{3}{4}$`, `5` as `$5$`.
+fn latex_number(text: &str) -> String {
+    match text.split_once('/') {
+        Some((p, q)) => {
+            let (sign, p) = match p.strip_prefix('-') {
+                Some(p) => ("-", p),
+                None => ("", p),
+            };
+            format!("${sign}\\tfrac{{{p}}}{{{q}}}$")
+        }
+        None => format!("${text}$"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_exact;
+
+    fn e(text: &str) -> Exact {
+        Exact::input(parse_exact(text).unwrap())
+    }
+
+    fn render(format: TableFormat, style: NumberStyle) -> String {
+        let mut out = Vec::new();
+        let columns = [Column::text("domain"), Column::number("f")];
+        let mut w = TableWriter::begin(&mut out, format, style, "T_1", &columns).unwrap();
+        w.row(&[Cell::Text("I0|a".into()), Cell::Number(e("-3/8"))])
+            .unwrap();
+        w.row(&[Cell::Text("I1, b".into()), Cell::Missing]).unwrap();
+        w.end().unwrap();
+        String::from_utf8(out).unwrap()
+    }
+
+    #[test]
+    fn markdown_with_exact_and_decimal_columns() {
+        assert_eq!(
+            render(TableFormat::Markdown, NumberStyle::Both(2)),
+            "**T_1**\n\n| domain | f | f ≈ |\n|---|---:|---:|\n\
+             | I0\\|a | -3/8 | -0.38 |\n| I1, b | — | — |\n\n"
+        );
+    }
+
+    #[test]
+    fn latex_booktabs_with_fractions() {
+        assert_eq!(
+            render(TableFormat::Latex, NumberStyle::Exact),
+            "% T_1\n\\begin{tabular}{lr}\n\\toprule\ndomain & f \\\\\n\\midrule\n\
+             I0|a & $-\\tfrac{3}{8}$ \\\\\nI1, b & --- \\\\\n\\bottomrule\n\\end{tabular}\n\n"
+        );
+    }
+
+    #[test]
+    fn csv_quotes_what_needs_quoting_and_rounds_decimals() {
+        assert_eq!(
+            render(TableFormat::Csv, NumberStyle::Decimal(3)),
+            "domain,f\nI0|a,-0.375\n\"I1, b\",\n"
+        );
+    }
+}

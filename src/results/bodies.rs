@@ -1,0 +1,330 @@
+//! Bodies — the connected pieces of segments joined by welds — and what
+//! each carries: momentum, rigid-body velocity, kinetic and strain energy;
+//! and the coefficient of restitution of a constraint between bodies that
+//! separated (P-082).
+//!
+//! Contacts and barriers separate bodies (they can open); a fixed end
+//! belongs to its body. The rigid-body velocity of a body is `P / M`, except
+//! for a body with a fixed end, whose rigid motion is rest (MODEL.md, "End
+//! of impact"; the body's centre of mass moves, but it cannot drift off).
+
+use petgraph::unionfind::UnionFind;
+
+use crate::network::{Network, NodeId, NodeKind, SegmentId, Side};
+use crate::number::Number;
+
+use super::{Solution, TransitionKind};
+
+/// A body: segments joined by welds, in scene order.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Body {
+    pub segments: Vec<SegmentId>,
+    /// Whether a segment of it ends at a fixed node.
+    pub fixed: bool,
+}
+
+impl Body {
+    /// `"rod2+rod3"`: its segments' names.
+    pub fn name(&self, network: &Network) -> String {
+        let names: Vec<&str> = self
+            .segments
+            .iter()
+            .map(|s| network.segment(*s).name.as_str())
+            .collect();
+        names.join("+")
+    }
+}
+
+/// The bodies of a network, ordered by their first segment.
+pub fn bodies(network: &Network) -> Vec<Body> {
+    let mut sets = UnionFind::<usize>::new(network.segment_count());
+    for (_, node) in network.nodes() {
+        if node.kind == NodeKind::Weld {
+            for e in &node.ends[1..] {
+                sets.union(node.ends[0].segment.index(), e.segment.index());
+            }
+        }
+    }
+    let mut out: Vec<Body> = Vec::new();
+    let mut body_of_root = vec![usize::MAX; network.segment_count()];
+    for s in network.segment_ids() {
+        let root = sets.find(s.index());
+        if body_of_root[root] == usize::MAX {
+            body_of_root[root] = out.len();
+            out.push(Body {
+                segments: Vec::new(),
+                fixed: false,
+            });
+        }
+        out[body_of_root[root]].segments.push(s);
+    }
+    for (_, node) in network.nodes() {
+        if node.kind == NodeKind::Fixed {
+            out[body_of_root[sets.find(node.ends[0].segment.index())]].fixed = true;
+        }
+    }
+    out
+}
+
+/// What a body carries at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyState<T> {
+    /// `M = sum rho A L`.
+    pub mass: T,
+    /// `P = sum rho A ∫ v dx`.
+    pub momentum: T,
+    /// `P / M`: the velocity of the centre of mass.
+    pub velocity: T,
+    /// `sum rho A ∫ v^2 / 2 dx`.
+    pub kinetic: T,
+    /// `sum E A ∫ eps^2 / 2 dx = sum rho A ∫ (phi - f)^2 / 2 dx`.
+    pub strain: T,
+}
+
+impl<T: Number> BodyState<T> {
+    /// Kinetic plus strain energy.
+    pub fn energy(&self) -> T {
+        self.kinetic.plus(&self.strain)
+    }
+}
+
+/// The coefficient of restitution of a constraint whose bodies are apart
+/// at `until` after at least one separation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Restitution<T> {
+    pub node: NodeId,
+    /// The first collision.
+    pub from: T,
+    /// The last separation up to `until` (not proven final unless the run
+    /// proves the end of impact).
+    pub to: T,
+    /// Closing speed of the rigid-body motions at the first collision.
+    pub approach: T,
+    /// Opening speed of the rigid-body motions at the last separation.
+    pub recession: T,
+    /// `recession / approach`; `None` when the approach speed is zero.
+    pub coefficient: Option<T>,
+}
+
+impl<T: Number> Solution<T> {
+    /// The state of a body at time `t` (just after `t`), integrated over the
+    /// pieces of [`Solution::profile_at`].
+    pub fn body_state(&self, body: &Body, t: &T) -> BodyState<T> {
+        let half = T::one().divided_by(&T::from_integer(2));
+        let zero = || T::zero();
+        let (mut mass, mut momentum, mut kinetic, mut strain) = (zero(), zero(), zero(), zero());
+        for &s in &body.segments {
+            let k = self.constants(s);
+            mass = mass.plus(&k.mass_per_length.times(&k.length));
+            for p in self.profile_at(s, t) {
+                let w = k.mass_per_length.times(&p.x_to.minus(&p.x_from));
+                let v = p.f.plus(&p.phi);
+                let d = p.phi.minus(&p.f);
+                momentum = momentum.plus(&w.times(&v));
+                kinetic = kinetic.plus(&w.times(&v.times(&v)).times(&half));
+                strain = strain.plus(&w.times(&d.times(&d)).times(&half));
+            }
+        }
+        BodyState {
+            velocity: momentum.divided_by(&mass),
+            mass,
+            momentum,
+            kinetic,
+            strain,
+        }
+    }
+
+    /// The velocity of a body's rigid motion at `t`: `P / M`, or 0 for a
+    /// body with a fixed end.
+    pub fn rigid_velocity(&self, body: &Body, t: &T) -> T {
+        if body.fixed {
+            T::zero()
+        } else {
+            self.body_state(body, t).velocity
+        }
+    }
+
+    /// The instants in `(0, until]` where a body's energy may change slope:
+    /// where the state changes at one of its ends held by a contact or a
+    /// barrier (the only ends through which power `N v` flows: free ends
+    /// carry no force, fixed ends do not move, welds inside a body pass
+    /// power on). Between them the energy is linear in time (P-082).
+    pub fn body_energy_kinks(&self, body: &Body) -> Vec<T> {
+        let mut out: Vec<T> = Vec::new();
+        for &s in &body.segments {
+            for side in [Side::Left, Side::Right] {
+                let end = crate::network::End { segment: s, side };
+                if !self
+                    .network
+                    .node(self.network.node_at(end))
+                    .kind
+                    .is_constraint()
+                {
+                    continue;
+                }
+                let x = match side {
+                    Side::Left => T::zero(),
+                    Side::Right => self.constants(s).length.clone(),
+                };
+                out.extend(self.section_changes(s, &x));
+            }
+        }
+        out.sort_by(|a, b| a.total_cmp(b));
+        out.dedup_by(|a, b| a.coincides(b));
+        out
+    }
+
+    /// The coefficient of restitution of every contact and barrier that is
+    /// open at `until` after at least one separation, in network order.
+    pub fn restitutions(&self) -> Vec<Restitution<T>> {
+        let all = bodies(&self.network);
+        let body_of = |s: SegmentId| {
+            all.iter()
+                .find(|b| b.segments.contains(&s))
+                .expect("every segment is in a body")
+        };
+        let mut out = Vec::new();
+        for (id, node) in self.network.nodes() {
+            if !node.kind.is_constraint() {
+                continue;
+            }
+            let last = self.transitions_of(id).last();
+            let first = self
+                .transitions_of(id)
+                .find(|t| t.kind == TransitionKind::Collision);
+            let (Some(last), Some(first)) = (last, first) else {
+                continue;
+            };
+            if last.kind != TransitionKind::Separation {
+                continue;
+            }
+            // Opening speed of the rigid motions: d(gap)/dt.
+            let opening = |t: &T| match (&node.kind, node.ends.as_slice()) {
+                (NodeKind::Contact { .. }, [a, b]) => self
+                    .rigid_velocity(body_of(b.segment), t)
+                    .minus(&self.rigid_velocity(body_of(a.segment), t)),
+                (_, [e]) => {
+                    let v = self.rigid_velocity(body_of(e.segment), t);
+                    match e.side {
+                        Side::Right => v.negated(),
+                        Side::Left => v,
+                    }
+                }
+                _ => unreachable!("constraints have one or two ends"),
+            };
+            let approach = opening(&first.time).negated();
+            let recession = opening(&last.time);
+            let coefficient = (!approach.is_zero()).then(|| recession.divided_by(&approach));
+            out.push(Restitution {
+                node: id,
+                from: first.time.clone(),
+                to: last.time.clone(),
+                approach,
+                recession,
+                coefficient,
+            });
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::{SolveOptions, solve};
+    use crate::number::{BigRational, q};
+    use crate::scene::Scene;
+
+    fn example_1() -> Solution<BigRational> {
+        let scene = Scene::seed_example_1();
+        solve(&scene.network, "seed", &SolveOptions::until(q("6"))).unwrap()
+    }
+
+    #[test]
+    fn the_seed_has_two_bodies_striker_and_stepped_rod() {
+        let sol = example_1();
+        let b = bodies(&sol.network);
+        let names: Vec<String> = b.iter().map(|b| b.name(&sol.network)).collect();
+        assert_eq!(names, ["rod1", "rod2+rod3"]);
+        assert!(b.iter().all(|b| !b.fixed));
+    }
+
+    /// Body energies add up to the account's energy at every transition
+    /// time and momenta to the account's momentum; at t = 0 the striker
+    /// (M = 9/5, v = 1) has P = 9/5 and kinetic energy 9/10, no strain.
+    #[test]
+    fn body_states_add_up_to_the_account() {
+        let sol = example_1();
+        let b = bodies(&sol.network);
+        let s0 = sol.body_state(&b[0], &q("0"));
+        assert_eq!(
+            (s0.mass.clone(), s0.momentum.clone(), s0.velocity.clone()),
+            (q("9/5"), q("9/5"), q("1"))
+        );
+        assert_eq!((s0.kinetic.clone(), s0.strain.clone()), (q("9/10"), q("0")));
+        let times: Vec<BigRational> = sol.transitions.iter().map(|t| t.time.clone()).collect();
+        for t in times.iter().chain([q("1/7"), q("6")].iter()) {
+            let em = sol.energy_momentum_at(t);
+            let (mut e, mut p) = (q("0"), q("0"));
+            for body in &b {
+                let st = sol.body_state(body, t);
+                e += st.energy();
+                p += st.momentum;
+            }
+            assert_eq!((e, p), (em.energy, em.momentum), "t = {t}");
+        }
+    }
+
+    /// Between two kinks a body's energy is linear in time: its value at
+    /// the midpoint is the mean of the values at the ends.
+    #[test]
+    fn body_energy_is_linear_between_kinks() {
+        let sol = example_1();
+        for body in bodies(&sol.network) {
+            let mut t = vec![q("0")];
+            t.extend(sol.body_energy_kinks(&body));
+            t.push(sol.until.clone());
+            for w in t.windows(2) {
+                let mid = (&w[0] + &w[1]) / q("2");
+                let e = |t: &BigRational| sol.body_state(&body, t).energy();
+                assert_eq!(e(&mid) * q("2"), e(&w[0]) + e(&w[1]), "{w:?}");
+            }
+        }
+    }
+
+    /// Example 1. The contact: first collision at 0 with the striker at
+    /// v = 1 and the stepped rod at rest (approach 1 by hand); last
+    /// separation at 14/5. The barrier: first collision 4/5, last
+    /// separation 17/4, the body on the wall's left (approach V, recession
+    /// -V). The rigid velocities are checked against momenta from the
+    /// impulse account instead of the profiles: the striker (M = 9/5) has
+    /// 9/5 - J(t), J the impulse the contact transmitted; the stepped rod
+    /// (M = 3 * 2/5 + 2/5 = 8/5) has J(t) plus the barrier's impulse.
+    #[test]
+    fn restitution_of_the_seed_contact_and_barrier() {
+        let sol = example_1();
+        let r = sol.restitutions();
+        let names: Vec<&str> = r
+            .iter()
+            .map(|r| sol.network.node(r.node).name.as_str())
+            .collect();
+        assert_eq!(names, ["contact", "barrier"]);
+        let contact = sol.network.find_node("contact").unwrap();
+        let barrier = sol.network.find_node("barrier").unwrap();
+        let v1 = |t: &str| (q("9/5") - sol.transmitted_impulse(contact, &q(t))) / q("9/5");
+        let v2 = |t: &str| {
+            (sol.transmitted_impulse(contact, &q(t)) + sol.node_impulse(barrier, &q(t))) / q("8/5")
+        };
+        assert_eq!((r[0].from.clone(), r[0].to.clone()), (q("0"), q("14/5")));
+        assert_eq!(r[0].approach, q("1"));
+        assert_eq!(r[0].recession, v2("14/5") - v1("14/5"));
+        assert_eq!(r[0].coefficient, Some(r[0].recession.clone()));
+        assert_eq!((r[1].from.clone(), r[1].to.clone()), (q("4/5"), q("17/4")));
+        assert_eq!(r[1].approach, v2("4/5"));
+        assert_eq!(r[1].recession, -v2("17/4"));
+        assert_eq!(
+            r[1].coefficient,
+            Some(r[1].recession.clone() / r[1].approach.clone())
+        );
+    }
+}
