@@ -11,7 +11,7 @@ use exactwave::engine::{SolveError, SolveOptions, solve};
 use exactwave::network::{Item, Problem, Problems, SegmentId};
 use exactwave::number::{Number, SmallRational};
 use exactwave::render::{
-    NumberStyle, SectionHistory, TableFormat, write_domains_json, write_domains_table,
+    NumberStyle, ReportTable, SectionHistory, TableFormat, write_domains_json, write_domains_table,
 };
 use exactwave::results::{Quantity, Solution};
 use exactwave::scene::{Scene, SceneError};
@@ -50,12 +50,34 @@ pub struct StyleArgs {
 }
 
 impl StyleArgs {
-    fn style(&self) -> NumberStyle {
+    pub fn style(&self) -> NumberStyle {
         match (self.both, self.decimals) {
             (true, n) => NumberStyle::Both(n.unwrap_or(6)),
             (false, Some(n)) => NumberStyle::Decimal(n),
             (false, None) => NumberStyle::Exact,
         }
+    }
+}
+
+/// One table of `solve`.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum TableArg {
+    Events,
+    Constraints,
+    Segments,
+    Bodies,
+    Account,
+}
+
+/// The tables `solve --table` picks (all when none is named).
+pub fn tables(table: Option<TableArg>) -> Vec<ReportTable> {
+    match table {
+        None => ReportTable::ALL.to_vec(),
+        Some(TableArg::Events) => vec![ReportTable::Events],
+        Some(TableArg::Constraints) => vec![ReportTable::Constraints],
+        Some(TableArg::Segments) => vec![ReportTable::Segments],
+        Some(TableArg::Bodies) => vec![ReportTable::Bodies],
+        Some(TableArg::Account) => vec![ReportTable::Account],
     }
 }
 

@@ -9,7 +9,9 @@ use num_rational::BigRational;
 use exactwave::engine::{SolveError, SolveOptions, solve};
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::{Number, SmallRational, parse_exact};
-use exactwave::render::{Probe, Report, render_json, render_text};
+use exactwave::render::{
+    Probe, Report, TableFormat, render_json, render_text, write_report_tables,
+};
 use exactwave::scene::{Scene, SceneError};
 
 mod commands;
@@ -55,6 +57,12 @@ struct SolveArgs {
     /// `exact` (BigRational throughout; the reference) or `f64` (floating point, with a tolerance).
     #[arg(long, value_enum, default_value_t = Numbers::Fast)]
     numbers: Numbers,
+    /// With --format md|latex|csv: how numbers are written.
+    #[command(flatten)]
+    style: commands::StyleArgs,
+    /// With --format md|latex|csv: only this table.
+    #[arg(long, value_enum)]
+    table: Option<commands::TableArg>,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -68,6 +76,9 @@ enum Numbers {
 enum Format {
     Text,
     Json,
+    Md,
+    Latex,
+    Csv,
 }
 
 /// A failure and the exit status it gets: 2 for bad input, 1 otherwise.
@@ -85,6 +96,7 @@ fn main() -> ExitCode {
                 format: Format::Text,
                 max_events: SolveOptions::DEFAULT_MAX_EVENTS,
                 numbers: Numbers::Fast,
+                tables: None,
             };
             run_scene(Scene::seed_example_1(), &run, &[])
         }
@@ -114,6 +126,11 @@ struct RunOptions {
     format: Format,
     max_events: u64,
     numbers: Numbers,
+    /// For the table formats: which tables and how numbers are written.
+    tables: Option<(
+        Vec<exactwave::render::ReportTable>,
+        exactwave::render::NumberStyle,
+    )>,
 }
 
 fn solve_file(args: SolveArgs) -> Result<String, Failure> {
@@ -124,6 +141,7 @@ fn solve_file(args: SolveArgs) -> Result<String, Failure> {
         format: args.format,
         max_events: args.max_events,
         numbers: args.numbers,
+        tables: Some((commands::tables(args.table), args.style.style())),
     };
     run_scene(scene, &run, &args.probes)
 }
@@ -154,6 +172,18 @@ fn run_scene(scene: Scene, run: &RunOptions, probes: &[String]) -> Result<String
     Ok(match run.format {
         Format::Text => render_text(&report),
         Format::Json => render_json(&report) + "\n",
+        Format::Md | Format::Latex | Format::Csv => {
+            let format = match run.format {
+                Format::Md => TableFormat::Markdown,
+                Format::Latex => TableFormat::Latex,
+                _ => TableFormat::Csv,
+            };
+            let (tables, style) = run.tables.clone().unwrap_or_default();
+            let mut out = Vec::new();
+            write_report_tables(&report, &tables, format, style, &mut out)
+                .expect("writing to memory cannot fail");
+            String::from_utf8(out).expect("tables are UTF-8")
+        }
     })
 }
 

@@ -4,12 +4,14 @@
 mod domain_table;
 mod history;
 mod report;
+mod report_tables;
 mod table;
 mod text;
 
 pub use domain_table::{DomainRow, for_each_domain_row, write_domains_json, write_domains_table};
 pub use history::{SectionHistory, StepRow};
 pub use report::{ConstraintRow, EventRow, Exact, Place, Probe, ProbeRow, Report, SegmentRow};
+pub use report_tables::{ReportTable, write_report_tables};
 pub use table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
 pub use text::render as render_text;
 

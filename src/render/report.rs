@@ -6,7 +6,7 @@ use serde::{Serialize, Serializer};
 
 use crate::network::SegmentId;
 use crate::number::Number;
-use crate::results::{Domain, Extreme, Solution};
+use crate::results::{Domain, Extreme, Solution, bodies};
 
 /// A number of the report: its text in the backend's own notation (`"p/q"`
 /// in lowest terms or `"p"` for exact backends, the shortest round-trip
@@ -66,7 +66,40 @@ pub struct Report {
     pub energy: EnergyRow,
     pub momentum: MomentumRow,
     pub probes: Vec<ProbeRow>,
+    /// Per body (segments joined by welds) at `until`.
+    pub bodies: Vec<BodyRow>,
     pub work: WorkRow,
+}
+
+/// What one body carries at `until` (P-082).
+#[derive(Debug, Clone, Serialize)]
+pub struct BodyRow {
+    /// Its segments' names joined by `+`.
+    pub name: String,
+    pub segments: Vec<String>,
+    /// Whether it has a fixed end (its rigid motion is then rest).
+    pub fixed: bool,
+    pub mass: Exact,
+    pub momentum: Exact,
+    /// `P / M`, the velocity of its centre of mass.
+    pub velocity: Exact,
+    pub kinetic_energy: Exact,
+    pub strain_energy: Exact,
+}
+
+/// The coefficient of restitution of a constraint open at `until` after a
+/// separation: the rigid-body opening speed at the last separation over
+/// the closing speed at the first collision (P-082). "Last" is up to
+/// `until`: a later collision beyond the horizon is not excluded.
+#[derive(Debug, Clone, Serialize)]
+pub struct RestitutionRow {
+    pub first_collision: Exact,
+    pub last_separation: Exact,
+    pub approach_speed: Exact,
+    pub separation_speed: Exact,
+    /// `None` when the approach speed is zero.
+    pub coefficient: Option<Exact>,
+    pub note: &'static str,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -90,6 +123,8 @@ pub struct ConstraintRow {
     /// Compressive impulse transmitted over `[0, until]` (`∫ -N dt`).
     pub impulse: Exact,
     pub closed_at_until: bool,
+    /// Present when it is open at `until` after at least one separation.
+    pub restitution: Option<RestitutionRow>,
 }
 
 /// Where an extreme is reached: a point inside one domain reaching it.
@@ -175,11 +210,23 @@ impl Report {
                 kind: t.kind.as_str(),
             })
             .collect();
+        let restitutions = sol.restitutions();
         let constraints = sol
             .constraint_summaries()
             .into_iter()
             .map(|c| {
                 let node = net.node(c.node);
+                let restitution = restitutions
+                    .iter()
+                    .find(|r| r.node == c.node)
+                    .map(|r| RestitutionRow {
+                        first_collision: exact(&r.from),
+                        last_separation: exact(&r.to),
+                        approach_speed: exact(&r.approach),
+                        separation_speed: exact(&r.recession),
+                        coefficient: r.coefficient.as_ref().map(exact),
+                        note: "rigid-body velocities (P/M; 0 with a fixed end), after the last separation up to until",
+                    });
                 ConstraintRow {
                     name: node.name.clone(),
                     node_kind: node.kind.keyword(),
@@ -190,6 +237,7 @@ impl Report {
                     last_separation: c.last_separation.as_ref().map(exact),
                     impulse: exact(&c.impulse),
                     closed_at_until: c.closed_at_until,
+                    restitution,
                 }
             })
             .collect();
@@ -242,6 +290,26 @@ impl Report {
                 }
             })
             .collect();
+        let bodies = bodies(net)
+            .iter()
+            .map(|b| {
+                let st = sol.body_state(b, &sol.until);
+                BodyRow {
+                    name: b.name(net),
+                    segments: b
+                        .segments
+                        .iter()
+                        .map(|s| net.segment(*s).name.clone())
+                        .collect(),
+                    fixed: b.fixed,
+                    mass: exact(&st.mass),
+                    momentum: exact(&st.momentum),
+                    velocity: exact(&st.velocity),
+                    kinetic_energy: exact(&st.kinetic),
+                    strain_energy: exact(&st.strain),
+                }
+            })
+            .collect();
         Report {
             scene: sol.scene.clone(),
             until: exact(&sol.until),
@@ -260,6 +328,7 @@ impl Report {
                 external_impulse: exact(&account.external_impulse),
             },
             probes,
+            bodies,
             work: WorkRow {
                 front_arrivals: sol.stats.arrivals,
                 gap_closures: sol.stats.gap_closures,

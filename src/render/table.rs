@@ -22,9 +22,10 @@ pub enum TableFormat {
 }
 
 /// How numbers are written.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum NumberStyle {
     /// Exact: `p/q` or `p`.
+    #[default]
     Exact,
     /// Rounded half away from zero to this many places.
     Decimal(usize),
