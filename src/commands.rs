@@ -8,15 +8,20 @@ use clap::ValueEnum;
 use num_rational::BigRational;
 
 use exactwave::engine::{SolveError, SolveOptions, solve};
-use exactwave::network::{Item, Problem, Problems, SegmentId};
+use exactwave::network::{Item, NodeId, Problem, Problems, SegmentId};
 use exactwave::number::{Number, SmallRational};
+use exactwave::render::figure::FigureError;
+use exactwave::render::figure::lattice::{LatticeOptions, lattice_svg};
+use exactwave::render::figure::plot::{
+    energy_panel, force_panel, gap_panel, history_panel, panels_svg, profile_panels,
+};
 use exactwave::render::{
     NumberStyle, ReportTable, SectionHistory, TableFormat, write_domains_json, write_domains_table,
 };
 use exactwave::results::{Quantity, Solution};
 use exactwave::scene::{Scene, SceneError};
 
-use super::{Failure, Numbers, horizon, parse_section};
+use super::{Failure, Numbers, horizon, parse_section, parse_time};
 
 /// What every subcommand that solves a scene takes.
 #[derive(clap::Args)]
@@ -137,6 +142,7 @@ pub enum HistoryFormat {
     Csv,
     Json,
     Md,
+    Svg,
 }
 
 #[derive(clap::Args)]
@@ -153,6 +159,56 @@ pub struct HistoryArgs {
     #[command(flatten)]
     style: StyleArgs,
 }
+
+#[derive(clap::Args)]
+pub struct LatticeArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Draw from this time on (default 0).
+    #[arg(long, value_name = "T0")]
+    from: Option<String>,
+    /// Draw up to this time (default: the horizon). Also the horizon solved
+    /// when the scene has none.
+    #[arg(long = "to", value_name = "T1")]
+    to: Option<String>,
+    /// Write each domain's label (I0, II3, …) in it.
+    #[arg(long)]
+    labels: bool,
+    /// Draw the path x + u(t) of every segment end.
+    #[arg(long)]
+    displacements: bool,
+    /// Width and height in pixels.
+    #[arg(long, value_name = "W:H", default_value = "1000:760")]
+    size: String,
+}
+
+#[derive(clap::Args)]
+#[group(required = true, multiple = false)]
+pub struct PlotWhat {
+    /// The gap of a contact or barrier over time.
+    #[arg(long, value_name = "CONSTRAINT")]
+    gap: Option<String>,
+    /// Velocity and strain along x at time T.
+    #[arg(long, value_name = "T")]
+    profile: Option<String>,
+    /// The force a contact or barrier carries over time.
+    #[arg(long, value_name = "CONSTRAINT")]
+    force: Option<String>,
+    /// The energy of each body over time.
+    #[arg(long)]
+    energy: bool,
+}
+
+#[derive(clap::Args)]
+pub struct PlotArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    #[command(flatten)]
+    what: PlotWhat,
+}
+
+/// Pixels of a one-panel plot.
+const PLOT_SIZE: (u32, u32) = (900, 520);
 
 /// Work done on a solution of any number backend.
 trait Job {
@@ -276,6 +332,11 @@ impl Job for HistoryJob {
             HistoryFormat::Json => out.write_all(h.to_json().as_bytes()),
             HistoryFormat::Csv => h.write_table(TableFormat::Csv, self.style, out),
             HistoryFormat::Md => h.write_table(TableFormat::Markdown, self.style, out),
+            HistoryFormat::Svg => {
+                let x = T::from_rational(&self.x);
+                let panel = history_panel(sol, self.segment, &x, self.quantity);
+                write_figure(panels_svg(&[panel], PLOT_SIZE), out)
+            }
         }
     }
 }
@@ -301,6 +362,175 @@ pub fn history(args: HistoryArgs) -> Result<String, Failure> {
         quantity: args.quantity.quantity(),
         format: args.format,
         style: args.style.style(),
+    };
+    solve_and_run(&args.scene, &scene, until, problems, &job)
+}
+
+/// A figure drawn from the solution, written as it is.
+fn write_figure(svg: Result<String, FigureError>, out: &mut dyn Write) -> io::Result<()> {
+    let svg = svg.map_err(io::Error::other)?;
+    out.write_all(svg.as_bytes())
+}
+
+struct LatticeJob {
+    options: LatticeOptions,
+}
+
+impl Job for LatticeJob {
+    fn run<T: Number>(&self, sol: &Solution<T>, out: &mut dyn Write) -> io::Result<()> {
+        write_figure(lattice_svg(sol, &self.options), out)
+    }
+}
+
+/// `W:H` in pixels.
+fn parse_size(text: &str, problems: &mut Vec<Problem>) -> (u32, u32) {
+    let parsed = text
+        .split_once(':')
+        .and_then(|(w, h)| Some((w.parse::<u32>().ok()?, h.parse::<u32>().ok()?)))
+        .filter(|(w, h)| (200..=20_000).contains(w) && (200..=20_000).contains(h));
+    parsed.unwrap_or_else(|| {
+        problems.push(Problem::new(
+            Item::Option("--size".into()),
+            None,
+            format!("must be W:H in pixels, each 200 to 20000, got {text:?}"),
+        ));
+        (1000, 760)
+    })
+}
+
+/// `exactwave lattice`.
+pub fn lattice(args: LatticeArgs) -> Result<String, Failure> {
+    let mut problems = Vec::new();
+    let (scene, mut until) = load_with_default(&args.scene, args.to.as_deref(), &mut problems)?;
+    let from = args.from.as_deref().and_then(|t| {
+        parse_time(
+            &Item::Option("--from".into()),
+            "T0",
+            t,
+            until.as_ref(),
+            &mut problems,
+        )
+    });
+    let to = args.to.as_deref().and_then(|t| {
+        parse_time(
+            &Item::Option("--to".into()),
+            "T1",
+            t,
+            until.as_ref(),
+            &mut problems,
+        )
+    });
+    if let (Some(a), Some(b)) = (&from, &to)
+        && a >= b
+    {
+        problems.push(Problem::new(
+            Item::Option("--from".into()),
+            None,
+            format!("must be before --to, got {a} and {b}"),
+        ));
+    }
+    if until.is_none() {
+        until = to.clone();
+    }
+    let options = LatticeOptions {
+        from,
+        until: to,
+        labels: args.labels,
+        displacements: args.displacements,
+        size: parse_size(&args.size, &mut problems),
+    };
+    solve_and_run(
+        &args.scene,
+        &scene,
+        until,
+        problems,
+        &LatticeJob { options },
+    )
+}
+
+/// Like [`load`], but a scene without a horizon may take it from `fallback`
+/// (a figure's end time).
+fn load_with_default(
+    args: &SceneArgs,
+    fallback: Option<&str>,
+    problems: &mut Vec<Problem>,
+) -> Result<(Scene, Option<BigRational>), Failure> {
+    let scene =
+        Scene::from_file(&args.scene).map_err(|e: SceneError| Failure::BadInput(e.into()))?;
+    let given = args.until.as_deref().or(if scene.until.is_none() {
+        fallback
+    } else {
+        None
+    });
+    let until = horizon(&scene, given, problems);
+    Ok((scene, until))
+}
+
+enum PlotJob {
+    Gap(NodeId),
+    Force(NodeId),
+    Profile(BigRational),
+    Energy,
+}
+
+impl Job for PlotJob {
+    fn run<T: Number>(&self, sol: &Solution<T>, out: &mut dyn Write) -> io::Result<()> {
+        let svg = match self {
+            PlotJob::Gap(n) => panels_svg(&[gap_panel(sol, *n)], PLOT_SIZE),
+            PlotJob::Force(n) => panels_svg(&[force_panel(sol, *n)], PLOT_SIZE),
+            PlotJob::Energy => panels_svg(&[energy_panel(sol)], PLOT_SIZE),
+            PlotJob::Profile(t) => {
+                panels_svg(&profile_panels(sol, &T::from_rational(t)), (900, 820))
+            }
+        };
+        write_figure(svg, out)
+    }
+}
+
+/// A contact or barrier by name, or a problem naming the option.
+fn constraint(
+    scene: &Scene,
+    option: &str,
+    name: &str,
+    problems: &mut Vec<Problem>,
+) -> Option<NodeId> {
+    let found = scene
+        .network
+        .find_node(name)
+        .filter(|n| scene.network.node(*n).kind.is_constraint());
+    if found.is_none() {
+        problems.push(Problem::new(
+            Item::Option(option.into()),
+            None,
+            format!("{name:?} is not a contact or barrier of the scene"),
+        ));
+    }
+    found
+}
+
+/// `exactwave plot`.
+pub fn plot(args: PlotArgs) -> Result<String, Failure> {
+    let mut problems = Vec::new();
+    let (scene, until) = load(&args.scene, &mut problems)?;
+    let w = &args.what;
+    let job = if let Some(name) = &w.gap {
+        constraint(&scene, "--gap", name, &mut problems).map(PlotJob::Gap)
+    } else if let Some(name) = &w.force {
+        constraint(&scene, "--force", name, &mut problems).map(PlotJob::Force)
+    } else if let Some(t) = &w.profile {
+        parse_time(
+            &Item::Option("--profile".into()),
+            "T",
+            t,
+            until.as_ref(),
+            &mut problems,
+        )
+        .map(PlotJob::Profile)
+    } else {
+        Some(PlotJob::Energy)
+    };
+    let Some(job) = job else {
+        return Err(Failure::BadInput(Problems(problems).into()));
     };
     solve_and_run(&args.scene, &scene, until, problems, &job)
 }

@@ -35,6 +35,10 @@ enum Command {
     Domains(commands::DomainsArgs),
     /// The exact history of one quantity at one section (a strain gauge).
     History(commands::HistoryArgs),
+    /// The characteristics diagram (x–t plane) as SVG.
+    Lattice(commands::LatticeArgs),
+    /// A plot as SVG: a gap, a contact force, a profile along x, or the energy per body.
+    Plot(commands::PlotArgs),
 }
 
 #[derive(clap::Args)]
@@ -103,6 +107,8 @@ fn main() -> ExitCode {
         Some(Command::Solve(args)) => solve_file(args),
         Some(Command::Domains(args)) => commands::domains(args),
         Some(Command::History(args)) => commands::history(args),
+        Some(Command::Lattice(args)) => commands::lattice(args),
+        Some(Command::Plot(args)) => commands::plot(args),
     };
     match outcome {
         Ok(text) => {

@@ -2,6 +2,7 @@
 //! `Solution`), never the engine.
 
 mod domain_table;
+pub mod figure;
 mod history;
 mod report;
 mod report_tables;
