@@ -10,7 +10,9 @@ use num_rational::BigRational;
 use exactwave::engine::{SolveError, SolveOptions, solve};
 use exactwave::network::{Item, NodeId, Problem, Problems, SegmentId};
 use exactwave::number::{Number, SmallRational};
+use exactwave::render::Report;
 use exactwave::render::figure::FigureError;
+use exactwave::render::figure::html::report_html;
 use exactwave::render::figure::lattice::{LatticeOptions, lattice_svg};
 use exactwave::render::figure::plot::{
     energy_panel, force_panel, gap_panel, history_panel, panels_svg, profile_panels,
@@ -205,6 +207,12 @@ pub struct PlotArgs {
     scene: SceneArgs,
     #[command(flatten)]
     what: PlotWhat,
+}
+
+#[derive(clap::Args)]
+pub struct ReportArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
 }
 
 /// Pixels of a one-panel plot.
@@ -533,4 +541,19 @@ pub fn plot(args: PlotArgs) -> Result<String, Failure> {
         return Err(Failure::BadInput(Problems(problems).into()));
     };
     solve_and_run(&args.scene, &scene, until, problems, &job)
+}
+
+struct ReportJob;
+
+impl Job for ReportJob {
+    fn run<T: Number>(&self, sol: &Solution<T>, out: &mut dyn Write) -> io::Result<()> {
+        write_figure(report_html(sol, &Report::new(sol, &[])), out)
+    }
+}
+
+/// `exactwave report`.
+pub fn report(args: ReportArgs) -> Result<String, Failure> {
+    let mut problems = Vec::new();
+    let (scene, until) = load(&args.scene, &mut problems)?;
+    solve_and_run(&args.scene, &scene, until, problems, &ReportJob)
 }

@@ -39,6 +39,8 @@ enum Command {
     Lattice(commands::LatticeArgs),
     /// A plot as SVG: a gap, a contact force, a profile along x, or the energy per body.
     Plot(commands::PlotArgs),
+    /// One self-contained HTML page: tables, the diagram and the plots.
+    Report(commands::ReportArgs),
 }
 
 #[derive(clap::Args)]
@@ -109,6 +111,7 @@ fn main() -> ExitCode {
         Some(Command::History(args)) => commands::history(args),
         Some(Command::Lattice(args)) => commands::lattice(args),
         Some(Command::Plot(args)) => commands::plot(args),
+        Some(Command::Report(args)) => commands::report(args),
     };
     match outcome {
         Ok(text) => {

@@ -19,6 +19,8 @@ pub enum TableFormat {
     Latex,
     /// RFC 4180 CSV (the title is not written).
     Csv,
+    /// An HTML `<table>` with the title as its caption.
+    Html,
 }
 
 /// How numbers are written.
@@ -133,6 +135,14 @@ impl<'w> TableWriter<'w> {
                 writeln!(w.out, "{} \\\\\n\\midrule", cells.join(" & "))?;
             }
             TableFormat::Csv => csv_record(w.out, &names)?,
+            TableFormat::Html => {
+                writeln!(w.out, "<table>\n<caption>{}</caption>", html_escape(title))?;
+                let cells: Vec<String> = names
+                    .iter()
+                    .map(|n| format!("<th>{}</th>", html_escape(n)))
+                    .collect();
+                writeln!(w.out, "<thead><tr>{}</tr></thead>\n<tbody>", cells.concat())?;
+            }
         }
         Ok(w)
     }
@@ -162,6 +172,10 @@ impl<'w> TableWriter<'w> {
             TableFormat::Markdown => writeln!(self.out, "| {} |", texts.join(" | ")),
             TableFormat::Latex => writeln!(self.out, "{} \\\\", texts.join(" & ")),
             TableFormat::Csv => csv_record(self.out, &texts),
+            TableFormat::Html => {
+                let cells: Vec<String> = texts.iter().map(|t| format!("<td>{t}</td>")).collect();
+                writeln!(self.out, "<tr>{}</tr>", cells.concat())
+            }
         }
     }
 
@@ -179,12 +193,14 @@ impl<'w> TableWriter<'w> {
             TableFormat::Markdown => writeln!(self.out),
             TableFormat::Latex => writeln!(self.out, "\\bottomrule\n\\end{{tabular}}\n"),
             TableFormat::Csv => Ok(()),
+            TableFormat::Html => writeln!(self.out, "</tbody>\n</table>"),
         }
     }
 
     fn exact(&self, e: &Exact) -> String {
         match self.format {
             TableFormat::Latex => latex_number(&e.text),
+            TableFormat::Html => html_escape(&e.text),
             _ => e.text.clone(),
         }
     }
@@ -201,7 +217,8 @@ impl<'w> TableWriter<'w> {
         match (cell, self.format) {
             (Cell::Missing, TableFormat::Csv) => String::new(),
             (Cell::Missing, TableFormat::Latex) => "---".to_string(),
-            (Cell::Missing, TableFormat::Markdown) => "—".to_string(),
+            (Cell::Missing, TableFormat::Markdown | TableFormat::Html) => "—".to_string(),
+            (Cell::Text(t), TableFormat::Html) => html_escape(t),
             (Cell::Text(t), TableFormat::Markdown) => markdown_escape(t),
             (Cell::Text(t), TableFormat::Latex) => latex_escape(t),
             (Cell::Text(t), TableFormat::Csv) => t.clone(),
@@ -217,6 +234,7 @@ impl<'w> TableWriter<'w> {
                 let text = list.join(" ");
                 match self.format {
                     TableFormat::Latex => format!("${text}$"),
+                    TableFormat::Html => html_escape(&text),
                     _ => text,
                 }
             }
@@ -231,6 +249,21 @@ fn csv_record(out: &mut dyn Write, fields: &[String]) -> io::Result<()> {
     csv.write_record(fields)?;
     let bytes = csv.into_inner().map_err(|e| e.into_error())?;
     out.write_all(&bytes)
+}
+
+/// Text as HTML character data or attribute value.
+pub fn html_escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for ch in text.chars() {
+        match ch {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            _ => out.push(ch),
+        }
+    }
+    out
 }
 
 /// `|` would end a Markdown cell.
@@ -306,6 +339,16 @@ mod tests {
             render(TableFormat::Latex, NumberStyle::Exact),
             "% T_1\n\\begin{tabular}{lr}\n\\toprule\ndomain & f \\\\\n\\midrule\n\
              I0|a & $-\\tfrac{3}{8}$ \\\\\nI1, b & --- \\\\\n\\bottomrule\n\\end{tabular}\n\n"
+        );
+    }
+
+    #[test]
+    fn html_table_escapes_its_text() {
+        assert_eq!(
+            render(TableFormat::Html, NumberStyle::Exact),
+            "<table>\n<caption>T_1</caption>\n<thead><tr><th>domain</th><th>f</th></tr></thead>\n\
+             <tbody>\n<tr><td>I0|a</td><td>-3/8</td></tr>\n<tr><td>I1, b</td><td>—</td></tr>\n\
+             </tbody>\n</table>\n"
         );
     }
 

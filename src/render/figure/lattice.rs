@@ -170,6 +170,18 @@ pub fn lattice_svg<T: Number>(
                 .map(|x| PathElement::new(vec![(*x, t0), (*x, t1)], BOUNDARY.stroke_width(2))),
         )?;
 
+        // Segment names along the top.
+        let name_font = ("sans-serif", 14).into_font().color(&BLACK).pos(
+            plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Center,
+                plotters::style::text_anchor::VPos::Top,
+            ),
+        );
+        chart.draw_series(net.segments().map(|(s, seg)| {
+            let mid = place.offsets[s.index()] + f64_of(&seg.length) / 2.0;
+            Text::new(seg.name.clone(), (mid, t1), name_font.clone())
+        }))?;
+
         for path in &paths {
             chart.draw_series([PathElement::new(path.clone(), PATH.stroke_width(2))])?;
         }

@@ -6,7 +6,7 @@
 //! moment they become pixel positions (`f64`), and steps and kinks are
 //! drawn at their exact places — nothing is resampled.
 
-// html: next
+pub mod html;
 pub mod lattice;
 pub mod plot;
 
@@ -80,7 +80,7 @@ impl Placement {
         if self.is_line {
             "x along the line of bodies"
         } else {
-            "x: segments side by side in scene order (branched network), each from its left end"
+            "x: segments side by side in scene order (branched network; the spaces between them are not physical)"
         }
     }
 }
