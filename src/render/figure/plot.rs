@@ -42,7 +42,10 @@ impl Curve {
                 let mut runs: Vec<Vec<(f64, f64)>> = Vec::new();
                 let mut last_end = f64::NAN;
                 for &(a, b, y) in pieces {
-                    if a != last_end || runs.is_empty() {
+                    // Positions are exact values rounded once (or sums of
+                    // two): "touching" allows for that rounding.
+                    let touching = (a - last_end).abs() <= 1e-12 * a.abs().max(1.0);
+                    if !touching || runs.is_empty() {
                         runs.push(Vec::new());
                     }
                     let run = runs.last_mut().expect("pushed above");
@@ -118,18 +121,28 @@ where
     if x1 <= x0 {
         x1 = x0 + 1.0;
     }
-    // Room above and below, and zero always in view.
+    // Zero always in view; room below, and above for the legend.
     y0 = y0.min(0.0);
     y1 = y1.max(0.0);
-    let pad = if y1 > y0 { 0.08 * (y1 - y0) } else { 1.0 };
+    let span = if y1 > y0 { y1 - y0 } else { 1.0 };
+    let legend_room = 0.12 + 0.08 * panel.series.len() as f64;
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 20))
         .margin(12)
         .x_label_area_size(42)
         .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0 - pad..y1 + pad)?;
+        .build_cartesian_2d(x0..x1, y0 - 0.06 * span..y1 + legend_room * span)?;
+    let digits = (2.0 - span.log10().floor()).max(0.0) as usize;
+    let tick = move |v: &f64| {
+        let text = format!("{v:.digits$}");
+        match text.strip_prefix('-') {
+            Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+            _ => text,
+        }
+    };
     chart
         .configure_mesh()
+        .y_label_formatter(&tick)
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(215, 215, 215))
         .x_desc(panel.x_desc.as_str())
