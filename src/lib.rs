@@ -49,10 +49,17 @@
 //!   [`engine::event::Event`]s by exact time with a deterministic tie order.
 //! - [`results`]: plain data ([`results::Solution`], line
 //!   [`results::History`]s, transitions) and what is derived from it: the
-//!   state at any section and time, the state domains of the x–t plane,
-//!   per-segment extremes, energy, momentum, impulses and gaps.
+//!   state at any section and time, the state domains of the x–t plane
+//!   (in time order with the seed's labels, P-081), per-segment extremes,
+//!   energy, momentum, impulses and gaps, the history at a section
+//!   (P-083), the profile along a segment, and bodies with their momenta,
+//!   energies and coefficients of restitution (P-082).
 //! - [`render`]: a [`render::Report`] read off a solution, printed as text
-//!   tables or as JSON (the stable machine interface).
+//!   tables or as JSON (the stable machine interface); tables for
+//!   publication (Markdown, LaTeX booktabs, CSV, HTML: `table.rs`), the
+//!   streamed state-domain table with the seed's labels, section histories,
+//!   and [`render::figure`]: the characteristics diagram, plots and the
+//!   self-contained HTML report, as SVG drawn with plotters.
 //! - [`baseline`]: what exactwave is measured against — a finite-difference
 //!   grid method (lumped-mass leapfrog) and the fixed benchmark scenes. No
 //!   other module uses it.
