@@ -231,13 +231,11 @@ impl<T: Number> Solution<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::{SolveOptions, solve};
     use crate::number::{BigRational, q};
-    use crate::scene::Scene;
+    use crate::results::fixtures;
 
     fn example_1() -> Solution<BigRational> {
-        let scene = Scene::seed_example_1();
-        solve(&scene.network, "seed", &SolveOptions::until(q("6"))).unwrap()
+        fixtures::example_1("6")
     }
 
     #[test]

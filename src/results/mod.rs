@@ -9,6 +9,8 @@
 mod account;
 mod bodies;
 mod domains;
+#[cfg(test)]
+mod fixtures;
 mod gauge;
 mod history;
 mod ordered;

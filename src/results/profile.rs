@@ -69,9 +69,8 @@ impl<T: Number> Solution<T> {
 
 #[cfg(test)]
 mod tests {
-    use crate::engine::{SolveOptions, solve};
-    use crate::number::{BigRational, Number, q};
-    use crate::scene::Scene;
+    use crate::number::{Number, q};
+    use crate::results::fixtures;
 
     /// The seed's Fig. 3b at t = 4/5 (P-007): one piece per segment, with
     /// v = 1/4, 3/4, 9/8 (the fronts the step and the barrier emit at 4/5
@@ -84,11 +83,9 @@ mod tests {
     /// 0.1 l < x < 0.2 l".
     #[test]
     fn velocity_profiles_at_the_seed_instants() {
-        let scene = Scene::seed_example_1();
-        let sol =
-            solve::<BigRational>(&scene.network, "seed", &SolveOptions::until(q("6"))).unwrap();
+        let sol = fixtures::example_1("6");
         let v = |seg: &str, t: &str| -> Vec<(String, String, String)> {
-            let s = scene.network.find_segment(seg).unwrap();
+            let s = sol.network.find_segment(seg).unwrap();
             sol.profile_at(s, &q(t))
                 .iter()
                 .map(|p| {
