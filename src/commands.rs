@@ -5,6 +5,7 @@ use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
 
 use clap::ValueEnum;
+use indicatif::{ProgressBar, ProgressStyle};
 use num_rational::BigRational;
 
 use exactwave::engine::{SolveError, SolveOptions, solve};
@@ -290,12 +291,25 @@ struct DomainsJob {
 
 impl Job for DomainsJob {
     fn run<T: Number>(&self, sol: &Solution<T>, out: &mut dyn Write) -> io::Result<()> {
-        match self.format.table() {
-            None => write_domains_json(sol, &self.segments, out),
+        // A bar on standard error, drawn only when it is a terminal.
+        let total = self
+            .segments
+            .iter()
+            .map(|s| sol.domain_count(*s) as u64)
+            .sum();
+        let bar = ProgressBar::new(total).with_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} domains, {eta} left")
+                .expect("a valid template"),
+        );
+        let mut tell = |n: u64| bar.set_position(n);
+        let written = match self.format.table() {
+            None => write_domains_json(sol, &self.segments, out, &mut tell),
             Some(format) => {
-                write_domains_table(sol, &self.segments, format, self.style, out, &mut |_| {})
+                write_domains_table(sol, &self.segments, format, self.style, out, &mut tell)
             }
-        }
+        };
+        bar.finish_and_clear();
+        written
     }
 }
 

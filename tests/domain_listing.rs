@@ -238,7 +238,7 @@ fn check(spec: &Spec) -> Result<(), TestCaseError> {
     let segments: Vec<_> = sol.network.segment_ids().collect();
     prop_assume!(segments.len() <= ROMAN.len());
     let mut json = Vec::new();
-    write_domains_json(&sol, &segments, &mut json).unwrap();
+    write_domains_json(&sol, &segments, &mut json, &mut |_| {}).unwrap();
     let listing: serde_json::Value = serde_json::from_slice(&json).expect("valid JSON");
     let got = listing["segments"].as_array().unwrap();
     prop_assert_eq!(got.len(), segments.len());

@@ -4,6 +4,7 @@
 //! is produced: one segment's domains are held once (to sort them), each
 //! row is converted and written on its own.
 
+use std::cell::RefCell;
 use std::io::{self, Write};
 
 use serde::Serialize;
@@ -65,24 +66,41 @@ pub fn for_each_domain_row<T: Number>(
 struct Listing<'a, T> {
     sol: &'a Solution<T>,
     segments: &'a [SegmentId],
+    progress: Progress<'a>,
 }
 
-struct SegmentDomains<'a, T> {
+/// Rows written so far, and who is told.
+struct Progress<'a> {
+    written: std::cell::Cell<u64>,
+    tell: RefCell<&'a mut dyn FnMut(u64)>,
+}
+
+impl Progress<'_> {
+    fn one_more(&self) {
+        let n = self.written.get() + 1;
+        self.written.set(n);
+        (self.tell.borrow_mut())(n);
+    }
+}
+
+struct SegmentDomains<'a, 'p, T> {
     sol: &'a Solution<T>,
     segment: SegmentId,
+    progress: &'a Progress<'p>,
 }
 
-struct Rows<'a, T>(&'a Solution<T>, SegmentId);
+struct Rows<'a, 'p, T>(&'a Solution<T>, SegmentId, &'a Progress<'p>);
 
 impl<T: Number> Serialize for Listing<'_, T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut st = s.serialize_struct("Listing", 1)?;
-        let segments: Vec<SegmentDomains<'_, T>> = self
+        let segments: Vec<SegmentDomains<'_, '_, T>> = self
             .segments
             .iter()
             .map(|&segment| SegmentDomains {
                 sol: self.sol,
                 segment,
+                progress: &self.progress,
             })
             .collect();
         st.serialize_field("segments", &segments)?;
@@ -90,16 +108,16 @@ impl<T: Number> Serialize for Listing<'_, T> {
     }
 }
 
-impl<T: Number> Serialize for SegmentDomains<'_, T> {
+impl<T: Number> Serialize for SegmentDomains<'_, '_, T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut st = s.serialize_struct("Segment", 2)?;
         st.serialize_field("name", &self.sol.network.segment(self.segment).name)?;
-        st.serialize_field("domains", &Rows(self.sol, self.segment))?;
+        st.serialize_field("domains", &Rows(self.sol, self.segment, self.progress))?;
         st.end()
     }
 }
 
-impl<T: Number> Serialize for Rows<'_, T> {
+impl<T: Number> Serialize for Rows<'_, '_, T> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut seq = s.serialize_seq(None)?;
         let mut failure = None;
@@ -109,6 +127,7 @@ impl<T: Number> Serialize for Rows<'_, T> {
             {
                 failure = Some(e);
             }
+            self.2.one_more();
             Ok(())
         });
         if let Some(e) = failure {
@@ -119,13 +138,23 @@ impl<T: Number> Serialize for Rows<'_, T> {
 }
 
 /// Writes the domain listing of `segments` as JSON (pretty, one key per
-/// line), streaming row by row.
+/// line), streaming row by row; `progress` is told how many rows have been
+/// written so far.
 pub fn write_domains_json<T: Number>(
     sol: &Solution<T>,
     segments: &[SegmentId],
     out: &mut dyn Write,
+    progress: &mut dyn FnMut(u64),
 ) -> io::Result<()> {
-    serde_json::to_writer_pretty(&mut *out, &Listing { sol, segments })?;
+    let listing = Listing {
+        sol,
+        segments,
+        progress: Progress {
+            written: std::cell::Cell::new(0),
+            tell: RefCell::new(progress),
+        },
+    };
+    serde_json::to_writer_pretty(&mut *out, &listing)?;
     writeln!(out)
 }
 
