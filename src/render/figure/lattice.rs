@@ -69,14 +69,20 @@ pub fn lattice_svg<T: Number>(
 
     // First pass: the colour scale's range over the domains shown.
     let mut max = 0.0f64;
+    let mut count = 0usize;
     for (s, _) in net.segments() {
         let c = &sol.constants(s).wave_speed;
         sol.for_each_domain(s, |d| {
             if shown(d.time_span()) {
                 max = max.max(d.strain(c).to_f64().abs());
+                count += 1;
             }
         });
     }
+    // Fronts fade as they crowd, so that the domains' colours still show
+    // with thousands of them.
+    let front =
+        RGBColor(20, 20, 20).mix((0.45 * (400.0 / count.max(1) as f64).sqrt()).clamp(0.06, 0.45));
 
     let mut svg = String::new();
     {
@@ -122,7 +128,7 @@ pub fn lattice_svg<T: Number>(
                 chart.draw_series([Polygon::new(poly.clone(), colour.filled())])?;
                 let mut outline = poly.clone();
                 outline.push(poly[0]);
-                chart.draw_series([PathElement::new(outline, FRONT.stroke_width(1))])?;
+                chart.draw_series([PathElement::new(outline, front.stroke_width(1))])?;
                 if let Some(label) = label {
                     let n = poly.len() as f64;
                     let cx = poly.iter().map(|p| p.0).sum::<f64>() / n;
