@@ -167,13 +167,10 @@ pub struct HistoryArgs {
 pub struct LatticeArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// Draw from this time on (default 0).
+    /// Draw from this time on (default 0); the diagram ends at the horizon
+    /// (`--until`).
     #[arg(long, value_name = "T0")]
     from: Option<String>,
-    /// Draw up to this time (default: the horizon). Also the horizon solved
-    /// when the scene has none.
-    #[arg(long = "to", value_name = "T1")]
-    to: Option<String>,
     /// Write each domain's label (I0, II3, …) in it.
     #[arg(long)]
     labels: bool,
@@ -423,40 +420,24 @@ fn parse_size(text: &str, problems: &mut Vec<Problem>) -> (u32, u32) {
 /// `exactwave lattice`.
 pub fn lattice(args: LatticeArgs) -> Result<String, Failure> {
     let mut problems = Vec::new();
-    let (scene, mut until) = load_with_default(&args.scene, args.to.as_deref(), &mut problems)?;
-    let from = args.from.as_deref().and_then(|t| {
-        parse_time(
-            &Item::Option("--from".into()),
-            "T0",
-            t,
-            until.as_ref(),
-            &mut problems,
-        )
-    });
-    let to = args.to.as_deref().and_then(|t| {
-        parse_time(
-            &Item::Option("--to".into()),
-            "T1",
-            t,
-            until.as_ref(),
-            &mut problems,
-        )
-    });
-    if let (Some(a), Some(b)) = (&from, &to)
-        && a >= b
+    let (scene, until) = load(&args.scene, &mut problems)?;
+    let item = Item::Option("--from".into());
+    let from = args
+        .from
+        .as_deref()
+        .and_then(|t| parse_time(&item, "T0", t, until.as_ref(), &mut problems));
+    if let (Some(from), Some(until)) = (&from, &until)
+        && from >= until
     {
         problems.push(Problem::new(
-            Item::Option("--from".into()),
+            item,
             None,
-            format!("must be before --to, got {a} and {b}"),
+            format!("must be before the horizon {until}, got {from}"),
         ));
-    }
-    if until.is_none() {
-        until = to.clone();
     }
     let options = LatticeOptions {
         from,
-        until: to,
+        until: None,
         labels: args.labels,
         displacements: args.displacements,
         size: parse_size(&args.size, &mut problems),
@@ -468,24 +449,6 @@ pub fn lattice(args: LatticeArgs) -> Result<String, Failure> {
         problems,
         &LatticeJob { options },
     )
-}
-
-/// Like [`load`], but a scene without a horizon may take it from `fallback`
-/// (a figure's end time).
-fn load_with_default(
-    args: &SceneArgs,
-    fallback: Option<&str>,
-    problems: &mut Vec<Problem>,
-) -> Result<(Scene, Option<BigRational>), Failure> {
-    let scene =
-        Scene::from_file(&args.scene).map_err(|e: SceneError| Failure::BadInput(e.into()))?;
-    let given = args.until.as_deref().or(if scene.until.is_none() {
-        fallback
-    } else {
-        None
-    });
-    let until = horizon(&scene, given, problems);
-    Ok((scene, until))
 }
 
 enum PlotJob {

@@ -22,10 +22,7 @@ fn ok(args: &[&str]) -> String {
 }
 
 fn seed() -> String {
-    format!(
-        "{}/examples/scenes/seed-example-1.toml",
-        env!("CARGO_MANIFEST_DIR")
-    )
+    seed_str().to_string()
 }
 
 /// I0 is the triangle under the first reflection from the free end: f =
@@ -197,4 +194,68 @@ fn bad_sections_and_horizons_are_named_together() {
     let o = exactwave(&["history", &seed(), "--at", "rod1:1"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("0 <= X <= 1/5"));
+}
+
+fn temp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("exactwave-tables-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+/// The figure commands write well-formed SVG and HTML to `-o`.
+#[test]
+fn figure_commands_write_their_files() {
+    let cases: [(&str, Vec<&str>); 4] = [
+        (
+            "lattice.svg",
+            vec!["lattice", "--from", "1", "--until", "2", "--labels"],
+        ),
+        ("gap.svg", vec!["plot", "--gap", "contact"]),
+        ("profile.svg", vec!["plot", "--profile", "29/10"]),
+        ("report.html", vec!["report"]),
+    ];
+    for (file, args) in cases {
+        let path = temp(file);
+        let path_text = path.display().to_string();
+        let mut all = vec![args[0], seed_str()];
+        all.extend(&args[1..]);
+        all.extend(["-o", &path_text]);
+        assert_eq!(ok(&all), "", "{file}: nothing on standard output");
+        let text = std::fs::read_to_string(&path).unwrap();
+        let options = roxmltree::ParsingOptions {
+            allow_dtd: true,
+            ..Default::default()
+        };
+        roxmltree::Document::parse_with_options(&text, options)
+            .unwrap_or_else(|e| panic!("{file}: {e}"));
+    }
+}
+
+fn seed_str() -> &'static str {
+    concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/scenes/seed-example-1.toml"
+    )
+}
+
+#[test]
+fn plot_and_lattice_options_are_checked() {
+    let o = exactwave(&["plot", seed_str(), "--gap", "rod1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("\"rod1\" is not a contact or barrier"));
+    let o = exactwave(&["plot", seed_str(), "--gap", "contact", "--energy"]);
+    assert_eq!(o.status.code(), Some(2), "one plot at a time");
+    let o = exactwave(&[
+        "lattice",
+        seed_str(),
+        "--from",
+        "3",
+        "--until",
+        "2",
+        "--size",
+        "5:5",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--from") && err.contains("--size"), "{err}");
 }

@@ -108,7 +108,11 @@ impl<T: Number> Solution<T> {
         index.f = non_empty(pieces(self.f_line(s), &lo, &hi));
         index.phi = non_empty(pieces(self.phi_line(s), &lo, &hi));
         let top = T::from_integer(2).times(&self.until).minus(tau);
-        index.runs = index.f.iter().map(|p| index.run(p, tau, &lo, &top)).collect();
+        index.runs = index
+            .f
+            .iter()
+            .map(|p| index.run(p, tau, &lo, &top))
+            .collect();
         index
     }
 }

@@ -82,7 +82,8 @@ impl<T: Number> SegmentDomains<'_, T> {
                 continue;
             }
             let f = self.f[i].value;
-            let here = key(f, values[max.query(from, to)]).max_of(key(f, values[min.query(from, to)]));
+            let here =
+                key(f, values[max.query(from, to)]).max_of(key(f, values[min.query(from, to)]));
             if best
                 .as_ref()
                 .is_none_or(|(_, b)| here.total_cmp(b) == Ordering::Greater)

@@ -51,7 +51,12 @@ impl<'a, T: Number> RangeArg<'a, T> {
     /// Of two indices `a < b`, the one with the better value; `a` on a tie.
     fn better(&self, a: u32, b: u32) -> u32 {
         let (i, j) = (a as usize, b as usize);
-        let order = order_by_approx(self.values[i], self.approx[i], self.values[j], self.approx[j]);
+        let order = order_by_approx(
+            self.values[i],
+            self.approx[i],
+            self.values[j],
+            self.approx[j],
+        );
         let b_wins = match self.extreme {
             Extreme::Max => order == Ordering::Less,
             Extreme::Min => order == Ordering::Greater,
@@ -84,7 +89,9 @@ mod tests {
     /// Every range of a sequence with repeated values, against a scan.
     #[test]
     fn queries_agree_with_a_scan_and_take_the_first_index() {
-        let texts = ["3", "1/2", "3", "-2", "7/3", "-2", "3", "0", "7/3", "-2", "1"];
+        let texts = [
+            "3", "1/2", "3", "-2", "7/3", "-2", "3", "0", "7/3", "-2", "1",
+        ];
         let owned: Vec<BigRational> = texts.iter().map(|t| q(t)).collect();
         let values: Vec<&BigRational> = owned.iter().collect();
         let approx: Vec<f64> = owned.iter().map(|v| v.to_f64()).collect();
