@@ -132,7 +132,7 @@ where
         .x_label_area_size(42)
         .y_label_area_size(70)
         .build_cartesian_2d(x0..x1, y0 - 0.06 * span..y1 + legend_room * span)?;
-    let digits = (2.0 - span.log10().floor()).max(0.0) as usize;
+    let digits = (1.0 - span.log10().floor()).max(0.0) as usize;
     let tick = move |v: &f64| {
         let text = format!("{v:.digits$}");
         match text.strip_prefix('-') {
