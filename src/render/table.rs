@@ -271,7 +271,8 @@ fn markdown_escape(text: &str) -> String {
     text.replace('|', "\\|")
 }
 
-/// LaTeX's special characters in running text.
+/// LaTeX's special characters in running text (and the few non-ASCII
+/// symbols the headers use).
 fn latex_escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for ch in text.chars() {
@@ -284,6 +285,10 @@ fn latex_escape(text: &str) -> String {
             '~' => out.push_str("\\textasciitilde{}"),
             '^' => out.push_str("\\textasciicircum{}"),
             '≈' => out.push_str("$\\approx$"),
+            // The Greek and bar of the headers, for any LaTeX engine.
+            'ε' => out.push_str("$\\varepsilon$"),
+            'φ' => out.push_str("$\\varphi$"),
+            '|' => out.push_str("$|$"),
             _ => out.push(ch),
         }
     }
@@ -338,7 +343,7 @@ mod tests {
         assert_eq!(
             render(TableFormat::Latex, NumberStyle::Exact),
             "% T_1\n\\begin{tabular}{lr}\n\\toprule\ndomain & f \\\\\n\\midrule\n\
-             I0|a & $-\\tfrac{3}{8}$ \\\\\nI1, b & --- \\\\\n\\bottomrule\n\\end{tabular}\n\n"
+             I0$|$a & $-\\tfrac{3}{8}$ \\\\\nI1, b & --- \\\\\n\\bottomrule\n\\end{tabular}\n\n"
         );
     }
 
