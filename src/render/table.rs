@@ -271,11 +271,30 @@ fn markdown_escape(text: &str) -> String {
     text.replace('|', "\\|")
 }
 
-/// LaTeX's special characters in running text (and the few non-ASCII
-/// symbols the headers use).
+/// LaTeX's special characters in running text, and the few non-ASCII
+/// symbols the headers use in math mode (one `$…$` per run, so that two
+/// never touch as `$$`).
 fn latex_escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
+    let mut math = String::new();
     for ch in text.chars() {
+        let symbol = match ch {
+            '≈' => Some("\\approx "),
+            'ε' => Some("\\varepsilon "),
+            'φ' => Some("\\varphi "),
+            '|' => Some("|"),
+            _ => None,
+        };
+        if let Some(symbol) = symbol {
+            math.push_str(symbol);
+            continue;
+        }
+        if !math.is_empty() {
+            out.push('$');
+            out.push_str(math.trim_end());
+            out.push('$');
+            math.clear();
+        }
         match ch {
             '\\' => out.push_str("\\textbackslash{}"),
             '&' | '%' | '$' | '#' | '_' | '{' | '}' => {
@@ -284,13 +303,13 @@ fn latex_escape(text: &str) -> String {
             }
             '~' => out.push_str("\\textasciitilde{}"),
             '^' => out.push_str("\\textasciicircum{}"),
-            '≈' => out.push_str("$\\approx$"),
-            // The Greek and bar of the headers, for any LaTeX engine.
-            'ε' => out.push_str("$\\varepsilon$"),
-            'φ' => out.push_str("$\\varphi$"),
-            '|' => out.push_str("$|$"),
             _ => out.push(ch),
         }
+    }
+    if !math.is_empty() {
+        out.push('$');
+        out.push_str(math.trim_end());
+        out.push('$');
     }
     out
 }
@@ -345,6 +364,15 @@ mod tests {
             "% T_1\n\\begin{tabular}{lr}\n\\toprule\ndomain & f \\\\\n\\midrule\n\
              I0$|$a & $-\\tfrac{3}{8}$ \\\\\nI1, b & --- \\\\\n\\bottomrule\n\\end{tabular}\n\n"
         );
+    }
+
+    #[test]
+    fn latex_headers_put_each_run_of_symbols_in_one_math_group() {
+        assert_eq!(
+            latex_escape("max |ε| ≈"),
+            "max $|\\varepsilon |$ $\\approx$"
+        );
+        assert_eq!(latex_escape("a_b & 5%"), "a\\_b \\& 5\\%");
     }
 
     #[test]
