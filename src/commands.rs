@@ -274,8 +274,11 @@ fn run_with<T: Number>(
     job: &impl Job,
     out: &mut dyn Write,
 ) -> Result<io::Result<()>, Failure> {
-    let sol = solve::<T>(&scene.network, &scene.name, options).map_err(|e: SolveError| {
-        Failure::Run(anyhow::Error::from(e).context(format!("solving {:?}", scene.name)))
+    let sol = solve::<T>(&scene.network, &scene.name, options).map_err(|e: SolveError<T>| {
+        Failure::Run(
+            anyhow::anyhow!("{e}; raise --max-events or shorten --until")
+                .context(format!("solving {:?}", scene.name)),
+        )
     })?;
     Ok(job.run(&sol, out))
 }

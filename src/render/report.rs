@@ -69,6 +69,11 @@ pub struct Report {
     /// Per body (segments joined by welds) at `until`.
     pub bodies: Vec<BodyRow>,
     pub work: WorkRow,
+    /// Whether the run reached its horizon; `false` when it stopped on its
+    /// work budget, and then `until` is the last instant solved.
+    pub complete: bool,
+    /// Why the run stopped early, when it did.
+    pub stopped: Option<String>,
 }
 
 /// What one body carries at `until` (P-082).
@@ -197,6 +202,13 @@ pub struct Probe {
 }
 
 impl Report {
+    /// Marks the report as that of a run stopped early, and why.
+    pub fn stopped(mut self, why: String) -> Report {
+        self.complete = false;
+        self.stopped = Some(why);
+        self
+    }
+
     /// Reads every figure off a solution (and the state at each probe).
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
         let net = &sol.network;
@@ -210,9 +222,11 @@ impl Report {
                 kind: t.kind.as_str(),
             })
             .collect();
+        // One walk of every line history serves all the impulses.
+        let impulses = sol.impulses_at(&sol.until);
         let restitutions = sol.restitutions();
         let constraints = sol
-            .constraint_summaries()
+            .constraint_summaries_with(&impulses)
             .into_iter()
             .map(|c| {
                 let node = net.node(c.node);
@@ -273,7 +287,7 @@ impl Report {
                 }
             })
             .collect();
-        let account = sol.account();
+        let account = sol.account_with(&impulses);
         let probes = probes
             .iter()
             .map(|p| {
@@ -332,6 +346,8 @@ impl Report {
             },
             probes,
             bodies,
+            complete: true,
+            stopped: None,
             work: WorkRow {
                 front_arrivals: sol.stats.arrivals,
                 gap_closures: sol.stats.gap_closures,

@@ -18,9 +18,9 @@ mod probe;
 mod profile;
 mod summary;
 
-pub use account::{Account, EnergyMomentum};
+pub use account::{Account, EnergyMomentum, Impulses};
 pub use bodies::{Body, BodyState, Restitution, bodies};
-pub use domains::{Domain, Extreme, SegmentExtremes};
+pub use domains::{Domain, Extreme, SegmentDomains, SegmentExtremes};
 pub use gauge::{Quantity, Step};
 pub use history::History;
 pub use ordered::domain_label;
