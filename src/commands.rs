@@ -2,7 +2,7 @@
 //! …): their arguments and a thin dispatch into `exactwave::render`.
 
 use std::io::{self, BufWriter, Write};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::ValueEnum;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -247,7 +247,30 @@ fn solve_and_run(
         until: until.expect("no problems: the horizon is known"),
         max_events: args.max_events,
     };
-    let mut out: Box<dyn Write> = match &args.output {
+    let output = args.output.as_deref();
+    match args.numbers {
+        Numbers::Fast => run_with::<SmallRational>(scene, &options, job, output),
+        Numbers::Exact => run_with::<BigRational>(scene, &options, job, output),
+        Numbers::F64 => run_with::<f64>(scene, &options, job, output),
+    }?;
+    Ok(String::new())
+}
+
+/// Solves, then opens the output (so that a failed run leaves no file) and
+/// runs the job into it.
+fn run_with<T: Number>(
+    scene: &Scene,
+    options: &SolveOptions,
+    job: &impl Job,
+    output: Option<&Path>,
+) -> Result<(), Failure> {
+    let sol = solve::<T>(&scene.network, &scene.name, options).map_err(|e: SolveError<T>| {
+        Failure::Run(
+            anyhow::anyhow!("{e}; raise --max-events or shorten --until")
+                .context(format!("solving {:?}", scene.name)),
+        )
+    })?;
+    let mut out: Box<dyn Write> = match output {
         Some(path) => Box::new(BufWriter::new(std::fs::File::create(path).map_err(
             |e| {
                 Failure::BadInput(
@@ -257,30 +280,9 @@ fn solve_and_run(
         )?)),
         None => Box::new(BufWriter::new(io::stdout().lock())),
     };
-    let written = match args.numbers {
-        Numbers::Fast => run_with::<SmallRational>(scene, &options, job, &mut *out),
-        Numbers::Exact => run_with::<BigRational>(scene, &options, job, &mut *out),
-        Numbers::F64 => run_with::<f64>(scene, &options, job, &mut *out),
-    }?;
-    written
+    job.run(&sol, &mut *out)
         .and_then(|_| out.flush())
-        .map_err(|e| Failure::Run(anyhow::Error::from(e).context("writing the output")))?;
-    Ok(String::new())
-}
-
-fn run_with<T: Number>(
-    scene: &Scene,
-    options: &SolveOptions,
-    job: &impl Job,
-    out: &mut dyn Write,
-) -> Result<io::Result<()>, Failure> {
-    let sol = solve::<T>(&scene.network, &scene.name, options).map_err(|e: SolveError<T>| {
-        Failure::Run(
-            anyhow::anyhow!("{e}; raise --max-events or shorten --until")
-                .context(format!("solving {:?}", scene.name)),
-        )
-    })?;
-    Ok(job.run(&sol, out))
+        .map_err(|e| Failure::Run(anyhow::Error::from(e).context("writing the output")))
 }
 
 struct DomainsJob {

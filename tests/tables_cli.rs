@@ -259,3 +259,14 @@ fn plot_and_lattice_options_are_checked() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("--from") && err.contains("--size"), "{err}");
 }
+
+/// A run that stops on its budget fails (exit 1) and leaves no file.
+#[test]
+fn a_run_over_budget_writes_no_figure() {
+    let path = temp("over-budget.svg");
+    let path_text = path.display().to_string();
+    let o = exactwave(&["lattice", seed_str(), "--max-events", "5", "-o", &path_text]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("raise --max-events"));
+    assert!(!path.exists());
+}
