@@ -8,7 +8,7 @@ use clap::ValueEnum;
 use indicatif::{ProgressBar, ProgressStyle};
 use num_rational::BigRational;
 
-use exactwave::engine::{SolveError, SolveOptions, solve};
+use exactwave::engine::{Progress, SolveError, SolveOptions, solve_with_progress};
 use exactwave::network::{Item, NodeId, Problem, Problems, SegmentId};
 use exactwave::number::{Number, SmallRational};
 use exactwave::render::Report;
@@ -256,6 +256,30 @@ fn solve_and_run(
     Ok(String::new())
 }
 
+/// A bar on standard error for long solves, drawn only on a terminal.
+struct SolveBar(ProgressBar);
+
+impl SolveBar {
+    /// Per mille of the horizon.
+    fn new() -> SolveBar {
+        let bar = ProgressBar::new(1000).with_style(
+            ProgressStyle::with_template("solving {bar:40} {msg}").expect("a valid template"),
+        );
+        SolveBar(bar)
+    }
+}
+
+impl Progress for SolveBar {
+    fn solving(&self, reached: f64, until: f64, events: u64) {
+        if until > 0.0 {
+            self.0
+                .set_position((1000.0 * reached / until).clamp(0.0, 1000.0) as u64);
+        }
+        self.0
+            .set_message(format!("t = {reached:.4} of {until:.4}, {events} events"));
+    }
+}
+
 /// Solves, then opens the output (so that a failed run leaves no file) and
 /// runs the job into it.
 fn run_with<T: Number>(
@@ -264,7 +288,10 @@ fn run_with<T: Number>(
     job: &impl Job,
     output: Option<&Path>,
 ) -> Result<(), Failure> {
-    let sol = solve::<T>(&scene.network, &scene.name, options).map_err(|e: SolveError<T>| {
+    let bar = SolveBar::new();
+    let solved = solve_with_progress::<T>(&scene.network, &scene.name, options, &bar);
+    bar.0.finish_and_clear();
+    let sol = solved.map_err(|e: SolveError<T>| {
         Failure::Run(
             anyhow::anyhow!("{e}; raise --max-events or shorten --until")
                 .context(format!("solving {:?}", scene.name)),
