@@ -64,7 +64,8 @@
 //!   grid method (lumped-mass leapfrog) and the fixed benchmark scenes. No
 //!   other module uses it.
 //! - `main.rs`: the `exactwave` command line (clap), the only place with I/O
-//!   and with `anyhow`.
+//!   and with `anyhow`; `commands.rs` beside it holds the table and figure
+//!   subcommands (`domains`, `history`, `lattice`, `plot`, `report`).
 //!
 //! # Invariants
 //!
