@@ -177,6 +177,9 @@ pub struct LatticeArgs {
     /// Draw the path x + u(t) of every segment end.
     #[arg(long)]
     displacements: bool,
+    /// Draw the path x + D(t) of every segment end moved by its body's rigid displacement.
+    #[arg(long)]
+    rigid: bool,
     /// Width and height in pixels.
     #[arg(long, value_name = "W:H", default_value = "1000:760")]
     size: String,
@@ -472,6 +475,7 @@ pub fn lattice(args: LatticeArgs) -> Result<String, Failure> {
         until: None,
         labels: args.labels,
         displacements: args.displacements,
+        rigid: args.rigid,
         size: parse_size(&args.size, &mut problems),
     };
     solve_and_run(

@@ -265,3 +265,29 @@ fn html_report_is_self_contained_with_every_part() {
     );
     assert!(page.contains("<td>37/20</td><td>1.850000</td>"));
 }
+
+/// With `displacements` and `rigid` the diagram adds, per segment end, the
+/// path of the section (solid) and of its body's rigid motion (dashed),
+/// each explained in the legend.
+#[test]
+fn lattice_shows_end_paths_and_rigid_motions_on_request() {
+    let sol = example_1("6");
+    let opts = LatticeOptions {
+        displacements: true,
+        rigid: true,
+        ..LatticeOptions::default()
+    };
+    let svg = lattice_svg(&sol, &opts).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    // Six segment ends, one solid path each, plus the legend's sample.
+    assert_eq!(count(&doc, "polyline", &[("stroke", "#00823C")]), 6 + 1);
+    let dashes = doc
+        .descendants()
+        .filter(|n| n.attribute("stroke") == Some("#783CA0"))
+        .count();
+    assert!(dashes > 6, "dashed rigid paths: {dashes} pieces");
+    let t = texts(&doc);
+    for word in ["end path x + u(t)", "rigid motion x + D(t)"] {
+        assert!(t.iter().any(|x| x == word), "no text {word:?}");
+    }
+}

@@ -174,6 +174,37 @@ impl<T: Number> Solution<T> {
         out
     }
 
+    /// The rigid motion of a body over `[0, until]`: at `t = 0`, at each of
+    /// its [energy kinks](Self::body_energy_kinks) and at `until`, the time,
+    /// the rigid displacement `D(t) = ∫_0^t V ds` and the momentum `P(t)`
+    /// (`V = P / M`, or 0 with a fixed end). Between two breakpoints the
+    /// forces on the body are constant, so `P` is linear and `D` quadratic:
+    /// `D` at the breakpoints is exact (the trapezoid rule is exact for a
+    /// linear integrand), and in between `D(t_i + s) = D_i + (P_i s +
+    /// (P_{i+1} - P_i) s^2 / (2 Δ)) / M` (P-082).
+    pub fn rigid_motion(&self, body: &Body) -> Vec<(T, T, T)> {
+        let mut times = vec![T::zero()];
+        times.extend(self.body_energy_kinks(body));
+        if times.last().is_none_or(|t| !t.coincides(&self.until)) {
+            times.push(self.until.clone());
+        }
+        let half = T::one().divided_by(&T::from_integer(2));
+        let mut out: Vec<(T, T, T)> = Vec::with_capacity(times.len());
+        for t in times {
+            let st = self.body_state(body, &t);
+            let d = match out.last() {
+                None => T::zero(),
+                Some(_) if body.fixed => T::zero(),
+                Some((t_prev, d_prev, p_prev)) => {
+                    let mean = p_prev.plus(&st.momentum).times(&half);
+                    d_prev.plus(&mean.times(&t.minus(t_prev)).divided_by(&st.mass))
+                }
+            };
+            out.push((t, d, st.momentum));
+        }
+        out
+    }
+
     /// The coefficient of restitution of every contact and barrier that is
     /// open at `until` after at least one separation, in network order.
     pub fn restitutions(&self) -> Vec<Restitution<T>> {
@@ -287,6 +318,25 @@ mod tests {
                 let e = |t: &BigRational| sol.body_state(&body, t).energy();
                 assert_eq!(e(&mid) * q("2"), e(&w[0]) + e(&w[1]), "{w:?}");
             }
+        }
+    }
+
+    /// After its last separation at 14/5 the striker flies free with V =
+    /// -11/16 (its momentum from the impulse account: (9/5 - J(14/5)) /
+    /// (9/5), checked in the test below): D(6) - D(14/5) = -11/16 * 16/5 =
+    /// -11/5. And the momentum is linear between breakpoints.
+    #[test]
+    fn rigid_motion_of_the_free_striker() {
+        let sol = example_1();
+        let b = bodies(&sol.network);
+        let m = sol.rigid_motion(&b[0]);
+        let at = |t: &str| m.iter().find(|(s, _, _)| *s == q(t)).unwrap().clone();
+        assert_eq!(at("6").1.clone() - at("14/5").1.clone(), q("-11/5"));
+        assert_eq!(m[0], (q("0"), q("0"), q("9/5")));
+        for w in m.windows(2) {
+            let mid = (&w[0].0 + &w[1].0) / q("2");
+            let p = sol.body_state(&b[0], &mid).momentum;
+            assert_eq!(p * q("2"), &w[0].2 + &w[1].2);
         }
     }
 

@@ -5,11 +5,12 @@
 //! contact and barrier.
 
 use num_rational::BigRational;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use crate::network::{End, Side};
 use crate::number::Number;
-use crate::results::{Quantity, Solution, TransitionKind, domain_label};
+use crate::results::{Quantity, Solution, TransitionKind, bodies, domain_label};
 
 use super::{FigureError, Placement, clip_to_window, diverging, f64_of};
 
@@ -24,6 +25,9 @@ pub struct LatticeOptions {
     /// Draw the path `x + u(t)` of every segment end (exact, piecewise
     /// linear): how the bodies move, and the gaps opening and closing.
     pub displacements: bool,
+    /// Draw the path `x + D(t)` of every segment end moved by its body's
+    /// rigid displacement (P-082): where the bodies would be if rigid.
+    pub rigid: bool,
     /// Pixels.
     pub size: (u32, u32),
 }
@@ -35,6 +39,7 @@ impl Default for LatticeOptions {
             until: None,
             labels: false,
             displacements: false,
+            rigid: false,
             size: (1000, 760),
         }
     }
@@ -43,6 +48,7 @@ impl Default for LatticeOptions {
 const FRONT: RGBAColor = RGBAColor(20, 20, 20, 0.45);
 const BOUNDARY: RGBColor = RGBColor(90, 90, 90);
 const PATH: RGBColor = RGBColor(0, 130, 60);
+const RIGID: RGBColor = RGBColor(120, 60, 160);
 
 /// The diagram as an SVG document.
 pub fn lattice_svg<T: Number>(
@@ -63,7 +69,12 @@ pub fn lattice_svg<T: Number>(
     } else {
         Vec::new()
     };
-    let xs = paths.iter().flatten().map(|p| p.0);
+    let rigid = if opts.rigid {
+        rigid_paths(sol, &place, t0, t1)
+    } else {
+        Vec::new()
+    };
+    let xs = paths.iter().chain(&rigid).flatten().map(|p| p.0);
     let (x_lo, x_hi) = xs.fold((0.0f64, place.width), |(lo, hi), x| (lo.min(x), hi.max(x)));
     let shown = |span: (T, T)| span.1.to_f64() > t0 && span.0.to_f64() < t1;
 
@@ -191,6 +202,14 @@ pub fn lattice_svg<T: Number>(
         for path in &paths {
             chart.draw_series([PathElement::new(path.clone(), PATH.stroke_width(2))])?;
         }
+        for path in &rigid {
+            chart.draw_series([DashedPathElement::new(
+                path.clone(),
+                6,
+                4,
+                RIGID.stroke_width(2),
+            )])?;
+        }
 
         // Collisions and separations, at each end of the constraint.
         let mut collisions = Vec::new();
@@ -223,7 +242,7 @@ pub fn lattice_svg<T: Number>(
         let (bar_area, legend_area) =
             bar.split_vertically(opts.size.1.saturating_sub(legend_height));
         colour_bar(&bar_area, max)?;
-        legend(&legend_area, opts.displacements)?;
+        legend(&legend_area, opts.displacements, opts.rigid)?;
         root.present()?;
     }
     Ok(svg)
@@ -254,6 +273,51 @@ fn end_paths<T: Number>(
             );
             pts.push(at(to));
             out.push(pts);
+        }
+    }
+    out
+}
+
+/// The path `(x + D(t), t)` of every segment end, `D` its body's rigid
+/// displacement: exact at the breakpoints of the rigid motion, and drawn
+/// through eight points of each quadratic piece in between.
+fn rigid_paths<T: Number>(
+    sol: &Solution<T>,
+    place: &Placement,
+    t0: f64,
+    t1: f64,
+) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    for body in bodies(&sol.network) {
+        let motion: Vec<(f64, f64, f64)> = sol
+            .rigid_motion(&body)
+            .iter()
+            .map(|(t, d, p)| (t.to_f64(), d.to_f64(), p.to_f64()))
+            .collect();
+        let mass = sol.body_state(&body, &T::zero()).mass.to_f64();
+        let mut curve: Vec<(f64, f64)> = Vec::new();
+        for w in motion.windows(2) {
+            let ((ta, da, pa), (tb, _, pb)) = (w[0], w[1]);
+            let span = tb - ta;
+            for k in 0..8 {
+                let s = span * k as f64 / 8.0;
+                let d = if body.fixed {
+                    0.0
+                } else {
+                    da + (pa * s + (pb - pa) * s * s / (2.0 * span)) / mass
+                };
+                curve.push((d, ta + s));
+            }
+        }
+        if let Some(&(t, d, _)) = motion.last() {
+            curve.push((d, t));
+        }
+        curve.retain(|&(_, t)| t >= t0 && t <= t1);
+        for &s in &body.segments {
+            let off = place.offsets[s.index()];
+            for x in [off, off + sol.constants(s).length.to_f64()] {
+                out.push(curve.iter().map(|&(d, t)| (x + d, t)).collect());
+            }
         }
     }
     out
@@ -312,6 +376,7 @@ where
 fn legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     displacements: bool,
+    rigid: bool,
 ) -> Result<(), FigureError>
 where
     DB::ErrorType: 'static,
@@ -339,6 +404,16 @@ where
             PATH.stroke_width(2),
         ))?;
         texts.push("end path x + u(t)");
+    }
+    if rigid {
+        let y = row(texts.len() as i32);
+        area.draw(&DashedPathElement::new(
+            vec![(x - 8, y), (x + 8, y)],
+            4,
+            3,
+            RIGID.stroke_width(2),
+        ))?;
+        texts.push("rigid motion x + D(t)");
     }
     for (i, t) in texts.iter().enumerate() {
         area.draw(&Text::new(*t, (x + 16, row(i as i32) - 7), font.clone()))?;
