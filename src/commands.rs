@@ -24,7 +24,7 @@ use exactwave::render::{
 use exactwave::results::{Quantity, Solution};
 use exactwave::scene::{Scene, SceneError};
 
-use super::{Failure, Numbers, horizon, parse_section, parse_time};
+use super::{Failure, Numbers, Output, checked, horizon, load_scene, parse_section, parse_time};
 
 /// What every subcommand that solves a scene takes.
 #[derive(clap::Args)]
@@ -224,39 +224,61 @@ trait Job {
     fn run<T: Number>(&self, sol: &Solution<T>, out: &mut dyn Write) -> io::Result<()>;
 }
 
+/// A scene loaded for a subcommand: the scene, the origin its problems are
+/// named under, and its horizon (when it has one).
+struct Loaded {
+    scene: Scene,
+    origin: String,
+    until: Option<BigRational>,
+}
+
 /// Loads the scene and its horizon; problems are collected, not returned.
-fn load(
-    args: &SceneArgs,
-    problems: &mut Vec<Problem>,
-) -> Result<(Scene, Option<BigRational>), Failure> {
-    let scene =
-        Scene::from_file(&args.scene).map_err(|e: SceneError| Failure::BadInput(e.into()))?;
+fn load(args: &SceneArgs, problems: &mut Vec<Problem>) -> Result<Loaded, Failure> {
+    let (scene, origin) = load_scene(&args.scene)?;
     let until = horizon(&scene, args.until.as_deref(), problems);
-    Ok((scene, until))
+    Ok(Loaded {
+        scene,
+        origin,
+        until,
+    })
+}
+
+/// Bad options, named under the scene's origin like the file's own.
+fn invalid(loaded: &Loaded, problems: Vec<Problem>) -> Failure {
+    Failure::scene(SceneError::Invalid {
+        origin: loaded.origin.clone(),
+        problems: Problems(problems),
+    })
+}
+
+/// A run that could not finish (exit 1).
+fn run_failure(error: anyhow::Error) -> Failure {
+    Failure {
+        status: 1,
+        error,
+        file: None,
+        problems: Vec::new(),
+    }
 }
 
 /// Solves with the chosen backend and runs the job into the output.
 fn solve_and_run(
     args: &SceneArgs,
-    scene: &Scene,
-    until: Option<BigRational>,
+    loaded: &Loaded,
     problems: Vec<Problem>,
     job: &impl Job,
-) -> Result<String, Failure> {
-    if !problems.is_empty() {
-        return Err(Failure::BadInput(Problems(problems).into()));
-    }
-    let options = SolveOptions {
-        until: until.expect("no problems: the horizon is known"),
-        max_events: args.max_events,
-    };
-    let output = args.output.as_deref();
+) -> Result<Output, Failure> {
+    let until = checked(loaded.until.clone(), problems, &loaded.origin)?;
+    let mut options = SolveOptions::until(until);
+    options.max_events = args.max_events;
+    let (scene, output) = (&loaded.scene, args.output.as_deref());
     match args.numbers {
         Numbers::Fast => run_with::<SmallRational>(scene, &options, job, output),
         Numbers::Exact => run_with::<BigRational>(scene, &options, job, output),
         Numbers::F64 => run_with::<f64>(scene, &options, job, output),
     }?;
-    Ok(String::new())
+    // Written already, as it was produced.
+    Ok(Output::stdout(String::new()))
 }
 
 /// A bar on standard error for long solves, drawn only on a terminal.
@@ -295,7 +317,7 @@ fn run_with<T: Number>(
     let solved = solve_with_progress::<T>(&scene.network, &scene.name, options, &bar);
     bar.0.finish_and_clear();
     let sol = solved.map_err(|e: SolveError<T>| {
-        Failure::Run(
+        run_failure(
             anyhow::anyhow!("{e}; raise --max-events or shorten --until")
                 .context(format!("solving {:?}", scene.name)),
         )
@@ -303,16 +325,22 @@ fn run_with<T: Number>(
     let mut out: Box<dyn Write> = match output {
         Some(path) => Box::new(BufWriter::new(std::fs::File::create(path).map_err(
             |e| {
-                Failure::BadInput(
-                    anyhow::Error::from(e).context(format!("creating {}", path.display())),
+                Failure::bad_input(
+                    anyhow::Error::from(e)
+                        .context(format!("cannot write the output to {}", path.display())),
                 )
             },
         )?)),
         None => Box::new(BufWriter::new(io::stdout().lock())),
     };
-    job.run(&sol, &mut *out)
-        .and_then(|_| out.flush())
-        .map_err(|e| Failure::Run(anyhow::Error::from(e).context("writing the output")))
+    match job.run(&sol, &mut *out).and_then(|_| out.flush()) {
+        // A closed stdout (`exactwave … | head`) is a quiet success, as for
+        // `solve`: the reader has all it wanted.
+        Err(e) if output.is_none() && e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+        written => {
+            written.map_err(|e| run_failure(anyhow::Error::from(e).context("writing the output")))
+        }
+    }
 }
 
 struct DomainsJob {
@@ -346,9 +374,10 @@ impl Job for DomainsJob {
 }
 
 /// `exactwave domains`.
-pub fn domains(args: DomainsArgs) -> Result<String, Failure> {
+pub fn domains(args: DomainsArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
-    let (scene, until) = load(&args.scene, &mut problems)?;
+    let loaded = load(&args.scene, &mut problems)?;
+    let scene = &loaded.scene;
     let segments: Vec<SegmentId> = match &args.segment {
         None => scene.network.segment_ids().collect(),
         Some(name) => match scene.network.find_segment(name) {
@@ -368,7 +397,7 @@ pub fn domains(args: DomainsArgs) -> Result<String, Failure> {
         format: args.format,
         style: args.style.style(),
     };
-    solve_and_run(&args.scene, &scene, until, problems, &job)
+    solve_and_run(&args.scene, &loaded, problems, &job)
 }
 
 struct HistoryJob {
@@ -396,19 +425,20 @@ impl Job for HistoryJob {
 }
 
 /// `exactwave history`.
-pub fn history(args: HistoryArgs) -> Result<String, Failure> {
+pub fn history(args: HistoryArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
-    let (scene, until) = load(&args.scene, &mut problems)?;
+    let loaded = load(&args.scene, &mut problems)?;
+    let scene = &loaded.scene;
     let item = Item::Option(format!("--at {:?}", args.at));
     let section = match args.at.rsplit_once(':') {
-        Some((segment, x)) => parse_section(&scene, &item, segment, x, &mut problems),
+        Some((segment, x)) => parse_section(scene, &item, segment, x, &mut problems),
         None => {
             problems.push(Problem::new(item, None, "must be SEGMENT:X, e.g. rod2:0.1"));
             None
         }
     };
     let Some((segment, x)) = section else {
-        return Err(Failure::BadInput(Problems(problems).into()));
+        return Err(invalid(&loaded, problems));
     };
     let job = HistoryJob {
         segment,
@@ -417,7 +447,7 @@ pub fn history(args: HistoryArgs) -> Result<String, Failure> {
         format: args.format,
         style: args.style.style(),
     };
-    solve_and_run(&args.scene, &scene, until, problems, &job)
+    solve_and_run(&args.scene, &loaded, problems, &job)
 }
 
 /// A figure drawn from the solution, written as it is.
@@ -453,9 +483,10 @@ fn parse_size(text: &str, problems: &mut Vec<Problem>) -> (u32, u32) {
 }
 
 /// `exactwave lattice`.
-pub fn lattice(args: LatticeArgs) -> Result<String, Failure> {
+pub fn lattice(args: LatticeArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
-    let (scene, until) = load(&args.scene, &mut problems)?;
+    let loaded = load(&args.scene, &mut problems)?;
+    let until = &loaded.until;
     let item = Item::Option("--from".into());
     let from = args
         .from
@@ -478,13 +509,7 @@ pub fn lattice(args: LatticeArgs) -> Result<String, Failure> {
         rigid: args.rigid,
         size: parse_size(&args.size, &mut problems),
     };
-    solve_and_run(
-        &args.scene,
-        &scene,
-        until,
-        problems,
-        &LatticeJob { options },
-    )
+    solve_and_run(&args.scene, &loaded, problems, &LatticeJob { options })
 }
 
 enum PlotJob {
@@ -530,14 +555,15 @@ fn constraint(
 }
 
 /// `exactwave plot`.
-pub fn plot(args: PlotArgs) -> Result<String, Failure> {
+pub fn plot(args: PlotArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
-    let (scene, until) = load(&args.scene, &mut problems)?;
+    let loaded = load(&args.scene, &mut problems)?;
+    let (scene, until) = (&loaded.scene, &loaded.until);
     let w = &args.what;
     let job = if let Some(name) = &w.gap {
-        constraint(&scene, "--gap", name, &mut problems).map(PlotJob::Gap)
+        constraint(scene, "--gap", name, &mut problems).map(PlotJob::Gap)
     } else if let Some(name) = &w.force {
-        constraint(&scene, "--force", name, &mut problems).map(PlotJob::Force)
+        constraint(scene, "--force", name, &mut problems).map(PlotJob::Force)
     } else if let Some(t) = &w.profile {
         parse_time(
             &Item::Option("--profile".into()),
@@ -551,9 +577,9 @@ pub fn plot(args: PlotArgs) -> Result<String, Failure> {
         Some(PlotJob::Energy)
     };
     let Some(job) = job else {
-        return Err(Failure::BadInput(Problems(problems).into()));
+        return Err(invalid(&loaded, problems));
     };
-    solve_and_run(&args.scene, &scene, until, problems, &job)
+    solve_and_run(&args.scene, &loaded, problems, &job)
 }
 
 struct ReportJob;
@@ -565,8 +591,9 @@ impl Job for ReportJob {
 }
 
 /// `exactwave report`.
-pub fn report(args: ReportArgs) -> Result<String, Failure> {
+pub fn report(args: ReportArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
-    let (scene, until) = load(&args.scene, &mut problems)?;
-    solve_and_run(&args.scene, &scene, until, problems, &ReportJob)
+    let loaded = load(&args.scene, &mut problems)?;
+
+    solve_and_run(&args.scene, &loaded, problems, &ReportJob)
 }

@@ -1,7 +1,12 @@
 //! The `exactwave` binary: the README's first command, `solve` in both
-//! formats, probes, and the exit status of every kind of failure.
+//! formats, probes, stdin and `-o`, closed pipes, errors as text and JSON,
+//! completions and the man page, and the exit status of every kind of
+//! failure.
 
-use std::process::{Command, Output};
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+use assert_cmd::cargo::cargo_bin_cmd;
 
 fn exactwave(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_exactwave"))
@@ -36,15 +41,94 @@ fn no_arguments_solves_the_seed_example_1_with_exact_times() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     assert!(text.contains("seed example 1"), "{text}");
+    assert!(text.contains("solved exactly up to t = 6"), "{text}");
     // The second collision, which the paper rounds to 1.84.
     assert!(
-        text.contains("│ 37/20  ┆ 1.850000 ┆ contact    ┆ collision  │"),
+        text.contains("│ 37/20 = 1.85     ┆ contact    ┆ collision  │"),
         "{text}"
     );
+    // 289/70 = 4.128571428…: six significant digits, marked rounded.
+    assert!(text.contains("│ 289/70 ≈ 4.12857 ┆ barrier"), "{text}");
     assert!(
-        text.contains("│ energy   ┆ 9/10 (≈0.900000) ┆ 9/10 (≈0.900000)"),
+        text.contains("│ energy   ┆ 9/10 = 0.9 ┆ 9/10 = 0.9 "),
         "{text}"
     );
+}
+
+#[test]
+fn text_report_fits_100_columns_off_a_terminal_and_echoes_the_segments() {
+    let text = stdout(&exactwave(&[]));
+    let widest = text.lines().map(|l| l.chars().count()).max().unwrap();
+    assert!(widest <= 100, "{widest} columns:\n{text}");
+    // Z = E A / c and tau = L / c of the seed's rods (E = c = 1): the areas
+    // 9, 3, 1 and the lengths 0.2, 0.4, 0.4.
+    for row in [
+        "│ rod1    ┆ 9                     ┆ 1/5 = 0.2 ",
+        "│ rod2    ┆ 3                     ┆ 2/5 = 0.4 ",
+        "│ rod3    ┆ 1                     ┆ 2/5 = 0.4 ",
+    ] {
+        assert!(text.contains(row), "{row}\n{text}");
+    }
+    // Where the maxima are reached, each with its decimal: rod1's |strain|
+    // 23/64 at x = 19/120, t = 101/40 (tests/seed_paper.rs derives them).
+    assert!(text.contains("23/64 ="), "{text}");
+    assert!(text.contains("19/120 ≈"), "{text}");
+    assert!(text.contains("101/40 = 2.525"), "{text}");
+    // The work counters say what they count.
+    assert!(
+        text.contains("a grazing touch counts a gap closure but"),
+        "{text}"
+    );
+}
+
+#[test]
+fn text_report_with_f64_says_approximately() {
+    let o = exactwave(&["solve", &example("seed-example-1.toml"), "--numbers", "f64"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("solved approximately up to t = 6"), "{text}");
+    assert!(!text.contains("exactly"), "{text}");
+    assert!(!text.contains("exact rationals"), "{text}");
+}
+
+/// A steel bar in SI units, free at both ends: c = 5000 m/s, L = 0.06 m, so
+/// tau = 0.06 / 5000 = 3/250000 s = 1.2e-5 s; Z = E A / c = 2.1e11 · 1e-4 /
+/// 5000 = 4200. No constraint: the event and constraint tables are empty.
+#[test]
+fn text_report_prints_si_scales_in_scientific_notation_and_empty_tables_as_none() {
+    let path = temp_scene(
+        "si-bar.toml",
+        r#"
+name = "steel bar"
+until = "0.0001"
+[[segment]]
+name = "bar"
+length = "0.06"
+area = "1e-4"
+modulus = "2.1e11"
+wave_speed = "5000"
+velocity = "1"
+[[node]]
+name = "left"
+kind = "free"
+ends = ["bar.left"]
+[[node]]
+name = "right"
+kind = "free"
+ends = ["bar.right"]
+"#,
+    );
+    let o = exactwave(&["solve", &path]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("up to t = 1/10000 = 0.0001"), "{text}");
+    assert!(text.contains("│ bar     ┆ 4200 "), "{text}");
+    assert!(text.contains("3/250000 = 1.2e-5"), "{text}");
+    assert!(
+        text.contains("Collisions and separations\nnone\n"),
+        "{text}"
+    );
+    assert!(text.contains("Constraints\nnone\n"), "{text}");
 }
 
 #[test]
@@ -195,8 +279,11 @@ fn a_missing_horizon_is_an_error_not_a_default() {
     );
     let o = exactwave(&["solve", &path]);
     assert_eq!(o.status.code(), Some(2));
+    // Named under the file, like every problem of the scene.
     assert!(
-        stderr(&o).contains("scene: until is missing: give it in the scene or with --until"),
+        stderr(&o).contains(&format!(
+            "{path}: 1 problem:\nscene: until is missing: give it in the scene or with --until"
+        )),
         "{}",
         stderr(&o)
     );
@@ -242,4 +329,266 @@ fn the_event_budget_stops_a_run_with_status_1() {
     let work = &report["work"];
     let events = work["front_arrivals"].as_u64().unwrap() + work["gap_closures"].as_u64().unwrap();
     assert_eq!(events, 1000);
+}
+
+#[test]
+fn a_closed_pipe_is_a_quiet_exit() {
+    // The reading end is closed before the binary writes (it is still
+    // waiting for its scene on stdin), as `exactwave solve … | head -1` does
+    // once head has its line.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_exactwave"))
+        .args(["solve", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let scene = std::fs::read_to_string(example("seed-example-1.toml")).unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    stdin.write_all(scene.as_bytes()).unwrap();
+    drop(stdin);
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stderr(&o), "");
+}
+
+#[test]
+fn a_negative_until_reaches_the_validator() {
+    let o = exactwave(&["solve", &example("seed-example-1.toml"), "--until", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.contains("option --until: must be >= 0, got -1"),
+        "{err}"
+    );
+    assert!(!err.contains("unexpected argument"), "{err}");
+}
+
+#[test]
+fn a_scene_on_stdin_solves_like_the_file() {
+    let path = example("seed-example-1.toml");
+    let scene = std::fs::read_to_string(&path).unwrap();
+    let from_stdin = cargo_bin_cmd!("exactwave")
+        .args(["solve", "-", "--format", "json"])
+        .write_stdin(scene.clone())
+        .output()
+        .unwrap();
+    assert!(from_stdin.status.success(), "{}", stderr(&from_stdin));
+    let from_file = exactwave(&["solve", &path, "--format", "json"]);
+    assert_eq!(stdout(&from_stdin), stdout(&from_file));
+    // An unnamed scene on stdin is called "stdin"; its errors name <stdin>.
+    let unnamed = scene.replace("name = \"seed example 1\"", "");
+    assert_ne!(unnamed, scene, "the example names itself");
+    let o = cargo_bin_cmd!("exactwave")
+        .args(["solve", "-", "--format", "json"])
+        .write_stdin(unnamed)
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["scene"], "stdin");
+    let o = cargo_bin_cmd!("exactwave")
+        .args(["solve", "-"])
+        .write_stdin("until = 1.5\n")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("error: <stdin>: 2 problems:"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn output_option_writes_the_report_to_a_file() {
+    let path = example("seed-example-1.toml");
+    let out = temp_scene("report.json", "");
+    let o = exactwave(&["solve", &path, "--format", "json", "-o", &out]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "");
+    let written = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(
+        written,
+        stdout(&exactwave(&["solve", &path, "--format", "json"]))
+    );
+
+    let o = exactwave(&["solve", &path, "--output", "/nonexistent/dir/report.txt"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("cannot write the report to /nonexistent/dir/report.txt"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn help_says_a_bare_exactwave_solves_example_1_and_shows_examples() {
+    let o = exactwave(&["--help"]);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    assert!(
+        text.contains("With no command, `exactwave` solves the seed paper's Example 1"),
+        "{text}"
+    );
+    assert!(text.contains("Examples:"), "{text}");
+    assert!(
+        text.contains("cat scene.toml | exactwave solve -"),
+        "{text}"
+    );
+    let o = exactwave(&["solve", "--help"]);
+    assert!(stdout(&o).contains("Examples:"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("-o, --output <FILE>"), "{}", stdout(&o));
+}
+
+#[test]
+fn with_json_format_errors_are_a_json_object_on_stderr() {
+    let path = temp_scene(
+        "bad-json.toml",
+        "until = \"1\"\n[[segment]]\nname = \"rod2\"\nlength = \"-1/5\"\narea = \"abc\"\n",
+    );
+    let o = exactwave(&["solve", &path, "--format", "json"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stdout(&o), "");
+    let v: serde_json::Value = serde_json::from_str(&stderr(&o)).expect("JSON on stderr");
+    assert_eq!(v["exit_status"], 2);
+    assert_eq!(v["file"], path.as_str());
+    let problems: Vec<(String, String, String)> = v["problems"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            let s = |k: &str| p[k].as_str().unwrap_or("").to_string();
+            (s("item"), s("field"), s("message"))
+        })
+        .collect();
+    let want = |item: &str, field: &str, message: &str| {
+        (item.to_string(), field.to_string(), message.to_string())
+    };
+    assert_eq!(
+        problems,
+        [
+            // In the order found: the number as read, then the network.
+            want(
+                r#"segment "rod2""#,
+                "area",
+                r#""abc" is not an exact number (write "3", "37/20", "0.2" or "1.5e-3")"#
+            ),
+            want(r#"segment "rod2""#, "length", "must be > 0, got -1/5"),
+            want(r#"segment "rod2""#, "", "left end is attached to no node"),
+            want(r#"segment "rod2""#, "", "right end is attached to no node"),
+        ]
+    );
+
+    // An error that is not a list of problems is one problem without item.
+    let o = exactwave(&["solve", "/nonexistent/scene.toml", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(2));
+    let v: serde_json::Value = serde_json::from_str(&stderr(&o)).expect("JSON on stderr");
+    assert_eq!(v["problems"][0]["item"], serde_json::Value::Null);
+    assert!(
+        v["problems"][0]["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("cannot read scene file /nonexistent/scene.toml"),
+        "{v}"
+    );
+
+    // A run that stops on its budget: exit 1, JSON too.
+    let o = exactwave(&[
+        "solve",
+        &example("seed-example-1.toml"),
+        "--until",
+        "100000",
+        "--max-events",
+        "1000",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stderr(&o)).expect("JSON on stderr");
+    assert_eq!(v["exit_status"], 1);
+}
+
+#[test]
+fn completions_and_the_man_page_are_generated() {
+    for shell in ["bash", "zsh", "fish", "elvish", "powershell"] {
+        let o = exactwave(&["completions", shell]);
+        assert!(o.status.success(), "{shell}: {}", stderr(&o));
+        assert!(stdout(&o).contains("exactwave"), "{shell}");
+        // Subcommands and their options are completed.
+        assert!(stdout(&o).contains("max-events"), "{shell}");
+    }
+    let o = exactwave(&["completions", "tcsh"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = exactwave(&["man"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let man = stdout(&o);
+    assert!(man.contains(".TH exactwave 1"), "{man}");
+    assert!(man.contains("seed paper"), "{man}");
+}
+
+/// Whether `part` is found in `whole`: every key of an object with a
+/// matching value, every element of an array matching some element.
+fn is_part_of(part: &serde_json::Value, whole: &serde_json::Value) -> bool {
+    use serde_json::Value;
+    match (part, whole) {
+        (Value::Object(p), Value::Object(w)) => p
+            .iter()
+            .all(|(k, v)| w.get(k).is_some_and(|wv| is_part_of(v, wv))),
+        (Value::Array(p), Value::Array(w)) => {
+            p.iter().all(|pv| w.iter().any(|wv| is_part_of(pv, wv)))
+        }
+        _ => part == whole,
+    }
+}
+
+/// The README's abridged JSON report is what the binary prints, row for row.
+#[test]
+fn readme_json_report_is_part_of_the_real_one() {
+    let readme =
+        std::fs::read_to_string(format!("{}/README.md", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let section = readme.split("## The JSON report").nth(1).unwrap();
+    let block = section.split("```json").nth(1).unwrap();
+    let block = block.split("```").next().unwrap();
+    let documented: serde_json::Value = serde_json::from_str(block).expect("README JSON parses");
+    let o = exactwave(&["solve", &example("seed-example-1.toml"), "--format", "json"]);
+    let actual: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(
+        is_part_of(&documented, &actual),
+        "README:\n{documented:#}\nactual:\n{actual:#}"
+    );
+}
+
+/// Every command line of the README's command-line section runs as written
+/// (on the seed's Example 1; lines with shell redirections are run by the
+/// tests above).
+#[test]
+fn readme_command_lines_run_as_written() {
+    let readme =
+        std::fs::read_to_string(format!("{}/README.md", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let section = readme.split("## The command line").nth(1).unwrap();
+    let block = section.split("```sh").nth(1).unwrap();
+    let block = block.split("```").next().unwrap();
+    let scene = example("seed-example-1.toml");
+    let report = temp_scene("readme-report.txt", "");
+    let mut ran = 0;
+    for line in block.lines() {
+        let command = line.split('#').next().unwrap().trim();
+        if command.is_empty() || command.contains(['<', '>', '|']) {
+            continue;
+        }
+        let words: Vec<&str> = command
+            .split_whitespace()
+            .map(|w| match w {
+                "SCENE.toml" => scene.as_str(),
+                "report.txt" => report.as_str(),
+                w => w,
+            })
+            .collect();
+        assert_eq!(words[0], "exactwave", "{line}");
+        let o = exactwave(&words[1..]);
+        assert!(o.status.success(), "{line}: {}", stderr(&o));
+        ran += 1;
+    }
+    assert!(ran >= 8, "only {ran} README lines ran");
 }

@@ -1,6 +1,6 @@
 //! A delay line: one direction of travel in one segment.
 //!
-//! A segment of travel time `tau` is a pair of delay lines (MODEL.md). What a
+//! A segment of travel time `tau` is a pair of delay lines (P-000, Segments). What a
 //! line's near end emits at time `s` reaches its far end at `s + tau`. The
 //! line keeps every emission, so its contents at any time — and so the whole
 //! wave state of the segment — can be read back from it afterwards.
@@ -25,6 +25,7 @@ impl LineId {
         LineId(2 * end.segment.0 + u32::from(end.side == Side::Left))
     }
 
+    /// The segment this line belongs to.
     pub fn segment(self) -> SegmentId {
         SegmentId(self.0 / 2)
     }
@@ -42,6 +43,7 @@ impl LineId {
         }
     }
 
+    /// The position among all lines, from 0 (two per segment).
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -60,6 +62,7 @@ pub struct DelayLine<T> {
 }
 
 impl<T: Number> DelayLine<T> {
+    /// A line whose whole length carries `initial` at t = 0.
     pub fn new(initial: T) -> Self {
         DelayLine {
             history: History {
@@ -92,10 +95,12 @@ impl<T: Number> DelayLine<T> {
         self.history.emissions.get(self.arrived).map(|(t, _)| t)
     }
 
+    /// Whether a front emitted earlier is still in flight.
     pub fn has_pending(&self) -> bool {
         self.arrived < self.history.emissions.len()
     }
 
+    /// The near end starts emitting `value` at `time` (a front).
     pub fn emit(&mut self, time: T, value: T) {
         self.history.emissions.push((time, value));
     }

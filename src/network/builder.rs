@@ -38,10 +38,12 @@ pub struct NetworkBuilder {
 }
 
 impl NetworkBuilder {
+    /// An empty builder.
     pub fn new() -> Self {
         Self::default()
     }
 
+    /// Adds a segment (checked, with everything else, by [`build`](Self::build)).
     pub fn segment(&mut self, segment: Segment) -> &mut Self {
         self.segments.push(segment);
         self
@@ -231,6 +233,11 @@ fn arity_problems(item: &Item, kind: &NodeKind, ends: &[(String, Side)]) -> Vec<
         NodeKind::Contact { .. } if ends[0].1 == ends[1].1 => wrong(format!(
             "must join a right end to a left end for a contact, got two {} ends",
             ends[0].1.as_str()
+        )),
+        // A body cannot hit itself along its own axis.
+        NodeKind::Contact { .. } if ends[0].0 == ends[1].0 => wrong(format!(
+            "must join two different segments for a contact, got both ends of {:?}",
+            ends[0].0
         )),
         _ => Vec::new(),
     }

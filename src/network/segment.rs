@@ -1,4 +1,4 @@
-//! A segment: a uniform piece of rod, and the quantities MODEL.md derives
+//! A segment: a uniform piece of rod, and the quantities P-000 derives
 //! from it.
 
 use num_rational::BigRational;
@@ -11,14 +11,20 @@ use super::problem::{Item, Problem};
 /// are > 0.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Segment {
+    /// Unique among the segments.
     pub name: String,
+    /// Length `L`.
     pub length: BigRational,
+    /// Cross-section area `A`.
     pub area: BigRational,
+    /// Young's modulus `E`.
     pub modulus: BigRational,
+    /// Wave speed `c`.
     pub wave_speed: BigRational,
     /// Initial uniform particle velocity.
     pub velocity: BigRational,
-    /// Initial uniform strain (compression < 0).
+    /// Initial uniform strain (compression < 0). Any value is accepted: the
+    /// model is linear (P-000, Segments), so -1 or less is solved too.
     pub strain: BigRational,
 }
 

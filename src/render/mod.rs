@@ -7,6 +7,7 @@ mod history;
 mod report;
 mod report_tables;
 mod table;
+#[cfg(feature = "text")]
 mod text;
 
 pub use domain_table::{DomainRow, for_each_domain_row, write_domains_json, write_domains_table};
@@ -14,7 +15,8 @@ pub use history::{SectionHistory, StepRow};
 pub use report::{ConstraintRow, EventRow, Exact, Place, Probe, ProbeRow, Report, SegmentRow};
 pub use report_tables::{ReportTable, write_report_tables};
 pub use table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
-pub use text::render as render_text;
+#[cfg(feature = "text")]
+pub use text::{TextOptions, render as render_text, render_with as render_text_with};
 
 /// The report as pretty JSON: the stable machine interface.
 pub fn render_json(report: &Report) -> String {
