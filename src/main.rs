@@ -19,8 +19,13 @@ use num_rational::BigRational;
 use exactwave::engine::{SolveError, SolveOptions};
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::{Number, SmallRational, parse_exact};
-use exactwave::render::{Probe, Report, TextOptions, render_json, render_text_with};
+use exactwave::render::{
+    NumberStyle, Probe, Report, ReportTable, TableFormat, TextOptions, render_json,
+    render_text_with, write_report_tables,
+};
 use exactwave::scene::{SEED_EXAMPLE_1_ORIGIN, Scene, SceneError};
+
+mod commands;
 
 const EXAMPLES: &str = "\
 Examples:
@@ -33,6 +38,14 @@ Examples:
   cat scene.toml | exactwave solve -          read the scene from stdin
   exactwave solve scene.toml -o report.json --format json
                                               write the report to a file
+  exactwave solve scene.toml --format latex --decimals 2
+                                              the tables for a paper (md | latex | csv)
+  exactwave domains scene.toml                every state domain, labelled I0, I1, …
+  exactwave history scene.toml --at rod2:0.1  the exact strain-gauge record at a section
+  exactwave lattice scene.toml -o fig.svg     the characteristics diagram
+  exactwave plot scene.toml --gap contact -o gap.svg
+                                              or --force C, --profile T, --energy
+  exactwave report scene.toml -o report.html  one offline page: tables, diagram, plots
   exactwave completions bash > exactwave.bash shell completions
   exactwave man > exactwave.1                 the manual page
 
@@ -62,6 +75,16 @@ enum Command {
     /// Solve a scene file exactly and report.
     #[command(after_help = EXAMPLES)]
     Solve(SolveArgs),
+    /// Every state domain of every segment, exact, in the seed's labels.
+    Domains(commands::DomainsArgs),
+    /// The exact history of one quantity at one section (a strain gauge).
+    History(commands::HistoryArgs),
+    /// The characteristics diagram (x–t plane) as SVG.
+    Lattice(commands::LatticeArgs),
+    /// A plot as SVG: a gap, a contact force, a profile along x, or the energy per body.
+    Plot(commands::PlotArgs),
+    /// One self-contained HTML page: tables, the diagram and the plots.
+    Report(commands::ReportArgs),
     /// Print a shell completion script to stdout.
     Completions {
         /// The shell to complete for.
@@ -95,6 +118,12 @@ struct SolveArgs {
     /// `exact` (BigRational throughout; the reference) or `f64` (floating point, with a tolerance).
     #[arg(long, value_enum, default_value_t = Numbers::Fast)]
     numbers: Numbers,
+    /// With --format md|latex|csv: how numbers are written.
+    #[command(flatten)]
+    style: commands::StyleArgs,
+    /// With --format md|latex|csv: only this table.
+    #[arg(long, value_enum)]
+    table: Option<commands::TableArg>,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -108,6 +137,10 @@ enum Numbers {
 enum Format {
     Text,
     Json,
+    /// The tables for a paper: Markdown, LaTeX (booktabs) or CSV.
+    Md,
+    Latex,
+    Csv,
 }
 
 /// Why a command failed: the exit status, the error (its chain is the text
@@ -212,8 +245,8 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
             let text = match format {
-                Format::Text => format!("error: {:#}", failure.error),
                 Format::Json => failure.to_json(),
+                _ => format!("error: {:#}", failure.error),
             };
             // Nothing more can be done if stderr is closed too.
             let _ = writeln!(std::io::stderr(), "{text}");
@@ -232,6 +265,8 @@ fn run(command: Option<Command>) -> Result<Output, Failure> {
                 max_events: SolveOptions::DEFAULT_MAX_EVENTS,
                 numbers: Numbers::Fast,
                 layout: TextOptions::for_stdout(),
+                tables: Vec::new(),
+                style: NumberStyle::Exact,
             };
             let done = run_scene(&Scene::seed_example_1(), SEED_EXAMPLE_1_ORIGIN, &run, &[])?;
             Ok(Output {
@@ -240,6 +275,11 @@ fn run(command: Option<Command>) -> Result<Output, Failure> {
             })
         }
         Some(Command::Solve(args)) => solve_file(args),
+        Some(Command::Domains(args)) => commands::domains(args),
+        Some(Command::History(args)) => commands::history(args),
+        Some(Command::Lattice(args)) => commands::lattice(args),
+        Some(Command::Plot(args)) => commands::plot(args),
+        Some(Command::Report(args)) => commands::report(args),
         Some(Command::Completions { shell }) => {
             let mut buf = Vec::new();
             clap_complete::generate(shell, &mut Cli::command(), "exactwave", &mut buf);
@@ -295,13 +335,40 @@ struct RunOptions {
     numbers: Numbers,
     /// The terminal's width on a terminal, a fixed one in a file or a pipe.
     layout: TextOptions,
+    /// For the table formats: which tables, and how numbers are written.
+    tables: Vec<ReportTable>,
+    style: NumberStyle,
 }
 
 /// The origin label of a scene read from stdin.
 const STDIN_ORIGIN: &str = "<stdin>";
 
 fn solve_file(args: SolveArgs) -> Result<Output, Failure> {
-    let (scene, origin) = if args.scene == Path::new("-") {
+    let (scene, origin) = load_scene(&args.scene)?;
+    let run = RunOptions {
+        until: args.until,
+        format: args.format,
+        max_events: args.max_events,
+        numbers: args.numbers,
+        layout: match args.output {
+            Some(_) => TextOptions::default(),
+            None => TextOptions::for_stdout(),
+        },
+        tables: commands::tables(args.table),
+        style: args.style.style(),
+    };
+    let done = run_scene(&scene, &origin, &run, &args.probes)?;
+    Ok(Output {
+        text: done.text,
+        failure: done.failure,
+        to: args.output,
+    })
+}
+
+/// A scene file, or `-` for stdin, and the origin its problems are named
+/// under.
+fn load_scene(path: &Path) -> Result<(Scene, String), Failure> {
+    Ok(if path == Path::new("-") {
         let mut text = String::new();
         std::io::stdin()
             .read_to_string(&mut text)
@@ -312,24 +379,8 @@ fn solve_file(args: SolveArgs) -> Result<Output, Failure> {
         }
         (scene, STDIN_ORIGIN.to_string())
     } else {
-        let scene = Scene::from_file(&args.scene).map_err(Failure::scene)?;
-        (scene, args.scene.display().to_string())
-    };
-    let run = RunOptions {
-        until: args.until,
-        format: args.format,
-        max_events: args.max_events,
-        numbers: args.numbers,
-        layout: match args.output {
-            Some(_) => TextOptions::default(),
-            None => TextOptions::for_stdout(),
-        },
-    };
-    let done = run_scene(&scene, &origin, &run, &args.probes)?;
-    Ok(Output {
-        text: done.text,
-        failure: done.failure,
-        to: args.output,
+        let scene = Scene::from_file(path).map_err(Failure::scene)?;
+        (scene, path.display().to_string())
     })
 }
 
@@ -340,7 +391,50 @@ fn run_scene(
     probes: &[String],
 ) -> Result<Rendered, Failure> {
     let mut problems = Vec::new();
-    let until = match run.until.as_deref() {
+    let until = horizon(scene, run.until.as_deref(), &mut problems);
+    let probes: Vec<Probe> = probes
+        .iter()
+        .filter_map(|p| parse_probe(scene, p, until.as_ref(), &mut problems))
+        .collect();
+    let until = checked(until, problems, origin)?;
+    let mut options = SolveOptions::until(until);
+    options.max_events = run.max_events;
+    let report = match run.numbers {
+        Numbers::Fast => report::<SmallRational>(scene, &options, &probes),
+        Numbers::Exact => report::<BigRational>(scene, &options, &probes),
+        Numbers::F64 => report::<f64>(scene, &options, &probes),
+    };
+    let text = match run.format {
+        Format::Text => render_text_with(&report, &run.layout),
+        Format::Json => render_json(&report) + "\n",
+        Format::Md | Format::Latex | Format::Csv => {
+            let format = match run.format {
+                Format::Md => TableFormat::Markdown,
+                Format::Latex => TableFormat::Latex,
+                _ => TableFormat::Csv,
+            };
+            let mut out = Vec::new();
+            write_report_tables(&report, &run.tables, format, run.style, &mut out)
+                .expect("writing to memory cannot fail");
+            String::from_utf8(out).expect("tables are UTF-8")
+        }
+    };
+    // When the budget ran out, what was solved is still written, then the
+    // run fails.
+    let failure = report.stopped.as_ref().map(|why| Failure {
+        status: 1,
+        error: anyhow::anyhow!("{why}; raise --max-events or shorten --until")
+            .context(format!("solving {:?}", scene.name)),
+        file: Some(origin.to_string()),
+        problems: Vec::new(),
+    });
+    Ok(Rendered { text, failure })
+}
+
+/// The horizon: `--until` if given, else the scene's; problems if neither
+/// or if malformed.
+fn horizon(scene: &Scene, until: Option<&str>, problems: &mut Vec<Problem>) -> Option<BigRational> {
+    match until {
         Some(text) => match parse_exact(text) {
             Ok(u) if u < BigRational::from_integer(0.into()) => {
                 let message = format!("must be >= 0, got {u}");
@@ -361,40 +455,22 @@ fn run_scene(
             }
             scene.until.clone()
         }
-    };
-    let probes: Vec<Probe> = probes
-        .iter()
-        .filter_map(|p| parse_probe(scene, p, until.as_ref(), &mut problems))
-        .collect();
-    // Problems of the options and of the scene's horizon are reported like
-    // those of the file: under its name.
-    let Some(until) = until.filter(|_| problems.is_empty()) else {
-        return Err(Failure::scene(SceneError::Invalid {
+    }
+}
+
+/// The horizon once every problem is known: problems of the options and of
+/// the scene's horizon are reported like those of the file, under its name.
+fn checked(
+    until: Option<BigRational>,
+    problems: Vec<Problem>,
+    origin: &str,
+) -> Result<BigRational, Failure> {
+    until.filter(|_| problems.is_empty()).ok_or_else(|| {
+        Failure::scene(SceneError::Invalid {
             origin: origin.to_string(),
             problems: Problems(problems),
-        }));
-    };
-    let mut options = SolveOptions::until(until);
-    options.max_events = run.max_events;
-    let report = match run.numbers {
-        Numbers::Fast => report::<SmallRational>(scene, &options, &probes),
-        Numbers::Exact => report::<BigRational>(scene, &options, &probes),
-        Numbers::F64 => report::<f64>(scene, &options, &probes),
-    };
-    let text = match run.format {
-        Format::Text => render_text_with(&report, &run.layout),
-        Format::Json => render_json(&report) + "\n",
-    };
-    // When the budget ran out, what was solved is still written, then the
-    // run fails.
-    let failure = report.stopped.as_ref().map(|why| Failure {
-        status: 1,
-        error: anyhow::anyhow!("{why}; raise --max-events or shorten --until")
-            .context(format!("solving {:?}", scene.name)),
-        file: Some(origin.to_string()),
-        problems: Vec::new(),
-    });
-    Ok(Rendered { text, failure })
+        })
+    })
 }
 
 /// Solves with one number backend and reads the report off the solution
@@ -428,10 +504,23 @@ fn parse_probe(
         ));
         return None;
     };
-    let mut ok = true;
+    let section = parse_section(scene, &item, segment, x, problems);
+    let t = parse_time(&item, "T", t, until, problems);
+    let ((segment, x), t) = (section?, t?);
+    Some(Probe { segment, x, t })
+}
+
+/// `SEGMENT` and `X` of a section → the segment and `x`, or problems
+/// naming the option and the part.
+fn parse_section(
+    scene: &Scene,
+    item: &Item,
+    segment: &str,
+    x: &str,
+    problems: &mut Vec<Problem>,
+) -> Option<(exactwave::network::SegmentId, BigRational)> {
     let mut bad = |field: &str, message: String| {
         problems.push(Problem::new(item.clone(), Some(field), message));
-        ok = false;
     };
     let id = scene.network.find_segment(segment);
     if id.is_none() {
@@ -441,31 +530,37 @@ fn parse_probe(
         );
     }
     let x = parse_exact(x).map_err(|e| bad("X", e.to_string())).ok();
-    let t = parse_exact(t).map_err(|e| bad("T", e.to_string())).ok();
-    let zero = BigRational::from_integer(0.into());
-    if let (Some(id), Some(x)) = (id, &x) {
-        let length = &scene.network.segment(id).length;
-        if *x < zero || x > length {
-            bad(
-                "X",
-                format!("must be within the segment, 0 <= X <= {length}, got {x}"),
-            );
-        }
-    }
-    if let (Some(t), Some(until)) = (&t, until)
-        && (*t < zero || t > until)
-    {
+    let (id, x) = (id?, x?);
+    let length = &scene.network.segment(id).length;
+    if x < BigRational::from_integer(0.into()) || x > *length {
         bad(
-            "T",
-            format!("must be within the solved time, 0 <= T <= {until}, got {t}"),
+            "X",
+            format!("must be within the segment, 0 <= X <= {length}, got {x}"),
         );
-    }
-    if !ok {
         return None;
     }
-    Some(Probe {
-        segment: id?,
-        x: x?,
-        t: t?,
-    })
+    Some((id, x))
+}
+
+/// A time within `[0, until]`, or a problem naming the option and field.
+fn parse_time(
+    item: &Item,
+    field: &str,
+    t: &str,
+    until: Option<&BigRational>,
+    problems: &mut Vec<Problem>,
+) -> Option<BigRational> {
+    let mut bad = |message: String| {
+        problems.push(Problem::new(item.clone(), Some(field), message));
+    };
+    let t = parse_exact(t).map_err(|e| bad(e.to_string())).ok()?;
+    if let Some(until) = until
+        && (t < BigRational::from_integer(0.into()) || t > *until)
+    {
+        bad(format!(
+            "must be within the solved time, 0 <= {field} <= {until}, got {t}"
+        ));
+        return None;
+    }
+    Some(t)
 }

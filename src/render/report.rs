@@ -6,7 +6,7 @@ use serde::{Serialize, Serializer};
 
 use crate::network::SegmentId;
 use crate::number::Number;
-use crate::results::{Domain, Extreme, Solution};
+use crate::results::{Domain, Extreme, Solution, bodies};
 
 /// A number of the report: its text in the backend's own notation (`"p/q"`
 /// in lowest terms or `"p"` for exact backends, the shortest round-trip
@@ -78,6 +78,8 @@ pub struct Report {
     pub momentum: MomentumRow,
     /// One row per requested probe.
     pub probes: Vec<ProbeRow>,
+    /// Per body (segments joined by welds) at `until`.
+    pub bodies: Vec<BodyRow>,
     /// What the solver did.
     pub work: WorkRow,
     /// Whether the run reached its horizon; `false` when it stopped on its
@@ -85,6 +87,37 @@ pub struct Report {
     pub complete: bool,
     /// Why the run stopped early, when it did.
     pub stopped: Option<String>,
+}
+
+/// What one body carries at `until` (P-082).
+#[derive(Debug, Clone, Serialize)]
+pub struct BodyRow {
+    /// Its segments' names joined by `+`.
+    pub name: String,
+    pub segments: Vec<String>,
+    /// Whether it has a fixed end (its rigid motion is then rest).
+    pub fixed: bool,
+    pub mass: Exact,
+    pub momentum: Exact,
+    /// `P / M`, the velocity of its centre of mass.
+    pub velocity: Exact,
+    pub kinetic_energy: Exact,
+    pub strain_energy: Exact,
+}
+
+/// The coefficient of restitution of a constraint open at `until` after a
+/// separation: the rigid-body opening speed at the last separation over
+/// the closing speed at the first collision (P-082). "Last" is up to
+/// `until`: a later collision beyond the horizon is not excluded.
+#[derive(Debug, Clone, Serialize)]
+pub struct RestitutionRow {
+    pub first_collision: Exact,
+    pub last_separation: Exact,
+    pub approach_speed: Exact,
+    pub separation_speed: Exact,
+    /// `None` when the approach speed is zero.
+    pub coefficient: Option<Exact>,
+    pub note: &'static str,
 }
 
 /// A collision or separation.
@@ -119,6 +152,8 @@ pub struct ConstraintRow {
     pub impulse: Exact,
     /// Whether it is closed at `until`.
     pub closed_at_until: bool,
+    /// Present when it is open at `until` after at least one separation.
+    pub restitution: Option<RestitutionRow>,
 }
 
 /// Where an extreme is reached: a point inside one domain reaching it.
@@ -249,11 +284,23 @@ impl Report {
             .collect();
         // One walk of every line history serves all the impulses.
         let impulses = sol.impulses_at(&sol.until);
+        let restitutions = sol.restitutions();
         let constraints = sol
             .constraint_summaries_with(&impulses)
             .into_iter()
             .map(|c| {
                 let node = net.node(c.node);
+                let restitution = restitutions
+                    .iter()
+                    .find(|r| r.node == c.node)
+                    .map(|r| RestitutionRow {
+                        first_collision: exact(&r.from),
+                        last_separation: exact(&r.to),
+                        approach_speed: exact(&r.approach),
+                        separation_speed: exact(&r.recession),
+                        coefficient: r.coefficient.as_ref().map(exact),
+                        note: "rigid-body velocities (P/M; 0 with a fixed end), after the last separation up to until",
+                    });
                 ConstraintRow {
                     name: node.name.clone(),
                     node_kind: node.kind.keyword(),
@@ -264,6 +311,7 @@ impl Report {
                     last_separation: c.last_separation.as_ref().map(exact),
                     impulse: exact(&c.impulse),
                     closed_at_until: c.closed_at_until,
+                    restitution,
                 }
             })
             .collect();
@@ -321,6 +369,26 @@ impl Report {
                 }
             })
             .collect();
+        let bodies = bodies(net)
+            .iter()
+            .map(|b| {
+                let st = sol.body_state(b, &sol.until);
+                BodyRow {
+                    name: b.name(net),
+                    segments: b
+                        .segments
+                        .iter()
+                        .map(|s| net.segment(*s).name.clone())
+                        .collect(),
+                    fixed: b.fixed,
+                    mass: exact(&st.mass),
+                    momentum: exact(&st.momentum),
+                    velocity: exact(&st.velocity),
+                    kinetic_energy: exact(&st.kinetic),
+                    strain_energy: exact(&st.strain),
+                }
+            })
+            .collect();
         Report {
             scene: sol.scene.clone(),
             until: exact(&sol.until),
@@ -339,6 +407,7 @@ impl Report {
                 external_impulse: exact(&account.external_impulse),
             },
             probes,
+            bodies,
             complete: true,
             stopped: None,
             work: WorkRow {
