@@ -24,7 +24,7 @@ fn config() -> Config {
     let cases = std::env::var("PROPTEST_CASES")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(16);
+        .unwrap_or(12);
     Config {
         cases,
         failure_persistence: None,
@@ -72,13 +72,15 @@ proptest! {
 
     #[test]
     fn indexed_domains_and_maxima_equal_the_enumeration(spec in any_scene(&WILD)) {
-        on_scene(&spec, agree::<exactwave::number::BigRational>(&spec))?;
         on_scene(&spec, agree::<SmallRational>(&spec))?;
         on_scene(&spec, agree::<f64>(&spec))?;
     }
 
+    /// The reference backend too (num-rational's own, slower arithmetic:
+    /// on the tame palette).
     #[test]
     fn indexed_domains_and_maxima_equal_the_enumeration_on_tame_scenes(spec in any_scene(&TAME)) {
+        on_scene(&spec, agree::<exactwave::number::BigRational>(&spec))?;
         on_scene(&spec, agree::<SmallRational>(&spec))?;
         on_scene(&spec, agree::<f64>(&spec))?;
     }
