@@ -282,11 +282,11 @@ fn solve_and_run(
 }
 
 /// A bar on standard error for long solves, drawn only on a terminal.
-struct SolveBar(ProgressBar);
+pub(crate) struct SolveBar(pub(crate) ProgressBar);
 
 impl SolveBar {
     /// Per mille of the horizon.
-    fn new() -> SolveBar {
+    pub(crate) fn new() -> SolveBar {
         let bar = ProgressBar::new(1000).with_style(
             ProgressStyle::with_template("solving {bar:40} {msg}").expect("a valid template"),
         );

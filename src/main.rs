@@ -16,7 +16,7 @@ use std::process::ExitCode;
 use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
-use exactwave::engine::{SolveError, SolveOptions};
+use exactwave::engine::{SolveError, SolveOptions, solve_with_progress};
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{
@@ -476,7 +476,10 @@ fn checked(
 /// Solves with one number backend and reads the report off the solution
 /// (off the partial solution, marked incomplete, when the budget ran out).
 fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) -> Report {
-    match scene.solve::<T>(options) {
+    let bar = commands::SolveBar::new();
+    let solved = solve_with_progress::<T>(&scene.network, &scene.name, options, &bar);
+    bar.0.set_message("reading the results");
+    let report = match solved {
         Ok(solution) => Report::new(&solution, probes),
         Err(e) => {
             let SolveError::EventBudget { partial, .. } = &e;
@@ -484,7 +487,9 @@ fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) ->
             let within: Vec<Probe> = probes.iter().filter(|p| p.t <= solved).cloned().collect();
             Report::new(partial, &within).stopped(e.to_string())
         }
-    }
+    };
+    bar.0.finish_and_clear();
+    report
 }
 
 /// `SEGMENT:X:T` → a probe, or problems naming the option and the part.
