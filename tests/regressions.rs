@@ -101,3 +101,25 @@ fn fast_backend_is_bit_identical_where_numbers_outgrow_machine_words() {
         }
     }
 }
+
+/// With `f64`, a genuine state domain can be smaller than the backend's
+/// zero tolerance: building its polygon must not trip the exact backends'
+/// positive-area assertion, and the listing still equals the enumeration.
+#[test]
+fn a_tiny_f64_domain_does_not_trip_the_area_assertion() {
+    use exactwave::engine::{SolveOptions, solve};
+    let scene = exactwave::scene::Scene::from_toml_str(
+        include_str!("data/f64-tiny-domain.toml"),
+        "f64-tiny-domain",
+    )
+    .unwrap();
+    let options = SolveOptions {
+        max_events: 5_000,
+        ..SolveOptions::until(exactwave::number::parse_exact("4/3").unwrap())
+    };
+    let sol = solve::<f64>(&scene.network, &scene.name, &options).unwrap();
+    for s in scene.network.segment_ids() {
+        assert_eq!(sol.domains(s), sol.domains_by_enumeration(s));
+        assert_eq!(sol.extremes(s), sol.extremes_by_enumeration(s));
+    }
+}

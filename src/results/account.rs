@@ -33,26 +33,41 @@ impl<T: Number> Solution<T> {
     /// delay lines: the right-going line holds the emissions of
     /// `[t - tau, t]`, spread over the segment at speed `c`.
     pub fn energy_momentum_at(&self, t: &T) -> EnergyMomentum<T> {
-        let mut energy = T::zero();
-        let mut momentum = T::zero();
-        for s in self.network.segment_ids() {
-            let k = self.constants(s);
-            let from = t.minus(&k.tau);
-            let weight = k.mass_per_length.times(&k.wave_speed);
-            let mut sq = T::zero();
-            let mut lin = T::zero();
-            for line in [self.f_line(s), self.phi_line(s)] {
-                let sq_line = line
-                    .integrals_of(&from, &[t], |v| v.times(v))
-                    .swap_remove(0);
-                let lin_line = line.integrals_to(&from, &[t]).swap_remove(0);
-                sq = sq.plus(&sq_line);
-                lin = lin.plus(&lin_line);
-            }
-            energy = energy.plus(&weight.times(&sq));
-            momentum = momentum.plus(&weight.times(&lin));
+        self.network.segment_ids().fold(
+            EnergyMomentum {
+                energy: T::zero(),
+                momentum: T::zero(),
+            },
+            |acc, s| {
+                let here = self.segment_energy_momentum_at(s, t);
+                EnergyMomentum {
+                    energy: acc.energy.plus(&here.energy),
+                    momentum: acc.momentum.plus(&here.momentum),
+                }
+            },
+        )
+    }
+
+    /// Energy and momentum in one segment at time `t`, from the window
+    /// `[t - tau, t]` of its two lines.
+    pub fn segment_energy_momentum_at(&self, s: SegmentId, t: &T) -> EnergyMomentum<T> {
+        let k = self.constants(s);
+        let from = t.minus(&k.tau);
+        let weight = k.mass_per_length.times(&k.wave_speed);
+        let mut sq = T::zero();
+        let mut lin = T::zero();
+        for line in [self.f_line(s), self.phi_line(s)] {
+            let sq_line = line
+                .integrals_of(&from, &[t], |v| v.times(v))
+                .swap_remove(0);
+            let lin_line = line.integrals_to(&from, &[t]).swap_remove(0);
+            sq = sq.plus(&sq_line);
+            lin = lin.plus(&lin_line);
         }
-        EnergyMomentum { energy, momentum }
+        EnergyMomentum {
+            energy: weight.times(&sq),
+            momentum: weight.times(&lin),
+        }
     }
 
     /// `∫_0^t N ds` at a segment end (tension > 0). At a right end `N = Z

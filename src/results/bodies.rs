@@ -138,10 +138,20 @@ impl<T: Number> Solution<T> {
     /// body with a fixed end.
     pub fn rigid_velocity(&self, body: &Body, t: &T) -> T {
         if body.fixed {
-            T::zero()
-        } else {
-            self.body_state(body, t).velocity
+            return T::zero();
         }
+        // Momentum from the lines' windows: no state profile needed.
+        let (mass, momentum) = body
+            .segments
+            .iter()
+            .fold((T::zero(), T::zero()), |(m, p), &s| {
+                let k = self.constants(s);
+                (
+                    m.plus(&k.mass_per_length.times(&k.length)),
+                    p.plus(&self.segment_energy_momentum_at(s, t).momentum),
+                )
+            });
+        momentum.divided_by(&mass)
     }
 
     /// The instants in `(0, until]` where a body's energy may change slope:

@@ -29,14 +29,19 @@ impl<T: Number> Solution<T> {
         // A front emitted at `e` by the left end is at x = c (t - e); one
         // emitted by the right end is at x = L - c (t - e).
         let inside = |x: &T| x.is_positive() && x.total_cmp(len) == Ordering::Less;
-        let mut cuts: Vec<T> = self
-            .f_line(s)
-            .emissions
+        // Only the fronts emitted in `[t - tau, t]` are inside the segment at
+        // `t`: the cost follows the segment's contents, not its history.
+        let from = t.minus(&k.tau);
+        fn window<'h, T: Number>(h: &'h [(T, T)], from: &T, t: &T) -> &'h [(T, T)] {
+            let lo = h.partition_point(|(e, _)| e.total_cmp(from).is_lt());
+            let hi = h.partition_point(|(e, _)| e.total_cmp(t).is_le());
+            &h[lo..hi.max(lo)]
+        }
+        let mut cuts: Vec<T> = window(&self.f_line(s).emissions, &from, t)
             .iter()
             .map(|(e, _)| c.times(&t.minus(e)))
             .chain(
-                self.phi_line(s)
-                    .emissions
+                window(&self.phi_line(s).emissions, &from, t)
                     .iter()
                     .map(|(e, _)| len.minus(&c.times(&t.minus(e)))),
             )

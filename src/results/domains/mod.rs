@@ -147,8 +147,10 @@ impl<T: Number> Solution<T> {
         poly = clip(&poly, 1, -1, tau);
         poly = clip(&poly, -1, -1, tau);
         poly = clip(&poly, 1, 1, &top);
+        // Exact cells have positive area. An inexact backend's zero test has
+        // a tolerance, and a genuine but tiny cell may fall within it.
         debug_assert!(
-            poly.len() >= 3 && !twice_area(&poly).is_zero(),
+            !T::EXACT || (poly.len() >= 3 && !twice_area(&poly).is_zero()),
             "cells have positive area"
         );
         let vertices = poly
