@@ -61,9 +61,10 @@
 //!   streamed state-domain table with the seed's labels, section histories,
 //!   and [`render::figure`]: the characteristics diagram, plots and the
 //!   self-contained HTML report, as SVG drawn with plotters.
-//! - [`baseline`]: what exactwave is measured against — a finite-difference
+//! - `baseline`: what exactwave is measured against — a finite-difference
 //!   grid method (lumped-mass leapfrog) and the fixed benchmark scenes. No
-//!   other module uses it.
+//!   other module uses it, and it is not public API (`#[doc(hidden)]`:
+//!   the speed report and the tests use it).
 //! - `main.rs`: the `exactwave` command line (clap), the only place with I/O
 //!   and with `anyhow`; `commands.rs` beside it holds the table and figure
 //!   subcommands (`domains`, `history`, `lattice`, `plot`, `report`).
@@ -121,6 +122,10 @@
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
 
+/// The project's own measuring stick (the grid method and the benchmark
+/// scenes of the speed report): not part of the public API, hidden from the
+/// docs, and free to change in any release.
+#[doc(hidden)]
 pub mod baseline;
 pub mod engine;
 pub mod network;
