@@ -122,9 +122,9 @@
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
 
-/// The project's own measuring stick (the grid method and the benchmark
-/// scenes of the speed report): not part of the public API, hidden from the
-/// docs, and free to change in any release.
+// The project's own measuring stick (the grid method and the benchmark
+// scenes of the speed report): not part of the public API, hidden from the
+// docs, and free to change in any release.
 #[doc(hidden)]
 pub mod baseline;
 pub mod engine;
