@@ -4,6 +4,7 @@
 //!
 //! ```text
 //! cargo run --release --example job_speed > examples/figures/job-speed.md
+//! cargo run --example job_speed -- --quick   # first horizon of each scene only (CI)
 //! ```
 //!
 //! Each job runs in a fresh child process (this example re-executed), so
@@ -59,13 +60,18 @@ fn bits_of<T: Number>(t: &T) -> u64 {
     r.numer().bits().max(r.denom().bits())
 }
 
-fn phases<T: Number>(scene: &Scene, until: &BigRational) -> Phases {
+fn phases<T: Number>(scene: &Scene, until: &BigRational, quick: bool) -> Phases {
     let options = SolveOptions::until(until.clone());
     let (mut solve_t, mut results_t, mut render_t) = (Vec::new(), Vec::new(), Vec::new());
     let mut last = None;
     let start = Instant::now();
     // At least three runs, more for short jobs (about two seconds).
-    while solve_t.len() < 3 || (start.elapsed() < Duration::from_secs(2) && solve_t.len() < 31) {
+    let enough = |runs: usize| {
+        runs >= 3 || (quick && runs >= 1) || start.elapsed() >= Duration::from_secs(2) && runs >= 1
+    };
+    while !enough(solve_t.len())
+        || (!quick && start.elapsed() < Duration::from_secs(2) && solve_t.len() < 31)
+    {
         let t0 = Instant::now();
         let sol = solve::<T>(&scene.network, &scene.name, &options).expect("within budget");
         let t1 = Instant::now();
@@ -113,14 +119,14 @@ fn ms(d: Duration) -> String {
 }
 
 /// One job, in this (child) process: prints one table row.
-fn child(file: &str, until: &str) {
+fn child(file: &str, until: &str, quick: bool) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("examples/scenes")
         .join(file);
     let scene = Scene::from_file(&path).expect("a valid scene");
     let until = parse_exact(until).expect("a number");
-    let fast = phases::<SmallRational>(&scene, &until);
-    let float = phases::<f64>(&scene, &until);
+    let fast = phases::<SmallRational>(&scene, &until, quick);
+    let float = phases::<f64>(&scene, &until, quick);
     let total = fast.solve + fast.results + fast.render;
     let float_total = float.solve + float.results + float.render;
     println!(
@@ -141,10 +147,11 @@ fn child(file: &str, until: &str) {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    if let [_, flag, file, until] = args.as_slice()
+    let quick = args.iter().any(|a| a == "--quick");
+    if let [_, flag, file, until, ..] = args.as_slice()
         && flag == "--job"
     {
-        child(file, until);
+        child(file, until, quick);
         return;
     }
     println!("# The job the user runs: speed by phase\n");
@@ -163,11 +170,14 @@ fn main() {
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let me = std::env::current_exe().expect("this example's path");
     for (file, horizons) in JOBS {
-        for until in *horizons {
-            let out = Command::new(&me)
-                .args(["--job", file, until])
-                .output()
-                .expect("the child runs");
+        let horizons = if quick { &horizons[..1] } else { horizons };
+        for until in horizons {
+            let mut child = Command::new(&me);
+            child.args(["--job", file, until]);
+            if quick {
+                child.arg("--quick");
+            }
+            let out = child.output().expect("the child runs");
             print!("{}", String::from_utf8_lossy(&out.stdout));
         }
     }
