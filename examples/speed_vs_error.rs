@@ -151,57 +151,6 @@ impl Number for RawF64 {
     }
 }
 
-/// `BigRational` with num-rational's own operators and order: the stock
-/// reference the per-operation figures were taken with (the
-/// crate's `exact` backend reduces with a Lehmer gcd and compares by
-/// cross-multiplication instead; the values are the same).
-#[derive(Debug, Clone, PartialEq)]
-struct StockRational(BigRational);
-
-impl Number for StockRational {
-    const NAME: &'static str = "num-stock";
-    const EXACT: bool = true;
-    fn zero() -> Self {
-        StockRational(<BigRational as Number>::zero())
-    }
-    fn one() -> Self {
-        StockRational(<BigRational as Number>::one())
-    }
-    fn from_integer(n: i64) -> Self {
-        StockRational(<BigRational as Number>::from_integer(n))
-    }
-    fn from_rational(r: &BigRational) -> Self {
-        StockRational(r.clone())
-    }
-    fn to_rational(&self) -> BigRational {
-        self.0.clone()
-    }
-    fn to_f64(&self) -> f64 {
-        self.0.to_f64()
-    }
-    fn plus(&self, rhs: &Self) -> Self {
-        StockRational(&self.0 + &rhs.0)
-    }
-    fn minus(&self, rhs: &Self) -> Self {
-        StockRational(&self.0 - &rhs.0)
-    }
-    fn times(&self, rhs: &Self) -> Self {
-        StockRational(&self.0 * &rhs.0)
-    }
-    fn divided_by(&self, rhs: &Self) -> Self {
-        StockRational(&self.0 / &rhs.0)
-    }
-    fn negated(&self) -> Self {
-        StockRational(-&self.0)
-    }
-    fn total_cmp(&self, other: &Self) -> Ordering {
-        self.0.cmp(&other.0)
-    }
-    fn sign(&self) -> Ordering {
-        self.0.sign()
-    }
-}
-
 /// Median wall time of `run`, repeated until about `budget` is spent (at
 /// most 31 runs), the peak heap of its first run, and its last result.
 fn measure<R>(budget: Duration, mut run: impl FnMut() -> R) -> (Duration, usize, R) {
@@ -226,7 +175,6 @@ fn measure<R>(budget: Duration, mut run: impl FnMut() -> R) -> (Duration, usize,
 
 #[derive(Clone, Copy, PartialEq)]
 enum Kind {
-    Stock,
     Exact,
     Fast,
     Float,
@@ -285,7 +233,6 @@ fn event_row<T: Number>(
     let sol = sol.ok()?;
     let strain_error = max_abs_difference(exact_strain, &extremes_f64(&sol).0);
     let kind = match T::NAME {
-        "num-stock" => Kind::Stock,
         "exact" => Kind::Exact,
         "fast" => Kind::Fast,
         "f64" => Kind::Float,
@@ -493,12 +440,6 @@ fn main() {
         drop(big);
         let (exact_strain, _) = extremes_f64(&fast);
         let mut rows = Vec::new();
-        rows.extend(event_row::<StockRational>(
-            scene,
-            budget,
-            &fast,
-            &exact_strain,
-        ));
         rows.extend(event_row::<BigRational>(
             scene,
             budget,
@@ -587,7 +528,7 @@ fn main() {
             );
             let plain_grid =
                 r.kind == Kind::Grid && !r.method.contains(" tol") && !r.method.contains("ends");
-            let plotted = !matches!(r.kind, Kind::RawFloat | Kind::Stock);
+            let plotted = !matches!(r.kind, Kind::RawFloat);
             if !scene.hard && plotted && (r.kind != Kind::Grid || plain_grid) {
                 points.push(Point {
                     scene: si,
