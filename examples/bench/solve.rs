@@ -1,5 +1,7 @@
 //! Criterion suite: `solve` on the benchmark scenes for each number backend,
-//! and the grid baseline at several resolutions.
+//! the grid baseline at several resolutions, and the whole job of
+//! `exactwave solve` (solve, report, text and JSON) on the scenes harder
+//! than the seed's (group `job`; the phase split is `examples/job_speed.rs`).
 //!
 //! `cargo bench --bench solve` (add `-- --quick` for a short run). Kept
 //! short on purpose: one second of measurement per case.
@@ -10,6 +12,7 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use exactwave::baseline::{GridOptions, scenes, solve_grid};
 use exactwave::engine::{SolveOptions, solve};
 use exactwave::number::{BigRational, Number, SmallRational};
+use exactwave::render::{Report, render_json, render_text};
 use exactwave::scene::Scene;
 use num_bigint::BigInt;
 
@@ -22,6 +25,45 @@ fn backend<T: Number>(c: &mut Criterion, group: &str, scene: &scenes::BenchScene
     c.benchmark_group(group).bench_function(T::NAME, |b| {
         b.iter(|| solve::<T>(&scene.network, &scene.name, &options).expect("within budget"))
     });
+}
+
+/// The job the CLI runs: solve, read the report, render text and JSON.
+fn job<T: Number>(c: &mut Criterion, file: &str, text: &str, until: i64) {
+    let scene = Scene::from_toml_str(text, file).expect("a valid scene");
+    let options = SolveOptions::until(q(until));
+    let id = format!("{file} until {until}");
+    c.benchmark_group("job")
+        .bench_function(BenchmarkId::new(T::NAME, id), |b| {
+            b.iter(|| {
+                let sol = solve::<T>(&scene.network, &scene.name, &options).expect("within budget");
+                let report = Report::new(&sol, &[]);
+                (render_text(&report), render_json(&report))
+            })
+        });
+}
+
+fn jobs(c: &mut Criterion) {
+    let cases = [
+        (
+            "seed-example-2",
+            include_str!("../scenes/seed-example-2.toml"),
+            240,
+        ),
+        (
+            "chain-of-three-bodies",
+            include_str!("../scenes/chain-of-three-bodies.toml"),
+            24,
+        ),
+        (
+            "welded-unrelated-travel-times",
+            include_str!("../scenes/welded-unrelated-travel-times.toml"),
+            40,
+        ),
+    ];
+    for (file, text, until) in cases {
+        job::<SmallRational>(c, file, text, until);
+        job::<f64>(c, file, text, until);
+    }
 }
 
 fn grid(c: &mut Criterion, group: &str, scene: &scenes::BenchScene, resolutions: &[usize]) {
@@ -83,6 +125,6 @@ criterion_group! {
         .sample_size(10)
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = benches
+    targets = benches, jobs
 }
 criterion_main!(solve_benches);
