@@ -116,6 +116,8 @@
 //! assert_eq!(times, ["0", "4/5", "37/20", "14/5"]);
 //! ```
 
+#![warn(missing_docs)]
+
 /// The README's Rust blocks run as doctests, so that it cannot drift.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]

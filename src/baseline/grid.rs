@@ -97,15 +97,21 @@ impl GridOptions {
 /// A collision or separation found by the grid.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GridTransition {
+    /// When it happened, in `f64` time (a collision at its instant within the
+    /// step, a separation at the start of the first free step).
     pub time: f64,
+    /// The contact or barrier.
     pub node: NodeId,
+    /// Collision (open → closed) or separation (closed → open).
     pub kind: TransitionKind,
 }
 
 /// What the grid computed.
 #[derive(Debug, Clone)]
 pub struct GridSolution {
+    /// The time step: the shortest travel time divided by `cells_per_shortest`.
     pub dt: f64,
+    /// Steps of `dt` taken: the fewest that reach `until`.
     pub steps: u64,
     /// Cells in each segment, in network order.
     pub cells: Vec<usize>,

@@ -35,7 +35,9 @@ pub struct Comparison {
     /// Same number of transitions, each constraint the same sequence of
     /// kinds, and the same order wherever the exact times differ.
     pub outcome_right: bool,
+    /// Transitions of the exact solution.
     pub exact_count: usize,
+    /// Transitions of the run compared with it.
     pub other_count: usize,
     /// Largest `|t_other - t_exact|` over the transitions matched per
     /// constraint (the k-th of a constraint with its k-th), over what both

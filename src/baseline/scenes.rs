@@ -9,8 +9,11 @@ use crate::network::{Network, NetworkBuilder, NodeKind, Segment, Side};
 /// A benchmark scene: a network, its name and its horizon.
 #[derive(Debug, Clone)]
 pub struct BenchScene {
+    /// The name shown in reports (a seed scene's carries its horizon).
     pub name: String,
+    /// The rod network.
     pub network: Network,
+    /// The horizon the benchmark solves to.
     pub until: BigRational,
     /// A scene built to make inexact methods get the outcome wrong.
     pub hard: bool,

@@ -28,6 +28,8 @@ impl SolveOptions {
     /// The default event budget: ten million events.
     pub const DEFAULT_MAX_EVENTS: u64 = 10_000_000;
 
+    /// Solves up to `until` (events at exactly `until` included) with the
+    /// default event budget, [`Self::DEFAULT_MAX_EVENTS`].
     pub fn until(until: BigRational) -> Self {
         SolveOptions {
             until,
@@ -46,6 +48,7 @@ pub enum SolveError<T> {
          the results hold up to t = {solved}"
     )]
     EventBudget {
+        /// The budget that ran out (`SolveOptions::max_events`).
         limit: u64,
         /// The instant at which the budget ran out.
         reached: String,

@@ -40,22 +40,34 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
     /// Whether `==` and `total_cmp` are exact (no rounding anywhere).
     const EXACT: bool;
 
+    /// The number 0.
     fn zero() -> Self;
+    /// The number 1.
     fn one() -> Self;
+    /// The integer `n`.
     fn from_integer(n: i64) -> Self;
     /// Converts an exact input value; inexact backends round here.
     fn from_rational(r: &BigRational) -> Self;
     /// The exact value this number stands for (a float's binary fraction).
     fn to_rational(&self) -> BigRational;
+    /// An `f64` approximation, a few units in the last place off at most: for
+    /// figures, progress reports, and comparisons that the approximations
+    /// already decide.
     fn to_f64(&self) -> f64;
 
+    /// `self + rhs`.
     fn plus(&self, rhs: &Self) -> Self;
+    /// `self - rhs`.
     fn minus(&self, rhs: &Self) -> Self;
+    /// `self * rhs`.
     fn times(&self, rhs: &Self) -> Self;
     /// Division; callers guarantee `rhs` is non-zero.
     fn divided_by(&self, rhs: &Self) -> Self;
+    /// `-self`.
     fn negated(&self) -> Self;
 
+    /// The total order: the order of the rationals for exact backends,
+    /// [`f64::total_cmp`] (no tolerance) for `f64`.
     fn total_cmp(&self, other: &Self) -> Ordering;
 
     /// Whether two values stand for the same model value: two event times
@@ -78,15 +90,22 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
         }
     }
 
+    /// Whether [`sign`](Self::sign) is zero: exactly zero on exact backends,
+    /// within the tolerance on inexact ones.
     fn is_zero(&self) -> bool {
         self.sign() == Ordering::Equal
     }
+    /// Whether [`sign`](Self::sign) is positive (for a strain or a force:
+    /// tension).
     fn is_positive(&self) -> bool {
         self.sign() == Ordering::Greater
     }
+    /// Whether [`sign`](Self::sign) is negative (for a strain or a force:
+    /// compression).
     fn is_negative(&self) -> bool {
         self.sign() == Ordering::Less
     }
+    /// `|self|`.
     fn abs(&self) -> Self {
         if self.is_negative() {
             self.negated()
@@ -94,6 +113,8 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
             self.clone()
         }
     }
+    /// The larger of the two by [`total_cmp`](Self::total_cmp); `self` on a
+    /// tie.
     fn max_of(self, other: Self) -> Self {
         if other.total_cmp(&self) == Ordering::Greater {
             other

@@ -9,12 +9,17 @@ use num_traits::Zero;
 /// Why a number string was refused.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ParseNumberError {
+    /// The text is empty or only whitespace.
     #[error("is empty")]
     Empty,
+    /// A fraction `p/q` with `q = 0` (the text as given).
     #[error("{0:?} divides by zero")]
     ZeroDenominator(String),
+    /// Not an integer, fraction or decimal (the text as given).
     #[error("{0:?} is not an exact number (write \"3\", \"37/20\", \"0.2\" or \"1.5e-3\")")]
     Malformed(String),
+    /// A decimal whose exponent is beyond the accepted range (the text as
+    /// given).
     #[error("{0:?} has an exponent beyond ±{MAX_EXPONENT}")]
     ExponentOutOfRange(String),
 }

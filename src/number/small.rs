@@ -57,7 +57,12 @@ type BigOp = fn(&RBig, &RBig) -> RBig;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum SmallRational {
     /// `n / d` in lowest terms, `d > 0`, `n != i64::MIN`.
-    Small { n: i64, d: i64 },
+    Small {
+        /// The numerator.
+        n: i64,
+        /// The denominator, `> 0`.
+        d: i64,
+    },
     /// A value that does not fit the small tier (never one that does).
     Big(Box<RBig>),
 }

@@ -20,17 +20,25 @@ use super::table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
 /// One row of the domain table, exact.
 #[derive(Debug, Clone, Serialize)]
 pub struct DomainRow {
+    /// The seed's label (I0, II3, …): the segment as a Roman numeral, then the
+    /// domain's place in time order (P-081).
     pub label: String,
+    /// The right-going wave `f` in the domain.
     pub f: Exact,
+    /// The left-going wave `phi` in the domain.
     pub phi: Exact,
+    /// `eps = (phi - f) / c`, compression < 0.
     pub strain: Exact,
+    /// `v = f + phi`.
     pub velocity: Exact,
+    /// `N = Z (phi - f)`, tension > 0.
     pub force: Exact,
     /// `(x, t)` around the polygon, x from the segment's left end.
     pub vertices: Vec<[Exact; 2]>,
 }
 
 impl DomainRow {
+    /// The row of domain `d` of `sol`, under `label`.
     pub fn of<T: Number>(sol: &Solution<T>, label: String, d: &Domain<T>) -> DomainRow {
         let k = sol.constants(d.segment);
         DomainRow {

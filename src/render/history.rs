@@ -17,22 +17,30 @@ use super::table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
 /// the value at `t`, linear in between.
 #[derive(Debug, Clone, Serialize)]
 pub struct StepRow {
+    /// The breakpoint's time.
     pub t: Exact,
+    /// The value from `t` on (or at `t`, for the displacement).
     pub value: Exact,
 }
 
 /// The exact history of one quantity at one section over `[0, until]`.
 #[derive(Debug, Clone, Serialize)]
 pub struct SectionHistory {
+    /// The segment's name.
     pub segment: String,
     /// From the segment's left end.
     pub x: Exact,
+    /// `"strain"`, `"velocity"`, `"force"` or `"displacement"`
+    /// ([`Quantity::as_str`]).
     pub quantity: &'static str,
+    /// The horizon.
     pub until: Exact,
+    /// The breakpoints in time order, the first at `t = 0`.
     pub steps: Vec<StepRow>,
 }
 
 impl SectionHistory {
+    /// The history of `quantity` at section `x` of segment `s` (P-083).
     pub fn new<T: Number>(
         sol: &Solution<T>,
         s: SegmentId,

@@ -10,14 +10,25 @@ use super::table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
 /// One of the report's tables.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ReportTable {
+    /// Every collision and separation, in time order.
     Events,
+    /// Per contact and barrier: collisions (repeated ones too), separations,
+    /// first collision, last separation, impulse and coefficient of restitution
+    /// (P-082).
     Constraints,
+    /// Per segment: the largest `|eps|` and `|v|` over its state domains, a
+    /// point reaching each, and the number of domains.
     Segments,
+    /// Per body at `until`: mass, momentum, rigid-body velocity `P / M`,
+    /// kinetic and strain energy (P-082).
     Bodies,
+    /// Energy and momentum at `t = 0` and at `until`, and the external impulse
+    /// (P-002, P-006).
     Account,
 }
 
 impl ReportTable {
+    /// Every table, in the order `solve` writes them.
     pub const ALL: [ReportTable; 5] = [
         ReportTable::Events,
         ReportTable::Constraints,

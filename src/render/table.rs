@@ -39,17 +39,22 @@ pub enum NumberStyle {
 /// gives it a decimal twin).
 #[derive(Debug, Clone, Copy)]
 pub struct Column {
+    /// The header.
     pub name: &'static str,
+    /// Whether the column holds numbers (written in the table's
+    /// [`NumberStyle`]).
     pub numeric: bool,
 }
 
 impl Column {
+    /// A column of text.
     pub const fn text(name: &'static str) -> Column {
         Column {
             name,
             numeric: false,
         }
     }
+    /// A column of numbers.
     pub const fn number(name: &'static str) -> Column {
         Column {
             name,
@@ -61,7 +66,9 @@ impl Column {
 /// One cell.
 #[derive(Debug, Clone)]
 pub enum Cell {
+    /// Text, escaped as the format needs.
     Text(String),
+    /// A number, written in the table's [`NumberStyle`].
     Number(Exact),
     /// Points `(x, t)`, written in the style's first form.
     Points(Vec<(Exact, Exact)>),
@@ -70,6 +77,7 @@ pub enum Cell {
 }
 
 impl Cell {
+    /// A number, or [`Cell::Missing`] for `None`.
     pub fn opt(value: Option<&Exact>) -> Cell {
         value.map_or(Cell::Missing, |v| Cell::Number(v.clone()))
     }

@@ -21,7 +21,9 @@ pub struct EnergyMomentum<T> {
 /// The account between `t = 0` and the horizon.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Account<T> {
+    /// At `t = 0`.
     pub initial: EnergyMomentum<T>,
+    /// At the horizon `until`.
     pub at_until: EnergyMomentum<T>,
     /// Momentum given to the rods by barriers and fixed ends over
     /// `[0, until]`; `at_until.momentum = initial.momentum + external_impulse`.

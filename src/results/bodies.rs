@@ -5,7 +5,7 @@
 //!
 //! Contacts and barriers separate bodies (they can open); a fixed end
 //! belongs to its body. The rigid-body velocity of a body is `P / M`, except
-//! for a body with a fixed end, whose rigid motion is rest (MODEL.md, "End
+//! for a body with a fixed end, whose rigid motion is rest (P-000, "End
 //! of impact"; the body's centre of mass moves, but it cannot drift off).
 
 use petgraph::unionfind::UnionFind;
@@ -18,6 +18,7 @@ use super::{Solution, TransitionKind};
 /// A body: segments joined by welds, in scene order.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Body {
+    /// Its segments, in scene order.
     pub segments: Vec<SegmentId>,
     /// Whether a segment of it ends at a fixed node.
     pub fixed: bool,
@@ -92,6 +93,7 @@ impl<T: Number> BodyState<T> {
 /// at `until` after at least one separation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Restitution<T> {
+    /// The contact or barrier.
     pub node: NodeId,
     /// The first collision.
     pub from: T,

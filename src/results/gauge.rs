@@ -30,6 +30,7 @@ pub enum Quantity {
 }
 
 impl Quantity {
+    /// The name used in reports, JSON and table headers (`"strain"`, …).
     pub fn as_str(self) -> &'static str {
         match self {
             Quantity::Strain => "strain",
@@ -45,7 +46,9 @@ impl Quantity {
 /// displacement it is the value at `t`, linear in between.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Step<T> {
+    /// The breakpoint's time.
     pub t: T,
+    /// The value from `t` on (or at `t`, for the displacement).
     pub value: T,
 }
 

@@ -8,7 +8,9 @@ use crate::number::Number;
 /// the value changes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct History<T> {
+    /// The value the line holds at `t = 0`, from the initial state.
     pub initial: T,
+    /// Each front `(time, value)`: the value emitted from `time` on.
     pub emissions: Vec<(T, T)>,
 }
 

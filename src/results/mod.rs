@@ -51,6 +51,7 @@ pub enum TransitionKind {
 }
 
 impl TransitionKind {
+    /// The word used in reports and JSON: `"collision"` or `"separation"`.
     pub fn as_str(self) -> &'static str {
         match self {
             TransitionKind::Collision => "collision",
@@ -62,8 +63,11 @@ impl TransitionKind {
 /// A collision or separation of one constraint.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Transition<T> {
+    /// The instant, exact with an exact backend (P-003).
     pub time: T,
+    /// The contact or barrier.
     pub node: NodeId,
+    /// Collision or separation.
     pub kind: TransitionKind,
 }
 
@@ -83,7 +87,9 @@ pub struct Stats {
 /// A segment's constants in the solution's number type.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SegmentConstants<T> {
+    /// `L`, the length.
     pub length: T,
+    /// `c`, the wave speed.
     pub wave_speed: T,
     /// `tau = L / c`.
     pub tau: T,
@@ -94,6 +100,8 @@ pub struct SegmentConstants<T> {
 }
 
 impl<T: Number> SegmentConstants<T> {
+    /// A segment's constants, converted from its exact parameters (inexact
+    /// backends round here, once).
     pub fn of(s: &Segment) -> Self {
         SegmentConstants {
             length: T::from_rational(&s.length),
@@ -108,9 +116,11 @@ impl<T: Number> SegmentConstants<T> {
 /// The complete result of one run, as plain data.
 #[derive(Debug, Clone)]
 pub struct Solution<T> {
+    /// The scene's name.
     pub scene: String,
     /// The horizon; everything at `t <= until` was computed.
     pub until: T,
+    /// The network solved.
     pub network: Network,
     /// Per segment, in network order.
     pub constants: Vec<SegmentConstants<T>>,
@@ -119,6 +129,7 @@ pub struct Solution<T> {
     pub lines: Vec<History<T>>,
     /// Every collision and separation, by time then constraint name.
     pub transitions: Vec<Transition<T>>,
+    /// How much work the run did.
     pub stats: Stats,
 }
 
@@ -133,6 +144,7 @@ impl<T: Number> Solution<T> {
         &self.lines[2 * s.index() + 1]
     }
 
+    /// The constants of segment `s`.
     pub fn constants(&self, s: SegmentId) -> &SegmentConstants<T> {
         &self.constants[s.index()]
     }

@@ -10,7 +10,9 @@ use super::{Solution, strain_of, velocity_of};
 /// right-continuous in time).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SectionState<T> {
+    /// The right-going wave `f`.
     pub f: T,
+    /// The left-going wave `phi`.
     pub phi: T,
     /// `v = f + phi`.
     pub velocity: T,

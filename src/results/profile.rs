@@ -13,9 +13,13 @@ use super::Solution;
 /// on the open interval `x_from < x < x_to` (x from the segment's left end).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProfilePiece<T> {
+    /// The piece's left end.
     pub x_from: T,
+    /// The piece's right end.
     pub x_to: T,
+    /// The right-going wave `f` on the piece.
     pub f: T,
+    /// The left-going wave `phi` on the piece.
     pub phi: T,
 }
 

@@ -8,10 +8,16 @@ use super::{Impulses, Solution, TransitionKind};
 /// What one contact or barrier did over `[0, until]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConstraintSummary<T> {
+    /// The contact or barrier.
     pub node: NodeId,
+    /// Collisions (open → closed), the impact at `t = 0` included when it
+    /// starts closed.
     pub collisions: usize,
+    /// Separations (closed → open).
     pub separations: usize,
+    /// The time of the first collision, if any.
     pub first_collision: Option<T>,
+    /// The time of the last separation up to `until`, if any.
     pub last_separation: Option<T>,
     /// Compressive impulse transmitted, `∫ -N dt >= 0`.
     pub impulse: T,

@@ -17,8 +17,9 @@ use super::{FigureError, Placement, clip_to_window, diverging, f64_of};
 /// What the diagram shows.
 #[derive(Debug, Clone)]
 pub struct LatticeOptions {
-    /// The time window (default: `0` to the solution's `until`).
+    /// The start of the time window (default: `0`).
     pub from: Option<BigRational>,
+    /// The end of the time window (default: the solution's `until`).
     pub until: Option<BigRational>,
     /// Write each domain's label (I0, II3, …) at its centre.
     pub labels: bool,

@@ -19,6 +19,7 @@ use crate::network::Network;
 /// A figure could not be drawn.
 #[derive(Debug, thiserror::Error)]
 pub enum FigureError {
+    /// plotters could not draw; its message.
     #[error("drawing the figure failed: {0}")]
     Draw(String),
 }

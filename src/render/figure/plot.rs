@@ -16,7 +16,12 @@ use super::{FigureError, Placement};
 #[derive(Debug, Clone)]
 pub enum Curve {
     /// `(x_i, y_i)`: `y_i` holds from `x_i` to `x_{i+1}`, the last to `end`.
-    Steps { points: Vec<(f64, f64)>, end: f64 },
+    Steps {
+        /// The breakpoints `(x_i, y_i)`, in increasing `x`.
+        points: Vec<(f64, f64)>,
+        /// Where the last value ends.
+        end: f64,
+    },
     /// Straight between the points.
     Lines(Vec<(f64, f64)>),
     /// Constant pieces `(x_from, x_to, y)`, joined by a jump where one ends
@@ -62,16 +67,22 @@ impl Curve {
 /// A named curve.
 #[derive(Debug, Clone)]
 pub struct Series {
+    /// The legend's entry.
     pub name: String,
+    /// What is drawn.
     pub curve: Curve,
 }
 
 /// One panel: a title, axis captions and its curves.
 #[derive(Debug, Clone)]
 pub struct Panel {
+    /// The panel's title.
     pub title: String,
+    /// The x axis caption.
     pub x_desc: String,
+    /// The y axis caption.
     pub y_desc: String,
+    /// The curves, each in its own colour.
     pub series: Vec<Series>,
 }
 

@@ -19,15 +19,20 @@ use super::{Domain, SegmentDomains};
 /// Where an extreme value is reached: the value and one domain reaching it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Extreme<T> {
+    /// The extreme value (`|eps|` or `|v|`).
     pub value: T,
+    /// The first domain, in listing order, reaching it.
     pub domain: Domain<T>,
 }
 
 /// The largest `|strain|` and `|velocity|` of a segment over its domains.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SegmentExtremes<T> {
+    /// The segment.
     pub segment: SegmentId,
+    /// The largest `|eps|`; `None` when the segment has no domain.
     pub max_abs_strain: Option<Extreme<T>>,
+    /// The largest `|v|`; `None` when the segment has no domain.
     pub max_abs_velocity: Option<Extreme<T>>,
 }
 

@@ -35,13 +35,16 @@ use super::{Solution, strain_of, velocity_of};
 /// x–t plane (x from the segment's left end), of positive area.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Domain<T> {
+    /// The segment the domain lies in.
     pub segment: SegmentId,
     /// Index of the right-going piece: 0 is the initial state, `i` follows
     /// the `i`-th emission of the left end.
     pub f_piece: usize,
     /// Index of the left-going piece, likewise for the right end.
     pub phi_piece: usize,
+    /// The right-going wave `f` over the domain.
     pub f: T,
+    /// The left-going wave `phi` over the domain.
     pub phi: T,
     /// Vertices `(x, t)` in order around the polygon.
     pub vertices: Vec<(T, T)>,
