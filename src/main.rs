@@ -7,7 +7,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
 use exactwave::engine::{SolveError, SolveOptions, solve};
-use exactwave::network::{Item, Problem, Problems};
+use exactwave::network::{Item, Problem, Problems, unrepresentable_value};
 use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{Probe, Report, render_json, render_text};
 use exactwave::scene::{Scene, SceneError};
@@ -152,31 +152,45 @@ fn run_scene(scene: Scene, run: &RunOptions, probes: &[String]) -> Result<String
         return Err(Failure::BadInput(Problems(problems).into()));
     }
     let until = until.expect("checked above");
+    let until_item = match run.until {
+        Some(_) => (Item::Option("--until".into()), None),
+        None => (Item::Scene, Some("until")),
+    };
     let options = SolveOptions {
         until,
         max_events: run.max_events,
     };
     let report = match run.numbers {
-        Numbers::Fast => report::<SmallRational>(&scene, &options, &probes),
-        Numbers::Exact => report::<BigRational>(&scene, &options, &probes),
-        Numbers::F64 => report::<f64>(&scene, &options, &probes),
-    }
-    .map_err(|e: SolveError| {
-        Failure::Run(anyhow::Error::from(e).context(format!("solving {:?}", scene.name)))
-    })?;
+        Numbers::Fast => report::<SmallRational>(&scene, &options, &probes, until_item),
+        Numbers::Exact => report::<BigRational>(&scene, &options, &probes, until_item),
+        Numbers::F64 => report::<f64>(&scene, &options, &probes, until_item),
+    }?;
     Ok(match run.format {
         Format::Text => render_text(&report),
         Format::Json => render_json(&report) + "\n",
     })
 }
 
-/// Solves with one number backend and reads the report off the solution.
+/// Solves with one number backend and reads the report off the solution;
+/// first refuses every value the backend cannot represent (exit 2).
 fn report<T: Number>(
     scene: &Scene,
     options: &SolveOptions,
     probes: &[Probe],
-) -> Result<Report, SolveError> {
-    let solution = solve::<T>(&scene.network, &scene.name, options)?;
+    (until_item, until_field): (Item, Option<&str>),
+) -> Result<Report, Failure> {
+    let mut problems = scene.network.unrepresentable::<T>();
+    problems.extend(unrepresentable_value::<T>(
+        &until_item,
+        until_field,
+        &options.until,
+    ));
+    if !problems.is_empty() {
+        return Err(Failure::BadInput(Problems(problems).into()));
+    }
+    let solution = solve::<T>(&scene.network, &scene.name, options).map_err(|e: SolveError| {
+        Failure::Run(anyhow::Error::from(e).context(format!("solving {:?}", scene.name)))
+    })?;
     Ok(Report::new(&solution, probes))
 }
 

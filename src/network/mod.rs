@@ -8,11 +8,13 @@
 mod builder;
 mod node;
 mod problem;
+mod representable;
 mod segment;
 
 pub use builder::NetworkBuilder;
 pub use node::{End, Node, NodeKind, Side};
 pub use problem::{Item, Problem, Problems};
+pub use representable::unrepresentable_value;
 pub use segment::Segment;
 
 use num_rational::BigRational;

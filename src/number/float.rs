@@ -43,16 +43,89 @@
 //!
 //! [`to_rational`](Number::to_rational) is the exact binary fraction of the
 //! float; [`from_rational`](Number::from_rational) rounds to nearest.
+//!
+//! # The values it accepts
+//!
+//! A double holds magnitudes from about `2.2e-308` to `1.8e308`; beyond, a
+//! value overflows to infinity (and the run computes nonsense or stops on a
+//! non-finite number) or underflows to zero (a bar of length `1e-400`
+//! becomes a bar of length 0). The results multiply up to four inputs or
+//! constants derived from them (an energy is `rho A f^2 L`), so an input
+//! that is itself representable can still overflow them. Hence the backend
+//! accepts, for every input value and every constant derived from the
+//! inputs (impedance, travel time, mass per length, the initial waves),
+//! only zero or a magnitude in `[2^-200, 2^200]` (about `6.2e-61` to
+//! `1.6e60`), a fifth of the exponent range each way:
+//! [`check_representable`](Number::check_representable) refuses the rest
+//! before a run, and a product of four accepted values keeps a margin of
+//! `2^224` against overflow for the growth of wave amplitudes at junctions
+//! and for sums. The exact backends accept every rational.
 
 use std::cmp::Ordering;
 
+use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::ToPrimitive;
+use num_traits::{Signed, ToPrimitive, Zero};
 
 use super::Number;
 
 /// The tolerance of the `f64` backend's decisions (see the module docs).
 pub const F64_TOLERANCE: f64 = 1e-9;
+
+/// The `f64` backend accepts input values and derived constants of
+/// magnitude `2^-F64_RANGE_LOG2 ..= 2^F64_RANGE_LOG2`, or zero (see the
+/// module docs).
+pub const F64_RANGE_LOG2: u32 = 200;
+
+/// Why a backend refuses an exact value before a run.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum Unrepresentable {
+    #[error(
+        "is too large for the {backend} backend: about {value}, above its limit {limit} \
+         (the exact backends take any value)"
+    )]
+    TooLarge {
+        backend: &'static str,
+        value: String,
+        limit: String,
+    },
+    #[error(
+        "is too small for the {backend} backend: about {value}, nonzero but below its limit \
+         {limit} (the exact backends take any value)"
+    )]
+    TooSmall {
+        backend: &'static str,
+        value: String,
+        limit: String,
+    },
+}
+
+/// `2^e` exactly, for `e` of either sign.
+fn power_of_two(e: i32) -> BigRational {
+    let p = BigRational::from_integer(BigInt::from(1) << e.unsigned_abs());
+    if e < 0 { p.recip() } else { p }
+}
+
+/// `r` in scientific notation with four significant digits (`1e400`,
+/// `-2.5e-70`), computed exactly so that it works far beyond `f64`.
+fn scientific(r: &BigRational) -> String {
+    if Zero::is_zero(r) {
+        return "0".into();
+    }
+    let digits = |n: &BigInt| n.magnitude().to_string().len() as i64;
+    let mut e = digits(r.numer()) - digits(r.denom());
+    let scale = BigRational::from_integer(BigInt::from(10).pow(e.unsigned_abs() as u32));
+    let scaled = if e >= 0 { r / scale } else { r * scale };
+    // |scaled| is within (0.1, 10).
+    let mut m = ToPrimitive::to_f64(&scaled).unwrap_or(0.0);
+    if m.abs() < 1.0 {
+        m *= 10.0;
+        e -= 1;
+    }
+    let mantissa = format!("{m:.3}");
+    let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+    format!("{mantissa}e{e}")
+}
 
 impl Number for f64 {
     const NAME: &'static str = "f64";
@@ -125,6 +198,29 @@ impl Number for f64 {
             Ordering::Less
         }
     }
+
+    /// Zero, or a magnitude within `2^-200 ..= 2^200` (module docs).
+    fn check_representable(value: &BigRational) -> Result<(), Unrepresentable> {
+        let limit = F64_RANGE_LOG2 as i32;
+        let magnitude = Signed::abs(value);
+        if Zero::is_zero(&magnitude) {
+            Ok(())
+        } else if magnitude > power_of_two(limit) {
+            Err(Unrepresentable::TooLarge {
+                backend: Self::NAME,
+                value: scientific(value),
+                limit: format!("2^{limit} = {}", scientific(&power_of_two(limit))),
+            })
+        } else if magnitude < power_of_two(-limit) {
+            Err(Unrepresentable::TooSmall {
+                backend: Self::NAME,
+                value: scientific(value),
+                limit: format!("2^-{limit} = {}", scientific(&power_of_two(-limit))),
+            })
+        } else {
+            Ok(())
+        }
+    }
 }
 
 #[cfg(test)]
@@ -162,6 +258,53 @@ mod tests {
         let x = f64::from_rational(&r);
         assert_eq!(x, 1.0 / 3.0);
         assert_eq!(f64::from_rational(&x.to_rational()), x);
+    }
+
+    #[test]
+    fn representable_range_is_zero_or_two_to_the_plus_minus_200() {
+        let check = |s: &str| f64::check_representable(&parse_exact(s).unwrap());
+        assert_eq!(check("0"), Ok(()));
+        assert_eq!(check("-37/20"), Ok(()));
+        // The bounds themselves are accepted, exactly.
+        let top = BigRational::from_integer(BigInt::from(1) << 200u32);
+        assert_eq!(f64::check_representable(&top), Ok(()));
+        assert_eq!(f64::check_representable(&-top.recip()), Ok(()));
+        let above = &top + BigRational::from_integer(1.into());
+        assert!(matches!(
+            f64::check_representable(&above),
+            Err(Unrepresentable::TooLarge { .. })
+        ));
+        let below = (&top + BigRational::from_integer(1.into())).recip();
+        assert!(matches!(
+            f64::check_representable(&below),
+            Err(Unrepresentable::TooSmall { .. })
+        ));
+        // 2^200 = 1.607e60 (by hand: 200 log10 2 = 60.206, 10^0.206 = 1.607).
+        assert_eq!(
+            check("1e400").unwrap_err().to_string(),
+            "is too large for the f64 backend: about 1e400, above its limit 2^200 = 1.607e60 \
+             (the exact backends take any value)"
+        );
+        assert_eq!(
+            check("-2.5e-70").unwrap_err().to_string(),
+            "is too small for the f64 backend: about -2.5e-70, nonzero but below its limit \
+             2^-200 = 6.223e-61 (the exact backends take any value)"
+        );
+        // Exact backends take anything.
+        assert_eq!(
+            BigRational::check_representable(&parse_exact("1e-400").unwrap()),
+            Ok(())
+        );
+    }
+
+    #[test]
+    fn scientific_notation_is_exact_far_beyond_f64() {
+        let sci = |s: &str| scientific(&parse_exact(s).unwrap());
+        assert_eq!(sci("1e400"), "1e400");
+        assert_eq!(sci("-1e-400"), "-1e-400");
+        assert_eq!(sci("37/20"), "1.85e0");
+        assert_eq!(sci("0.05"), "5e-2");
+        assert_eq!(sci("0"), "0");
     }
 
     #[test]

@@ -14,7 +14,7 @@ mod rational;
 mod small;
 
 pub use decimal::to_decimal;
-pub use float::F64_TOLERANCE;
+pub use float::{F64_RANGE_LOG2, F64_TOLERANCE, Unrepresentable};
 pub use parse::{ParseNumberError, parse_exact};
 pub use small::SmallRational;
 
@@ -101,6 +101,15 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
         } else {
             self
         }
+    }
+
+    /// Whether this backend can run on an exact input value (or a constant
+    /// derived from the inputs) without overflow or underflow; checked
+    /// before a run (`Network::unrepresentable`). Exact backends take every
+    /// rational; `f64` takes zero or magnitudes in `[2^-200, 2^200]`.
+    fn check_representable(value: &BigRational) -> Result<(), Unrepresentable> {
+        let _ = value;
+        Ok(())
     }
 }
 

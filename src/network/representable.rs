@@ -1,0 +1,85 @@
+//! Whether a number backend can run on a network: every input value and
+//! every constant derived from the inputs must be one it represents
+//! ([`Number::check_representable`]), checked before a run so that an
+//! inexact backend never overflows to infinity or underflows to zero of a
+//! nonzero input in silence.
+
+use num_rational::BigRational;
+
+use super::problem::shown_name;
+use super::{Item, Network, Problem};
+use crate::number::Number;
+
+/// A problem naming `item` and `field` when backend `T` cannot represent
+/// `value`.
+pub fn unrepresentable_value<T: Number>(
+    item: &Item,
+    field: Option<&str>,
+    value: &BigRational,
+) -> Option<Problem> {
+    T::check_representable(value)
+        .err()
+        .map(|why| Problem::new(item.clone(), field, why.to_string()))
+}
+
+impl Network {
+    /// Every segment value, derived segment constant and gap that backend
+    /// `T` cannot represent, each naming its item and field (the horizon is
+    /// the caller's: it may come from the scene or an option).
+    ///
+    /// ```
+    /// use exactwave::scene::Scene;
+    /// let scene = Scene::from_toml_str(r#"
+    ///     [[segment]]
+    ///     name = "rod"
+    ///     length = "1"
+    ///     area = "1e400"
+    ///     [[node]]
+    ///     name = "a"
+    ///     kind = "free"
+    ///     ends = ["rod.left"]
+    ///     [[node]]
+    ///     name = "b"
+    ///     kind = "free"
+    ///     ends = ["rod.right"]
+    /// "#, "inline").unwrap();
+    /// assert!(scene.network.unrepresentable::<exactwave::number::BigRational>().is_empty());
+    /// let problems = scene.network.unrepresentable::<f64>();
+    /// let fields: Vec<_> = problems.iter().map(|p| p.field.clone().unwrap()).collect();
+    /// // The area itself, and the constants the engine derives from it.
+    /// assert_eq!(fields, ["area", "impedance (E A / c)", "mass per length (E A / c^2)"]);
+    /// assert!(problems[0].to_string().starts_with(
+    ///     r#"segment "rod": area is too large for the f64 backend: about 1e400"#));
+    /// ```
+    pub fn unrepresentable<T: Number>(&self) -> Vec<Problem> {
+        let mut problems = Vec::new();
+        for (_, s) in self.segments() {
+            let item = Item::Segment(shown_name(&s.name));
+            let values = [
+                ("length", s.length.clone()),
+                ("area", s.area.clone()),
+                ("modulus", s.modulus.clone()),
+                ("wave_speed", s.wave_speed.clone()),
+                ("velocity", s.velocity.clone()),
+                ("strain", s.strain.clone()),
+                ("impedance (E A / c)", s.impedance()),
+                ("travel time (L / c)", s.travel_time()),
+                ("mass per length (E A / c^2)", s.mass_per_length()),
+                ("initial f ((v - c strain) / 2)", s.initial_f()),
+                ("initial phi ((v + c strain) / 2)", s.initial_phi()),
+            ];
+            problems.extend(
+                values
+                    .iter()
+                    .filter_map(|(field, v)| unrepresentable_value::<T>(&item, Some(field), v)),
+            );
+        }
+        for (_, n) in self.nodes() {
+            if let Some(gap) = n.kind.gap() {
+                let item = Item::Node(shown_name(&n.name));
+                problems.extend(unrepresentable_value::<T>(&item, Some("gap"), gap));
+            }
+        }
+        problems
+    }
+}
