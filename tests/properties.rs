@@ -353,3 +353,56 @@ fn replay_a_saved_counterexample() {
 fn text_of(r: &BigRational) -> String {
     text(r)
 }
+
+/// Scenes of a strategy drawn with a fixed seed, for measurements.
+fn sample(strategy: impl Strategy<Value = Spec>, n: usize) -> Vec<Spec> {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    (0..n)
+        .map(|_| strategy.new_tree(&mut runner).unwrap().current())
+        .collect()
+}
+
+/// Shares of `n` scenes (in percent) for which `p` holds.
+fn share(reach: &[hard::Reach], p: impl Fn(&hard::Reach) -> bool) -> f64 {
+    100.0 * reach.iter().filter(|r| p(r)).count() as f64 / reach.len() as f64
+}
+
+/// What the hard-dynamics mode reaches, measured over 120 scenes drawn with
+/// a fixed seed and printed (`cargo test --test properties
+/// hard_generator_shares -- --nocapture`); the README quotes the figures.
+/// At least a third of the scenes have a repeated collision.
+#[test]
+fn hard_generator_shares_are_reported() {
+    let measure = |strategy: &str, specs: Vec<Spec>| -> Vec<hard::Reach> {
+        let reach: Vec<hard::Reach> = specs
+            .iter()
+            .map(|s| hard::Reach::of(s, &s.solve().unwrap()))
+            .collect();
+        let transitions: usize = reach.iter().map(|r| r.transitions).sum();
+        println!(
+            "{strategy} ({} scenes): {:.2} transitions per scene; repeated collision {:.1} %; \
+             event exactly at until {:.1} %; until past twice the longest travel time {:.1} %; \
+             two or more branch points {:.1} %; a tiny gap (<= 1/1000) {:.1} %; \
+             extreme magnitudes {:.1} %; two or more constraints meeting repeatedly {:.1} %",
+            reach.len(),
+            transitions as f64 / reach.len() as f64,
+            share(&reach, |r| r.repeated_collision),
+            share(&reach, |r| r.event_at_until),
+            share(&reach, |r| r.past_twice_the_longest_transit),
+            share(&reach, |r| r.branch_points >= 2),
+            share(&reach, |r| r.tiny_gap),
+            share(&reach, |r| r.extreme_magnitude),
+            share(&reach, |r| r.constraints_meeting_repeatedly >= 2),
+        );
+        reach
+    };
+    measure("default mode (WILD)", sample(any_scene(&WILD), 120));
+    let reach = measure("hard mode", sample(hard::hard_scene(), 120));
+    assert!(share(&reach, |r| r.repeated_collision) >= 100.0 / 3.0);
+    assert!(share(&reach, |r| r.event_at_until) >= 30.0);
+    assert!(share(&reach, |r| r.past_twice_the_longest_transit) >= 90.0);
+    assert!(share(&reach, |r| r.branch_points >= 2) >= 15.0);
+    assert!(share(&reach, |r| r.tiny_gap) >= 30.0);
+    assert!(share(&reach, |r| r.extreme_magnitude) >= 10.0);
+}

@@ -14,6 +14,7 @@
 
 #![allow(dead_code)]
 
+pub mod hard;
 pub mod naive;
 
 use std::cmp::Ordering;
@@ -636,7 +637,7 @@ pub static WILD: Palette = Palette {
     untils: &[(4, 1), (2, 1), (6, 1), (3, 1), (9, 2)],
 };
 
-fn pick(values: &'static [(i64, i64)]) -> impl Strategy<Value = BigRational> {
+pub fn pick(values: &'static [(i64, i64)]) -> impl Strategy<Value = BigRational> {
     prop::sample::select(values).prop_map(|(n, d)| frac(n, d))
 }
 
@@ -667,7 +668,7 @@ pub enum Outer {
 }
 
 impl Outer {
-    fn kind(&self) -> NodeKind {
+    pub fn kind(&self) -> NodeKind {
         match self {
             Outer::Free => NodeKind::Free,
             Outer::Fixed => NodeKind::Fixed,
@@ -684,7 +685,7 @@ pub fn outer_strategy(p: &'static Palette) -> impl Strategy<Value = Outer> {
     ]
 }
 
-fn named(mut s: Segment, name: String) -> Segment {
+pub fn named(mut s: Segment, name: String) -> Segment {
     s.name = name;
     s
 }
@@ -805,68 +806,75 @@ pub fn branched_strategy(p: &'static Palette) -> impl Strategy<Value = Spec> {
 /// segments `a{i}b{j}`, welds `a{i}bw{j}` and far end `a{i}far`).
 pub fn build_branched(arms: Vec<Arm>, until: BigRational) -> Spec {
     let mut spec = Spec::new("branched", until);
-    let mut hub_ends = Vec::new();
-    for (i, arm) in arms.into_iter().enumerate() {
-        // Along the arm, the side of each segment that faces away from the hub.
-        let away = if arm.hub_on_left {
-            Side::Right
-        } else {
-            Side::Left
-        };
-        let toward = flip(away);
-        let names: Vec<String> = (0..arm.segments.len())
-            .map(|j| format!("a{i}s{j}"))
-            .collect();
-        for (s, name) in arm.segments.into_iter().zip(&names) {
-            spec.segments.push(named(s, name.clone()));
-        }
-        hub_ends.push((names[0].clone(), toward));
-        for j in 1..names.len() {
-            spec.nodes.push(NodeSpec {
-                name: format!("a{i}w{j}"),
-                kind: NodeKind::Weld,
-                ends: vec![(names[j - 1].clone(), away), (names[j].clone(), toward)],
-            });
-        }
-        let tip = names.last().expect("an arm has a segment").clone();
-        match arm.body {
-            None => spec.nodes.push(NodeSpec {
-                name: format!("a{i}end"),
-                kind: arm.outer.kind(),
-                ends: vec![(tip, away)],
-            }),
-            Some((gap, body, far)) => {
-                let bnames: Vec<String> = (0..body.len()).map(|j| format!("a{i}b{j}")).collect();
-                for (s, name) in body.into_iter().zip(&bnames) {
-                    spec.segments.push(named(s, name.clone()));
-                }
-                spec.nodes.push(NodeSpec {
-                    name: format!("a{i}c"),
-                    kind: NodeKind::Contact { gap },
-                    ends: vec![(tip, away), (bnames[0].clone(), toward)],
-                });
-                for j in 1..bnames.len() {
-                    spec.nodes.push(NodeSpec {
-                        name: format!("a{i}bw{j}"),
-                        kind: NodeKind::Weld,
-                        ends: vec![(bnames[j - 1].clone(), away), (bnames[j].clone(), toward)],
-                    });
-                }
-                let last = bnames.last().expect("a body has a segment").clone();
-                spec.nodes.push(NodeSpec {
-                    name: format!("a{i}far"),
-                    kind: far.kind(),
-                    ends: vec![(last, away)],
-                });
-            }
-        }
-    }
+    let hub_ends = arms
+        .into_iter()
+        .enumerate()
+        .map(|(i, arm)| add_arm(&mut spec, &format!("a{i}"), arm))
+        .collect();
     spec.nodes.push(NodeSpec {
         name: "hub".into(),
         kind: NodeKind::Weld,
         ends: hub_ends,
     });
     spec
+}
+
+/// Adds one arm (named with `prefix` as in [`build_branched`]) and returns
+/// the end the hub holds.
+pub fn add_arm(spec: &mut Spec, prefix: &str, arm: Arm) -> (String, Side) {
+    // Along the arm, the side of each segment that faces away from the hub.
+    let away = if arm.hub_on_left {
+        Side::Right
+    } else {
+        Side::Left
+    };
+    let toward = flip(away);
+    let names: Vec<String> = (0..arm.segments.len())
+        .map(|j| format!("{prefix}s{j}"))
+        .collect();
+    for (s, name) in arm.segments.into_iter().zip(&names) {
+        spec.segments.push(named(s, name.clone()));
+    }
+    for j in 1..names.len() {
+        spec.nodes.push(NodeSpec {
+            name: format!("{prefix}w{j}"),
+            kind: NodeKind::Weld,
+            ends: vec![(names[j - 1].clone(), away), (names[j].clone(), toward)],
+        });
+    }
+    let tip = names.last().expect("an arm has a segment").clone();
+    match arm.body {
+        None => spec.nodes.push(NodeSpec {
+            name: format!("{prefix}end"),
+            kind: arm.outer.kind(),
+            ends: vec![(tip, away)],
+        }),
+        Some((gap, body, far)) => {
+            let bnames: Vec<String> = (0..body.len()).map(|j| format!("{prefix}b{j}")).collect();
+            for (s, name) in body.into_iter().zip(&bnames) {
+                spec.segments.push(named(s, name.clone()));
+            }
+            spec.nodes.push(NodeSpec {
+                name: format!("{prefix}c"),
+                kind: NodeKind::Contact { gap },
+                ends: vec![(tip, away), (bnames[0].clone(), toward)],
+            });
+            for j in 1..bnames.len() {
+                spec.nodes.push(NodeSpec {
+                    name: format!("{prefix}bw{j}"),
+                    kind: NodeKind::Weld,
+                    ends: vec![(bnames[j - 1].clone(), away), (bnames[j].clone(), toward)],
+                });
+            }
+            let last = bnames.last().expect("a body has a segment").clone();
+            spec.nodes.push(NodeSpec {
+                name: format!("{prefix}far"),
+                kind: far.kind(),
+                ends: vec![(last, away)],
+            });
+        }
+    }
+    (names[0].clone(), toward)
 }
 
 /// Chains (mostly) and branched networks.
