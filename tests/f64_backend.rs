@@ -12,7 +12,10 @@ use exactwave::number::{BigRational, F64_TOLERANCE, Number};
 use exactwave::results::{Transition, TransitionKind};
 use exactwave::scene::Scene;
 
-use common::q;
+use common::float::check_f64_against_exact;
+use common::{WILD, any_scene, hard, on_scene, q};
+use proptest::prelude::*;
+use proptest::test_runner::Config;
 
 /// `(constraint index, kind)` of every transition, in order.
 fn kinds<T>(transitions: &[Transition<T>]) -> Vec<(usize, TransitionKind)> {
@@ -177,4 +180,60 @@ fn f64_keeps_an_event_at_exactly_until() {
         "f64 time {t:e} is above the rounded horizon {horizon:e}"
     );
     assert!((t - horizon).abs() <= F64_TOLERANCE);
+}
+
+/// Cases per property: `PROPTEST_CASES`, 24 by default.
+fn config() -> Config {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(24);
+    Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Wherever the exact solution's features (instants, forces, rates,
+    /// gaps, jumps) are farther from zero than the margin, f64 has the same
+    /// transitions in the same order, each time within the derived bound
+    /// (P-009).
+    #[test]
+    fn f64_agrees_with_exact_where_events_are_well_separated(spec in any_scene(&WILD)) {
+        on_scene(&spec, check_f64_against_exact(&spec))?;
+    }
+
+    /// The same on the hard dynamics: long horizons, tiny gaps, repeated
+    /// collisions, horizons exactly on event times.
+    #[test]
+    fn f64_agrees_with_exact_on_the_hard_dynamics(spec in hard::hard_scene()) {
+        on_scene(&spec, check_f64_against_exact(&spec))?;
+    }
+}
+
+/// The f64 comparison is not vacuous: on most generated scenes, default and
+/// hard, the exact features are clear of the margin and the transitions
+/// are compared (printed with `-- --nocapture`).
+#[test]
+fn f64_comparison_covers_most_generated_scenes() {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let mut compared =
+        |strategy: &dyn Fn(&mut proptest::test_runner::TestRunner) -> common::Spec, n: usize| {
+            let hits = (0..n)
+                .filter(|_| check_f64_against_exact(&strategy(&mut runner)).unwrap())
+                .count();
+            100.0 * hits as f64 / n as f64
+        };
+    let default = compared(&|r| any_scene(&WILD).new_tree(r).unwrap().current(), 60);
+    let hard = compared(&|r| hard::hard_scene().new_tree(r).unwrap().current(), 30);
+    println!(
+        "f64 transitions compared with exact on {default:.1} % of 60 default scenes \
+         and {hard:.1} % of 30 hard ones"
+    );
+    assert!(default >= 80.0 && hard >= 40.0, "{default} {hard}");
 }

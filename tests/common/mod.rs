@@ -14,6 +14,7 @@
 
 #![allow(dead_code)]
 
+pub mod float;
 pub mod hard;
 pub mod naive;
 
