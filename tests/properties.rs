@@ -20,7 +20,7 @@
 //! travel times; `EXACTWAVE_DEPTH=2` (or 3) multiplies them, at a cost that
 //! grows exponentially. A failing scene saved to a file is replayed through
 //! every single-scene check with
-//! `EXACTWAVE_REPLAY=FILE.toml cargo test --test properties replay -- --nocapture`.
+//! `EXACTWAVE_REPLAY=FILE.toml cargo test --test properties replay -- --ignored --nocapture`.
 
 mod common;
 
@@ -43,6 +43,20 @@ fn config() -> Config {
     Config {
         cases,
         max_global_rejects: 64 * cases,
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+/// Cases per hard-dynamics property: `PROPTEST_CASES`, 8 by default (each
+/// scene runs long: dozens of transitions, hundreds of fronts).
+fn hard_config() -> Config {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(8);
+    Config {
+        cases,
         failure_persistence: None,
         ..Config::default()
     }
@@ -102,7 +116,7 @@ proptest! {
     /// each end has the negated velocity and the same strain of its mirror.
     #[test]
     fn mirror_symmetry_holds(spec in any_scene(&WILD)) {
-        on_scene(&spec, mirror_case(&spec))?;
+        on_scene(&spec, mirror_case(&spec, None))?;
     }
 
     /// All lengths, gaps (and the horizon) times k: every transition time
@@ -143,6 +157,38 @@ proptest! {
         prop_assume!(compared, "naive grid too fine for this scene");
     }
 }
+
+proptest! {
+    #![proptest_config(hard_config())]
+
+    /// The hard dynamics (tests/common/hard.rs: bodies in a box, two hubs,
+    /// tiny gaps, extreme magnitudes, long horizons, horizons on event
+    /// times): energy, momentum and Signorini at every check time.
+    #[test]
+    fn hard_dynamics_keep_energy_momentum_and_signorini(spec in hard::hard_scene()) {
+        on_scene(&spec, spec.solve().and_then(|sol| {
+            let times = thinned_check_times(&sol, HARD_CHECK_TIMES);
+            check_energy_at(&sol, &times)?;
+            check_momentum_at(&sol, &times)?;
+            check_signorini_at(&sol, &times)
+        }))?;
+    }
+
+    /// The hard dynamics: the fast backend stays bit-identical.
+    #[test]
+    fn hard_dynamics_fast_backend_is_bit_identical(spec in hard::hard_scene()) {
+        on_scene(&spec, fast_identity_case(&spec))?;
+    }
+
+    /// The hard dynamics: mirror symmetry.
+    #[test]
+    fn hard_dynamics_mirror_symmetry_holds(spec in hard::hard_scene()) {
+        on_scene(&spec, mirror_case(&spec, Some(HARD_CHECK_TIMES)))?;
+    }
+}
+
+/// Check times per hard-dynamics scene (evenly thinned, the horizon kept).
+const HARD_CHECK_TIMES: usize = 12;
 
 fn fast_identity_case(spec: &Spec) -> Result<(), TestCaseError> {
     use exactwave::engine::{SolveOptions, solve};
@@ -231,12 +277,17 @@ fn refinement_case(spec: &Spec, index: usize, fraction: &BigRational) -> Result<
     Ok(())
 }
 
-fn mirror_case(spec: &Spec) -> Result<(), TestCaseError> {
+/// `cap`: compare the states at that many check times only.
+fn mirror_case(spec: &Spec, cap: Option<usize>) -> Result<(), TestCaseError> {
     let mirror = spec.mirrored();
     let (a, b) = (spec.solve()?, mirror.solve()?);
     prop_assert_eq!(named_transitions(&a), named_transitions(&b));
     prop_assert_eq!(maxima(&a), maxima(&b));
-    for t in check_times(&a) {
+    let times = match cap {
+        Some(cap) => thinned_check_times(&a, cap),
+        None => check_times(&a),
+    };
+    for t in times {
         for s in a.network.segment_ids() {
             for side in [Side::Left, Side::Right] {
                 let here = a.end_state(End { segment: s, side }, &t);
@@ -320,14 +371,18 @@ fn naive_method_agrees_on_the_seed_example() {
     check_signorini(&sol).unwrap();
 }
 
-/// Replays a saved counterexample: `EXACTWAVE_REPLAY=scene.toml cargo test
-/// --test properties replay` runs every single-scene check on that file
-/// (does nothing when the variable is unset).
+/// Replays a saved counterexample through every single-scene check:
+///
+/// ```text
+/// EXACTWAVE_REPLAY=scene.toml cargo test --test properties replay -- --ignored --nocapture
+/// ```
+///
+/// Ignored by default (it needs the file), so the suite does not count it.
 #[test]
+#[ignore = "needs EXACTWAVE_REPLAY=FILE.toml; run with -- --ignored"]
 fn replay_a_saved_counterexample() {
-    let Ok(path) = std::env::var("EXACTWAVE_REPLAY") else {
-        return;
-    };
+    let path =
+        std::env::var("EXACTWAVE_REPLAY").expect("EXACTWAVE_REPLAY names the scene file to replay");
     let text = std::fs::read_to_string(&path).unwrap();
     let scene = Scene::from_toml_str(&text, &path).unwrap();
     let spec = spec_of_scene(&scene);
@@ -401,7 +456,7 @@ fn hard_generator_shares_are_reported() {
     let reach = measure("hard mode", sample(hard::hard_scene(), 120));
     assert!(share(&reach, |r| r.repeated_collision) >= 100.0 / 3.0);
     assert!(share(&reach, |r| r.event_at_until) >= 30.0);
-    assert!(share(&reach, |r| r.past_twice_the_longest_transit) >= 90.0);
+    assert!(share(&reach, |r| r.past_twice_the_longest_transit) >= 75.0);
     assert!(share(&reach, |r| r.branch_points >= 2) >= 15.0);
     assert!(share(&reach, |r| r.tiny_gap) >= 30.0);
     assert!(share(&reach, |r| r.extreme_magnitude) >= 10.0);

@@ -150,41 +150,132 @@ mod tests {
 
     use crate::number::q;
 
-    fn weld(z: &[&str], w: &[&str]) -> Vec<BigRational> {
-        let z: Vec<BigRational> = z.iter().map(|s| q(s)).collect();
-        let total: BigRational = z.iter().sum();
-        let coef: Vec<BigRational> = z.iter().map(|zk| q("2") * zk / &total).collect();
-        let w: Vec<BigRational> = w.iter().map(|s| q(s)).collect();
-        let mut out = Vec::new();
-        scatter_weld(&coef, &w, &mut out);
-        out
+    use crate::engine::{SolveOptions, solve};
+    use crate::scene::Scene;
+
+    /// Segment `[[segment]]` TOML: name, area, initial velocity and strain
+    /// (length 1, E = c = 1, so Z = area and f = (v - eps)/2, phi = (v + eps)/2).
+    fn seg(name: &str, area: &str, velocity: &str, strain: &str) -> String {
+        format!(
+            "[[segment]]\nname = \"{name}\"\nlength = \"1\"\narea = \"{area}\"\n\
+             velocity = \"{velocity}\"\nstrain = \"{strain}\"\n"
+        )
     }
 
-    /// The seed's first impact: Z = 9 striker at f = 1/2 on a Z = 3 rod at rest.
-    #[test]
-    fn weld_of_two_gives_the_seed_first_impact() {
-        assert_eq!(weld(&["9", "3"], &["1/2", "0"]), vec![q("1/4"), q("3/4")]);
+    fn node(name: &str, kind: &str, ends: &[&str]) -> String {
+        let ends: Vec<String> = ends.iter().map(|e| format!("\"{e}\"")).collect();
+        format!(
+            "[[node]]\nname = \"{name}\"\nkind = \"{kind}\"\nends = [{}]\n",
+            ends.join(", ")
+        )
     }
 
-    #[test]
-    fn weld_of_equal_impedances_transmits_without_reflection() {
-        assert_eq!(weld(&["2", "2"], &["1", "0"]), vec![q("0"), q("1")]);
+    /// Solves a scene through the public path (scene text, validation,
+    /// `Junction::new`, the solver) up to t = 1/2 and returns the value each
+    /// named line emitted at t = 0 (`"rod.f"` the right-going line emitted
+    /// at the left end, `"rod.phi"` the left-going one), `None` when it
+    /// emitted no front there (the outgoing value did not change).
+    fn emitted_at_zero(text: &str, lines: &[&str]) -> Vec<Option<BigRational>> {
+        let scene = Scene::from_toml_str(text, "test").unwrap();
+        let sol =
+            solve::<BigRational>(&scene.network, "t", &SolveOptions::until(q("1/2"))).unwrap();
+        lines
+            .iter()
+            .map(|l| {
+                let (name, wave) = l.split_once('.').unwrap();
+                let id = scene.network.find_segment(name).unwrap();
+                let line = if wave == "f" {
+                    sol.f_line(id)
+                } else {
+                    sol.phi_line(id)
+                };
+                line.emissions
+                    .iter()
+                    .find(|(t, _)| t == &q("0"))
+                    .map(|(_, v)| v.clone())
+            })
+            .collect()
     }
 
+    /// The seed's first impact: a Z = 9 striker at v = 1 (f = phi = 1/2)
+    /// hits a Z = 3 rod at rest. By hand: V = 2 (9/2 + 0) / 12 = 3/4, back
+    /// into the striker V - 1/2 = 1/4, into the rod V - 0 = 3/4.
     #[test]
-    fn weld_of_three_ends_balances_velocity() {
-        let out = weld(&["1", "2", "3"], &["1", "0", "0"]);
-        // V = 2 * 1 / 6 = 1/3; out = V - w.
-        assert_eq!(out, vec![q("-2/3"), q("1/3"), q("1/3")]);
+    fn a_closed_contact_scatters_the_seed_first_impact() {
+        let text = [
+            seg("rod1", "9", "1", "0"),
+            seg("rod2", "3", "0", "0"),
+            node("tail", "free", &["rod1.left"]),
+            node("contact", "contact", &["rod1.right", "rod2.left"]),
+            node("end", "free", &["rod2.right"]),
+        ]
+        .concat();
+        assert_eq!(
+            emitted_at_zero(&text, &["rod1.phi", "rod2.f"]),
+            [Some(q("1/4")), Some(q("3/4"))]
+        );
     }
 
+    /// Equal impedances (Z = 2): f = 1 arriving (v = 1, eps = -1, so f = 1,
+    /// phi = 0) passes the weld whole. By hand: V = 2 (2 + 0) / 4 = 1; the
+    /// reflected wave V - 1 = 0 equals the old phi = 0 (no front), the
+    /// transmitted one is 1.
     #[test]
-    fn free_and_fixed_reflect() {
-        let mut out = Vec::new();
-        scatter_free(&[q("1/3")], &mut out);
-        assert_eq!(out, vec![q("1/3")]);
-        scatter_fixed(&[q("1/3")], &mut out);
-        assert_eq!(out, vec![q("-1/3")]);
+    fn a_weld_of_equal_impedances_transmits_without_reflection() {
+        let text = [
+            seg("a", "2", "1", "-1"),
+            seg("b", "2", "0", "0"),
+            node("tail", "free", &["a.left"]),
+            node("joint", "weld", &["a.right", "b.left"]),
+            node("end", "free", &["b.right"]),
+        ]
+        .concat();
+        assert_eq!(
+            emitted_at_zero(&text, &["a.phi", "b.f"]),
+            [None, Some(q("1"))]
+        );
+    }
+
+    /// A weld of three ends, Z = 1, 2, 3, with 1, 0, 0 arriving. By hand:
+    /// V = 2 (1 * 1) / 6 = 1/3; outgoing V - w = -2/3, 1/3, 1/3. (The
+    /// common velocity is 1/3 at every end, and the forces balance:
+    /// Z (phi - f) = 1 (-2/3 - 1) = -5/3 on the left of the hub; on its
+    /// right 2 (0 - 1/3) + 3 (0 - 1/3) = -5/3.)
+    #[test]
+    fn a_weld_of_three_ends_balances_velocity_and_force() {
+        let text = [
+            seg("s1", "1", "1", "-1"),
+            seg("s2", "2", "0", "0"),
+            seg("s3", "3", "0", "0"),
+            node("tail", "free", &["s1.left"]),
+            node("hub", "weld", &["s1.right", "s2.left", "s3.left"]),
+            node("e2", "free", &["s2.right"]),
+            node("e3", "free", &["s3.right"]),
+        ]
+        .concat();
+        assert_eq!(
+            emitted_at_zero(&text, &["s1.phi", "s2.f", "s3.f"]),
+            [Some(q("-2/3")), Some(q("1/3")), Some(q("1/3"))]
+        );
+    }
+
+    /// f = 1/3 arriving (v = 1/3, eps = -1/3: f = 1/3, phi = 0) at a free
+    /// end comes back as 1/3 (N = 0), at a fixed end as -1/3 (v = 0).
+    #[test]
+    fn free_and_fixed_ends_reflect() {
+        for (kind, expected) in [("free", "1/3"), ("fixed", "-1/3")] {
+            let text = [
+                seg("bar", "1", "1/3", "-1/3"),
+                node("tail", "free", &["bar.left"]),
+                node("end", kind, &["bar.right"]),
+            ]
+            .concat();
+            assert_eq!(
+                emitted_at_zero(&text, &["bar.phi"]),
+                [Some(q(expected))],
+                "{kind}"
+            );
+        }
     }
 
     #[test]

@@ -137,6 +137,7 @@ pub fn hard_scene() -> impl Strategy<Value = Spec> {
         any::<prop::sample::Index>(),
     )
         .prop_map(|(spec, on_event, which)| {
+            let spec = spec.within_budget();
             if on_event {
                 spec.horizon_on_an_event(which)
             } else {
@@ -144,6 +145,12 @@ pub fn hard_scene() -> impl Strategy<Value = Spec> {
             }
         })
 }
+
+/// The most events (front arrivals and gap closures) a hard scene may take:
+/// a run of a few thousand keeps every check on it within a second or so
+/// in a debug build, where gap closures off the travel-time grid make the
+/// number of fronts grow faster than linearly.
+pub const HARD_EVENT_BUDGET: u64 = 3_000;
 
 impl Spec {
     /// Reads `until` as a multiple of the longest travel time and sets the
@@ -174,6 +181,15 @@ impl Spec {
             until = until.max(needed);
         }
         self.until = until;
+        self
+    }
+
+    /// The horizon halved until the exact run takes at most
+    /// [`HARD_EVENT_BUDGET`] events.
+    pub fn within_budget(mut self) -> Spec {
+        while self.solve_with_budget(HARD_EVENT_BUDGET).is_err() {
+            self.until = &self.until / int(2);
+        }
         self
     }
 

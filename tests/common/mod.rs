@@ -441,10 +441,31 @@ pub fn closed_after(sol: &Solution<BigRational>, node: NodeId, t: &BigRational) 
         .is_some_and(|tr| tr.kind == TransitionKind::Collision)
 }
 
+/// At most `cap` of the check times, evenly spaced, the first and the last
+/// (the horizon) always among them: long runs have hundreds of transitions,
+/// and each check time costs a pass over every history.
+pub fn thinned_check_times(sol: &Solution<BigRational>, cap: usize) -> Vec<BigRational> {
+    let all = check_times(sol);
+    if all.len() <= cap {
+        return all;
+    }
+    (0..cap)
+        .map(|i| all[i * (all.len() - 1) / (cap - 1)].clone())
+        .collect()
+}
+
 /// Energy exactly conserved at every check time.
 pub fn check_energy(sol: &Solution<BigRational>) -> Result<(), TestCaseError> {
+    check_energy_at(sol, &check_times(sol))
+}
+
+/// Energy exactly conserved at each of `times`.
+pub fn check_energy_at(
+    sol: &Solution<BigRational>,
+    times: &[BigRational],
+) -> Result<(), TestCaseError> {
     let e0 = sol.energy_momentum_at(&BigRational::zero()).energy;
-    for t in check_times(sol) {
+    for t in times {
         let e = sol.energy_momentum_at(&t).energy;
         prop_assert_eq!(
             &e,
@@ -458,8 +479,16 @@ pub fn check_energy(sol: &Solution<BigRational>) -> Result<(), TestCaseError> {
 
 /// momentum(t) = momentum(0) + external impulse(t), exactly, at every check time.
 pub fn check_momentum(sol: &Solution<BigRational>) -> Result<(), TestCaseError> {
+    check_momentum_at(sol, &check_times(sol))
+}
+
+/// The momentum balance at each of `times`.
+pub fn check_momentum_at(
+    sol: &Solution<BigRational>,
+    times: &[BigRational],
+) -> Result<(), TestCaseError> {
     let p0 = sol.energy_momentum_at(&BigRational::zero()).momentum;
-    for t in check_times(sol) {
+    for t in times {
         let p = sol.energy_momentum_at(&t).momentum;
         let impulse = sol.external_impulse(&t);
         prop_assert_eq!(
@@ -478,6 +507,14 @@ pub fn check_momentum(sol: &Solution<BigRational>) -> Result<(), TestCaseError> 
 /// force * gap = 0. Transitions of one constraint alternate, starting with a
 /// collision.
 pub fn check_signorini(sol: &Solution<BigRational>) -> Result<(), TestCaseError> {
+    check_signorini_at(sol, &check_times(sol))
+}
+
+/// Signorini (as [`check_signorini`]) at each of `times`.
+pub fn check_signorini_at(
+    sol: &Solution<BigRational>,
+    times: &[BigRational],
+) -> Result<(), TestCaseError> {
     let zero = BigRational::zero();
     for (id, node) in sol.network.nodes() {
         if !node.kind.is_constraint() {
@@ -497,7 +534,8 @@ pub fn check_signorini(sol: &Solution<BigRational>) -> Result<(), TestCaseError>
                 node.name
             );
         }
-        for t in check_times(sol) {
+        for t in times {
+            let t = t.clone();
             let gap = sol.gap_at(id, &t).expect("constraints have gaps");
             prop_assert!(
                 gap >= zero,
