@@ -466,12 +466,12 @@ pub fn check_energy_at(
 ) -> Result<(), TestCaseError> {
     let e0 = sol.energy_momentum_at(&BigRational::zero()).energy;
     for t in times {
-        let e = sol.energy_momentum_at(&t).energy;
+        let e = sol.energy_momentum_at(t).energy;
         prop_assert_eq!(
             &e,
             &e0,
             "energy at t = {} differs from the initial energy",
-            text(&t)
+            text(t)
         );
     }
     Ok(())
@@ -489,13 +489,13 @@ pub fn check_momentum_at(
 ) -> Result<(), TestCaseError> {
     let p0 = sol.energy_momentum_at(&BigRational::zero()).momentum;
     for t in times {
-        let p = sol.energy_momentum_at(&t).momentum;
-        let impulse = sol.external_impulse(&t);
+        let p = sol.energy_momentum_at(t).momentum;
+        let impulse = sol.external_impulse(t);
         prop_assert_eq!(
             &p,
             &(&p0 + &impulse),
             "momentum balance at t = {}",
-            text(&t)
+            text(t)
         );
     }
     Ok(())
