@@ -9,8 +9,9 @@
 //! method, so a piecewise-constant state stays piecewise constant and every
 //! amplitude and event time is a rational number (P-003): the engine only
 //! adds, multiplies, divides and compares. The physics, sign conventions and
-//! switching rules are those of `shared/MODEL.md`; their derivations are in
-//! `proofs/` (ids `P-001-…`).
+//! switching rules are those of P-000 (`proofs/P-000-model.md`, the model
+//! in the project's words); their derivations are in `proofs/` (ids
+//! `P-001-…`).
 //!
 //! ```text
 //! scene file ──raw──▶ scene::raw ──validate──▶ network::Network
@@ -27,11 +28,11 @@
 //! - [`number`]: the [`number::Number`] trait the engine is generic over
 //!   (field operations, a total order, a sign, and `coincides` for
 //!   inexact backends), with three instances: `BigRational` (the
-//!   reference), [`number::SmallRational`] (exact in machine words,
-//!   promoted to big integers only when a result does not fit; the CLI's
-//!   default) and `f64` (with a documented tolerance). `gcd.rs` holds the
-//!   Lehmer gcd and reduced rational operations both exact backends use on
-//!   big numbers. Also exact parsing of `"37/20"` / `"0.2"` and exact
+//!   reference, with num-rational's own operators), [`number::SmallRational`]
+//!   (exact in machine words, promoted to dashu's big rationals only when
+//!   a result does not fit; the CLI's default) and `f64` (with a documented
+//!   tolerance). The two exact backends share no arithmetic, so their
+//!   bit-for-bit agreement is a real cross-check. Also exact parsing of `"37/20"` / `"0.2"` and exact
 //!   decimal rendering.
 //! - [`network`]: the rod network. Segments are the edges and nodes
 //!   (junctions and constraints) the vertices of a petgraph graph, behind
@@ -59,13 +60,24 @@
 //! - `main.rs`: the `exactwave` command line (clap), the only place with I/O
 //!   and with `anyhow`.
 //!
+//! # Features
+//!
+//! - `cli` (default): the `exactwave` binary and what only it uses (clap,
+//!   anyhow, shell completions, the man page); implies `text`.
+//! - `text`: the text report (`render::render_text`, tables by
+//!   comfy-table).
+//!
+//! A library user who wants neither depends on the crate with
+//! `default-features = false`: JSON reports ([`render::render_json`]) and
+//! everything else remain.
+//!
 //! # Invariants
 //!
 //! - The engine does no I/O and never rounds: with an exact `Number`, every
 //!   value it produces is exact.
 //! - All events of one instant are applied before any node decides, and a
 //!   node decides once per instant from its updated incoming waves
-//!   (MODEL.md). The tie order of the queue fixes the order of the work,
+//!   (P-000, Switching rules). The tie order of the queue fixes the order of the work,
 //!   never a result; iteration order is deterministic everywhere (scene
 //!   order of segments and nodes, `Vec`s and `BTreeMap`s, no hashing).
 //! - A front is stored only where an outgoing value changes: zero-amplitude
@@ -83,18 +95,23 @@
 //! # Example
 //!
 //! ```
-//! use exactwave::engine::{solve, SolveOptions};
+//! use exactwave::engine::SolveOptions;
 //! use exactwave::number::{BigRational, Number};
 //! use exactwave::scene::Scene;
 //!
 //! let scene = Scene::seed_example_1();
 //! let until = scene.until.clone().unwrap();
-//! let sol = solve::<BigRational>(&scene.network, &scene.name, &SolveOptions::until(until)).unwrap();
+//! let sol = scene.solve::<BigRational>(&SolveOptions::until(until)).unwrap();
 //! let contact = scene.network.find_node("contact").unwrap();
 //! let times: Vec<String> = sol.transitions_of(contact).map(|t| t.time.exact_text()).collect();
 //! // Impact at 0, separation at 4/5, the second collision at exactly 37/20.
 //! assert_eq!(times, ["0", "4/5", "37/20", "14/5"]);
 //! ```
+
+/// The README's Rust blocks run as doctests, so that it cannot drift.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
 
 pub mod baseline;
 pub mod engine;
