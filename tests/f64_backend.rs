@@ -1,7 +1,7 @@
 //! The `f64` backend (issue 13): it refuses what it cannot represent before
 //! a run, it keeps events at exactly `until`, and it agrees with the exact
 //! solution wherever the exact events are farther apart than its tolerance
-//! can blur (proofs/P-009-f64-backend.md).
+//! can blur (proofs/P-010-f64-backend.md).
 
 mod common;
 
@@ -201,14 +201,20 @@ proptest! {
     /// Wherever the exact solution's features (instants, forces, rates,
     /// gaps, jumps) are farther from zero than the margin, f64 has the same
     /// transitions in the same order, each time within the derived bound
-    /// (P-009).
+    /// (P-010).
     #[test]
     fn f64_agrees_with_exact_where_events_are_well_separated(spec in any_scene(&WILD)) {
         on_scene(&spec, check_f64_against_exact(&spec))?;
     }
 
+}
+
+proptest! {
+    #![proptest_config(hard::hard_config())]
+
     /// The same on the hard dynamics: long horizons, tiny gaps, repeated
-    /// collisions, horizons exactly on event times.
+    /// collisions, horizons exactly on event times
+    /// (`EXACTWAVE_HARD_CASES` cases, 8 by default).
     #[test]
     fn f64_agrees_with_exact_on_the_hard_dynamics(spec in hard::hard_scene()) {
         on_scene(&spec, check_f64_against_exact(&spec))?;

@@ -48,20 +48,6 @@ fn config() -> Config {
     }
 }
 
-/// Cases per hard-dynamics property: `PROPTEST_CASES`, 8 by default (each
-/// scene runs long: dozens of transitions, hundreds of fronts).
-fn hard_config() -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(8);
-    Config {
-        cases,
-        failure_persistence: None,
-        ..Config::default()
-    }
-}
-
 /// Cell updates the naive method may spend on one scene.
 const NAIVE_BUDGET: usize = 60_000;
 
@@ -141,6 +127,18 @@ proptest! {
         on_scene(&spec, fast_identity_case(&spec))?;
     }
 
+    /// Scene strings with ordinary, malformed and extreme numbers: whatever
+    /// loads is refused or solved and rendered on all three backends, and
+    /// nothing panics (a panic fails the case; P-010-range).
+    #[test]
+    fn scene_strings_load_and_solve_on_every_backend_without_panicking(text in scene_text_strategy()) {
+        if let Ok(scene) = Scene::from_toml_str(&text, "strings") {
+            load_and_solve::<BigRational>(&scene);
+            load_and_solve::<exactwave::number::SmallRational>(&scene);
+            load_and_solve::<f64>(&scene);
+        }
+    }
+
     /// The independent naive fixed-step method agrees exactly with the
     /// engine: transitions, every line value on the grid, maxima.
     #[test]
@@ -159,7 +157,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(hard_config())]
+    #![proptest_config(hard::hard_config())]
 
     /// The hard dynamics (tests/common/hard.rs: bodies in a box, two hubs,
     /// tiny gaps, extreme magnitudes, long horizons, horizons on event
@@ -189,6 +187,94 @@ proptest! {
 
 /// Check times per hard-dynamics scene (evenly thinned, the horizon kept).
 const HARD_CHECK_TIMES: usize = 12;
+
+/// Number strings for the scene-string property: ordinary ones, ones beyond
+/// what `f64` represents or just inside its range, and bad ones (zero,
+/// negative, malformed), which make most scenes fail to load.
+const ORDINARY_TEXTS: &[&str] = &["1", "0.2", "9", "37/20", "3e5", "1.5e-3", "2/7"];
+const EXTREME_TEXTS: &[&str] = &[
+    "1e400", "1e-400", "1e61", "1e-61", "1e60", "7e-61", "1e200", "1e-9", "1e-12",
+];
+const BAD_TEXTS: &[&str] = &["0", "-1", "abc", "1/0"];
+
+fn number_text() -> impl Strategy<Value = &'static str> {
+    prop_oneof![
+        12 => prop::sample::select(ORDINARY_TEXTS),
+        6 => prop::sample::select(EXTREME_TEXTS),
+        1 => prop::sample::select(BAD_TEXTS),
+    ]
+}
+
+/// A scene file: a striker, a rod and a third segment behind a contact, a
+/// weld and a far node, every number and two node kinds drawn from lists.
+fn scene_text_strategy() -> impl Strategy<Value = String> {
+    let number = number_text;
+    let kind =
+        || prop::sample::select(&["contact", "weld", "barrier", "free", "fixed", "bogus"][..]);
+    (
+        prop::collection::vec(number(), 3 * 5),
+        prop::collection::vec(number(), 3),
+        kind(),
+        kind(),
+    )
+        .prop_map(|(values, extra, contact_kind, far_kind)| {
+            let mut text = format!("name = \"strings\"\nuntil = \"{}\"\n", extra[0]);
+            for (i, v) in values.chunks(5).enumerate() {
+                text += &format!(
+                    "\n[[segment]]\nname = \"s{i}\"\nlength = \"{}\"\narea = \"{}\"\n\
+                     wave_speed = \"{}\"\nvelocity = \"{}\"\nstrain = \"{}\"\n",
+                    v[0], v[1], v[2], v[3], v[4]
+                );
+            }
+            let gap = |kind: &str, v: &str| match kind {
+                "contact" | "barrier" => format!("gap = \"{v}\"\n"),
+                _ => String::new(),
+            };
+            text += "\n[[node]]\nname = \"tail\"\nkind = \"free\"\nends = [\"s0.left\"]\n";
+            text += &format!(
+                "\n[[node]]\nname = \"contact\"\nkind = \"{contact_kind}\"\n\
+                 ends = [\"s0.right\", \"s1.left\"]\n{}",
+                gap(contact_kind, extra[1])
+            );
+            text += "\n[[node]]\nname = \"step\"\nkind = \"weld\"\nends = [\"s1.right\", \"s2.left\"]\n";
+            text += &format!(
+                "\n[[node]]\nname = \"far\"\nkind = \"{far_kind}\"\nends = [\"s2.right\"]\n{}",
+                gap(far_kind, extra[2])
+            );
+            text
+        })
+}
+
+/// Loads a scene string and, when it loads, solves it on one backend the
+/// way the binary does: refused when the backend cannot represent a value,
+/// else solved (within a small event budget) and rendered in both formats.
+fn load_and_solve<T: exactwave::number::Number>(scene: &Scene) {
+    use exactwave::engine::{SolveError, SolveOptions};
+    use exactwave::network::unrepresentable_value;
+    use exactwave::render::{Report, render_json, render_text};
+    let Some(until) = &scene.until else { return };
+    let mut problems = scene.network.unrepresentable::<T>();
+    problems.extend(unrepresentable_value::<T>(
+        &exactwave::network::Item::Scene,
+        Some("until"),
+        until,
+    ));
+    if !problems.is_empty() {
+        return;
+    }
+    let options = SolveOptions {
+        until: until.clone(),
+        // Small: with numbers of hundreds of digits the report of an exact
+        // run of a few hundred events takes minutes in a debug build.
+        max_events: 40,
+    };
+    let report = match scene.solve::<T>(&options) {
+        Ok(sol) => Report::new(&sol, &[]),
+        Err(SolveError::EventBudget { partial, .. }) => Report::new(&partial, &[]),
+    };
+    render_json(&report);
+    render_text(&report);
+}
 
 fn fast_identity_case(spec: &Spec) -> Result<(), TestCaseError> {
     use exactwave::engine::{SolveOptions, solve};

@@ -401,7 +401,9 @@ fn repeated(sc: &Scene, sol: &Solution<BigRational>) -> usize {
 
 /// Table 2, exact counts of repeated collisions for the 24 configurations
 /// (lambda = 0.33 read as 1/3). Paper's counts in the comments; they
-/// disagree in 9 of the 24 cells (P-008).
+/// disagree in 9 of the 24 cells (P-008). The stored counts were checked
+/// once against the independent Python solver of P-008's appendix, run by
+/// hand; this test guards that the engine still gives them.
 #[test]
 fn table_2_repeated_collision_counts() {
     // Rows as in the paper; columns lambda = 2, 3, 1/2, 1/3.

@@ -1,4 +1,4 @@
-//! The `f64` backend against the exact solution (proofs/P-009-f64-backend.md).
+//! The `f64` backend against the exact solution (proofs/P-010-f64-backend.md).
 //!
 //! f64 decides with the tolerance `F64_TOLERANCE = 1e-9` (src/number/float.rs):
 //! values within it of zero are zero, times within it (relatively) are one
@@ -22,7 +22,7 @@ use super::*;
 /// exactly zero) for f64 to be required to agree: a hundred times the
 /// tolerance, which leaves room for the rounding errors the f64 run
 /// accumulates before it decides (a feature of the f64 run is off the
-/// exact one by far less than the tolerance on these scenes, P-009).
+/// exact one by far less than the tolerance on these scenes, P-010).
 pub const MARGIN: f64 = 1e2 * F64_TOLERANCE;
 
 /// Scenes with more fronts than this are only run in f64, not compared: the

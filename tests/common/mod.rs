@@ -491,12 +491,7 @@ pub fn check_momentum_at(
     for t in times {
         let p = sol.energy_momentum_at(t).momentum;
         let impulse = sol.external_impulse(t);
-        prop_assert_eq!(
-            &p,
-            &(&p0 + &impulse),
-            "momentum balance at t = {}",
-            text(t)
-        );
+        prop_assert_eq!(&p, &(&p0 + &impulse), "momentum balance at t = {}", text(t));
     }
     Ok(())
 }
