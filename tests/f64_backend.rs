@@ -184,15 +184,7 @@ fn f64_keeps_an_event_at_exactly_until() {
 
 /// Cases per property: `PROPTEST_CASES`, 24 by default.
 fn config() -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(24);
-    Config {
-        cases,
-        failure_persistence: None,
-        ..Config::default()
-    }
+    common::cases_config("PROPTEST_CASES", 24)
 }
 
 proptest! {

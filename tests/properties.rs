@@ -35,16 +35,11 @@ use proptest::test_runner::{Config, TestCaseError};
 /// persisted to files; a failure worth keeping becomes a named test in
 /// `tests/hard_cases.rs`.
 fn config() -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(32);
+    let config = cases_config("PROPTEST_CASES", 32);
     // The naive comparisons skip scenes whose grid would be too fine.
     Config {
-        cases,
-        max_global_rejects: 64 * cases,
-        failure_persistence: None,
-        ..Config::default()
+        max_global_rejects: 64 * config.cases,
+        ..config
     }
 }
 

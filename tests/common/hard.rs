@@ -33,15 +33,7 @@ use super::*;
 /// (each scene runs long: dozens of transitions, hundreds of fronts, so
 /// `PROPTEST_CASES` does not apply to them).
 pub fn hard_config() -> Config {
-    let cases = std::env::var("EXACTWAVE_HARD_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(8);
-    Config {
-        cases,
-        failure_persistence: None,
-        ..Config::default()
-    }
+    cases_config("EXACTWAVE_HARD_CASES", 8)
 }
 
 /// Commensurate travel times (lengths k/12, speeds 1, 2, 1/2), tiny gaps.

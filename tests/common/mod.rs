@@ -323,6 +323,21 @@ impl fmt::Display for Spec {
     }
 }
 
+/// A proptest configuration of `default` cases, or as many as the
+/// environment variable `var` says; failures are not persisted to files (a
+/// failure worth keeping becomes a named test).
+pub fn cases_config(var: &str, default: u32) -> proptest::test_runner::Config {
+    let cases = std::env::var(var)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default);
+    proptest::test_runner::Config {
+        cases,
+        failure_persistence: None,
+        ..proptest::test_runner::Config::default()
+    }
+}
+
 /// `EXACTWAVE_DEPTH` (default 1): multiplies the generated horizons, for
 /// deep runs (`EXACTWAVE_DEPTH=3 PROPTEST_CASES=500 cargo test --release
 /// --test properties`). The number of fronts grows exponentially with it.
