@@ -265,9 +265,13 @@ fn run_failure(error: anyhow::Error) -> Failure {
 fn solve_and_run(
     args: &SceneArgs,
     loaded: &Loaded,
-    problems: Vec<Problem>,
+    mut problems: Vec<Problem>,
     job: &impl Job,
 ) -> Result<Output, Failure> {
+    if let Some(u) = &loaded.until {
+        let from_option = args.until.is_some();
+        problems.extend(crate::unrepresentable(args.numbers, &loaded.scene, u, from_option));
+    }
     let until = checked(loaded.until.clone(), problems, &loaded.origin)?;
     let mut options = SolveOptions::until(until);
     options.max_events = args.max_events;

@@ -17,7 +17,7 @@ use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
 use exactwave::engine::{SolveError, SolveOptions, solve_with_progress};
-use exactwave::network::{Item, Problem, Problems};
+use exactwave::network::{Item, Problem, Problems, unrepresentable_value};
 use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{
     NumberStyle, Probe, Report, ReportTable, TableFormat, TextOptions, render_json,
@@ -396,6 +396,9 @@ fn run_scene(
         .iter()
         .filter_map(|p| parse_probe(scene, p, until.as_ref(), &mut problems))
         .collect();
+    if let Some(u) = &until {
+        problems.extend(unrepresentable(run.numbers, scene, u, run.until.is_some()));
+    }
     let until = checked(until, problems, origin)?;
     let mut options = SolveOptions::until(until);
     options.max_events = run.max_events;
@@ -490,6 +493,31 @@ fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) ->
     };
     bar.0.finish_and_clear();
     report
+}
+
+/// Every value of the scene, and the horizon (`--until` when
+/// `until_from_option`), that the chosen backend cannot represent: refused
+/// before solving (src/number/float.rs, P-010).
+fn unrepresentable(
+    numbers: Numbers,
+    scene: &Scene,
+    until: &BigRational,
+    until_from_option: bool,
+) -> Vec<Problem> {
+    fn of<T: Number>(scene: &Scene, until: &BigRational, from_option: bool) -> Vec<Problem> {
+        let (item, field) = match from_option {
+            true => (Item::Option("--until".into()), None),
+            false => (Item::Scene, Some("until")),
+        };
+        let mut problems = scene.network.unrepresentable::<T>();
+        problems.extend(unrepresentable_value::<T>(&item, field, until));
+        problems
+    }
+    match numbers {
+        Numbers::Fast => of::<SmallRational>(scene, until, until_from_option),
+        Numbers::Exact => of::<BigRational>(scene, until, until_from_option),
+        Numbers::F64 => of::<f64>(scene, until, until_from_option),
+    }
 }
 
 /// `SEGMENT:X:T` → a probe, or problems naming the option and the part.

@@ -20,7 +20,7 @@
 //! travel times; `EXACTWAVE_DEPTH=2` (or 3) multiplies them, at a cost that
 //! grows exponentially. A failing scene saved to a file is replayed through
 //! every single-scene check with
-//! `EXACTWAVE_REPLAY=FILE.toml cargo test --test properties replay -- --nocapture`.
+//! `EXACTWAVE_REPLAY=FILE.toml cargo test --test properties replay -- --ignored --nocapture`.
 
 mod common;
 
@@ -35,16 +35,11 @@ use proptest::test_runner::{Config, TestCaseError};
 /// persisted to files; a failure worth keeping becomes a named test in
 /// `tests/hard_cases.rs`.
 fn config() -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(32);
+    let config = cases_config("PROPTEST_CASES", 32);
     // The naive comparisons skip scenes whose grid would be too fine.
     Config {
-        cases,
-        max_global_rejects: 64 * cases,
-        failure_persistence: None,
-        ..Config::default()
+        max_global_rejects: 64 * config.cases,
+        ..config
     }
 }
 
@@ -102,7 +97,7 @@ proptest! {
     /// each end has the negated velocity and the same strain of its mirror.
     #[test]
     fn mirror_symmetry_holds(spec in any_scene(&WILD)) {
-        on_scene(&spec, mirror_case(&spec))?;
+        on_scene(&spec, mirror_case(&spec, None))?;
     }
 
     /// All lengths, gaps (and the horizon) times k: every transition time
@@ -127,6 +122,18 @@ proptest! {
         on_scene(&spec, fast_identity_case(&spec))?;
     }
 
+    /// Scene strings with ordinary, malformed and extreme numbers: whatever
+    /// loads is refused or solved and rendered on all three backends, and
+    /// nothing panics (a panic fails the case; P-010-range).
+    #[test]
+    fn scene_strings_load_and_solve_on_every_backend_without_panicking(text in scene_text_strategy()) {
+        if let Ok(scene) = Scene::from_toml_str(&text, "strings") {
+            load_and_solve::<BigRational>(&scene);
+            load_and_solve::<exactwave::number::SmallRational>(&scene);
+            load_and_solve::<f64>(&scene);
+        }
+    }
+
     /// The independent naive fixed-step method agrees exactly with the
     /// engine: transitions, every line value on the grid, maxima.
     #[test]
@@ -142,6 +149,126 @@ proptest! {
         let compared = on_scene(&spec, spec.solve().and_then(|sol| check_against_naive(&spec, &sol, NAIVE_BUDGET)))?;
         prop_assume!(compared, "naive grid too fine for this scene");
     }
+}
+
+proptest! {
+    #![proptest_config(hard::hard_config())]
+
+    /// The hard dynamics (tests/common/hard.rs: bodies in a box, two hubs,
+    /// tiny gaps, extreme magnitudes, long horizons, horizons on event
+    /// times): energy, momentum and Signorini at every check time.
+    #[test]
+    fn hard_dynamics_keep_energy_momentum_and_signorini(spec in hard::hard_scene()) {
+        on_scene(&spec, spec.solve().and_then(|sol| {
+            let times = thinned_check_times(&sol, HARD_CHECK_TIMES);
+            check_energy_at(&sol, &times)?;
+            check_momentum_at(&sol, &times)?;
+            check_signorini_at(&sol, &times)
+        }))?;
+    }
+
+    /// The hard dynamics: the fast backend stays bit-identical.
+    #[test]
+    fn hard_dynamics_fast_backend_is_bit_identical(spec in hard::hard_scene()) {
+        on_scene(&spec, fast_identity_case(&spec))?;
+    }
+
+    /// The hard dynamics: mirror symmetry.
+    #[test]
+    fn hard_dynamics_mirror_symmetry_holds(spec in hard::hard_scene()) {
+        on_scene(&spec, mirror_case(&spec, Some(HARD_CHECK_TIMES)))?;
+    }
+}
+
+/// Check times per hard-dynamics scene (evenly thinned, the horizon kept).
+const HARD_CHECK_TIMES: usize = 12;
+
+/// Number strings for the scene-string property: ordinary ones, ones beyond
+/// what `f64` represents or just inside its range, and bad ones (zero,
+/// negative, malformed), which make most scenes fail to load.
+const ORDINARY_TEXTS: &[&str] = &["1", "0.2", "9", "37/20", "3e5", "1.5e-3", "2/7"];
+const EXTREME_TEXTS: &[&str] = &[
+    "1e400", "1e-400", "1e61", "1e-61", "1e60", "7e-61", "1e200", "1e-9", "1e-12",
+];
+const BAD_TEXTS: &[&str] = &["0", "-1", "abc", "1/0"];
+
+fn number_text() -> impl Strategy<Value = &'static str> {
+    prop_oneof![
+        12 => prop::sample::select(ORDINARY_TEXTS),
+        6 => prop::sample::select(EXTREME_TEXTS),
+        1 => prop::sample::select(BAD_TEXTS),
+    ]
+}
+
+/// A scene file: a striker, a rod and a third segment behind a contact, a
+/// weld and a far node, every number and two node kinds drawn from lists.
+fn scene_text_strategy() -> impl Strategy<Value = String> {
+    let number = number_text;
+    let kind =
+        || prop::sample::select(&["contact", "weld", "barrier", "free", "fixed", "bogus"][..]);
+    (
+        prop::collection::vec(number(), 3 * 5),
+        prop::collection::vec(number(), 3),
+        kind(),
+        kind(),
+    )
+        .prop_map(|(values, extra, contact_kind, far_kind)| {
+            let mut text = format!("name = \"strings\"\nuntil = \"{}\"\n", extra[0]);
+            for (i, v) in values.chunks(5).enumerate() {
+                text += &format!(
+                    "\n[[segment]]\nname = \"s{i}\"\nlength = \"{}\"\narea = \"{}\"\n\
+                     wave_speed = \"{}\"\nvelocity = \"{}\"\nstrain = \"{}\"\n",
+                    v[0], v[1], v[2], v[3], v[4]
+                );
+            }
+            let gap = |kind: &str, v: &str| match kind {
+                "contact" | "barrier" => format!("gap = \"{v}\"\n"),
+                _ => String::new(),
+            };
+            text += "\n[[node]]\nname = \"tail\"\nkind = \"free\"\nends = [\"s0.left\"]\n";
+            text += &format!(
+                "\n[[node]]\nname = \"contact\"\nkind = \"{contact_kind}\"\n\
+                 ends = [\"s0.right\", \"s1.left\"]\n{}",
+                gap(contact_kind, extra[1])
+            );
+            text += "\n[[node]]\nname = \"step\"\nkind = \"weld\"\nends = [\"s1.right\", \"s2.left\"]\n";
+            text += &format!(
+                "\n[[node]]\nname = \"far\"\nkind = \"{far_kind}\"\nends = [\"s2.right\"]\n{}",
+                gap(far_kind, extra[2])
+            );
+            text
+        })
+}
+
+/// Loads a scene string and, when it loads, solves it on one backend the
+/// way the binary does: refused when the backend cannot represent a value,
+/// else solved (within a small event budget) and rendered in both formats.
+fn load_and_solve<T: exactwave::number::Number>(scene: &Scene) {
+    use exactwave::engine::{SolveError, SolveOptions};
+    use exactwave::network::unrepresentable_value;
+    use exactwave::render::{Report, render_json, render_text};
+    let Some(until) = &scene.until else { return };
+    let mut problems = scene.network.unrepresentable::<T>();
+    problems.extend(unrepresentable_value::<T>(
+        &exactwave::network::Item::Scene,
+        Some("until"),
+        until,
+    ));
+    if !problems.is_empty() {
+        return;
+    }
+    let options = SolveOptions {
+        until: until.clone(),
+        // Small: with numbers of hundreds of digits the report of an exact
+        // run of a few hundred events takes minutes in a debug build.
+        max_events: 40,
+    };
+    let report = match scene.solve::<T>(&options) {
+        Ok(sol) => Report::new(&sol, &[]),
+        Err(SolveError::EventBudget { partial, .. }) => Report::new(&partial, &[]),
+    };
+    render_json(&report);
+    render_text(&report);
 }
 
 fn fast_identity_case(spec: &Spec) -> Result<(), TestCaseError> {
@@ -231,12 +358,17 @@ fn refinement_case(spec: &Spec, index: usize, fraction: &BigRational) -> Result<
     Ok(())
 }
 
-fn mirror_case(spec: &Spec) -> Result<(), TestCaseError> {
+/// `cap`: compare the states at that many check times only.
+fn mirror_case(spec: &Spec, cap: Option<usize>) -> Result<(), TestCaseError> {
     let mirror = spec.mirrored();
     let (a, b) = (spec.solve()?, mirror.solve()?);
     prop_assert_eq!(named_transitions(&a), named_transitions(&b));
     prop_assert_eq!(maxima(&a), maxima(&b));
-    for t in check_times(&a) {
+    let times = match cap {
+        Some(cap) => thinned_check_times(&a, cap),
+        None => check_times(&a),
+    };
+    for t in times {
         for s in a.network.segment_ids() {
             for side in [Side::Left, Side::Right] {
                 let here = a.end_state(End { segment: s, side }, &t);
@@ -320,14 +452,18 @@ fn naive_method_agrees_on_the_seed_example() {
     check_signorini(&sol).unwrap();
 }
 
-/// Replays a saved counterexample: `EXACTWAVE_REPLAY=scene.toml cargo test
-/// --test properties replay` runs every single-scene check on that file
-/// (does nothing when the variable is unset).
+/// Replays a saved counterexample through every single-scene check:
+///
+/// ```text
+/// EXACTWAVE_REPLAY=scene.toml cargo test --test properties replay -- --ignored --nocapture
+/// ```
+///
+/// Ignored by default (it needs the file), so the suite does not count it.
 #[test]
+#[ignore = "needs EXACTWAVE_REPLAY=FILE.toml; run with -- --ignored"]
 fn replay_a_saved_counterexample() {
-    let Ok(path) = std::env::var("EXACTWAVE_REPLAY") else {
-        return;
-    };
+    let path =
+        std::env::var("EXACTWAVE_REPLAY").expect("EXACTWAVE_REPLAY names the scene file to replay");
     let text = std::fs::read_to_string(&path).unwrap();
     let scene = Scene::from_toml_str(&text, &path).unwrap();
     let spec = spec_of_scene(&scene);
@@ -352,4 +488,57 @@ fn replay_a_saved_counterexample() {
 
 fn text_of(r: &BigRational) -> String {
     text(r)
+}
+
+/// Scenes of a strategy drawn with a fixed seed, for measurements.
+fn sample(strategy: impl Strategy<Value = Spec>, n: usize) -> Vec<Spec> {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    (0..n)
+        .map(|_| strategy.new_tree(&mut runner).unwrap().current())
+        .collect()
+}
+
+/// Shares of `n` scenes (in percent) for which `p` holds.
+fn share(reach: &[hard::Reach], p: impl Fn(&hard::Reach) -> bool) -> f64 {
+    100.0 * reach.iter().filter(|r| p(r)).count() as f64 / reach.len() as f64
+}
+
+/// What the hard-dynamics mode reaches, measured over 120 scenes drawn with
+/// a fixed seed and printed (`cargo test --test properties
+/// hard_generator_shares -- --nocapture`); the README quotes the figures.
+/// At least a third of the scenes have a repeated collision.
+#[test]
+fn hard_generator_shares_are_reported() {
+    let measure = |strategy: &str, specs: Vec<Spec>| -> Vec<hard::Reach> {
+        let reach: Vec<hard::Reach> = specs
+            .iter()
+            .map(|s| hard::Reach::of(s, &s.solve().unwrap()))
+            .collect();
+        let transitions: usize = reach.iter().map(|r| r.transitions).sum();
+        println!(
+            "{strategy} ({} scenes): {:.2} transitions per scene; repeated collision {:.1} %; \
+             event exactly at until {:.1} %; until past twice the longest travel time {:.1} %; \
+             two or more branch points {:.1} %; a tiny gap (<= 1/1000) {:.1} %; \
+             extreme magnitudes {:.1} %; two or more constraints meeting repeatedly {:.1} %",
+            reach.len(),
+            transitions as f64 / reach.len() as f64,
+            share(&reach, |r| r.repeated_collision),
+            share(&reach, |r| r.event_at_until),
+            share(&reach, |r| r.past_twice_the_longest_transit),
+            share(&reach, |r| r.branch_points >= 2),
+            share(&reach, |r| r.tiny_gap),
+            share(&reach, |r| r.extreme_magnitude),
+            share(&reach, |r| r.constraints_meeting_repeatedly >= 2),
+        );
+        reach
+    };
+    measure("default mode (WILD)", sample(any_scene(&WILD), 120));
+    let reach = measure("hard mode", sample(hard::hard_scene(), 120));
+    assert!(share(&reach, |r| r.repeated_collision) >= 100.0 / 3.0);
+    assert!(share(&reach, |r| r.event_at_until) >= 30.0);
+    assert!(share(&reach, |r| r.past_twice_the_longest_transit) >= 75.0);
+    assert!(share(&reach, |r| r.branch_points >= 2) >= 15.0);
+    assert!(share(&reach, |r| r.tiny_gap) >= 30.0);
+    assert!(share(&reach, |r| r.extreme_magnitude) >= 10.0);
 }

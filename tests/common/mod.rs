@@ -14,6 +14,8 @@
 
 #![allow(dead_code)]
 
+pub mod float;
+pub mod hard;
 pub mod naive;
 
 use std::cmp::Ordering;
@@ -321,6 +323,21 @@ impl fmt::Display for Spec {
     }
 }
 
+/// A proptest configuration of `default` cases, or as many as the
+/// environment variable `var` says; failures are not persisted to files (a
+/// failure worth keeping becomes a named test).
+pub fn cases_config(var: &str, default: u32) -> proptest::test_runner::Config {
+    let cases = std::env::var(var)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default);
+    proptest::test_runner::Config {
+        cases,
+        failure_persistence: None,
+        ..proptest::test_runner::Config::default()
+    }
+}
+
 /// `EXACTWAVE_DEPTH` (default 1): multiplies the generated horizons, for
 /// deep runs (`EXACTWAVE_DEPTH=3 PROPTEST_CASES=500 cargo test --release
 /// --test properties`). The number of fronts grows exponentially with it.
@@ -439,16 +456,37 @@ pub fn closed_after(sol: &Solution<BigRational>, node: NodeId, t: &BigRational) 
         .is_some_and(|tr| tr.kind == TransitionKind::Collision)
 }
 
+/// At most `cap` of the check times, evenly spaced, the first and the last
+/// (the horizon) always among them: long runs have hundreds of transitions,
+/// and each check time costs a pass over every history.
+pub fn thinned_check_times(sol: &Solution<BigRational>, cap: usize) -> Vec<BigRational> {
+    let all = check_times(sol);
+    if all.len() <= cap {
+        return all;
+    }
+    (0..cap)
+        .map(|i| all[i * (all.len() - 1) / (cap - 1)].clone())
+        .collect()
+}
+
 /// Energy exactly conserved at every check time.
 pub fn check_energy(sol: &Solution<BigRational>) -> Result<(), TestCaseError> {
+    check_energy_at(sol, &check_times(sol))
+}
+
+/// Energy exactly conserved at each of `times`.
+pub fn check_energy_at(
+    sol: &Solution<BigRational>,
+    times: &[BigRational],
+) -> Result<(), TestCaseError> {
     let e0 = sol.energy_momentum_at(&BigRational::zero()).energy;
-    for t in check_times(sol) {
-        let e = sol.energy_momentum_at(&t).energy;
+    for t in times {
+        let e = sol.energy_momentum_at(t).energy;
         prop_assert_eq!(
             &e,
             &e0,
             "energy at t = {} differs from the initial energy",
-            text(&t)
+            text(t)
         );
     }
     Ok(())
@@ -456,16 +494,19 @@ pub fn check_energy(sol: &Solution<BigRational>) -> Result<(), TestCaseError> {
 
 /// momentum(t) = momentum(0) + external impulse(t), exactly, at every check time.
 pub fn check_momentum(sol: &Solution<BigRational>) -> Result<(), TestCaseError> {
+    check_momentum_at(sol, &check_times(sol))
+}
+
+/// The momentum balance at each of `times`.
+pub fn check_momentum_at(
+    sol: &Solution<BigRational>,
+    times: &[BigRational],
+) -> Result<(), TestCaseError> {
     let p0 = sol.energy_momentum_at(&BigRational::zero()).momentum;
-    for t in check_times(sol) {
-        let p = sol.energy_momentum_at(&t).momentum;
-        let impulse = sol.external_impulse(&t);
-        prop_assert_eq!(
-            &p,
-            &(&p0 + &impulse),
-            "momentum balance at t = {}",
-            text(&t)
-        );
+    for t in times {
+        let p = sol.energy_momentum_at(t).momentum;
+        let impulse = sol.external_impulse(t);
+        prop_assert_eq!(&p, &(&p0 + &impulse), "momentum balance at t = {}", text(t));
     }
     Ok(())
 }
@@ -476,6 +517,14 @@ pub fn check_momentum(sol: &Solution<BigRational>) -> Result<(), TestCaseError> 
 /// force * gap = 0. Transitions of one constraint alternate, starting with a
 /// collision.
 pub fn check_signorini(sol: &Solution<BigRational>) -> Result<(), TestCaseError> {
+    check_signorini_at(sol, &check_times(sol))
+}
+
+/// Signorini (as [`check_signorini`]) at each of `times`.
+pub fn check_signorini_at(
+    sol: &Solution<BigRational>,
+    times: &[BigRational],
+) -> Result<(), TestCaseError> {
     let zero = BigRational::zero();
     for (id, node) in sol.network.nodes() {
         if !node.kind.is_constraint() {
@@ -495,7 +544,8 @@ pub fn check_signorini(sol: &Solution<BigRational>) -> Result<(), TestCaseError>
                 node.name
             );
         }
-        for t in check_times(sol) {
+        for t in times {
+            let t = t.clone();
             let gap = sol.gap_at(id, &t).expect("constraints have gaps");
             prop_assert!(
                 gap >= zero,
@@ -636,7 +686,7 @@ pub static WILD: Palette = Palette {
     untils: &[(4, 1), (2, 1), (6, 1), (3, 1), (9, 2)],
 };
 
-fn pick(values: &'static [(i64, i64)]) -> impl Strategy<Value = BigRational> {
+pub fn pick(values: &'static [(i64, i64)]) -> impl Strategy<Value = BigRational> {
     prop::sample::select(values).prop_map(|(n, d)| frac(n, d))
 }
 
@@ -667,7 +717,7 @@ pub enum Outer {
 }
 
 impl Outer {
-    fn kind(&self) -> NodeKind {
+    pub fn kind(&self) -> NodeKind {
         match self {
             Outer::Free => NodeKind::Free,
             Outer::Fixed => NodeKind::Fixed,
@@ -684,7 +734,7 @@ pub fn outer_strategy(p: &'static Palette) -> impl Strategy<Value = Outer> {
     ]
 }
 
-fn named(mut s: Segment, name: String) -> Segment {
+pub fn named(mut s: Segment, name: String) -> Segment {
     s.name = name;
     s
 }
@@ -805,68 +855,75 @@ pub fn branched_strategy(p: &'static Palette) -> impl Strategy<Value = Spec> {
 /// segments `a{i}b{j}`, welds `a{i}bw{j}` and far end `a{i}far`).
 pub fn build_branched(arms: Vec<Arm>, until: BigRational) -> Spec {
     let mut spec = Spec::new("branched", until);
-    let mut hub_ends = Vec::new();
-    for (i, arm) in arms.into_iter().enumerate() {
-        // Along the arm, the side of each segment that faces away from the hub.
-        let away = if arm.hub_on_left {
-            Side::Right
-        } else {
-            Side::Left
-        };
-        let toward = flip(away);
-        let names: Vec<String> = (0..arm.segments.len())
-            .map(|j| format!("a{i}s{j}"))
-            .collect();
-        for (s, name) in arm.segments.into_iter().zip(&names) {
-            spec.segments.push(named(s, name.clone()));
-        }
-        hub_ends.push((names[0].clone(), toward));
-        for j in 1..names.len() {
-            spec.nodes.push(NodeSpec {
-                name: format!("a{i}w{j}"),
-                kind: NodeKind::Weld,
-                ends: vec![(names[j - 1].clone(), away), (names[j].clone(), toward)],
-            });
-        }
-        let tip = names.last().expect("an arm has a segment").clone();
-        match arm.body {
-            None => spec.nodes.push(NodeSpec {
-                name: format!("a{i}end"),
-                kind: arm.outer.kind(),
-                ends: vec![(tip, away)],
-            }),
-            Some((gap, body, far)) => {
-                let bnames: Vec<String> = (0..body.len()).map(|j| format!("a{i}b{j}")).collect();
-                for (s, name) in body.into_iter().zip(&bnames) {
-                    spec.segments.push(named(s, name.clone()));
-                }
-                spec.nodes.push(NodeSpec {
-                    name: format!("a{i}c"),
-                    kind: NodeKind::Contact { gap },
-                    ends: vec![(tip, away), (bnames[0].clone(), toward)],
-                });
-                for j in 1..bnames.len() {
-                    spec.nodes.push(NodeSpec {
-                        name: format!("a{i}bw{j}"),
-                        kind: NodeKind::Weld,
-                        ends: vec![(bnames[j - 1].clone(), away), (bnames[j].clone(), toward)],
-                    });
-                }
-                let last = bnames.last().expect("a body has a segment").clone();
-                spec.nodes.push(NodeSpec {
-                    name: format!("a{i}far"),
-                    kind: far.kind(),
-                    ends: vec![(last, away)],
-                });
-            }
-        }
-    }
+    let hub_ends = arms
+        .into_iter()
+        .enumerate()
+        .map(|(i, arm)| add_arm(&mut spec, &format!("a{i}"), arm))
+        .collect();
     spec.nodes.push(NodeSpec {
         name: "hub".into(),
         kind: NodeKind::Weld,
         ends: hub_ends,
     });
     spec
+}
+
+/// Adds one arm (named with `prefix` as in [`build_branched`]) and returns
+/// the end the hub holds.
+pub fn add_arm(spec: &mut Spec, prefix: &str, arm: Arm) -> (String, Side) {
+    // Along the arm, the side of each segment that faces away from the hub.
+    let away = if arm.hub_on_left {
+        Side::Right
+    } else {
+        Side::Left
+    };
+    let toward = flip(away);
+    let names: Vec<String> = (0..arm.segments.len())
+        .map(|j| format!("{prefix}s{j}"))
+        .collect();
+    for (s, name) in arm.segments.into_iter().zip(&names) {
+        spec.segments.push(named(s, name.clone()));
+    }
+    for j in 1..names.len() {
+        spec.nodes.push(NodeSpec {
+            name: format!("{prefix}w{j}"),
+            kind: NodeKind::Weld,
+            ends: vec![(names[j - 1].clone(), away), (names[j].clone(), toward)],
+        });
+    }
+    let tip = names.last().expect("an arm has a segment").clone();
+    match arm.body {
+        None => spec.nodes.push(NodeSpec {
+            name: format!("{prefix}end"),
+            kind: arm.outer.kind(),
+            ends: vec![(tip, away)],
+        }),
+        Some((gap, body, far)) => {
+            let bnames: Vec<String> = (0..body.len()).map(|j| format!("{prefix}b{j}")).collect();
+            for (s, name) in body.into_iter().zip(&bnames) {
+                spec.segments.push(named(s, name.clone()));
+            }
+            spec.nodes.push(NodeSpec {
+                name: format!("{prefix}c"),
+                kind: NodeKind::Contact { gap },
+                ends: vec![(tip, away), (bnames[0].clone(), toward)],
+            });
+            for j in 1..bnames.len() {
+                spec.nodes.push(NodeSpec {
+                    name: format!("{prefix}bw{j}"),
+                    kind: NodeKind::Weld,
+                    ends: vec![(bnames[j - 1].clone(), away), (bnames[j].clone(), toward)],
+                });
+            }
+            let last = bnames.last().expect("a body has a segment").clone();
+            spec.nodes.push(NodeSpec {
+                name: format!("{prefix}far"),
+                kind: far.kind(),
+                ends: vec![(last, away)],
+            });
+        }
+    }
+    (names[0].clone(), toward)
 }
 
 /// Chains (mostly) and branched networks.
