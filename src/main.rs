@@ -16,13 +16,16 @@ use std::process::ExitCode;
 use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
-use exactwave::engine::{SolveError, SolveOptions, solve_with_progress};
+use exactwave::engine::{
+    EndOutcome, SolveError, SolveOptions, solve_to_the_end, solve_with_progress,
+};
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{
-    NumberStyle, Probe, Report, ReportTable, TableFormat, TextOptions, render_json,
-    render_text_with, write_report_tables,
+    EndOfImpactRow, MeasuresRow, NumberStyle, Probe, Report, ReportTable, TableFormat, TextOptions,
+    render_json, render_text_with, write_report_tables,
 };
+use exactwave::results::ImpactMeasures;
 use exactwave::scene::{SEED_EXAMPLE_1_ORIGIN, Scene, SceneError};
 
 mod commands;
@@ -391,18 +394,33 @@ fn run_scene(
     probes: &[String],
 ) -> Result<Rendered, Failure> {
     let mut problems = Vec::new();
-    let until = horizon(scene, run.until.as_deref(), &mut problems);
+    // No horizon anywhere: solve to the proven end of impact (P-010).
+    let to_the_end = run.until.is_none() && scene.until.is_none();
+    let until = if to_the_end {
+        None
+    } else {
+        horizon(scene, run.until.as_deref(), &mut problems)
+    };
     let probes: Vec<Probe> = probes
         .iter()
         .filter_map(|p| parse_probe(scene, p, until.as_ref(), &mut problems))
         .collect();
-    let until = checked(until, problems, origin)?;
-    let mut options = SolveOptions::until(until);
-    options.max_events = run.max_events;
-    let report = match run.numbers {
-        Numbers::Fast => report::<SmallRational>(scene, &options, &probes),
-        Numbers::Exact => report::<BigRational>(scene, &options, &probes),
-        Numbers::F64 => report::<f64>(scene, &options, &probes),
+    let report = if to_the_end {
+        checked(Some(BigRational::default()), problems, origin)?;
+        match run.numbers {
+            Numbers::Fast => report_to_the_end::<SmallRational>(scene, run.max_events, &probes),
+            Numbers::Exact => report_to_the_end::<BigRational>(scene, run.max_events, &probes),
+            Numbers::F64 => report_to_the_end::<f64>(scene, run.max_events, &probes),
+        }
+    } else {
+        let until = checked(until, problems, origin)?;
+        let mut options = SolveOptions::until(until);
+        options.max_events = run.max_events;
+        match run.numbers {
+            Numbers::Fast => report::<SmallRational>(scene, &options, &probes),
+            Numbers::Exact => report::<BigRational>(scene, &options, &probes),
+            Numbers::F64 => report::<f64>(scene, &options, &probes),
+        }
     };
     let text = match run.format {
         Format::Text => render_text_with(&report, &run.layout),
@@ -480,7 +498,19 @@ fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) ->
     let solved = solve_with_progress::<T>(&scene.network, &scene.name, options, &bar);
     bar.0.set_message("reading the results");
     let report = match solved {
-        Ok(solution) => Report::new(&solution, probes),
+        Ok(solution) => {
+            let mut report = Report::new(&solution, probes);
+            bar.0.set_message("the impact measures");
+            let end = solution.end_of_impact();
+            let t_ii = end.proven.then_some(end.last_transition).flatten();
+            report.measures = Some(measures(
+                scene,
+                &solution,
+                t_ii.as_ref(),
+                options.max_events,
+            ));
+            report
+        }
         Err(e) => {
             let SolveError::EventBudget { partial, .. } = &e;
             let solved = partial.until.to_rational();
@@ -490,6 +520,43 @@ fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) ->
     };
     bar.0.finish_and_clear();
     report
+}
+
+/// Solves to the proven end of impact (or to where the budget ran out,
+/// which is then a "not proven by t = …" in the report, not a failure) and
+/// reads the report off the last run.
+fn report_to_the_end<T: Number>(scene: &Scene, max_events: u64, probes: &[Probe]) -> Report {
+    let bar = commands::SolveBar::new();
+    let run = solve_to_the_end::<T>(&scene.network, &scene.name, None, max_events, &bar);
+    bar.0.set_message("reading the results");
+    let solved = run.solution.until.to_rational();
+    let within: Vec<Probe> = probes.iter().filter(|p| p.t <= solved).cloned().collect();
+    let mut report = Report::new(&run.solution, &within);
+    report.end_of_impact = EndOfImpactRow::of(&run.solution, run.stopped.as_deref());
+    let t_ii = (run.outcome == EndOutcome::Proven)
+        .then(|| run.end.last_transition.clone())
+        .flatten();
+    report.measures = Some(measures(scene, &run.solution, t_ii.as_ref(), max_events));
+    bar.0.finish_and_clear();
+    report
+}
+
+/// The seed's impact measures, solving again to `T_I` and `T_II` for the
+/// strain maxima.
+fn measures<T: Number>(
+    scene: &Scene,
+    solution: &exactwave::results::Solution<T>,
+    t_ii: Option<&T>,
+    max_events: u64,
+) -> MeasuresRow {
+    let solve_to = |t: &T| {
+        let options = SolveOptions {
+            until: t.to_rational(),
+            max_events,
+        };
+        scene.solve::<T>(&options).ok()
+    };
+    MeasuresRow::of(solution, &ImpactMeasures::of(solution, t_ii, solve_to))
 }
 
 /// `SEGMENT:X:T` → a probe, or problems naming the option and the part.

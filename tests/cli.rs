@@ -271,13 +271,29 @@ fn bad_options_exit_with_status_2_and_name_the_option() {
     );
 }
 
+/// `solve` with no horizon anywhere proves the end of impact (P-010): a
+/// free bar with no constraint has nothing to end, proven at t = 0.
+#[test]
+fn solve_without_a_horizon_proves_the_end_of_impact() {
+    let path = temp_scene(
+        "no-until-solve.toml",
+        "[[segment]]\nname = \"a\"\nlength = \"1\"\narea = \"1\"\n[[node]]\nname = \"l\"\nkind = \"free\"\nends = [\"a.left\"]\n[[node]]\nname = \"r\"\nkind = \"free\"\nends = [\"a.right\"]\n",
+    );
+    let o = exactwave(&["solve", &path]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(out.contains("End of impact: proven, at t = 0"), "{out}");
+}
+
+/// Commands that need a horizon to draw or list up to (`domains`) still
+/// refuse to guess one.
 #[test]
 fn a_missing_horizon_is_an_error_not_a_default() {
     let path = temp_scene(
         "no-until.toml",
         "[[segment]]\nname = \"a\"\nlength = \"1\"\narea = \"1\"\n[[node]]\nname = \"l\"\nkind = \"free\"\nends = [\"a.left\"]\n[[node]]\nname = \"r\"\nkind = \"free\"\nends = [\"a.right\"]\n",
     );
-    let o = exactwave(&["solve", &path]);
+    let o = exactwave(&["domains", &path]);
     assert_eq!(o.status.code(), Some(2));
     // Named under the file, like every problem of the scene.
     assert!(

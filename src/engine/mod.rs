@@ -9,5 +9,7 @@ pub mod junction;
 pub mod line;
 pub mod queue;
 mod solver;
+mod to_the_end;
 
 pub use solver::{Progress, SolveError, SolveOptions, solve, solve_with_progress};
+pub use to_the_end::{EndOutcome, EndRun, solve_to_the_end};

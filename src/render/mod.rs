@@ -5,6 +5,7 @@ mod domain_table;
 pub mod figure;
 mod history;
 mod report;
+mod report_end;
 mod report_tables;
 mod table;
 #[cfg(feature = "text")]
@@ -13,6 +14,7 @@ mod text;
 pub use domain_table::{DomainRow, for_each_domain_row, write_domains_json, write_domains_table};
 pub use history::{SectionHistory, StepRow};
 pub use report::{ConstraintRow, EventRow, Exact, Place, Probe, ProbeRow, Report, SegmentRow};
+pub use report_end::{CertificateRow, EndOfImpactRow, MeasuresRow, RepeatedRow, SegmentStrain};
 pub use report_tables::{ReportTable, write_report_tables};
 pub use table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
 #[cfg(feature = "text")]

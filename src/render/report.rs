@@ -8,6 +8,8 @@ use crate::network::SegmentId;
 use crate::number::Number;
 use crate::results::{Domain, Extreme, Solution, bodies};
 
+use super::report_end::{EndOfImpactRow, MeasuresRow};
+
 /// A number of the report: its text in the backend's own notation (`"p/q"`
 /// in lowest terms or `"p"` for exact backends, the shortest round-trip
 /// decimal for `f64`), which is what JSON carries, and the exact value it
@@ -87,6 +89,10 @@ pub struct Report {
     pub complete: bool,
     /// Why the run stopped early, when it did.
     pub stopped: Option<String>,
+    /// The end-of-impact certificate (P-010).
+    pub end_of_impact: EndOfImpactRow,
+    /// The seed paper's impact measures, when computed.
+    pub measures: Option<MeasuresRow>,
 }
 
 /// What one body carries at `until` (P-082).
@@ -410,6 +416,8 @@ impl Report {
             bodies,
             complete: true,
             stopped: None,
+            end_of_impact: EndOfImpactRow::of(sol, None),
+            measures: None,
             work: WorkRow {
                 front_arrivals: sol.stats.arrivals,
                 gap_closures: sol.stats.gap_closures,

@@ -214,6 +214,93 @@ fn section(
     let _ = writeln!(out, "{t}\n");
 }
 
+/// The end-of-impact certificate (P-010) and the seed's impact measures.
+fn end_of_impact(out: &mut String, r: &Report, s: &Style, options: &TextOptions) {
+    let e = &r.end_of_impact;
+    let _ = match (&e.end, &e.not_proven_by) {
+        (Some(end), _) => writeln!(out, "End of impact: proven, at t = {}", s.num(end)),
+        _ if e.outcome == "never ends" => writeln!(
+            out,
+            "End of impact: never — a body rests against a constraint at zero velocity"
+        ),
+        (None, Some(by)) => writeln!(out, "End of impact: not proven by t = {}", s.num(by)),
+        (None, None) => writeln!(out, "End of impact: not proven"),
+    };
+    if let Some(why) = &e.reason {
+        let _ = writeln!(out, "({why})");
+    }
+    let rows = e
+        .constraints
+        .iter()
+        .map(|c| {
+            let b2: Vec<String> = c.vibration_bound_squared.iter().map(|b| s.num(b)).collect();
+            vec![
+                c.constraint.clone(),
+                c.verdict.to_string(),
+                s.opt(&c.open_from),
+                s.num(&c.rigid_gap),
+                s.num(&c.opening_rate),
+                b2.join(", "),
+            ]
+        })
+        .collect();
+    let title = match &e.certified_at {
+        Some(t) => format!("Certificate at t = {} (P-010)", s.num(t)),
+        None => "Certificate (P-010)".to_string(),
+    };
+    section(
+        out,
+        &title,
+        options,
+        &[
+            "constraint",
+            "verdict",
+            "open from",
+            "rigid gap",
+            "opening rate",
+            "B²",
+        ],
+        rows,
+    );
+    let Some(m) = &r.measures else { return };
+    let _ = writeln!(
+        out,
+        "Impact measures: T_I = {}, T_II = {}, repeated collisions {}",
+        s.opt(&m.t_i),
+        s.opt(&m.t_ii),
+        m.repeated_collisions_total
+    );
+    let strain = |v: &Option<Vec<crate::render::SegmentStrain>>, i: usize| {
+        v.as_ref()
+            .map_or_else(|| "—".to_string(), |v| s.opt(&v[i].max_abs_strain))
+    };
+    let rows = r
+        .segments
+        .iter()
+        .enumerate()
+        .map(|(i, seg)| vec![seg.name.clone(), strain(&m.eps_i, i), strain(&m.eps_ii, i)])
+        .collect();
+    section(
+        out,
+        "Largest |strain| up to T_I and T_II",
+        options,
+        &["segment", "eps_I", "eps_II"],
+        rows,
+    );
+    let rows = m
+        .repeated_collisions
+        .iter()
+        .map(|c| vec![c.constraint.clone(), c.count.to_string()])
+        .collect();
+    section(
+        out,
+        "Repeated collisions (after the first)",
+        options,
+        &["constraint", "count"],
+        rows,
+    );
+}
+
 /// Renders the whole report at [`TextOptions::DEFAULT_WIDTH`].
 pub fn render(r: &Report) -> String {
     render_with(r, &TextOptions::default())
@@ -445,6 +532,8 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
             rows,
         );
     }
+
+    end_of_impact(&mut out, r, &s, options);
 
     let w = &r.work;
     let count = |label: &str, n: u64, meaning: &str| {

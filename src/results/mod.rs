@@ -9,10 +9,12 @@
 mod account;
 mod bodies;
 mod domains;
+mod end_of_impact;
 #[cfg(test)]
 mod fixtures;
 mod gauge;
 mod history;
+mod impact_measures;
 mod ordered;
 mod probe;
 mod profile;
@@ -21,8 +23,10 @@ mod summary;
 pub use account::{Account, EnergyMomentum, Impulses};
 pub use bodies::{Body, BodyState, Restitution, bodies};
 pub use domains::{Domain, Extreme, SegmentDomains, SegmentExtremes};
+pub use end_of_impact::{BodyBound, Certificate, ConstraintCertificate, EndOfImpact, Verdict};
 pub use gauge::{Quantity, Step};
 pub use history::History;
+pub use impact_measures::ImpactMeasures;
 pub use ordered::domain_label;
 pub use probe::SectionState;
 pub use profile::ProfilePiece;

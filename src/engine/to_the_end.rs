@@ -1,0 +1,130 @@
+//! Solving without a horizon: run until the end-of-impact certificate
+//! proves that no constraint closes again (P-010), bounded by the work
+//! budget and, optionally, by a horizon.
+//!
+//! The engine's loop stays free of results logic: the run is repeated with
+//! a longer horizon (doubled, or the time the certificate asks for) until
+//! the certificate holds. The total work is at most about twice that of the
+//! last run.
+
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+
+use crate::network::Network;
+use crate::number::Number;
+use crate::results::{EndOfImpact, Solution};
+
+use super::solver::{Progress, SolveError, SolveOptions, solve_with_progress};
+
+/// How a run to the end of impact ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EndOutcome {
+    /// Every constraint certified open for good: the impact ended at the
+    /// last transition.
+    Proven,
+    /// A body rests against a constraint at zero velocity: it stays
+    /// touching forever, so the impact never ends.
+    Never,
+    /// The horizon or the work budget came first.
+    NotProven,
+}
+
+impl EndOutcome {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            EndOutcome::Proven => "proven",
+            EndOutcome::Never => "never ends",
+            EndOutcome::NotProven => "not proven",
+        }
+    }
+}
+
+/// The last run of [`solve_to_the_end`] and what it proves.
+#[derive(Debug, Clone)]
+pub struct EndRun<T> {
+    /// The last solution (partial when the budget ran out).
+    pub solution: Solution<T>,
+    pub end: EndOfImpact<T>,
+    pub outcome: EndOutcome,
+    /// The budget message when the work budget ran out.
+    pub stopped: Option<String>,
+}
+
+/// Solves until the end of impact is proven (or proven never to come),
+/// the horizon `horizon` (if any) is reached, or a run exceeds
+/// `max_events`.
+pub fn solve_to_the_end<T: Number>(
+    network: &Network,
+    scene: &str,
+    horizon: Option<&BigRational>,
+    max_events: u64,
+    progress: &dyn Progress,
+) -> EndRun<T> {
+    // A first horizon on the scene's own scale: twice the sum of the
+    // travel times.
+    let scale = network
+        .segments()
+        .fold(<BigRational as Zero>::zero(), |acc, (_, s)| {
+            acc + s.travel_time()
+        });
+    let mut until = scale * BigRational::from_integer(2.into());
+    if Zero::is_zero(&until) {
+        until = <BigRational as One>::one();
+    }
+    if let Some(h) = horizon {
+        until = until.min(h.clone());
+    }
+    loop {
+        let options = SolveOptions {
+            until: until.clone(),
+            max_events,
+        };
+        let solution = match solve_with_progress::<T>(network, scene, &options, progress) {
+            Ok(s) => s,
+            Err(e) => {
+                let SolveError::EventBudget { partial, .. } = &e;
+                let partial = (**partial).clone();
+                let end = partial.end_of_impact();
+                return EndRun {
+                    outcome: outcome_of(&end),
+                    solution: partial,
+                    end,
+                    stopped: Some(e.to_string()),
+                };
+            }
+        };
+        let end = solution.end_of_impact();
+        let outcome = outcome_of(&end);
+        let at_horizon = horizon.is_some_and(|h| until >= *h);
+        if outcome != EndOutcome::NotProven || at_horizon {
+            return EndRun {
+                solution,
+                end,
+                outcome,
+                stopped: None,
+            };
+        }
+        let doubled = &until * BigRational::from_integer(2.into());
+        // The time the certificate asks for, when every constraint is
+        // certified but from beyond this run (the next run, to exactly that
+        // time, evaluates the same certificate); otherwise twice as far.
+        let mut next = match end.needs_until() {
+            Some(t) if t.to_rational() > until => t.to_rational(),
+            _ => doubled,
+        };
+        if let Some(h) = horizon {
+            next = next.min(h.clone());
+        }
+        until = next;
+    }
+}
+
+fn outcome_of<T: Number>(end: &EndOfImpact<T>) -> EndOutcome {
+    if end.proven {
+        EndOutcome::Proven
+    } else if end.never() {
+        EndOutcome::Never
+    } else {
+        EndOutcome::NotProven
+    }
+}

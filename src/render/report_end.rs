@@ -1,0 +1,182 @@
+//! The report's end-of-impact certificate and impact measures (P-010,
+//! P-000 "Impact measures"): rows read off a solution, its certificate and
+//! its [`ImpactMeasures`].
+
+use serde::Serialize;
+
+use crate::number::Number;
+use crate::results::{ImpactMeasures, Solution, Verdict};
+
+use super::report::Exact;
+
+/// Whether the run proves the end of impact, and from when each constraint
+/// is certified open.
+#[derive(Debug, Clone, Serialize)]
+pub struct EndOfImpactRow {
+    /// `"proven"`, `"never ends"` (a body rests against a constraint at
+    /// zero velocity) or `"not proven"`.
+    pub outcome: &'static str,
+    pub proven: bool,
+    /// The end of impact (the last separation) when proven.
+    pub end: Option<Exact>,
+    /// When not proven: the time up to which the run looked.
+    pub not_proven_by: Option<Exact>,
+    /// Why not proven, when a reason is known (the work budget, a
+    /// constraint closed at the end of the run).
+    pub reason: Option<String>,
+    /// The instant the certificate was evaluated (the last transition).
+    pub certified_at: Option<Exact>,
+    /// Per unilateral constraint, in scene order.
+    pub constraints: Vec<CertificateRow>,
+}
+
+/// One constraint's certificate.
+#[derive(Debug, Clone, Serialize)]
+pub struct CertificateRow {
+    pub constraint: String,
+    /// `"open from"`, `"closed"`, `"approaching"`, `"stalled"` (the rigid
+    /// gap does not grow past the vibration bounds) or `"resting"`.
+    pub verdict: &'static str,
+    /// Certified open from this time on.
+    pub open_from: Option<Exact>,
+    /// The gap of the bodies' rigid motions at `certified_at`.
+    pub rigid_gap: Exact,
+    /// Its rate of growth after `certified_at`.
+    pub opening_rate: Exact,
+    /// `B^2` of the body at each of its ends.
+    pub vibration_bound_squared: Vec<Exact>,
+}
+
+impl EndOfImpactRow {
+    /// The certificate of `sol` (at its last transition); `budget` is the
+    /// work-budget message when the run stopped on it.
+    pub fn of<T: Number>(sol: &Solution<T>, budget: Option<&str>) -> Self {
+        let end = sol.end_of_impact();
+        let net = &sol.network;
+        let never = end.never();
+        let outcome = if end.proven {
+            "proven"
+        } else if never {
+            "never ends"
+        } else {
+            "not proven"
+        };
+        let constraints = end
+            .certificate
+            .as_ref()
+            .map(|c| {
+                c.constraints
+                    .iter()
+                    .map(|c| CertificateRow {
+                        constraint: net.node(c.node).name.clone(),
+                        verdict: match c.verdict {
+                            Verdict::OpenFrom { .. } => "open from",
+                            Verdict::Closed => "closed",
+                            Verdict::Approaching => "approaching",
+                            Verdict::Stalled => "stalled",
+                            Verdict::Resting => "resting",
+                        },
+                        open_from: match &c.verdict {
+                            Verdict::OpenFrom { from } => Some(Exact::of(from)),
+                            _ => None,
+                        },
+                        rigid_gap: Exact::of(&c.rigid_gap),
+                        opening_rate: Exact::of(&c.opening_rate),
+                        vibration_bound_squared: c
+                            .vibration_squared
+                            .iter()
+                            .map(Exact::of)
+                            .collect(),
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        let reason = if end.proven || never {
+            None
+        } else if let Some(b) = budget {
+            Some(b.to_string())
+        } else if end.certificate.is_none() {
+            Some("a constraint is closed at the end of the run".to_string())
+        } else {
+            Some("not every constraint is certified open by the end of the run".to_string())
+        };
+        EndOfImpactRow {
+            outcome,
+            proven: end.proven,
+            // Nothing ever closed or opened: proven at once, at t = 0.
+            end: end
+                .proven
+                .then(|| Exact::of(&end.last_transition.clone().unwrap_or_else(T::zero))),
+            not_proven_by: (!end.proven).then(|| Exact::of(&sol.until)),
+            reason,
+            certified_at: end.certificate.as_ref().map(|c| Exact::of(&c.at)),
+            constraints,
+        }
+    }
+}
+
+/// The seed paper's measures (its Table 2 and Fig. 6).
+#[derive(Debug, Clone, Serialize)]
+pub struct MeasuresRow {
+    /// The first separation of any constraint.
+    #[serde(rename = "T_I")]
+    pub t_i: Option<Exact>,
+    /// Per segment, the largest |strain| over domains in `0 < t < T_I`.
+    #[serde(rename = "eps_I")]
+    pub eps_i: Option<Vec<SegmentStrain>>,
+    /// The proven end of impact.
+    #[serde(rename = "T_II")]
+    pub t_ii: Option<Exact>,
+    /// Per segment, the largest |strain| over domains in `0 < t < T_II`.
+    #[serde(rename = "eps_II")]
+    pub eps_ii: Option<Vec<SegmentStrain>>,
+    /// Per constraint, its collisions after the first.
+    pub repeated_collisions: Vec<RepeatedRow>,
+    pub repeated_collisions_total: usize,
+}
+
+/// A segment's largest |strain| over an interval.
+#[derive(Debug, Clone, Serialize)]
+pub struct SegmentStrain {
+    pub segment: String,
+    pub max_abs_strain: Option<Exact>,
+}
+
+/// A constraint's repeated collisions.
+#[derive(Debug, Clone, Serialize)]
+pub struct RepeatedRow {
+    pub constraint: String,
+    pub count: usize,
+}
+
+impl MeasuresRow {
+    pub fn of<T: Number>(sol: &Solution<T>, m: &ImpactMeasures<T>) -> Self {
+        let net = &sol.network;
+        let strains = |v: &Option<Vec<Option<T>>>| {
+            v.as_ref().map(|v| {
+                net.segments()
+                    .zip(v)
+                    .map(|((_, s), e)| SegmentStrain {
+                        segment: s.name.clone(),
+                        max_abs_strain: e.as_ref().map(Exact::of),
+                    })
+                    .collect()
+            })
+        };
+        MeasuresRow {
+            t_i: m.t_i.as_ref().map(Exact::of),
+            eps_i: strains(&m.eps_i),
+            t_ii: m.t_ii.as_ref().map(Exact::of),
+            eps_ii: strains(&m.eps_ii),
+            repeated_collisions: m
+                .repeated_collisions
+                .iter()
+                .map(|(id, n)| RepeatedRow {
+                    constraint: net.node(*id).name.clone(),
+                    count: *n,
+                })
+                .collect(),
+            repeated_collisions_total: m.repeated_collisions_total,
+        }
+    }
+}

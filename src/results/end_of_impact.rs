@@ -1,0 +1,534 @@
+//! The end-of-impact certificate (P-010): once every constraint is open,
+//! each body moves rigidly within a vibration bound fixed by its internal
+//! energy, so a constraint whose rigid-motion gap outgrows the bounds of
+//! the bodies it touches never closes again.
+//!
+//! Every comparison is exact: the vibration bound `B` is a square root,
+//! so the test `x > B_1 + B_2` is done on squares, and the certified time
+//! is rational, computed from a rational upper bound of the roots.
+
+use std::cmp::Ordering;
+
+use num_rational::BigRational;
+
+use crate::network::{End, Network, NodeId, NodeKind, Side};
+use crate::number::Number;
+
+use super::{Body, Solution, TransitionKind, bodies};
+
+/// Why a constraint is or is not certified open for good.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Verdict<T> {
+    /// Its gap's lower bound is positive from `from` on (P-010-certificate).
+    OpenFrom { from: T },
+    /// Closed at the instant the certificate was evaluated.
+    Closed,
+    /// The rigid motions close the gap (`opening rate < 0`): the bodies
+    /// will meet again.
+    Approaching,
+    /// The rigid gap does not grow and does not exceed the vibration
+    /// bounds: this certificate can never hold while the motion stays as
+    /// it is.
+    Stalled,
+    /// At rest against the constraint: rigid gap 0, opening rate 0 and no
+    /// internal energy. Nothing ever happens again, yet the constraint
+    /// stays touching, so the impact never ends (P-010-resting).
+    Resting,
+}
+
+/// The certificate of one constraint at the evaluation instant `t0`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstraintCertificate<T> {
+    pub node: NodeId,
+    /// Gap of the rigid motions at `t0` (displacements of the ends' bodies'
+    /// rigid motions, in the frame of the scene's initial positions).
+    pub rigid_gap: T,
+    /// `d(rigid gap)/dt` after `t0`.
+    pub opening_rate: T,
+    /// `B^2` of the body at each end of the constraint.
+    pub vibration_squared: Vec<T>,
+    pub verdict: Verdict<T>,
+}
+
+/// The rigid motion and vibration bound of one body after `t0`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyBound<T> {
+    pub body: Body,
+    /// `V = P / M`, or 0 with a fixed end.
+    pub velocity: T,
+    /// `E - P^2 / (2M)`, or `E` with a fixed end.
+    pub internal_energy: T,
+    /// `B^2 = 2 E_int sum L / (E A)`.
+    pub vibration_squared: T,
+    /// The mass-weighted mean displacement from the unstrained
+    /// configuration at `t0` (for a fixed body: that of its fixed end).
+    anchor: T,
+    /// Per segment of the network (only this body's are set): the
+    /// displacement of the unstrained configuration at its left end
+    /// relative to the scene's initial positions (P-010-initial-strain).
+    initial_offset_left: Vec<Option<T>>,
+}
+
+/// The certificate evaluated at one instant `t0` when every constraint is
+/// open.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Certificate<T> {
+    /// The evaluation instant (the last transition, in
+    /// [`Solution::end_of_impact`]).
+    pub at: T,
+    pub bodies: Vec<BodyBound<T>>,
+    /// Per unilateral constraint, in network order.
+    pub constraints: Vec<ConstraintCertificate<T>>,
+}
+
+impl<T: Number> Certificate<T> {
+    /// The time the run must reach without a closure for the certificate
+    /// to prove the end: the latest `OpenFrom`; `None` unless every
+    /// constraint is certified.
+    pub fn needs_until(&self) -> Option<T> {
+        let mut latest = self.at.clone();
+        for c in &self.constraints {
+            match &c.verdict {
+                Verdict::OpenFrom { from } => {
+                    if from.total_cmp(&latest) == Ordering::Greater {
+                        latest = from.clone();
+                    }
+                }
+                _ => return None,
+            }
+        }
+        Some(latest)
+    }
+
+    /// Whether the impact never ends: a constraint rests at zero velocity
+    /// and every other is resting or certified open, so nothing ever
+    /// disturbs the resting bodies (P-010-resting).
+    pub fn resting(&self) -> bool {
+        let settled = |c: &ConstraintCertificate<T>| {
+            matches!(c.verdict, Verdict::Resting | Verdict::OpenFrom { .. })
+        };
+        self.constraints
+            .iter()
+            .any(|c| c.verdict == Verdict::Resting)
+            && self.constraints.iter().all(settled)
+    }
+}
+
+/// What a run tells about the end of impact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EndOfImpact<T> {
+    /// The last transition up to `until` (the end of impact when proven);
+    /// `None` when nothing ever closed or opened.
+    pub last_transition: Option<T>,
+    /// Whether the end is proven: every constraint certified open, from
+    /// times the run reached.
+    pub proven: bool,
+    /// The certificate at the last transition; `None` when a constraint is
+    /// closed at `until`.
+    pub certificate: Option<Certificate<T>>,
+}
+
+impl<T: Number> EndOfImpact<T> {
+    /// The horizon a longer run needs for the certificate to prove the end
+    /// (every constraint certified, some from beyond `until`).
+    pub fn needs_until(&self) -> Option<T> {
+        self.certificate.as_ref()?.needs_until()
+    }
+
+    /// Whether a constraint rests at zero velocity: the end never comes.
+    pub fn never(&self) -> bool {
+        self.certificate.as_ref().is_some_and(|c| c.resting())
+    }
+}
+
+impl<T: Number> Solution<T> {
+    /// Whether a constraint is closed just after `t` (`t <= until`): its
+    /// last transition at or before `t` is a collision.
+    pub fn closed_after(&self, node: NodeId, t: &T) -> bool {
+        self.transitions_of(node)
+            .take_while(|tr| tr.time.total_cmp(t).is_le())
+            .last()
+            .is_some_and(|tr| tr.kind == TransitionKind::Collision)
+    }
+
+    /// The end-of-impact certificate at `t0` (`0 <= t0 <= until`), from
+    /// the state just after `t0` (P-010-certificate). A constraint closed
+    /// at `t0` gets [`Verdict::Closed`]; the bounds of the others assume
+    /// every constraint stays open, which is what the certificate proves
+    /// by contradiction once the run has reached [`Certificate::needs_until`].
+    pub fn end_of_impact_certificate(&self, t0: &T) -> Certificate<T> {
+        let bounds: Vec<BodyBound<T>> = bodies(&self.network)
+            .into_iter()
+            .map(|b| self.body_bound(b, t0))
+            .collect();
+        let body_of = |e: &End| {
+            bounds
+                .iter()
+                .find(|b| b.body.segments.contains(&e.segment))
+                .expect("every segment is in a body")
+        };
+        let any_closed = self
+            .network
+            .nodes()
+            .any(|(id, n)| n.kind.is_constraint() && self.closed_after(id, t0));
+        let mut constraints = Vec::new();
+        for (id, node) in self.network.nodes() {
+            let Some(g0) = node.kind.gap() else { continue };
+            let rigid = |e: &End| {
+                let b = body_of(e);
+                (
+                    b.rigid_end_displacement(&self.network, *e),
+                    b.velocity.clone(),
+                )
+            };
+            let g0 = T::from_rational(g0);
+            // The same signs as `gap_at`: a contact's gap grows with its
+            // second end's displacement, a barrier's with its end's away
+            // from the wall.
+            let (rigid_gap, opening_rate) = match (&node.kind, node.ends.as_slice()) {
+                (NodeKind::Contact { .. }, [a, b]) => {
+                    let ((ua, va), (ub, vb)) = (rigid(a), rigid(b));
+                    (g0.plus(&ub).minus(&ua), vb.minus(&va))
+                }
+                (_, [e]) => {
+                    let (u, v) = rigid(e);
+                    match e.side {
+                        Side::Right => (g0.minus(&u), v.negated()),
+                        Side::Left => (g0.plus(&u), v),
+                    }
+                }
+                _ => unreachable!("constraints have one or two ends"),
+            };
+            let vibration_squared: Vec<T> = node
+                .ends
+                .iter()
+                .map(|e| body_of(e).vibration_squared.clone())
+                .collect();
+            let verdict = if self.closed_after(id, t0) {
+                Verdict::Closed
+            } else if any_closed {
+                // Bodies are not free while another constraint holds them.
+                Verdict::Stalled
+            } else {
+                verdict(t0, &rigid_gap, &opening_rate, &vibration_squared)
+            };
+            constraints.push(ConstraintCertificate {
+                node: id,
+                rigid_gap,
+                opening_rate,
+                vibration_squared,
+                verdict,
+            });
+        }
+        Certificate {
+            at: t0.clone(),
+            bodies: bounds,
+            constraints,
+        }
+    }
+
+    /// The end of impact as far as this run shows it: the certificate at
+    /// the last transition, proven when every constraint is certified open
+    /// from a time the run reached (P-010-certificate).
+    pub fn end_of_impact(&self) -> EndOfImpact<T> {
+        let last_transition = self.transitions.last().map(|t| t.time.clone());
+        let t0 = last_transition.clone().unwrap_or_else(T::zero);
+        let closed = self
+            .network
+            .nodes()
+            .any(|(id, n)| n.kind.is_constraint() && self.closed_after(id, &self.until));
+        if closed {
+            return EndOfImpact {
+                last_transition,
+                proven: false,
+                certificate: None,
+            };
+        }
+        let certificate = self.end_of_impact_certificate(&t0);
+        let proven = certificate
+            .needs_until()
+            .is_some_and(|t| t.total_cmp(&self.until).is_le());
+        EndOfImpact {
+            last_transition,
+            proven,
+            certificate: Some(certificate),
+        }
+    }
+
+    /// A body's rigid motion and vibration bound after `t0`.
+    fn body_bound(&self, body: Body, t0: &T) -> BodyBound<T> {
+        let st = self.body_state(&body, t0);
+        let offsets = initial_offsets::<T>(&self.network, &body);
+        let two = T::from_integer(2);
+        let (velocity, internal_energy) = if body.fixed {
+            (T::zero(), st.energy())
+        } else {
+            let rigid_kinetic = st
+                .momentum
+                .times(&st.momentum)
+                .divided_by(&two.times(&st.mass));
+            (st.velocity.clone(), st.energy().minus(&rigid_kinetic))
+        };
+        let compliance = body.segments.iter().fold(T::zero(), |acc, &s| {
+            let seg = self.network.segment(s);
+            acc.plus(&T::from_rational(
+                &(&seg.length / (&seg.modulus * &seg.area)),
+            ))
+        });
+        let anchor = if body.fixed {
+            // The fixed end never moves from its initial position.
+            let fixed_end = self
+                .network
+                .nodes()
+                .find(|(_, n)| {
+                    n.kind == NodeKind::Fixed && body.segments.contains(&n.ends[0].segment)
+                })
+                .map(|(_, n)| n.ends[0])
+                .expect("a fixed body has a fixed end");
+            offset_at(&self.network, &offsets, fixed_end)
+        } else {
+            self.mean_displacement(&body, &offsets, t0, &st.mass)
+        };
+        BodyBound {
+            vibration_squared: two.times(&internal_energy).times(&compliance),
+            internal_energy,
+            velocity,
+            anchor,
+            initial_offset_left: offsets,
+            body,
+        }
+    }
+
+    /// `(1/M) sum rho A ∫ (u + w) dx` at `t0`: the mean displacement from
+    /// the unstrained configuration (`w` the initial offsets). Along a
+    /// piece of constant state the displacement `u + w` is linear with
+    /// slope `eps`, so each piece integrates exactly by its midpoint.
+    fn mean_displacement(&self, body: &Body, offsets: &[Option<T>], t0: &T, mass: &T) -> T {
+        let two = T::from_integer(2);
+        let mut total = T::zero();
+        for &s in &body.segments {
+            let k = self.constants(s);
+            let left = End {
+                segment: s,
+                side: Side::Left,
+            };
+            let mut u = self.end_state(left, t0).displacement.plus(
+                offsets[s.index()]
+                    .as_ref()
+                    .expect("offset of a body segment"),
+            );
+            for p in self.profile_at(s, t0) {
+                let dx = p.x_to.minus(&p.x_from);
+                let eps = p.phi.minus(&p.f).divided_by(&k.wave_speed);
+                let rise = eps.times(&dx);
+                let mid = u.plus(&rise.divided_by(&two));
+                total = total.plus(&k.mass_per_length.times(&dx).times(&mid));
+                u = u.plus(&rise);
+            }
+        }
+        total.divided_by(mass)
+    }
+}
+
+impl<T: Number> BodyBound<T> {
+    /// The displacement (from the scene's initial positions) of an end of
+    /// this body under the body's rigid motion, at `t0`: the body's anchor
+    /// less the end's offset of the unstrained configuration.
+    fn rigid_end_displacement(&self, network: &Network, end: End) -> T {
+        self.anchor
+            .minus(&offset_at(network, &self.initial_offset_left, end))
+    }
+}
+
+/// Per segment, the displacement `w` of the unstrained configuration at
+/// its left end relative to the initial positions, up to one constant per
+/// body: a uniform initial strain `eps0` stretches a segment by `eps0 L`,
+/// and welds keep the displacement continuous (P-010-initial-strain).
+fn initial_offsets<T: Number>(network: &Network, body: &Body) -> Vec<Option<T>> {
+    let mut w: Vec<Option<T>> = vec![None; network.segment_count()];
+    let stretch = |s: crate::network::SegmentId| {
+        let seg = network.segment(s);
+        T::from_rational(&(&seg.strain * &seg.length))
+    };
+    let mut stack = vec![body.segments[0]];
+    w[body.segments[0].index()] = Some(T::zero());
+    while let Some(s) = stack.pop() {
+        let left = w[s.index()].clone().expect("visited");
+        for side in [Side::Left, Side::Right] {
+            let here = match side {
+                Side::Left => left.clone(),
+                Side::Right => left.plus(&stretch(s)),
+            };
+            let node = network.node(network.node_at(End { segment: s, side }));
+            if node.kind != NodeKind::Weld {
+                continue;
+            }
+            for e in &node.ends {
+                if w[e.segment.index()].is_some() {
+                    continue;
+                }
+                w[e.segment.index()] = Some(match e.side {
+                    Side::Left => here.clone(),
+                    Side::Right => here.minus(&stretch(e.segment)),
+                });
+                stack.push(e.segment);
+            }
+        }
+    }
+    w
+}
+
+/// The offset `w` at a segment end.
+fn offset_at<T: Number>(network: &Network, offsets: &[Option<T>], end: End) -> T {
+    let left = offsets[end.segment.index()]
+        .clone()
+        .expect("offset of a body segment");
+    match end.side {
+        Side::Left => left,
+        Side::Right => {
+            let seg = network.segment(end.segment);
+            left.plus(&T::from_rational(&(&seg.strain * &seg.length)))
+        }
+    }
+}
+
+/// The verdict from the rigid gap `g`, the opening rate `w` and the
+/// squared bounds `b2` of the ends' bodies at `t0`: the lower bound
+/// `g + w (t - t0) - sum sqrt(b2)` is positive from `t*` on.
+fn verdict<T: Number>(t0: &T, g: &T, w: &T, b2: &[T]) -> Verdict<T> {
+    if exceeds(g, b2) {
+        return if w.is_negative() {
+            Verdict::Approaching
+        } else {
+            Verdict::OpenFrom { from: t0.clone() }
+        };
+    }
+    if w.is_negative() {
+        return Verdict::Approaching;
+    }
+    if w.is_zero() {
+        return if g.is_zero() && b2.iter().all(|b| b.is_zero()) {
+            Verdict::Resting
+        } else {
+            Verdict::Stalled
+        };
+    }
+    // Rational `U >= sum B`; grown a little until the exact test passes
+    // (it fails only when `U` equals the sum of roots exactly).
+    let mut upper = b2.iter().fold(T::zero(), |acc, b| acc.plus(&sqrt_upper(b)));
+    let grow = T::one().plus(&T::from_rational(&BigRational::new(
+        1.into(),
+        (1u64 << 40).into(),
+    )));
+    loop {
+        let from = round_up(&t0.plus(&upper.minus(g).divided_by(w)));
+        if exceeds(&g.plus(&w.times(&from.minus(t0))), b2) {
+            return Verdict::OpenFrom { from };
+        }
+        upper = upper.times(&grow).plus(&T::from_rational(&BigRational::new(
+            1.into(),
+            (1u64 << 40).into(),
+        )));
+    }
+}
+
+/// The next multiple of `10^-6` at or above `t`: a later certified time is
+/// as valid (the bound only grows) and reads far better than the exact
+/// quotient of the root's bound.
+fn round_up<T: Number>(t: &T) -> T {
+    let scale = BigRational::from_integer(1_000_000.into());
+    T::from_rational(&((t.to_rational() * &scale).ceil() / scale))
+}
+
+/// Whether `x > sum sqrt(b2)` for one or two non-negative `b2`, exactly:
+/// `x > sqrt a` iff `x > 0` and `x^2 > a`; `x > sqrt a + sqrt b` iff
+/// `x > 0`, `y = x^2 - a - b > 0` and `y^2 > 4 a b`.
+fn exceeds<T: Number>(x: &T, b2: &[T]) -> bool {
+    if !x.is_positive() {
+        return false;
+    }
+    let x2 = x.times(x);
+    match b2 {
+        [] => true,
+        [a] => x2.total_cmp(a) == Ordering::Greater,
+        [a, b] => {
+            let y = x2.minus(a).minus(b);
+            y.is_positive()
+                && y.times(&y).total_cmp(&T::from_integer(4).times(a).times(b)) == Ordering::Greater
+        }
+        _ => unreachable!("constraints have one or two ends"),
+    }
+}
+
+/// A rational `r >= sqrt(a)` (`a >= 0`) close to it: one Newton step
+/// `(r0 + a / r0) / 2` from a float guess `r0 > 0` is never below the root
+/// (the arithmetic–geometric mean inequality).
+fn sqrt_upper<T: Number>(a: &T) -> T {
+    if a.is_zero() {
+        return T::zero();
+    }
+    let guess = a.to_f64().sqrt();
+    let r0 = if guess.is_finite() && guess > 0.0 {
+        T::from_rational(&BigRational::from_float(guess).expect("finite"))
+    } else {
+        T::one().plus(a)
+    };
+    r0.plus(&a.divided_by(&r0)).divided_by(&T::from_integer(2))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::{BigRational, q};
+
+    #[test]
+    fn exceeds_compares_sums_of_roots_exactly() {
+        // sqrt 2 + sqrt 3 = 3.1462...
+        let b2 = [q("2"), q("3")];
+        assert!(exceeds(&q("3.147"), &b2));
+        assert!(!exceeds(&q("3.146"), &b2));
+        // sqrt 4 + sqrt 9 = 5 exactly: not strictly exceeded.
+        assert!(!exceeds(&q("5"), &[q("4"), q("9")]));
+        assert!(exceeds(&q("5.0000001"), &[q("4"), q("9")]));
+        assert!(!exceeds(&q("0"), &[q("0")]));
+        assert!(exceeds(&q("1/1000"), &[q("0"), q("0")]));
+    }
+
+    #[test]
+    fn sqrt_upper_is_never_below_the_root() {
+        for a in ["2", "1/3", "10000000001/7", "4", "1/1000000000000"] {
+            let r: BigRational = sqrt_upper(&q(a));
+            assert!(&r * &r >= q(a), "{a}");
+            // and close: within 1e-12 relative.
+            assert!(&r * &r <= q(a) * q("1.000000000001"), "{a}");
+        }
+    }
+
+    /// g = 1, w = 2, B^2 = 4 (B = 2): g + 2 (t - 0) > 2 from t > 1/2; the
+    /// certified time is a rational just above 1/2.
+    #[test]
+    fn certified_time_is_just_after_the_exact_one() {
+        let v: Verdict<BigRational> = verdict(&q("0"), &q("1"), &q("2"), &[q("4")]);
+        let Verdict::OpenFrom { from } = v else {
+            panic!("{v:?}")
+        };
+        // The next multiple of 10^-6 above 1/2 (1/2 itself does not pass).
+        assert_eq!(from, q("0.500001"));
+        assert_eq!(
+            verdict(&q("0"), &q("0"), &q("0"), &[q("0")]),
+            Verdict::<BigRational>::Resting
+        );
+        assert_eq!(
+            verdict(&q("0"), &q("1"), &q("0"), &[q("1")]),
+            Verdict::<BigRational>::Stalled
+        );
+        assert_eq!(
+            verdict(&q("0"), &q("5"), &q("-1"), &[q("1")]),
+            Verdict::<BigRational>::Approaching
+        );
+        assert_eq!(
+            verdict(&q("3"), &q("5"), &q("0"), &[q("1")]),
+            Verdict::<BigRational>::OpenFrom { from: q("3") }
+        );
+    }
+}
