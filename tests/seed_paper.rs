@@ -399,20 +399,53 @@ fn repeated(sc: &Scene, sol: &Solution<BigRational>) -> usize {
         .sum()
 }
 
+/// Table 2's exact counts: rows as in the paper; columns lambda = 2, 3,
+/// 1/2, 1/3.
+const TABLE_2_EXACT: [[usize; 4]; 6] = [
+    [1, 3, 0, 0],  // paper 1 2 0 0
+    [3, 2, 0, 0],  // paper 2 2 0 0
+    [2, 5, 0, 0],  // paper 2 3 0 0
+    [6, 17, 0, 0], // paper 3 1 0 0
+    [4, 5, 1, 0],  // paper 3 2 2 0
+    [0, 0, 0, 0],  // paper 0 1 0 0
+];
+
+/// Each of the 24 configurations, solved with no horizon, reaches a proven
+/// end of impact (P-010), and its repeated collisions up to that end are
+/// Table 2's exact counts (which the horizon-10 runs above found).
+#[test]
+fn table_2_runs_to_a_proven_end() {
+    let mut wrong = Vec::new();
+    for (i, c) in CONFIGS.iter().enumerate() {
+        for (j, l) in LAMBDAS.iter().enumerate() {
+            let sc = scene(&table_2_file(*c, l));
+            let run = exactwave::engine::solve_to_the_end::<BigRational>(
+                &sc.network,
+                &sc.name,
+                None,
+                SolveOptions::DEFAULT_MAX_EVENTS,
+                &(),
+            );
+            let got = repeated(&sc, &run.solution);
+            if run.outcome != exactwave::engine::EndOutcome::Proven || got != TABLE_2_EXACT[i][j] {
+                wrong.push(format!(
+                    "{}: {:?}, {got} repeated collisions, expected {}",
+                    table_2_file(*c, l),
+                    run.outcome,
+                    TABLE_2_EXACT[i][j]
+                ));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
 /// Table 2, exact counts of repeated collisions for the 24 configurations
 /// (lambda = 0.33 read as 1/3). Paper's counts in the comments; they
 /// disagree in 9 of the 24 cells (P-008).
 #[test]
 fn table_2_repeated_collision_counts() {
-    // Rows as in the paper; columns lambda = 2, 3, 1/2, 1/3.
-    let exact: [[usize; 4]; 6] = [
-        [1, 3, 0, 0],  // paper 1 2 0 0
-        [3, 2, 0, 0],  // paper 2 2 0 0
-        [2, 5, 0, 0],  // paper 2 3 0 0
-        [6, 17, 0, 0], // paper 3 1 0 0
-        [4, 5, 1, 0],  // paper 3 2 2 0
-        [0, 0, 0, 0],  // paper 0 1 0 0
-    ];
+    let exact = TABLE_2_EXACT;
     let mut wrong = Vec::new();
     for (i, c) in CONFIGS.iter().enumerate() {
         for (j, l) in LAMBDAS.iter().enumerate() {

@@ -74,6 +74,9 @@ pub fn solve_to_the_end<T: Number>(
     if let Some(h) = horizon {
         until = until.min(h.clone());
     }
+    // Events of the previous run: a longer run with no more events means
+    // nothing moves any more (no front anywhere, no gap closing).
+    let mut previous_events: Option<u64> = None;
     loop {
         let options = SolveOptions {
             until: until.clone(),
@@ -104,6 +107,20 @@ pub fn solve_to_the_end<T: Number>(
                 stopped: None,
             };
         }
+        let events = solution.stats.arrivals + solution.stats.gap_closures;
+        if previous_events == Some(events) {
+            return EndRun {
+                solution,
+                end,
+                outcome,
+                stopped: Some(
+                    "no event in the last doubling of the horizon: the state no longer \
+                     changes and a constraint is held closed (or can never be certified)"
+                        .to_string(),
+                ),
+            };
+        }
+        previous_events = Some(events);
         let doubled = &until * BigRational::from_integer(2.into());
         // The time the certificate asks for, when every constraint is
         // certified but from beyond this run (the next run, to exactly that

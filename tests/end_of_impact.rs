@@ -1,0 +1,265 @@
+//! The end-of-impact certificate and solving without a horizon (P-010):
+//! hand-derived cases, the cases where the certificate must wait or never
+//! holds, and a property: a certified end is never followed by a collision
+//! in a longer run.
+
+mod common;
+
+use common::{Spec, WILD, any_scene, on_scene, q};
+use exactwave::engine::{EndOutcome, SolveOptions, solve, solve_to_the_end};
+use exactwave::network::NodeId;
+use exactwave::number::BigRational;
+use exactwave::results::{Solution, TransitionKind, Verdict};
+use exactwave::scene::Scene;
+use proptest::prelude::*;
+use proptest::test_runner::Config;
+use proptest::test_runner::TestCaseError;
+
+const BUDGET: u64 = 1_000_000;
+
+fn scene(toml: &str) -> Scene {
+    Scene::from_toml_str(toml, "test").expect("valid scene")
+}
+
+fn to_the_end(sc: &Scene) -> exactwave::engine::EndRun<BigRational> {
+    solve_to_the_end::<BigRational>(&sc.network, &sc.name, None, BUDGET, &())
+}
+
+fn verdict_of(run: &exactwave::engine::EndRun<BigRational>, node: NodeId) -> Verdict<BigRational> {
+    run.end
+        .certificate
+        .as_ref()
+        .expect("a certificate")
+        .constraints
+        .iter()
+        .find(|c| c.node == node)
+        .expect("the constraint")
+        .verdict
+        .clone()
+}
+
+/// A bar (L = 1, v = 1, E = A = c = 1) on a rigid wall: in contact for
+/// exactly 2 L / c, then it leaves at v = -1, unstrained (B = 0). At t0 = 2
+/// its mean displacement is ∫_0^2 (1 - t) dt = 0 (momentum falls linearly
+/// from 1 to -1), so the rigid gap is 0 and opens at rate 1: the bound `t -
+/// 2` is positive for every t > 2; the certified time is the first
+/// multiple of 10^-6 after 2.
+#[test]
+fn a_bar_rebounding_off_a_barrier_ends_at_its_separation() {
+    let sc = scene(
+        r#"
+        [[segment]]
+        name = "bar"
+        length = "1"
+        area = "1"
+        velocity = "1"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        ends = ["bar.right"]
+        "#,
+    );
+    let run = to_the_end(&sc);
+    assert_eq!(run.outcome, EndOutcome::Proven);
+    assert_eq!(run.end.last_transition, Some(q("2")));
+    let wall = sc.network.find_node("wall").unwrap();
+    let c = &run.end.certificate.as_ref().unwrap().constraints[0];
+    assert_eq!(
+        (c.rigid_gap.clone(), c.opening_rate.clone()),
+        (q("0"), q("1"))
+    );
+    assert_eq!(c.vibration_squared, vec![q("0")]);
+    assert_eq!(
+        verdict_of(&run, wall),
+        Verdict::OpenFrom {
+            from: q("2.000001")
+        }
+    );
+}
+
+/// Equal impedances, striker L = 1 at v = 1 on a bar L = 2 at rest (E = A
+/// = c = 1). At t = 2 the striker's wave is back: the striker is at rest
+/// and unstrained (B = 0); the bar's left end stays at rest, at zero force,
+/// until the reflection from its free far end returns at 2 L2 = 4, where
+/// the contact opens. The bar carries P = 1, M = 2, V = 1/2, E = 1/2,
+/// E_int = 1/2 - 1/4 = 1/4, B^2 = 2 (1/4) (2/1) = 1. Mean displacements at
+/// 4: striker ∫_0^2 (1 - t/2) dt = 1, bar ∫_0^2 (t/2) dt / 2 + (1/2) 2 =
+/// 3/2, so the rigid gap is 1/2, opening at 1/2. The bound
+/// 1/2 + (t - 4)/2 - 1 is positive only for t > 5: the end (4) is proven
+/// only by a run that reaches past 5.
+#[test]
+fn two_bars_separating_slowly_the_certificate_waits() {
+    let sc = scene(
+        r#"
+        [[segment]]
+        name = "striker"
+        length = "1"
+        area = "1"
+        velocity = "1"
+        [[segment]]
+        name = "bar"
+        length = "2"
+        area = "1"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["striker.left"]
+        [[node]]
+        name = "contact"
+        kind = "contact"
+        ends = ["striker.right", "bar.left"]
+        [[node]]
+        name = "end"
+        kind = "free"
+        ends = ["bar.right"]
+        "#,
+    );
+    let run = to_the_end(&sc);
+    assert_eq!(run.outcome, EndOutcome::Proven);
+    assert_eq!(run.end.last_transition, Some(q("4")));
+    let contact = sc.network.find_node("contact").unwrap();
+    let c = &run.end.certificate.as_ref().unwrap().constraints[0];
+    assert_eq!(
+        (c.rigid_gap.clone(), c.opening_rate.clone()),
+        (q("1/2"), q("1/2"))
+    );
+    assert_eq!(c.vibration_squared, vec![q("0"), q("1")]);
+    assert_eq!(
+        verdict_of(&run, contact),
+        Verdict::OpenFrom {
+            from: q("5.000001")
+        }
+    );
+    assert!(run.solution.until >= q("5.000001"));
+    // A horizon of 4.5 is past the separation but not past 5: not proven.
+    let short =
+        solve_to_the_end::<BigRational>(&sc.network, &sc.name, Some(&q("4.5")), BUDGET, &());
+    assert_eq!(short.outcome, EndOutcome::NotProven);
+    assert_eq!(short.solution.until, q("4.5"));
+}
+
+/// The seed's Example 1: the contact separates at 4/5 and the striker comes
+/// back at 37/20; the barrier closes at 4/5 and opens for good at 17/4. A
+/// run to 1 is not proven (the barrier is closed), and the run to the end
+/// goes through the second collision to the proven end at 17/4.
+#[test]
+fn a_body_that_comes_back_is_waited_for() {
+    let sc = Scene::seed_example_1();
+    let early = solve::<BigRational>(&sc.network, &sc.name, &SolveOptions::until(q("1"))).unwrap();
+    let end = early.end_of_impact();
+    assert!(!end.proven && end.certificate.is_none());
+    let run = to_the_end(&sc);
+    assert_eq!(run.outcome, EndOutcome::Proven);
+    assert_eq!(run.end.last_transition, Some(q("17/4")));
+    let contact = sc.network.find_node("contact").unwrap();
+    let times: Vec<BigRational> = run
+        .solution
+        .transitions_of(contact)
+        .map(|t| t.time.clone())
+        .collect();
+    assert_eq!(times, [q("0"), q("4/5"), q("37/20"), q("14/5")]);
+}
+
+/// A bar at rest touching a wall (gap 0, no force): rigid gap 0, opening
+/// rate 0, no internal energy. It stays touching for ever: the impact
+/// never ends, and the run says so instead of running out its budget.
+#[test]
+fn a_body_resting_on_a_barrier_never_ends() {
+    let sc = scene(
+        r#"
+        [[segment]]
+        name = "bar"
+        length = "1"
+        area = "1"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        ends = ["bar.right"]
+        "#,
+    );
+    let run = to_the_end(&sc);
+    assert_eq!(run.outcome, EndOutcome::Never);
+    assert!(!run.end.proven);
+    let wall = sc.network.find_node("wall").unwrap();
+    assert_eq!(verdict_of(&run, wall), Verdict::Resting);
+    assert!(run.stopped.is_none());
+}
+
+/// After a certified end (at `end`), no constraint collides in a run to
+/// `until`.
+fn no_collision_after(sol: &Solution<BigRational>, end: &BigRational) -> Result<(), String> {
+    match sol
+        .transitions
+        .iter()
+        .find(|t| t.kind == TransitionKind::Collision && &t.time > end)
+    {
+        Some(t) => Err(format!(
+            "collision of {} at {} after the certified end {end}",
+            sol.network.node(t.node).name,
+            t.time
+        )),
+        None => Ok(()),
+    }
+}
+
+fn check_certified_end(spec: &Spec) -> Result<(), TestCaseError> {
+    let sc = spec.scene();
+    let run = solve_to_the_end::<BigRational>(&sc.network, &sc.name, None, 3_000, &());
+    if run.outcome == EndOutcome::NotProven {
+        return Ok(()); // nothing claimed
+    }
+    let end = run.end.last_transition.clone().unwrap_or_else(|| q("0"));
+    let certified = run
+        .end
+        .needs_until()
+        .unwrap_or_else(|| run.solution.until.clone());
+    for k in ["2", "4"] {
+        let until = &certified * q(k) + q("1");
+        let options = SolveOptions {
+            until,
+            max_events: 20_000,
+        };
+        // A longer run that exceeds the budget checks what it solved.
+        let longer = match solve::<BigRational>(&sc.network, &sc.name, &options) {
+            Ok(s) => s,
+            Err(exactwave::engine::SolveError::EventBudget { partial, .. }) => *partial,
+        };
+        no_collision_after(&longer, &end).map_err(TestCaseError::fail)?;
+        if run.outcome == EndOutcome::Never {
+            prop_assert!(longer.transitions.iter().all(|t| t.time <= end));
+        }
+    }
+    Ok(())
+}
+
+fn config() -> Config {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(16);
+    Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Whenever the certificate proves the end (or that it never comes),
+    /// solving further, to 2x and 4x the certified time, shows no later
+    /// collision (P-010-certificate).
+    #[test]
+    fn a_certified_end_has_no_later_collision(spec in any_scene(&WILD)) {
+        on_scene(&spec, check_certified_end(&spec))?;
+    }
+}
