@@ -604,3 +604,37 @@ fn readme_command_lines_run_as_written() {
     }
     assert!(ran >= 8, "only {ran} README lines ran");
 }
+
+/// Without a horizon, a run that runs out of its work budget is "not
+/// proven by t = …": exit status 0, the flag and the reason in the report
+/// (P-010-run); with a horizon before the end, the same flag, no failure.
+#[test]
+fn an_unproven_end_is_reported_not_failed() {
+    let text = std::fs::read_to_string(example("seed-example-1.toml")).unwrap();
+    let no_until: String = text
+        .lines()
+        .filter(|l| !l.starts_with("until"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let path = temp_scene("example-1-no-until.toml", &no_until);
+    let o = exactwave(&["solve", &path, "--max-events", "10", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let e = &r["end_of_impact"];
+    assert_eq!(e["proven"], false);
+    assert_eq!(e["outcome"], "not proven");
+    assert!(e["not_proven_by"].is_string(), "{e}");
+    assert!(e["reason"].as_str().unwrap().contains("budget"), "{e}");
+    // Fully solved, the same scene ends at 17/4 with two repeated collisions.
+    let o = exactwave(&["solve", &path, "--format", "json"]);
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(r["end_of_impact"]["end"], "17/4");
+    assert_eq!(r["measures"]["T_II"], "17/4");
+    assert_eq!(r["measures"]["repeated_collisions_total"], 2);
+    // A horizon before the end: not proven by it, and no failure.
+    let o = exactwave(&["solve", &path, "--until", "4", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(r["end_of_impact"]["not_proven_by"], "4");
+    assert_eq!(r["measures"]["T_II"], serde_json::Value::Null);
+}

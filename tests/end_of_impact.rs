@@ -9,7 +9,7 @@ use common::{Spec, WILD, any_scene, on_scene, q};
 use exactwave::engine::{EndOutcome, SolveOptions, solve, solve_to_the_end};
 use exactwave::network::NodeId;
 use exactwave::number::BigRational;
-use exactwave::results::{Solution, TransitionKind, Verdict};
+use exactwave::results::{ImpactMeasures, Solution, TransitionKind, Verdict};
 use exactwave::scene::Scene;
 use proptest::prelude::*;
 use proptest::test_runner::Config;
@@ -262,4 +262,29 @@ proptest! {
     fn a_certified_end_has_no_later_collision(spec in any_scene(&WILD)) {
         on_scene(&spec, check_certified_end(&spec))?;
     }
+}
+
+/// The seed's Example 1 measures by hand. Striker Z = 9 on rod2 Z = 3: the
+/// contact moves at 9/(9+3) = 3/4, so |eps| = 1/4 in rod1 and 3/4 in
+/// rod2; at the step (Z 3 → 1) the transmitted front carries 2 (3)/(3+1)
+/// (3/4) = 9/8 into rod3, which reaches the wall at t = 4/5 (rod2 and
+/// rod3 have tau = 2/5 each), when the contact first separates: T_I = 4/5, and eps_I = (1/4, 3/4, 9/8). The wall doubles the
+/// 9/8 front: eps_II of rod3 is 9/4. The end is 17/4 with one repeated
+/// collision at the contact and one at the barrier.
+#[test]
+fn example_1_impact_measures() {
+    let sc = Scene::seed_example_1();
+    let run = to_the_end(&sc);
+    let t_ii = run.end.last_transition.clone();
+    let solve_to = |t: &BigRational| {
+        solve::<BigRational>(&sc.network, &sc.name, &SolveOptions::until(t.clone())).ok()
+    };
+    let m = ImpactMeasures::of(&run.solution, t_ii.as_ref(), solve_to);
+    assert_eq!(m.t_i, Some(q("4/5")));
+    assert_eq!(m.t_ii, Some(q("17/4")));
+    let eps_i: Vec<BigRational> = m.eps_i.unwrap().into_iter().map(Option::unwrap).collect();
+    assert_eq!(eps_i, [q("1/4"), q("3/4"), q("9/8")]);
+    assert_eq!(m.eps_ii.unwrap()[2], Some(q("9/4")));
+    let counts: Vec<usize> = m.repeated_collisions.iter().map(|(_, n)| *n).collect();
+    assert_eq!((counts, m.repeated_collisions_total), (vec![1, 1], 2));
 }
