@@ -271,13 +271,29 @@ fn bad_options_exit_with_status_2_and_name_the_option() {
     );
 }
 
+/// `solve` with no horizon anywhere proves the end of impact (P-011): a
+/// free bar with no constraint has nothing to end, proven at t = 0.
+#[test]
+fn solve_without_a_horizon_proves_the_end_of_impact() {
+    let path = temp_scene(
+        "no-until-solve.toml",
+        "[[segment]]\nname = \"a\"\nlength = \"1\"\narea = \"1\"\n[[node]]\nname = \"l\"\nkind = \"free\"\nends = [\"a.left\"]\n[[node]]\nname = \"r\"\nkind = \"free\"\nends = [\"a.right\"]\n",
+    );
+    let o = exactwave(&["solve", &path]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(out.contains("End of impact: proven, at t = 0"), "{out}");
+}
+
+/// Commands that need a horizon to draw or list up to (`domains`) still
+/// refuse to guess one.
 #[test]
 fn a_missing_horizon_is_an_error_not_a_default() {
     let path = temp_scene(
         "no-until.toml",
         "[[segment]]\nname = \"a\"\nlength = \"1\"\narea = \"1\"\n[[node]]\nname = \"l\"\nkind = \"free\"\nends = [\"a.left\"]\n[[node]]\nname = \"r\"\nkind = \"free\"\nends = [\"a.right\"]\n",
     );
-    let o = exactwave(&["solve", &path]);
+    let o = exactwave(&["domains", &path]);
     assert_eq!(o.status.code(), Some(2));
     // Named under the file, like every problem of the scene.
     assert!(
@@ -587,4 +603,38 @@ fn readme_command_lines_run_as_written() {
         ran += 1;
     }
     assert!(ran >= 8, "only {ran} README lines ran");
+}
+
+/// Without a horizon, a run that runs out of its work budget is "not
+/// proven by t = …": exit status 0, the flag and the reason in the report
+/// (P-011-run); with a horizon before the end, the same flag, no failure.
+#[test]
+fn an_unproven_end_is_reported_not_failed() {
+    let text = std::fs::read_to_string(example("seed-example-1.toml")).unwrap();
+    let no_until: String = text
+        .lines()
+        .filter(|l| !l.starts_with("until"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let path = temp_scene("example-1-no-until.toml", &no_until);
+    let o = exactwave(&["solve", &path, "--max-events", "10", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let e = &r["end_of_impact"];
+    assert_eq!(e["proven"], false);
+    assert_eq!(e["outcome"], "not proven");
+    assert!(e["not_proven_by"].is_string(), "{e}");
+    assert!(e["reason"].as_str().unwrap().contains("budget"), "{e}");
+    // Fully solved, the same scene ends at 17/4 with two repeated collisions.
+    let o = exactwave(&["solve", &path, "--format", "json"]);
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(r["end_of_impact"]["end"], "17/4");
+    assert_eq!(r["measures"]["T_II"], "17/4");
+    assert_eq!(r["measures"]["repeated_collisions_total"], 2);
+    // A horizon before the end: not proven by it, and no failure.
+    let o = exactwave(&["solve", &path, "--until", "4", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(r["end_of_impact"]["not_proven_by"], "4");
+    assert_eq!(r["measures"]["T_II"], serde_json::Value::Null);
 }
