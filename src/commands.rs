@@ -270,7 +270,12 @@ fn solve_and_run(
 ) -> Result<Output, Failure> {
     if let Some(u) = &loaded.until {
         let from_option = args.until.is_some();
-        problems.extend(crate::unrepresentable(args.numbers, &loaded.scene, u, from_option));
+        problems.extend(crate::unrepresentable(
+            args.numbers,
+            &loaded.scene,
+            u,
+            from_option,
+        ));
     }
     let until = checked(loaded.until.clone(), problems, &loaded.origin)?;
     let mut options = SolveOptions::until(until);

@@ -407,7 +407,12 @@ fn run_scene(
         .collect();
     // Without a horizon only the scene's own values are checked.
     let horizon_for_check = until.clone().unwrap_or_default();
-    problems.extend(unrepresentable(run.numbers, scene, &horizon_for_check, run.until.is_some()));
+    problems.extend(unrepresentable(
+        run.numbers,
+        scene,
+        &horizon_for_check,
+        run.until.is_some(),
+    ));
     let report = if to_the_end {
         checked(Some(BigRational::default()), problems, origin)?;
         match run.numbers {
@@ -506,12 +511,7 @@ fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) ->
             bar.0.set_message("the impact measures");
             let end = solution.end_of_impact();
             let t_ii = end.proven.then_some(end.last_transition).flatten();
-            report.measures = Some(measures(
-                scene,
-                &solution,
-                t_ii.as_ref(),
-                options.max_events,
-            ));
+            report.measures = Some(measures(&solution, t_ii.as_ref()));
             report
         }
         Err(e) => {
@@ -564,7 +564,7 @@ fn report_to_the_end<T: Number>(scene: &Scene, max_events: u64, probes: &[Probe]
     let t_ii = (run.outcome == EndOutcome::Proven)
         .then(|| run.end.last_transition.clone())
         .flatten();
-    report.measures = Some(measures(scene, &run.solution, t_ii.as_ref(), max_events));
+    report.measures = Some(measures(&run.solution, t_ii.as_ref()));
     bar.0.finish_and_clear();
     report
 }
@@ -572,19 +572,12 @@ fn report_to_the_end<T: Number>(scene: &Scene, max_events: u64, probes: &[Probe]
 /// The seed's impact measures, solving again to `T_I` and `T_II` for the
 /// strain maxima.
 fn measures<T: Number>(
-    scene: &Scene,
     solution: &exactwave::results::Solution<T>,
     t_ii: Option<&T>,
-    max_events: u64,
 ) -> MeasuresRow {
-    let solve_to = |t: &T| {
-        let options = SolveOptions {
-            until: t.to_rational(),
-            max_events,
-        };
-        scene.solve::<T>(&options).ok()
-    };
-    MeasuresRow::of(solution, &ImpactMeasures::of(solution, t_ii, solve_to))
+    // The solution up to an earlier time is a prefix of this one: no new solve.
+    let up_to = |t: &T| Some(solution.up_to(t));
+    MeasuresRow::of(solution, &ImpactMeasures::of(solution, t_ii, up_to))
 }
 
 /// `SEGMENT:X:T` → a probe, or problems naming the option and the part.

@@ -123,3 +123,50 @@ fn a_tiny_f64_domain_does_not_trip_the_area_assertion() {
         assert_eq!(sol.extremes(s), sol.extremes_by_enumeration(s));
     }
 }
+
+/// The impact measures read `eps_I` and `eps_II` off a prefix of the
+/// solution instead of solving again: a prefix must be exactly the solution
+/// a run to that time gives (causality), at event times too.
+#[test]
+fn a_prefix_of_a_solution_is_the_solution_to_that_time() {
+    use exactwave::engine::{SolveOptions, solve};
+    use exactwave::number::{Number, SmallRational, parse_exact};
+    let scenes = [
+        (
+            exactwave::scene::Scene::seed_example_1(),
+            "6",
+            &["4/5", "37/20", "2", "53/20", "6"][..],
+        ),
+        (
+            exactwave::scene::Scene::from_toml_str(
+                include_str!("../examples/scenes/chain-of-three-bodies.toml"),
+                "chain",
+            )
+            .unwrap(),
+            "9",
+            &["1/10", "4/15", "3", "7"][..],
+        ),
+    ];
+    for (scene, until, times) in scenes {
+        let long = parse_exact(until).unwrap();
+        let full = solve::<SmallRational>(&scene.network, &scene.name, &SolveOptions::until(long))
+            .unwrap();
+        for t in times {
+            let t = parse_exact(t).unwrap();
+            let short = solve::<SmallRational>(
+                &scene.network,
+                &scene.name,
+                &SolveOptions::until(t.clone()),
+            )
+            .unwrap();
+            let prefix = full.up_to(&SmallRational::from_rational(&t));
+            assert_eq!(prefix.until, short.until, "{} at {t}", scene.name);
+            assert_eq!(prefix.lines, short.lines, "{} at {t}", scene.name);
+            assert_eq!(
+                prefix.transitions, short.transitions,
+                "{} at {t}",
+                scene.name
+            );
+        }
+    }
+}

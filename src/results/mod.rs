@@ -153,6 +153,41 @@ impl<T: Number> Solution<T> {
         &self.constants[s.index()]
     }
 
+    /// The solution up to an earlier horizon `t <= until`, without solving
+    /// again: the engine is causal (what is emitted by `t` does not depend
+    /// on the horizon), so keeping the emissions and transitions at times
+    /// `<= t` gives exactly the solution a run to `t` gives (P-005). `stats`
+    /// stay those of the whole run.
+    pub fn up_to(&self, t: &T) -> Solution<T> {
+        let keep = |time: &T| time.total_cmp(t).is_le() || time.coincides(t);
+        Solution {
+            scene: self.scene.clone(),
+            until: t.clone(),
+            network: self.network.clone(),
+            constants: self.constants.clone(),
+            lines: self
+                .lines
+                .iter()
+                .map(|h| History {
+                    initial: h.initial.clone(),
+                    emissions: h
+                        .emissions
+                        .iter()
+                        .take_while(|(s, _)| keep(s))
+                        .cloned()
+                        .collect(),
+                })
+                .collect(),
+            transitions: self
+                .transitions
+                .iter()
+                .take_while(|tr| keep(&tr.time))
+                .cloned()
+                .collect(),
+            stats: self.stats,
+        }
+    }
+
     /// The transitions of one constraint, in time order.
     pub fn transitions_of(&self, node: NodeId) -> impl Iterator<Item = &Transition<T>> + '_ {
         self.transitions.iter().filter(move |t| t.node == node)
