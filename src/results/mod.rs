@@ -156,7 +156,8 @@ impl<T: Number> Solution<T> {
     /// The solution up to an earlier horizon `t <= until`, without solving
     /// again: the engine is causal (what is emitted by `t` does not depend
     /// on the horizon), so keeping the emissions and transitions at times
-    /// `<= t` gives exactly the solution a run to `t` gives (P-005). `stats`
+    /// `<= t` gives exactly the solution a run to `t` gives (checked by
+    /// `tests/regressions.rs`). `stats`
     /// stay those of the whole run.
     pub fn up_to(&self, t: &T) -> Solution<T> {
         let keep = |time: &T| time.total_cmp(t).is_le() || time.coincides(t);
