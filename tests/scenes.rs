@@ -3,8 +3,10 @@
 //! are derived by hand (see the comments in each file).
 //!
 //! An expectation may hold `events` (the whole list, compared exactly),
-//! `segments.NAME.FIELD`, `constraints.NAME.FIELD`, `energy.FIELD` and
-//! `momentum.FIELD`, with the field names of the JSON report. A key the
+//! `segments.NAME.FIELD`, `constraints.NAME.FIELD`, `energy.FIELD`,
+//! `momentum.FIELD` and `work.FIELD`, with the field names of the JSON
+//! report. A table value (a maximum's witness, `max_abs_strain_at`) is
+//! compared whole: every field of the report's object must be given. A key the
 //! report does not have fails the case, so a typo cannot make it vacuous.
 
 use std::path::{Path, PathBuf};
@@ -97,7 +99,9 @@ fn check_case(scene_path: &Path, failures: &mut Vec<String>) {
                     );
                 }
             }
-            "energy" | "momentum" => check_fields(&case, key, want, report.get(key), failures),
+            "energy" | "momentum" | "work" => {
+                check_fields(&case, key, want, report.get(key), failures)
+            }
             other => failures.push(format!("{case}: unknown expectation key {other:?}")),
         }
     }
