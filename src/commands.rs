@@ -24,7 +24,10 @@ use exactwave::render::{
 use exactwave::results::{Quantity, Solution};
 use exactwave::scene::{Scene, SceneError};
 
-use super::{Failure, Numbers, Output, checked, horizon, load_scene, parse_section, parse_time};
+use super::{
+    Failure, Numbers, Output, checked, horizon, load_scene, parse_section, parse_time,
+    refuse_runaway,
+};
 
 /// What every subcommand that solves a scene takes.
 #[derive(clap::Args)]
@@ -271,6 +274,7 @@ fn solve_and_run(
     let until = checked(loaded.until.clone(), problems, &loaded.origin)?;
     let mut options = SolveOptions::until(until);
     options.max_events = args.max_events;
+    refuse_runaway(&loaded.scene, &options, &loaded.origin)?;
     let (scene, output) = (&loaded.scene, args.output.as_deref());
     match args.numbers {
         Numbers::Fast => run_with::<SmallRational>(scene, &options, job, output),

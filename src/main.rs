@@ -16,7 +16,7 @@ use std::process::ExitCode;
 use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
-use exactwave::engine::{SolveError, SolveOptions, solve_with_progress};
+use exactwave::engine::{SolveError, SolveOptions, check_work, estimate, solve_with_progress};
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{
@@ -399,6 +399,7 @@ fn run_scene(
     let until = checked(until, problems, origin)?;
     let mut options = SolveOptions::until(until);
     options.max_events = run.max_events;
+    refuse_runaway(scene, &options, origin)?;
     let report = match run.numbers {
         Numbers::Fast => report::<SmallRational>(scene, &options, &probes),
         Numbers::Exact => report::<BigRational>(scene, &options, &probes),
@@ -429,6 +430,27 @@ fn run_scene(
         problems: Vec::new(),
     });
     Ok(Rendered { text, failure })
+}
+
+/// Refuses at once (exit 1, like a run that ran out of its budget) a run
+/// whose estimated work exceeds the event budget, with the estimate and how
+/// to go ahead: a larger `--max-events` or a shorter `--until`.
+fn refuse_runaway(scene: &Scene, options: &SolveOptions, origin: &str) -> Result<(), Failure> {
+    check_work(&scene.network, &options.until, options.max_events).map_err(|e| Failure {
+        status: 1,
+        error: anyhow::anyhow!(
+            "{e}: refused before solving; {}shorten --until to at most {}",
+            match u64::try_from(&e.estimate) {
+                Ok(n) => format!("raise --max-events to {n} or more, or "),
+                // No budget that large can be given.
+                Err(_) => String::new(),
+            },
+            estimate::time_text(&e.until_within_budget),
+        )
+        .context(format!("solving {:?}", scene.name)),
+        file: Some(origin.to_string()),
+        problems: Vec::new(),
+    })
 }
 
 /// The horizon: `--until` if given, else the scene's; problems if neither

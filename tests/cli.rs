@@ -289,13 +289,15 @@ fn a_missing_horizon_is_an_error_not_a_default() {
     );
 }
 
-/// Example 1 far beyond what 1000 events can solve, with a JSON report.
+/// Example 1 beyond what 1000 events can solve, with a JSON report. The
+/// horizon 50 passes the work estimate (2 × 50 × (5 + 5/2 + 5/2) = 1000
+/// events), so the run starts, and stops on the budget (it needs 1626).
 fn over_budget_in_json() -> Output {
     exactwave(&[
         "solve",
         &example("seed-example-1.toml"),
         "--until",
-        "100000",
+        "50",
         "--max-events",
         "1000",
         "--format",
@@ -309,7 +311,7 @@ fn the_event_budget_stops_a_run_with_status_1() {
         "solve",
         &example("seed-example-1.toml"),
         "--until",
-        "100000",
+        "50",
         "--max-events",
         "1000",
     ]);
@@ -587,4 +589,80 @@ fn readme_command_lines_run_as_written() {
         ran += 1;
     }
     assert!(ran >= 8, "only {ran} README lines ran");
+}
+
+/// Example 1 with one edit to its scene text.
+fn edited_example_1(name: &str, from: &str, to: &str) -> String {
+    let text = std::fs::read_to_string(example("seed-example-1.toml")).unwrap();
+    assert!(text.contains(from), "{from:?} is in the scene");
+    temp_scene(name, &text.replacen(from, to, 1))
+}
+
+/// Runs `solve` on a scene and returns the output and the seconds it took.
+fn timed_solve(path: &str) -> (Output, f64) {
+    let out = std::env::temp_dir().join(format!("exactwave-runaway-{}.txt", std::process::id()));
+    let start = std::time::Instant::now();
+    let o = exactwave(&["solve", path, "-o", &out.display().to_string()]);
+    (o, start.elapsed().as_secs_f64())
+}
+
+/// Runaway scenes are refused before solving (exit 1), with the estimate
+/// and how to go ahead; they used to grind for minutes without a word.
+#[test]
+fn runaway_tiny_segment_is_refused_at_once() {
+    let path = edited_example_1("tiny.toml", "length = \"0.2\"", "length = \"1e-1000\"");
+    let path = {
+        let text = std::fs::read_to_string(&path).unwrap();
+        temp_scene(
+            "tiny10.toml",
+            &text.replacen("until = \"6\"", "until = \"10\"", 1),
+        )
+    };
+    let (o, seconds) = timed_solve(&path);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    // 2 × 10 / 1e-1000 from rod1 alone: 2e1001 (the others add 1e2 or so).
+    assert!(err.contains("about 2.000e1001 events"), "{err}");
+    assert!(err.contains("the shortest τ = 1.000e-1000"), "{err}");
+    assert!(err.contains("refused before solving"), "{err}");
+    // No budget that large exists: only a shorter horizon is suggested.
+    assert!(!err.contains("raise --max-events"), "{err}");
+    assert!(
+        err.contains("shorten --until to at most 5.000e-994"),
+        "{err}"
+    );
+    assert!(seconds < 5.0, "took {seconds} s");
+}
+
+#[test]
+fn runaway_long_horizon_is_refused_at_once() {
+    let path = edited_example_1("long.toml", "until = \"6\"", "until = \"1e6\"");
+    let (o, seconds) = timed_solve(&path);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    // 2 × 10^6 × (1/τ = 5 + 5/2 + 5/2) = 2 × 10^7 > 10^7 (the default).
+    assert!(err.contains("about 20000000 events"), "{err}");
+    assert!(err.contains("budget of 10000000 events"), "{err}");
+    // 10^7 events cover 10^7 / 20 = 500000 by the same estimate.
+    assert!(
+        err.contains(
+            "raise --max-events to 20000000 or more, or shorten --until to at most 500000"
+        ),
+        "{err}"
+    );
+    assert!(seconds < 5.0, "took {seconds} s");
+}
+
+/// A gap of 1e-20 in Example 1: no runaway here (the closure at 1e-20 is
+/// one more instant), and the run completes promptly.
+#[test]
+fn runaway_tiny_gap_completes_promptly() {
+    let path = edited_example_1(
+        "gap.toml",
+        "ends = [\"rod1.right\", \"rod2.left\"]",
+        "ends = [\"rod1.right\", \"rod2.left\"]\ngap = \"1e-20\"",
+    );
+    let (o, seconds) = timed_solve(&path);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(seconds < 5.0, "took {seconds} s");
 }

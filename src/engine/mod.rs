@@ -4,10 +4,12 @@
 //! that reach them ([`junction`]); a queue of exact times ([`queue`]) holds
 //! the closed set of [`event::Event`]s. The engine does no I/O.
 
+pub mod estimate;
 pub mod event;
 pub mod junction;
 pub mod line;
 pub mod queue;
 mod solver;
 
+pub use estimate::{WorkEstimateError, check_work, estimated_events};
 pub use solver::{Progress, SolveError, SolveOptions, solve, solve_with_progress};
