@@ -4,16 +4,17 @@
 //!
 //! An expectation may hold `events` (the whole list, compared exactly),
 //! `segments.NAME.FIELD`, `constraints.NAME.FIELD`, `energy.FIELD`,
-//! `momentum.FIELD` and `work.FIELD`, with the field names of the JSON
-//! report. A table value (a maximum's witness, `max_abs_strain_at`) is
+//! `momentum.FIELD`, `work.FIELD` and `probes` (a list of tables with
+//! `segment`, `x`, `t` and the expected fields of the probe), with the
+//! field names of the JSON report. A table value (a maximum's witness, `max_abs_strain_at`) is
 //! compared whole: every field of the report's object must be given. A key the
 //! report does not have fails the case, so a typo cannot make it vacuous.
 
 use std::path::{Path, PathBuf};
 
 use exactwave::engine::{SolveOptions, solve};
-use exactwave::number::BigRational;
-use exactwave::render::Report;
+use exactwave::number::{BigRational, parse_exact};
+use exactwave::render::{Probe, Report};
 use exactwave::scene::Scene;
 use serde_json::Value;
 
@@ -58,6 +59,31 @@ fn check_fields(
     }
 }
 
+/// The probes an expectation asks for (`segment`, `x`, `t` of each entry
+/// of `probes`), in order.
+fn probes_of(
+    case: &str,
+    scene: &Scene,
+    expected: &Value,
+    failures: &mut Vec<String>,
+) -> Vec<Probe> {
+    let Some(list) = expected.get("probes") else {
+        return Vec::new();
+    };
+    let mut probes = Vec::new();
+    for p in list.as_array().expect("a list of probes") {
+        let segment = p["segment"]
+            .as_str()
+            .and_then(|n| scene.network.find_segment(n));
+        let number = |k: &str| p[k].as_str().and_then(|v| parse_exact(v).ok());
+        match (segment, number("x"), number("t")) {
+            (Some(segment), Some(x), Some(t)) => probes.push(Probe { segment, x, t }),
+            _ => failures.push(format!("{case}: a probe needs a segment, x and t: {p}")),
+        }
+    }
+    probes
+}
+
 fn check_case(scene_path: &Path, failures: &mut Vec<String>) {
     let case = scene_path
         .file_stem()
@@ -77,7 +103,8 @@ fn check_case(scene_path: &Path, failures: &mut Vec<String>) {
     let options = SolveOptions::until(scene.until.clone().expect("cases name their horizon"));
     let solution =
         solve::<BigRational>(&scene.network, &scene.name, &options).expect("within budget");
-    let report = serde_json::to_value(Report::new(&solution, &[])).unwrap();
+    let probes = probes_of(&case, &scene, &expected, failures);
+    let report = serde_json::to_value(Report::new(&solution, &probes)).unwrap();
     for (key, want) in expected.as_object().unwrap() {
         match key.as_str() {
             "events" => {
@@ -101,6 +128,17 @@ fn check_case(scene_path: &Path, failures: &mut Vec<String>) {
             }
             "energy" | "momentum" | "work" => {
                 check_fields(&case, key, want, report.get(key), failures)
+            }
+            "probes" => {
+                for (i, fields) in want
+                    .as_array()
+                    .expect("a list of probes")
+                    .iter()
+                    .enumerate()
+                {
+                    let got = report["probes"].get(i);
+                    check_fields(&case, &format!("probes[{i}]"), fields, got, failures);
+                }
             }
             other => failures.push(format!("{case}: unknown expectation key {other:?}")),
         }
