@@ -64,6 +64,18 @@ fn check_constraints(sol: &Solution<BigRational>, report: &Report) -> Result<(),
         .filter(|(_, n)| n.kind.is_constraint())
         .collect();
     prop_assert_eq!(constraints.len(), report.constraints.len());
+    // The library's own summaries (what a library user reads) say the same.
+    let summaries = sol.constraint_summaries();
+    prop_assert_eq!(summaries.len(), constraints.len());
+    for (s, row) in summaries.iter().zip(&report.constraints) {
+        prop_assert_eq!(s.collisions, row.collisions);
+        prop_assert_eq!(s.separations, row.separations);
+        prop_assert_eq!(
+            s.first_collision.as_ref(),
+            row.first_collision.as_ref().map(|e| &e.value)
+        );
+        prop_assert_eq!(&s.impulse, &row.impulse.value);
+    }
     for ((id, node), row) in constraints.iter().zip(&report.constraints) {
         prop_assert_eq!(&node.name, &row.name);
         let mine: Vec<_> = sol.transitions.iter().filter(|t| t.node == *id).collect();
@@ -250,4 +262,13 @@ fn report_fields_of_seed_example_1() {
     // collisions, one repeated.
     assert_eq!(contact.repeated_collisions, 1);
     assert_eq!(contact.first_collision.as_ref().unwrap().text, "0");
+}
+
+/// `Exact` prints as its text (no renderer uses `Display`, so only this
+/// test guards it; found by cargo-mutants).
+#[test]
+fn exact_displays_its_text() {
+    let e = exactwave::render::Exact::input(frac(37, 20));
+    assert_eq!(e.to_string(), "37/20");
+    assert_eq!(format!("{e}"), e.text);
 }
