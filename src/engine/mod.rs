@@ -4,6 +4,7 @@
 //! that reach them ([`junction`]); a queue of exact times ([`queue`]) holds
 //! the closed set of [`event::Event`]s. The engine does no I/O.
 
+pub mod estimate;
 pub mod event;
 pub mod junction;
 pub mod line;
@@ -11,5 +12,6 @@ pub mod queue;
 mod solver;
 mod to_the_end;
 
+pub use estimate::{WorkEstimateError, check_work, estimated_events};
 pub use solver::{Progress, SolveError, SolveOptions, solve, solve_with_progress};
 pub use to_the_end::{EndOutcome, EndRun, solve_to_the_end};
