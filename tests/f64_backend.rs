@@ -206,7 +206,7 @@ proptest! {
 
     /// The same on the hard dynamics: long horizons, tiny gaps, repeated
     /// collisions, horizons exactly on event times
-    /// (`EXACTWAVE_HARD_CASES` cases, 8 by default).
+    /// (`EXACTWAVE_HARD_CASES` cases, 4 by default).
     #[test]
     fn f64_agrees_with_exact_on_the_hard_dynamics(spec in hard::hard_scene()) {
         on_scene(&spec, check_f64_against_exact(&spec))?;

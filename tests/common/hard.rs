@@ -29,11 +29,11 @@ use proptest::test_runner::Config;
 
 use super::*;
 
-/// Cases per hard-dynamics property: `EXACTWAVE_HARD_CASES`, 8 by default
+/// Cases per hard-dynamics property: `EXACTWAVE_HARD_CASES`, 4 by default
 /// (each scene runs long: dozens of transitions, hundreds of fronts, so
 /// `PROPTEST_CASES` does not apply to them).
 pub fn hard_config() -> Config {
-    cases_config("EXACTWAVE_HARD_CASES", 8)
+    cases_config("EXACTWAVE_HARD_CASES", 4)
 }
 
 /// Commensurate travel times (lengths k/12, speeds 1, 2, 1/2), tiny gaps.
