@@ -346,10 +346,7 @@ fn an_unreadable_file_is_named() {
 #[test]
 fn a_run_over_its_event_budget_stops_with_a_clear_error() {
     let scene = Scene::from_toml_str(GOOD, "test").unwrap();
-    let options = SolveOptions {
-        until: parse_exact("1000").unwrap(),
-        max_events: 50,
-    };
+    let options = SolveOptions::until(parse_exact("1000").unwrap()).with_max_events(50);
     let err = solve::<BigRational>(&scene.network, "good", &options).unwrap_err();
     let SolveError::EventBudget {
         limit,

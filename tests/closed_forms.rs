@@ -491,10 +491,7 @@ gap = "2"
 #[test]
 fn event_budget_stops_a_run() {
     let scene = Scene::from_toml_str(&rod_on_wall("right", "3"), "budget").unwrap();
-    let options = SolveOptions {
-        until: q("1"),
-        max_events: 1,
-    };
+    let options = SolveOptions::until(q("1")).with_max_events(1);
     let err = solve::<BigRational>(&scene.network, &scene.name, &options).unwrap_err();
     assert!(
         matches!(

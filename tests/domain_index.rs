@@ -35,10 +35,7 @@ fn config() -> Config {
 /// One backend: index and enumeration agree on every segment.
 fn agree<T: Number>(spec: &Spec) -> Result<(), TestCaseError> {
     let scene = spec.scene();
-    let options = SolveOptions {
-        until: &spec.until * int(STRETCH),
-        max_events: 5_000,
-    };
+    let options = SolveOptions::until(&spec.until * int(STRETCH)).with_max_events(5_000);
     let sol: Solution<T> = match solve::<T>(&scene.network, &scene.name, &options) {
         Ok(sol) => sol,
         Err(_) => return Ok(()), // too much work for a test case

@@ -223,10 +223,7 @@ fn check_certified_end(spec: &Spec) -> Result<(), TestCaseError> {
         .unwrap_or_else(|| run.solution.until.clone());
     for k in ["2", "4"] {
         let until = &certified * q(k) + q("1");
-        let options = SolveOptions {
-            until,
-            max_events: 20_000,
-        };
+        let options = SolveOptions::until(until).with_max_events(20_000);
         // A longer run that exceeds the budget checks what it solved.
         let longer = match solve::<BigRational>(&sc.network, &sc.name, &options) {
             Ok(s) => s,

@@ -257,12 +257,9 @@ fn load_and_solve<T: exactwave::number::Number>(scene: &Scene) {
     if !problems.is_empty() {
         return;
     }
-    let options = SolveOptions {
-        until: until.clone(),
-        // Small: with numbers of hundreds of digits the report of an exact
-        // run of a few hundred events takes minutes in a debug build.
-        max_events: 40,
-    };
+    // Small: with numbers of hundreds of digits the report of an exact
+    // run of a few hundred events takes minutes in a debug build.
+    let options = SolveOptions::until(until.clone()).with_max_events(40);
     let report = match scene.solve::<T>(&options) {
         Ok(sol) => Report::new(&sol, &[]),
         Err(SolveError::EventBudget { partial, .. }) => Report::new(&partial, &[]),
@@ -276,10 +273,7 @@ fn fast_identity_case(spec: &Spec) -> Result<(), TestCaseError> {
     use exactwave::number::{Number, SmallRational};
     let exact = spec.solve()?;
     let scene = spec.scene();
-    let options = SolveOptions {
-        until: spec.until.clone(),
-        max_events: 200_000,
-    };
+    let options = SolveOptions::until(spec.until.clone()).with_max_events(200_000);
     let fast = solve::<SmallRational>(&scene.network, &scene.name, &options)
         .map_err(|e| TestCaseError::fail(format!("fast backend stopped: {e}")))?;
     let times = |v: &[exactwave::results::Transition<BigRational>]| -> Vec<(String, usize, bool)> {

@@ -113,10 +113,8 @@ fn a_tiny_f64_domain_does_not_trip_the_area_assertion() {
         "f64-tiny-domain",
     )
     .unwrap();
-    let options = SolveOptions {
-        max_events: 5_000,
-        ..SolveOptions::until(exactwave::number::parse_exact("4/3").unwrap())
-    };
+    let options =
+        SolveOptions::until(exactwave::number::parse_exact("4/3").unwrap()).with_max_events(5_000);
     let sol = solve::<f64>(&scene.network, &scene.name, &options).unwrap();
     for s in scene.network.segment_ids() {
         assert_eq!(sol.domains(s), sol.domains_by_enumeration(s));

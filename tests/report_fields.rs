@@ -206,10 +206,7 @@ fn check_budget(spec: &Spec, fraction: (u64, u64)) -> Result<(), TestCaseError> 
     prop_assume!(needed >= 2);
     let budget = (needed * fraction.0 / fraction.1).clamp(1, needed - 1);
     let scene = spec.scene();
-    let options = SolveOptions {
-        until: spec.until.clone(),
-        max_events: budget,
-    };
+    let options = SolveOptions::until(spec.until.clone()).with_max_events(budget);
     match solve::<BigRational>(&scene.network, &scene.name, &options) {
         Ok(_) => prop_assert!(false, "{budget} of {needed} events sufficed"),
         Err(SolveError::EventBudget { partial, limit, .. }) => {
@@ -218,10 +215,7 @@ fn check_budget(spec: &Spec, fraction: (u64, u64)) -> Result<(), TestCaseError> 
         }
     }
     // Exactly the events needed is enough.
-    let options = SolveOptions {
-        until: spec.until.clone(),
-        max_events: needed,
-    };
+    let options = SolveOptions::until(spec.until.clone()).with_max_events(needed);
     prop_assert!(solve::<BigRational>(&scene.network, &scene.name, &options).is_ok());
     Ok(())
 }

@@ -13,8 +13,11 @@ use super::junction::{Junction, constraint_force_and_rate, scatter};
 use super::line::{DelayLine, LineId};
 use super::queue::EventQueue;
 
-/// How far to solve, and the guard against runaway work.
+/// How far to solve, and the guard against runaway work. Built with
+/// [`SolveOptions::until`] and [`SolveOptions::with_max_events`], so that
+/// options added later do not break callers.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct SolveOptions {
     /// The horizon; events at exactly `until` are included.
     pub until: BigRational,
@@ -35,6 +38,12 @@ impl SolveOptions {
             until,
             max_events: Self::DEFAULT_MAX_EVENTS,
         }
+    }
+
+    /// The same options with another event budget.
+    pub fn with_max_events(mut self, max_events: u64) -> Self {
+        self.max_events = max_events;
+        self
     }
 }
 

@@ -81,10 +81,7 @@ pub fn solve_to_the_end<T: Number>(
     // nothing moves any more (no front anywhere, no gap closing).
     let mut previous_events: Option<u64> = None;
     loop {
-        let options = SolveOptions {
-            until: until.clone(),
-            max_events,
-        };
+        let options = SolveOptions::until(until.clone()).with_max_events(max_events);
         let solution = match solve_with_progress::<T>(network, scene, &options, progress) {
             Ok(s) => s,
             Err(e) => {

@@ -187,10 +187,7 @@ fn force_and_rate(
 pub fn check_f64_against_exact(spec: &Spec) -> Result<bool, TestCaseError> {
     let exact = spec.solve()?;
     let scene = spec.scene();
-    let options = SolveOptions {
-        until: spec.until.clone(),
-        max_events: 400_000,
-    };
+    let options = SolveOptions::until(spec.until.clone()).with_max_events(400_000);
     let float = solve::<f64>(&scene.network, &scene.name, &options)
         .map_err(|e| TestCaseError::fail(format!("f64 stopped: {e}")))?;
     let fronts: usize = exact.lines.iter().map(|l| l.emissions.len()).sum();

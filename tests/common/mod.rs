@@ -175,10 +175,7 @@ impl Spec {
         max_events: u64,
     ) -> Result<Solution<BigRational>, TestCaseError> {
         let scene = self.scene();
-        let options = SolveOptions {
-            until: self.until.clone(),
-            max_events,
-        };
+        let options = SolveOptions::until(self.until.clone()).with_max_events(max_events);
         solve::<BigRational>(&scene.network, &scene.name, &options)
             .map_err(|e| TestCaseError::fail(format!("engine stopped: {e}\n{}", self.to_toml())))
     }
