@@ -12,9 +12,9 @@
 //! - **big**: a boxed [`dashu_ratio::RBig`], used only when a value does
 //!   not fit the small tier. Every result of the big tier that fits again is
 //!   demoted. dashu's rationals were measured inside the solver against
-//!   num-rational's operators and a hand-written Lehmer gcd (the speed
-//!   report, "big numbers"): it is the fastest of the maintained crates
-//!   with a licence the crate can take (MIT or Apache-2.0).
+//!   num-rational's operators and a hand-written Lehmer gcd (README,
+//!   "Speed", big numbers): the fastest of the three, and maintained, with
+//!   a licence the crate can take (MIT or Apache-2.0).
 //!
 //! The representation is canonical — a value is small exactly when it fits —
 //! so derived equality is value equality, and every result is the same
