@@ -21,15 +21,7 @@ use proptest::test_runner::{Config, TestCaseError};
 const STRETCH: i64 = 2;
 
 fn config() -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(12);
-    Config {
-        cases,
-        failure_persistence: None,
-        ..Config::default()
-    }
+    cases_config("PROPTEST_CASES", 12)
 }
 
 /// One backend: index and enumeration agree on every segment.
