@@ -122,18 +122,6 @@ proptest! {
         on_scene(&spec, fast_identity_case(&spec))?;
     }
 
-    /// Scene strings with ordinary, malformed and extreme numbers: whatever
-    /// loads is refused or solved and rendered on all three backends, and
-    /// nothing panics (a panic fails the case; P-010-range).
-    #[test]
-    fn scene_strings_load_and_solve_on_every_backend_without_panicking(text in scene_text_strategy()) {
-        if let Ok(scene) = Scene::from_toml_str(&text, "strings") {
-            load_and_solve::<BigRational>(&scene);
-            load_and_solve::<exactwave::number::SmallRational>(&scene);
-            load_and_solve::<f64>(&scene);
-        }
-    }
-
     /// The independent naive fixed-step method agrees exactly with the
     /// engine: transitions, every line value on the grid, maxima.
     #[test]
@@ -178,6 +166,37 @@ proptest! {
     fn hard_dynamics_mirror_symmetry_holds(spec in hard::hard_scene()) {
         on_scene(&spec, mirror_case(&spec, Some(HARD_CHECK_TIMES)))?;
     }
+}
+
+proptest! {
+    #![proptest_config(strings_config())]
+
+    /// Scene strings with ordinary, malformed and extreme numbers: whatever
+    /// loads is refused or solved and rendered on all three backends, and
+    /// nothing panics (a panic fails the case; P-010-range).
+    #[test]
+    fn scene_strings_load_and_solve_on_every_backend_without_panicking(text in scene_text_strategy()) {
+        if let Ok(scene) = Scene::from_toml_str(&text, "strings") {
+            load_and_solve::<BigRational>(&scene);
+            load_and_solve::<exactwave::number::SmallRational>(&scene);
+            load_and_solve::<f64>(&scene);
+        }
+    }
+}
+
+/// The scene-string property's own configuration: `EXACTWAVE_STRING_CASES`
+/// cases (24 by default) from a fixed seed unless `PROPTEST_RNG_SEED` names
+/// one. Exact arithmetic on the 10^400-sized values it draws costs seconds
+/// per case in a debug build and varies by two orders of magnitude between
+/// cases, so a random draw made the default run's time unpredictable; deep
+/// runs raise the count and vary the seed.
+fn strings_config() -> Config {
+    let config = cases_config("EXACTWAVE_STRING_CASES", 24);
+    let rng_seed = match std::env::var("PROPTEST_RNG_SEED") {
+        Ok(_) => config.rng_seed,
+        Err(_) => proptest::test_runner::RngSeed::Fixed(0x5eed_0013),
+    };
+    Config { rng_seed, ..config }
 }
 
 /// Check times per hard-dynamics scene (evenly thinned, the horizon kept).
