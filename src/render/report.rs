@@ -278,7 +278,6 @@ impl Report {
     /// Reads every figure off a solution (and the state at each probe).
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
         let net = &sol.network;
-        let layout = net.layout();
         let events = sol
             .transitions
             .iter()
@@ -288,74 +287,54 @@ impl Report {
                 kind: t.kind.as_str(),
             })
             .collect();
-        // One walk of every line history serves all the impulses.
-        let impulses = sol.impulses_at(&sol.until);
-        let restitutions = sol.restitutions();
-        let constraints = sol
-            .constraint_summaries_with(&impulses)
-            .into_iter()
-            .map(|c| {
-                let node = net.node(c.node);
-                let restitution = restitutions
-                    .iter()
-                    .find(|r| r.node == c.node)
-                    .map(|r| RestitutionRow {
-                        first_collision: exact(&r.from),
-                        last_separation: exact(&r.to),
-                        approach_speed: exact(&r.approach),
-                        separation_speed: exact(&r.recession),
-                        coefficient: r.coefficient.as_ref().map(exact),
-                        note: "rigid-body velocities (P/M; 0 with a fixed end), after the last separation up to until",
-                    });
-                ConstraintRow {
-                    name: node.name.clone(),
-                    node_kind: node.kind.keyword(),
-                    collisions: c.collisions,
-                    separations: c.separations,
-                    repeated_collisions: c.collisions.saturating_sub(1),
-                    first_collision: c.first_collision.as_ref().map(exact),
-                    last_separation: c.last_separation.as_ref().map(exact),
-                    impulse: exact(&c.impulse),
-                    closed_at_until: c.closed_at_until,
-                    restitution,
-                }
-            })
-            .collect();
-        let place = |d: &Domain<T>| {
-            let (x, t) = d.inner_point();
-            let (t_from, t_to) = d.time_span();
-            Place {
-                position: layout
-                    .as_ref()
-                    .map(|l| exact(&T::from_rational(&l[d.segment.index()]).plus(&x))),
-                x: exact(&x),
-                t: exact(&t),
-                t_from: exact(&t_from),
-                t_to: exact(&t_to),
-            }
-        };
-        let segments = net
-            .segments()
-            .map(|(id, s)| {
-                // One index of the segment's domains serves the count and
-                // the maxima.
-                let domains = sol.segment_domains(id);
-                let ex = domains.extremes();
-                let value = |e: &Option<Extreme<T>>| e.as_ref().map(|e| exact(&e.value));
-                let at = |e: &Option<Extreme<T>>| e.as_ref().map(|e| place(&e.domain));
-                SegmentRow {
-                    name: s.name.clone(),
-                    impedance: Exact::input(s.impedance()),
-                    travel_time: Exact::input(s.travel_time()),
-                    max_abs_strain: value(&ex.max_abs_strain),
-                    max_abs_strain_at: at(&ex.max_abs_strain),
-                    max_abs_velocity: value(&ex.max_abs_velocity),
-                    max_abs_velocity_at: at(&ex.max_abs_velocity),
-                    domains: domains.len(),
-                }
-            })
-            .collect();
-        let account = sol.account_with(&impulses);
+        // The parts read independent things off the solution: they run in
+        // parallel (rayon), and each part's result is the same whatever the
+        // scheduling, so the report is deterministic.
+        let ((constraints, account), (segments, (end_of_impact, bodies))) = rayon::join(
+            || {
+                // One walk of every line history serves all the impulses.
+                let impulses = sol.impulses_at(&sol.until);
+                let (restitutions, account) =
+                    rayon::join(|| sol.restitutions(), || sol.account_with(&impulses));
+                let constraints: Vec<ConstraintRow> = sol
+                    .constraint_summaries_with(&impulses)
+                    .into_iter()
+                    .map(|c| {
+                        let node = net.node(c.node);
+                        let restitution = restitutions
+                            .iter()
+                            .find(|r| r.node == c.node)
+                            .map(|r| RestitutionRow {
+                                first_collision: exact(&r.from),
+                                last_separation: exact(&r.to),
+                                approach_speed: exact(&r.approach),
+                                separation_speed: exact(&r.recession),
+                                coefficient: r.coefficient.as_ref().map(exact),
+                                note: "rigid-body velocities (P/M; 0 with a fixed end), after the last separation up to until",
+                            });
+                        ConstraintRow {
+                            name: node.name.clone(),
+                            node_kind: node.kind.keyword(),
+                            collisions: c.collisions,
+                            separations: c.separations,
+                            repeated_collisions: c.collisions.saturating_sub(1),
+                            first_collision: c.first_collision.as_ref().map(exact),
+                            last_separation: c.last_separation.as_ref().map(exact),
+                            impulse: exact(&c.impulse),
+                            closed_at_until: c.closed_at_until,
+                            restitution,
+                        }
+                    })
+                    .collect();
+                (constraints, account)
+            },
+            || {
+                rayon::join(
+                    || segment_rows(sol),
+                    || rayon::join(|| EndOfImpactRow::of(sol, None), || body_rows(sol)),
+                )
+            },
+        );
         let probes = probes
             .iter()
             .map(|p| {
@@ -372,26 +351,6 @@ impl Report {
                     strain: exact(&st.strain),
                     force: exact(&st.force),
                     displacement: exact(&st.displacement),
-                }
-            })
-            .collect();
-        let bodies = bodies(net)
-            .iter()
-            .map(|b| {
-                let st = sol.body_state(b, &sol.until);
-                BodyRow {
-                    name: b.name(net),
-                    segments: b
-                        .segments
-                        .iter()
-                        .map(|s| net.segment(*s).name.clone())
-                        .collect(),
-                    fixed: b.fixed,
-                    mass: exact(&st.mass),
-                    momentum: exact(&st.momentum),
-                    velocity: exact(&st.velocity),
-                    kinetic_energy: exact(&st.kinetic),
-                    strain_energy: exact(&st.strain),
                 }
             })
             .collect();
@@ -416,7 +375,7 @@ impl Report {
             bodies,
             complete: true,
             stopped: None,
-            end_of_impact: EndOfImpactRow::of(sol, None),
+            end_of_impact,
             measures: None,
             work: WorkRow {
                 front_arrivals: sol.stats.arrivals,
@@ -426,4 +385,72 @@ impl Report {
             },
         }
     }
+}
+
+/// One row per segment: its domains indexed once for the count and the
+/// maxima, the segments in parallel.
+fn segment_rows<T: Number>(sol: &Solution<T>) -> Vec<SegmentRow> {
+    use rayon::prelude::*;
+    let net = &sol.network;
+    let layout = net.layout();
+    let place = |d: &Domain<T>| {
+        let (x, t) = d.inner_point();
+        let (t_from, t_to) = d.time_span();
+        Place {
+            position: layout
+                .as_ref()
+                .map(|l| exact(&T::from_rational(&l[d.segment.index()]).plus(&x))),
+            x: exact(&x),
+            t: exact(&t),
+            t_from: exact(&t_from),
+            t_to: exact(&t_to),
+        }
+    };
+    let segments: Vec<(SegmentId, &crate::network::Segment)> = net.segments().collect();
+    segments
+        .par_iter()
+        .map(|&(id, s)| {
+            // One index of the segment's domains serves the count and
+            // the maxima.
+            let domains = sol.segment_domains(id);
+            let ex = domains.extremes();
+            let value = |e: &Option<Extreme<T>>| e.as_ref().map(|e| exact(&e.value));
+            let at = |e: &Option<Extreme<T>>| e.as_ref().map(|e| place(&e.domain));
+            SegmentRow {
+                name: s.name.clone(),
+                impedance: Exact::input(s.impedance()),
+                travel_time: Exact::input(s.travel_time()),
+                max_abs_strain: value(&ex.max_abs_strain),
+                max_abs_strain_at: at(&ex.max_abs_strain),
+                max_abs_velocity: value(&ex.max_abs_velocity),
+                max_abs_velocity_at: at(&ex.max_abs_velocity),
+                domains: domains.len(),
+            }
+        })
+        .collect()
+}
+
+/// One row per body, at `until`.
+fn body_rows<T: Number>(sol: &Solution<T>) -> Vec<BodyRow> {
+    let net = &sol.network;
+    bodies(net)
+        .iter()
+        .map(|b| {
+            let st = sol.body_state(b, &sol.until);
+            BodyRow {
+                name: b.name(net),
+                segments: b
+                    .segments
+                    .iter()
+                    .map(|s| net.segment(*s).name.clone())
+                    .collect(),
+                fixed: b.fixed,
+                mass: exact(&st.mass),
+                momentum: exact(&st.momentum),
+                velocity: exact(&st.velocity),
+                kinetic_energy: exact(&st.kinetic),
+                strain_energy: exact(&st.strain),
+            }
+        })
+        .collect()
 }

@@ -2,7 +2,7 @@
 //! line histories, so that the balances are real checks of the node rules
 //! (P-002 energy, P-006 momentum).
 
-use std::cell::OnceCell;
+use std::sync::OnceLock;
 
 use crate::network::{End, NodeId, NodeKind, SegmentId, Side};
 use crate::number::Number;
@@ -108,7 +108,7 @@ impl<T: Number> Solution<T> {
             solution: self,
             t: t.clone(),
             segments: (0..self.network.segment_count())
-                .map(|_| OnceCell::new())
+                .map(|_| OnceLock::new())
                 .collect(),
         }
     }
@@ -204,7 +204,7 @@ pub struct Impulses<'a, T> {
     t: T,
     /// Per segment, the integrals of its right- and left-going lines, once
     /// walked.
-    segments: Vec<OnceCell<[LineIntegrals<T>; 2]>>,
+    segments: Vec<OnceLock<[LineIntegrals<T>; 2]>>,
 }
 
 impl<T: Number> Impulses<'_, T> {

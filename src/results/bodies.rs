@@ -13,6 +13,7 @@ use petgraph::unionfind::UnionFind;
 use crate::network::{Network, NodeId, NodeKind, SegmentId, Side};
 use crate::number::Number;
 
+use super::history::PairwiseSum;
 use super::{Solution, TransitionKind};
 
 /// A body: segments joined by welds, in scene order.
@@ -89,6 +90,21 @@ impl<T: Number> BodyState<T> {
     }
 }
 
+/// Sums over one segment's profile at one instant (`dx` the width of a
+/// piece, `v = f + phi`, `d = phi - f = c eps`).
+#[derive(Debug, Clone)]
+pub(crate) struct ProfileSums<T> {
+    pub(crate) segment: SegmentId,
+    /// `Σ v dx`.
+    pub(crate) v: T,
+    /// `Σ v^2 dx`.
+    pub(crate) v_squared: T,
+    /// `Σ d^2 dx`.
+    pub(crate) d_squared: T,
+    /// `c ∫_0^L (u(x) - u(0)) dx` (zero unless asked for).
+    pub(crate) rise: T,
+}
+
 /// The coefficient of restitution of a constraint whose bodies are apart
 /// at `until` after at least one separation.
 #[derive(Debug, Clone, PartialEq)]
@@ -112,27 +128,69 @@ impl<T: Number> Solution<T> {
     /// The state of a body at time `t` (just after `t`), integrated over the
     /// pieces of [`Solution::profile_at`].
     pub fn body_state(&self, body: &Body, t: &T) -> BodyState<T> {
+        self.body_state_of(body, &self.body_sums(body, t, false))
+    }
+
+    /// One walk of each of a body's segment profiles at `t`: the sums its
+    /// state (and, with `displacement`, its mean displacement) is read from.
+    /// The segment's constants multiply each sum once, not each piece, and
+    /// the sums are pairwise (the places of fronts bring new denominators).
+    pub(crate) fn body_sums(&self, body: &Body, t: &T, displacement: bool) -> Vec<ProfileSums<T>> {
+        body.segments
+            .iter()
+            .map(|&s| {
+                let mut v1 = PairwiseSum::default();
+                let mut v2 = PairwiseSum::default();
+                let mut d2 = PairwiseSum::default();
+                let mut u = PairwiseSum::default();
+                // `c (u(x) - u(0))` at the piece's left end.
+                let mut rise = T::zero();
+                let half = T::one().divided_by(&T::from_integer(2));
+                for p in self.profile_at(s, t) {
+                    let dx = p.x_to.minus(&p.x_from);
+                    let v = p.f.plus(&p.phi);
+                    let d = p.phi.minus(&p.f);
+                    let v_dx = v.times(&dx);
+                    let d_dx = d.times(&dx);
+                    v2.push(v_dx.times(&v));
+                    d2.push(d_dx.times(&d));
+                    if displacement {
+                        // Linear over the piece: its mean is at the midpoint.
+                        u.push(dx.times(&rise.plus(&d_dx.times(&half))));
+                        rise = rise.plus(&d_dx);
+                    }
+                    v1.push(v_dx);
+                }
+                ProfileSums {
+                    segment: s,
+                    v: v1.total(),
+                    v_squared: v2.total(),
+                    d_squared: d2.total(),
+                    rise: u.total(),
+                }
+            })
+            .collect()
+    }
+
+    /// A body's state from its [`body_sums`](Self::body_sums).
+    pub(crate) fn body_state_of(&self, body: &Body, sums: &[ProfileSums<T>]) -> BodyState<T> {
         let half = T::one().divided_by(&T::from_integer(2));
         let zero = || T::zero();
         let (mut mass, mut momentum, mut kinetic, mut strain) = (zero(), zero(), zero(), zero());
-        for &s in &body.segments {
+        for (&s, sum) in body.segments.iter().zip(sums) {
             let k = self.constants(s);
-            mass = mass.plus(&k.mass_per_length.times(&k.length));
-            for p in self.profile_at(s, t) {
-                let w = k.mass_per_length.times(&p.x_to.minus(&p.x_from));
-                let v = p.f.plus(&p.phi);
-                let d = p.phi.minus(&p.f);
-                momentum = momentum.plus(&w.times(&v));
-                kinetic = kinetic.plus(&w.times(&v.times(&v)).times(&half));
-                strain = strain.plus(&w.times(&d.times(&d)).times(&half));
-            }
+            let rho_a = &k.mass_per_length;
+            mass = mass.plus(&rho_a.times(&k.length));
+            momentum = momentum.plus(&rho_a.times(&sum.v));
+            kinetic = kinetic.plus(&rho_a.times(&sum.v_squared));
+            strain = strain.plus(&rho_a.times(&sum.d_squared));
         }
         BodyState {
             velocity: momentum.divided_by(&mass),
             mass,
             momentum,
-            kinetic,
-            strain,
+            kinetic: kinetic.times(&half),
+            strain: strain.times(&half),
         }
     }
 

@@ -14,6 +14,7 @@ use num_rational::BigRational;
 use crate::network::{End, Network, NodeId, NodeKind, Side};
 use crate::number::Number;
 
+use super::bodies::ProfileSums;
 use super::{Body, Solution, TransitionKind, bodies};
 
 /// Why a constraint is or is not certified open for good.
@@ -264,7 +265,9 @@ impl<T: Number> Solution<T> {
 
     /// A body's rigid motion and vibration bound after `t0`.
     fn body_bound(&self, body: Body, t0: &T) -> BodyBound<T> {
-        let st = self.body_state(&body, t0);
+        // One walk of the profiles serves the state and the mean displacement.
+        let sums = self.body_sums(&body, t0, !body.fixed);
+        let st = self.body_state_of(&body, &sums);
         let offsets = initial_offsets::<T>(&self.network, &body);
         let two = T::from_integer(2);
         let (velocity, internal_energy) = if body.fixed {
@@ -294,7 +297,7 @@ impl<T: Number> Solution<T> {
                 .expect("a fixed body has a fixed end");
             offset_at(&self.network, &offsets, fixed_end)
         } else {
-            self.mean_displacement(&body, &offsets, t0, &st.mass)
+            self.mean_displacement(&offsets, t0, &st.mass, &sums)
         };
         BodyBound {
             vibration_squared: two.times(&internal_energy).times(&compliance),
@@ -310,28 +313,31 @@ impl<T: Number> Solution<T> {
     /// the unstrained configuration (`w` the initial offsets). Along a
     /// piece of constant state the displacement `u + w` is linear with
     /// slope `eps`, so each piece integrates exactly by its midpoint.
-    fn mean_displacement(&self, body: &Body, offsets: &[Option<T>], t0: &T, mass: &T) -> T {
-        let two = T::from_integer(2);
+    fn mean_displacement(
+        &self,
+        offsets: &[Option<T>],
+        t0: &T,
+        mass: &T,
+        sums: &[ProfileSums<T>],
+    ) -> T {
         let mut total = T::zero();
-        for &s in &body.segments {
+        for sum in sums {
+            let s = sum.segment;
             let k = self.constants(s);
             let left = End {
                 segment: s,
                 side: Side::Left,
             };
-            let mut u = self.end_state(left, t0).displacement.plus(
+            // `∫_0^L (u + w) dx = (u(0) + w) L + (1/c) ∫ c (u(x) - u(0)) dx`.
+            let u0 = self.end_state(left, t0).displacement.plus(
                 offsets[s.index()]
                     .as_ref()
                     .expect("offset of a body segment"),
             );
-            for p in self.profile_at(s, t0) {
-                let dx = p.x_to.minus(&p.x_from);
-                let eps = p.phi.minus(&p.f).divided_by(&k.wave_speed);
-                let rise = eps.times(&dx);
-                let mid = u.plus(&rise.divided_by(&two));
-                total = total.plus(&k.mass_per_length.times(&dx).times(&mid));
-                u = u.plus(&rise);
-            }
+            let integral = u0
+                .times(&k.length)
+                .plus(&sum.rise.divided_by(&k.wave_speed));
+            total = total.plus(&k.mass_per_length.times(&integral));
         }
         total.divided_by(mass)
     }

@@ -84,11 +84,7 @@ impl<T: Number> History<T> {
 
     /// `∫_a^b g(value(s)) ds` for `a <= b`, summing over the constant pieces.
     pub fn integrate(&self, a: &T, b: &T, g: impl Fn(&T) -> T) -> T {
-        let mut total = T::zero();
-        self.for_each_piece(a, b, |from, to, value| {
-            total = total.plus(&g(value).times(&to.minus(from)));
-        });
-        total
+        self.integrals_of(a, &[b], g).swap_remove(0)
     }
 }
 

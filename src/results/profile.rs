@@ -2,8 +2,6 @@
 //! read from the line histories (the fronts in the segment at `t` are the
 //! emissions of `[t - tau, t]`, each at its exact place).
 
-use std::cmp::Ordering;
-
 use crate::network::SegmentId;
 use crate::number::Number;
 
@@ -30,23 +28,133 @@ impl<T: Number> Solution<T> {
     pub fn profile_at(&self, s: SegmentId, t: &T) -> Vec<ProfilePiece<T>> {
         let k = self.constants(s);
         let (len, c) = (&k.length, &k.wave_speed);
-        // A front emitted at `e` by the left end is at x = c (t - e); one
-        // emitted by the right end is at x = L - c (t - e).
-        let inside = |x: &T| x.is_positive() && x.total_cmp(len) == Ordering::Less;
-        // Only the fronts emitted in `[t - tau, t]` are inside the segment at
-        // `t`: the cost follows the segment's contents, not its history.
+        // Only the fronts emitted in `(t - tau, t)` are inside the segment at
+        // `t`: the cost follows the segment's contents, not its history. A
+        // front the left end emitted at `e` is at x = c (t - e), one the
+        // right end emitted at x = L - c (t - e): both lines' fronts come
+        // sorted in x from their emission order, so the pieces are one
+        // merge of two sorted runs (no sort, no lookups).
         let from = t.minus(&k.tau);
-        fn window<'h, T: Number>(h: &'h [(T, T)], from: &T, t: &T) -> &'h [(T, T)] {
-            let lo = h.partition_point(|(e, _)| e.total_cmp(from).is_lt());
-            let hi = h.partition_point(|(e, _)| e.total_cmp(t).is_le());
-            &h[lo..hi.max(lo)]
+        let inner = |h: &'_ super::History<T>| {
+            let lo = h
+                .emissions
+                .partition_point(|(e, _)| e.total_cmp(&from).is_le());
+            let hi = h.emissions.partition_point(|(e, _)| e.total_cmp(t).is_lt());
+            lo..hi.max(lo)
+        };
+        let (f_line, phi_line) = (self.f_line(s), self.phi_line(s));
+        let (fr, pr) = (inner(f_line), inner(phi_line));
+        // f left to right: the latest emission first. Just right of the cut
+        // of the emission at `e_j` the value is the one emitted before it.
+        let f_value_before = |j: usize| -> &T {
+            if j == fr.start {
+                f_line.at(&from)
+            } else {
+                &f_line.emissions[j - 1].1
+            }
+        };
+        let f_cuts = fr
+            .clone()
+            .rev()
+            .map(|j| (c.times(&t.minus(&f_line.emissions[j].0)), f_value_before(j)));
+        let mut f_cuts = f_cuts.peekable();
+        let mut phi_cuts = pr
+            .clone()
+            .map(|j| {
+                let (e, v) = &phi_line.emissions[j];
+                (len.minus(&c.times(&t.minus(e))), v)
+            })
+            .peekable();
+        // The values at x = 0+: f emitted just before t, phi just after t - tau.
+        let mut f = match fr.end {
+            end if end > fr.start => &f_line.emissions[end - 1].1,
+            _ => f_line.at(&from),
+        };
+        let mut phi = phi_line.at(&from);
+        let mut x_prev = T::zero();
+        let mut out: Vec<ProfilePiece<T>> = Vec::with_capacity(fr.len() + pr.len() + 1);
+        loop {
+            let next_f = f_cuts.peek().map(|(x, _)| x);
+            let next_phi = phi_cuts.peek().map(|(x, _)| x);
+            let x = match (next_f, next_phi) {
+                (Some(a), Some(b)) if b.total_cmp(a).is_lt() => b.clone(),
+                (Some(a), _) => a.clone(),
+                (None, Some(b)) => b.clone(),
+                (None, None) => len.clone(),
+            };
+            // With f64 a computed place may round onto or past an end.
+            let x = if x.total_cmp(len).is_ge() {
+                len.clone()
+            } else {
+                x
+            };
+            if x.total_cmp(&x_prev).is_gt() && !x.coincides(&x_prev) {
+                match out.last_mut() {
+                    Some(last) if last.f.coincides(f) && last.phi.coincides(phi) => {
+                        last.x_to = x.clone();
+                    }
+                    _ => out.push(ProfilePiece {
+                        x_from: x_prev,
+                        x_to: x.clone(),
+                        f: f.clone(),
+                        phi: phi.clone(),
+                    }),
+                }
+                x_prev = x.clone();
+            }
+            if x.total_cmp(len).is_ge() && x.coincides(len) {
+                break;
+            }
+            // Cross every cut at this place (both lines' when they coincide).
+            while let Some((_, v)) =
+                f_cuts.next_if(|(a, _)| a.coincides(&x) || a.total_cmp(&x).is_le())
+            {
+                f = v;
+            }
+            while let Some((_, v)) =
+                phi_cuts.next_if(|(b, _)| b.coincides(&x) || b.total_cmp(&x).is_le())
+            {
+                phi = v;
+            }
         }
-        let mut cuts: Vec<T> = window(&self.f_line(s).emissions, &from, t)
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::cmp::Ordering;
+
+    use super::ProfilePiece;
+    use crate::engine::{SolveOptions, solve};
+    use crate::network::SegmentId;
+    use crate::number::{BigRational, Number, SmallRational, q};
+    use crate::results::{Solution, fixtures};
+    use crate::scene::Scene;
+
+    /// The profile as it was first written: every cut sorted, the waves of
+    /// each piece looked up at its midpoint. Slow, and independent of the
+    /// merge: the reference for the property below.
+    fn profile_by_lookup<T: Number>(
+        sol: &Solution<T>,
+        s: SegmentId,
+        t: &T,
+    ) -> Vec<ProfilePiece<T>> {
+        let k = sol.constants(s);
+        let (len, c) = (&k.length, &k.wave_speed);
+        let inside = |x: &T| x.is_positive() && x.total_cmp(len) == Ordering::Less;
+        let from = t.minus(&k.tau);
+        let mut cuts: Vec<T> = sol
+            .f_line(s)
+            .emissions
             .iter()
+            .filter(|(e, _)| e.total_cmp(&from).is_ge() && e.total_cmp(t).is_le())
             .map(|(e, _)| c.times(&t.minus(e)))
             .chain(
-                window(&self.phi_line(s).emissions, &from, t)
+                sol.phi_line(s)
+                    .emissions
                     .iter()
+                    .filter(|(e, _)| e.total_cmp(&from).is_ge() && e.total_cmp(t).is_le())
                     .map(|(e, _)| len.minus(&c.times(&t.minus(e)))),
             )
             .filter(inside)
@@ -56,10 +164,9 @@ impl<T: Number> Solution<T> {
         cuts.sort_by(|a, b| a.total_cmp(b));
         cuts.dedup_by(|a, b| a.coincides(b));
         let two = T::from_integer(2);
-        let mut out: Vec<ProfilePiece<T>> = Vec::with_capacity(cuts.len());
+        let mut out: Vec<ProfilePiece<T>> = Vec::new();
         for w in cuts.windows(2) {
-            let mid = w[0].plus(&w[1]).divided_by(&two);
-            let (f, phi) = self.waves_at(s, &mid, t);
+            let (f, phi) = sol.waves_at(s, &w[0].plus(&w[1]).divided_by(&two), t);
             match out.last_mut() {
                 Some(last) if last.f.coincides(&f) && last.phi.coincides(&phi) => {
                     last.x_to = w[1].clone();
@@ -74,12 +181,68 @@ impl<T: Number> Solution<T> {
         }
         out
     }
-}
 
-#[cfg(test)]
-mod tests {
-    use crate::number::{Number, q};
-    use crate::results::fixtures;
+    /// Every segment, at every transition and emission time of the run,
+    /// at the midpoints between them and at the horizon: the merge gives
+    /// the same pieces as the lookup.
+    fn merge_agrees_with_lookup<T: Number>(scene: &str, until: &str) {
+        let scene = Scene::from_toml_str(scene, "profile").expect("scene");
+        let sol = solve::<T>(&scene.network, &scene.name, &SolveOptions::until(q(until)))
+            .expect("solves");
+        let mut times: Vec<T> = vec![T::zero(), sol.until.clone()];
+        for (s, _) in sol.network.segments() {
+            for line in [sol.f_line(s), sol.phi_line(s)] {
+                times.extend(line.emissions.iter().map(|(e, _)| e.clone()));
+            }
+        }
+        times.sort_by(|a, b| a.total_cmp(b));
+        times.dedup_by(|a, b| a.coincides(b));
+        let two = T::from_integer(2);
+        let mids: Vec<T> = times
+            .windows(2)
+            .map(|w| w[0].plus(&w[1]).divided_by(&two))
+            .collect();
+        let mut checked = 0;
+        for t in times.iter().chain(&mids) {
+            if t.total_cmp(&sol.until).is_gt() {
+                continue;
+            }
+            for (s, _) in sol.network.segments() {
+                let (merged, looked_up) = (sol.profile_at(s, t), profile_by_lookup(&sol, s, t));
+                // Exact backends: equal. f64: within its tolerance (the
+                // lookup could end the last piece a rounding short of L).
+                let same = |a: &ProfilePiece<T>, b: &ProfilePiece<T>| {
+                    a.x_from.coincides(&b.x_from)
+                        && a.x_to.coincides(&b.x_to)
+                        && a.f.coincides(&b.f)
+                        && a.phi.coincides(&b.phi)
+                };
+                assert!(
+                    merged.len() == looked_up.len()
+                        && merged.iter().zip(&looked_up).all(|(a, b)| same(a, b)),
+                    "t = {}: {merged:?} against {looked_up:?}",
+                    t.exact_text()
+                );
+                if T::EXACT {
+                    assert_eq!(merged, looked_up);
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked > 100, "only {checked} profiles compared");
+    }
+
+    #[test]
+    fn the_merged_profile_is_the_looked_up_one() {
+        let chain = include_str!("../../examples/scenes/chain-of-three-bodies.toml");
+        let welded = include_str!("../../examples/scenes/welded-unrelated-travel-times.toml");
+        let seed = include_str!("../../examples/scenes/seed-example-2.toml");
+        for (scene, until) in [(chain, "6"), (welded, "4"), (seed, "6")] {
+            merge_agrees_with_lookup::<BigRational>(scene, until);
+            merge_agrees_with_lookup::<SmallRational>(scene, until);
+            merge_agrees_with_lookup::<f64>(scene, until);
+        }
+    }
 
     /// The seed's Fig. 3b at t = 4/5 (P-007): one piece per segment, with
     /// v = 1/4, 3/4, 9/8 (the fronts the step and the barrier emit at 4/5
