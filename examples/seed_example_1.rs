@@ -475,11 +475,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     print!("{}", table(&sol));
     if let Some(dir) = figures {
         std::fs::create_dir_all(&dir)?;
-        let lattice = LatticeOptions {
-            until: Some(q("3")),
-            labels: true,
-            ..LatticeOptions::default()
-        };
+        let lattice = LatticeOptions::default()
+            .window(None, Some(q("3")))
+            .with_labels();
         std::fs::write(
             dir.join("fig2-characteristics.svg"),
             lattice_svg(&sol, &lattice)?,

@@ -514,14 +514,12 @@ pub fn lattice(args: LatticeArgs) -> Result<Output, Failure> {
             format!("must be before the horizon {until}, got {from}"),
         ));
     }
-    let options = LatticeOptions {
-        from,
-        until: None,
-        labels: args.labels,
-        displacements: args.displacements,
-        rigid: args.rigid,
-        size: parse_size(&args.size, &mut problems),
-    };
+    let mut options = LatticeOptions::default();
+    options.from = from;
+    options.labels = args.labels;
+    options.displacements = args.displacements;
+    options.rigid = args.rigid;
+    options.size = parse_size(&args.size, &mut problems);
     solve_and_run(&args.scene, &loaded, problems, &LatticeJob { options })
 }
 

@@ -17,8 +17,7 @@ use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
 use exactwave::engine::{
-    EndOutcome, SolveError, SolveOptions, check_work, estimate, solve_to_the_end,
-    solve_with_progress,
+    EndOutcome, SolveOptions, check_work, estimate, solve_to_the_end, solve_with_progress,
 };
 use exactwave::network::{Item, Problem, Problems, unrepresentable_value};
 use exactwave::number::{Number, SmallRational, parse_exact};
@@ -538,10 +537,13 @@ fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) ->
             report
         }
         Err(e) => {
-            let SolveError::EventBudget { partial, .. } = &e;
+            let why = e.to_string();
+            let partial = e
+                .into_partial()
+                .expect("every stop of the engine keeps its partial solution");
             let solved = partial.until.to_rational();
             let within: Vec<Probe> = probes.iter().filter(|p| p.t <= solved).cloned().collect();
-            Report::new(partial, &within).stopped(e.to_string())
+            Report::new(&partial, &within).stopped(why)
         }
     };
     bar.0.finish_and_clear();

@@ -353,7 +353,10 @@ fn a_run_over_its_event_budget_stops_with_a_clear_error() {
         reached,
         partial,
         ..
-    } = &err;
+    } = &err
+    else {
+        panic!("a budget stop: {err}")
+    };
     assert_eq!(*limit, 50);
     assert!(
         err.to_string()

@@ -227,7 +227,9 @@ fn check_certified_end(spec: &Spec) -> Result<(), TestCaseError> {
         // A longer run that exceeds the budget checks what it solved.
         let longer = match solve::<BigRational>(&sc.network, &sc.name, &options) {
             Ok(s) => s,
-            Err(exactwave::engine::SolveError::EventBudget { partial, .. }) => *partial,
+            Err(e) => e
+                .into_partial()
+                .expect("a budget stop keeps its partial solution"),
         };
         no_collision_after(&longer, &end).map_err(TestCaseError::fail)?;
         if run.outcome == EndOutcome::Never {

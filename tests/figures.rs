@@ -51,14 +51,7 @@ fn markers(sol: &Solution<BigRational>, kind: TransitionKind) -> usize {
 #[test]
 fn lattice_has_every_domain_front_marker_and_the_legend() {
     let sol = example_1("6");
-    let svg = lattice_svg(
-        &sol,
-        &LatticeOptions {
-            labels: true,
-            ..LatticeOptions::default()
-        },
-    )
-    .unwrap();
+    let svg = lattice_svg(&sol, &LatticeOptions::default().with_labels()).unwrap();
     let doc = roxmltree::Document::parse(&svg).expect("well-formed SVG");
     let domains: usize = sol.network.segment_ids().map(|s| sol.domain_count(s)).sum();
     // 66 + 122 + 120 (the counts of `solve`).
@@ -96,11 +89,7 @@ fn lattice_has_every_domain_front_marker_and_the_legend() {
 #[test]
 fn lattice_window_draws_only_what_meets_it() {
     let sol = example_1("6");
-    let opts = LatticeOptions {
-        from: Some(q("1")),
-        until: Some(q("2")),
-        ..LatticeOptions::default()
-    };
+    let opts = LatticeOptions::default().window(Some(q("1")), Some(q("2")));
     let doc_text = lattice_svg(&sol, &opts).unwrap();
     let doc = roxmltree::Document::parse(&doc_text).unwrap();
     let meeting: usize = sol
@@ -272,11 +261,7 @@ fn html_report_is_self_contained_with_every_part() {
 #[test]
 fn lattice_shows_end_paths_and_rigid_motions_on_request() {
     let sol = example_1("6");
-    let opts = LatticeOptions {
-        displacements: true,
-        rigid: true,
-        ..LatticeOptions::default()
-    };
+    let opts = LatticeOptions::default().with_paths(true);
     let svg = lattice_svg(&sol, &opts).unwrap();
     let doc = roxmltree::Document::parse(&svg).unwrap();
     // Six segment ends, one solid path each, plus the legend's sample.

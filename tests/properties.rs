@@ -263,7 +263,7 @@ fn scene_text_strategy() -> impl Strategy<Value = String> {
 /// way the binary does: refused when the backend cannot represent a value,
 /// else solved (within a small event budget) and rendered in both formats.
 fn load_and_solve<T: exactwave::number::Number>(scene: &Scene) {
-    use exactwave::engine::{SolveError, SolveOptions};
+    use exactwave::engine::SolveOptions;
     use exactwave::network::unrepresentable_value;
     use exactwave::render::{Report, render_json, render_text};
     let Some(until) = &scene.until else { return };
@@ -281,7 +281,10 @@ fn load_and_solve<T: exactwave::number::Number>(scene: &Scene) {
     let options = SolveOptions::until(until.clone()).with_max_events(40);
     let report = match scene.solve::<T>(&options) {
         Ok(sol) => Report::new(&sol, &[]),
-        Err(SolveError::EventBudget { partial, .. }) => Report::new(&partial, &[]),
+        Err(e) => Report::new(
+            &e.into_partial().expect("a budget stop keeps its partial"),
+            &[],
+        ),
     };
     render_json(&report);
     render_text(&report);

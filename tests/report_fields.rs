@@ -213,6 +213,7 @@ fn check_budget(spec: &Spec, fraction: (u64, u64)) -> Result<(), TestCaseError> 
             prop_assert_eq!(limit, budget);
             prop_assert_eq!(partial.stats.arrivals + partial.stats.gap_closures, budget);
         }
+        Err(other) => prop_assert!(false, "not a budget stop: {other}"),
     }
     // Exactly the events needed is enough.
     let options = SolveOptions::until(spec.until.clone()).with_max_events(needed);

@@ -32,10 +32,30 @@ impl SolveOptions {
     pub const DEFAULT_MAX_EVENTS: u64 = 10_000_000;
 
     /// Solves up to `until` (events at exactly `until` included) with the
-    /// default event budget, [`Self::DEFAULT_MAX_EVENTS`].
-    pub fn until(until: BigRational) -> Self {
+    /// default event budget, [`Self::DEFAULT_MAX_EVENTS`]. The horizon may
+    /// be given in any backend's numbers — the one the run uses, so that
+    /// one number type serves the options, the solution and its readers
+    /// such as [`Solution::state_at`] — and is kept exactly (an `f64` as
+    /// the rational it is).
+    ///
+    /// ```
+    /// use exactwave::engine::SolveOptions;
+    /// use exactwave::number::{Number, SmallRational, parse_exact};
+    /// use exactwave::scene::Scene;
+    ///
+    /// let scene = Scene::seed_example_1();
+    /// let q = |s: &str| parse_exact(s).unwrap();
+    /// let t = SmallRational::from_rational(&q("3/2"));
+    /// let sol = scene.solve::<SmallRational>(&SolveOptions::until(t.clone())).unwrap();
+    /// let rod1 = sol.network.find_segment("rod1").unwrap();
+    /// let x = SmallRational::from_rational(&q("1/10"));
+    /// let state = sol.state_at(rod1, &x, &t);
+    /// assert_eq!(SolveOptions::until(t).until, q("3/2"));
+    /// assert!(state.velocity.to_f64().is_finite());
+    /// ```
+    pub fn until<U: Number>(until: U) -> Self {
         SolveOptions {
-            until,
+            until: until.to_rational(),
             max_events: Self::DEFAULT_MAX_EVENTS,
         }
     }
@@ -49,6 +69,7 @@ impl SolveOptions {
 
 /// Why a run stopped before its horizon.
 #[derive(Debug, Clone, thiserror::Error)]
+#[non_exhaustive]
 pub enum SolveError<T> {
     /// The work budget ran out. The solution up to the last instant that
     /// was completely solved is kept (`partial.until` is that instant).
@@ -68,6 +89,16 @@ pub enum SolveError<T> {
         /// Everything up to `solved`.
         partial: Box<Solution<T>>,
     },
+}
+
+impl<T> SolveError<T> {
+    /// The solution up to the last instant completely solved, where the
+    /// stop kept one (every stop so far does).
+    pub fn into_partial(self) -> Option<Solution<T>> {
+        match self {
+            SolveError::EventBudget { partial, .. } => Some(*partial),
+        }
+    }
 }
 
 /// What a long run tells a front end as it goes (the engine does no I/O:

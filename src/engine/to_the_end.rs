@@ -18,6 +18,7 @@ use super::solver::{Progress, SolveError, SolveOptions, solve_with_progress};
 
 /// How a run to the end of impact ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum EndOutcome {
     /// Every constraint certified open for good: the impact ended at the
     /// last transition.

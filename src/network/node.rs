@@ -36,6 +36,7 @@ pub struct End {
 
 /// What a node does to the waves that reach it.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum NodeKind {
     /// `N = 0`: outgoing = incoming.
     Free,

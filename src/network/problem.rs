@@ -4,6 +4,7 @@ use std::fmt;
 
 /// The item a problem is about.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum Item {
     /// The scene's top level (`name`, `until`, unknown keys).
     Scene,

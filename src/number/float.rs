@@ -79,6 +79,7 @@ pub const F64_RANGE_LOG2: u32 = 200;
 
 /// Why a backend refuses an exact value before a run.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Unrepresentable {
     /// The magnitude is above the backend's largest accepted value.
     #[error(

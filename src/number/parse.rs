@@ -8,6 +8,7 @@ use num_traits::Zero;
 
 /// Why a number string was refused.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum ParseNumberError {
     /// The text is empty or only whitespace.
     #[error("is empty")]

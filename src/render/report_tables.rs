@@ -9,6 +9,7 @@ use super::table::{Cell, Column, NumberStyle, TableFormat, TableWriter};
 
 /// One of the report's tables.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum ReportTable {
     /// Every collision and separation, in time order.
     Events,

@@ -12,6 +12,7 @@ use super::report::Exact;
 
 /// The text form of a table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum TableFormat {
     /// GitHub-flavoured Markdown.
     Markdown,
@@ -25,6 +26,7 @@ pub enum TableFormat {
 
 /// How numbers are written.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub enum NumberStyle {
     /// Exact: `p/q` or `p`.
     #[default]

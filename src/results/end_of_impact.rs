@@ -19,6 +19,7 @@ use super::{Body, Solution, TransitionKind, bodies};
 
 /// Why a constraint is or is not certified open for good.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum Verdict<T> {
     /// Its gap's lower bound is positive from `from` on (P-011-certificate).
     OpenFrom {

@@ -18,6 +18,7 @@ use super::{Solution, strain_of, velocity_of};
 
 /// A quantity read at a section.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Quantity {
     /// `eps = (phi - f) / c`, compression < 0.
     Strain,

@@ -47,6 +47,7 @@ pub fn strain_of<T: Number>(f: &T, phi: &T, wave_speed: &T) -> T {
 
 /// What happened to a constraint at an instant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[non_exhaustive]
 pub enum TransitionKind {
     /// open → closed (a constraint closed at `t = 0` reports one at 0).
     Collision,

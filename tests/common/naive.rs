@@ -279,6 +279,7 @@ fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
                         free(&w)
                     }
                 }
+                other => panic!("the naive method does not model {other:?} nodes"),
             };
             for (e, o) in node.ends.iter().zip(out) {
                 let s = e.segment.index();

@@ -16,6 +16,7 @@ use super::{FigureError, Placement, clip_to_window, diverging, f64_of};
 
 /// What the diagram shows.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct LatticeOptions {
     /// The start of the time window (default: `0`).
     pub from: Option<BigRational>,
@@ -43,6 +44,42 @@ impl Default for LatticeOptions {
             rigid: false,
             size: (1000, 760),
         }
+    }
+}
+
+impl LatticeOptions {
+    /// Only the window `from <= t <= until` of the diagram.
+    ///
+    /// ```
+    /// use exactwave::number::parse_exact;
+    /// use exactwave::render::figure::lattice::LatticeOptions;
+    /// let q = |s: &str| parse_exact(s).unwrap();
+    /// let opts = LatticeOptions::default().window(Some(q("1")), Some(q("2"))).with_labels();
+    /// assert!(opts.labels && opts.until == Some(q("2")));
+    /// ```
+    pub fn window(mut self, from: Option<BigRational>, until: Option<BigRational>) -> Self {
+        (self.from, self.until) = (from, until);
+        self
+    }
+
+    /// With each domain's label.
+    pub fn with_labels(mut self) -> Self {
+        self.labels = true;
+        self
+    }
+
+    /// With the paths of the segment ends, and with `rigid` their rigid
+    /// motions too.
+    pub fn with_paths(mut self, rigid: bool) -> Self {
+        self.displacements = true;
+        self.rigid = rigid;
+        self
+    }
+
+    /// Of `width × height` pixels.
+    pub fn with_size(mut self, width: u32, height: u32) -> Self {
+        self.size = (width, height);
+        self
     }
 }
 

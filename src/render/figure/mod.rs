@@ -18,6 +18,7 @@ use crate::network::Network;
 
 /// A figure could not be drawn.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum FigureError {
     /// plotters could not draw; its message.
     #[error("drawing the figure failed: {0}")]

@@ -14,6 +14,7 @@ use super::{FigureError, Placement};
 
 /// The data of one curve.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub enum Curve {
     /// `(x_i, y_i)`: `y_i` holds from `x_i` to `x_{i+1}`, the last to `end`.
     Steps {
