@@ -13,5 +13,5 @@ mod solver;
 mod to_the_end;
 
 pub use estimate::{WorkEstimateError, check_work, estimated_events};
-pub use solver::{Progress, SolveError, SolveOptions, solve, solve_with_progress};
+pub use solver::{ContinuedRun, Progress, SolveError, SolveOptions, solve, solve_with_progress};
 pub use to_the_end::{EndOutcome, EndRun, solve_to_the_end};

@@ -170,84 +170,153 @@ pub fn solve_with_progress<T: Number>(
     options: &SolveOptions,
     progress: &dyn Progress,
 ) -> Result<Solution<T>, SolveError<T>> {
-    let mut run = Run::<T>::new(network);
-    let until = T::from_rational(&options.until);
-    let until_approx = until.to_f64();
-    run.decide_all_at_zero();
-    let mut dirty: Vec<NodeId> = Vec::new();
-    let mut snapped: Vec<bool> = vec![false; network.node_count()];
-    let mut marked: Vec<bool> = vec![false; network.node_count()];
-    let mut events: u64 = 0;
-    // The last instant whose events and decisions are all done.
-    let mut solved = T::zero();
-    while let Some(t) = run.queue.next_time().cloned() {
-        // Events at exactly `until` are included (an inexact backend's
-        // rounding must not push them out).
-        if t.total_cmp(&until) == Ordering::Greater && !t.coincides(&until) {
-            break;
+    let mut run = ContinuedRun::new(network, scene, options.max_events);
+    run.advance(&options.until, progress)?;
+    Ok(run.into_solution())
+}
+
+/// A run that goes on: solved to one horizon, read, then continued to a
+/// later one without solving the start again ([`crate::engine::solve_to_the_end`]
+/// uses it). One work budget covers the whole run. The solution at a
+/// horizon is the one [`solve`] gives for that horizon: the loop stops
+/// between instants, and nothing in it depends on the horizon.
+pub struct ContinuedRun<'n, T> {
+    network: &'n Network,
+    scene: String,
+    run: Run<T>,
+    max_events: u64,
+    /// Events processed so far (front arrivals plus gap closures).
+    events: u64,
+    /// The horizon reached.
+    until: BigRational,
+    /// The last instant whose events and decisions are all done.
+    solved: T,
+    /// Set when the budget ran out: the run stopped inside an instant.
+    exhausted: bool,
+}
+
+impl<'n, T: Number> ContinuedRun<'n, T> {
+    /// The run at `t = 0`, with every node decided.
+    pub fn new(network: &'n Network, scene: &str, max_events: u64) -> Self {
+        let mut run = Run::<T>::new(network);
+        run.decide_all_at_zero();
+        ContinuedRun {
+            network,
+            scene: scene.to_string(),
+            run,
+            max_events,
+            events: 0,
+            until: BigRational::from_integer(0.into()),
+            solved: T::zero(),
+            exhausted: false,
         }
-        // Every event of the instant first, then the decisions (P-000, Switching rules).
-        while let Some(event) = run.queue.pop_at(&t) {
-            if let Event::GapClosure { node, generation } = event
-                && run.constraints[node.index()]
-                    .as_ref()
-                    .is_none_or(|c| c.generation != generation)
-            {
-                // Voided by a later decision: nothing happens, and it is no
-                // work of the model's.
-                continue;
-            }
-            events += 1;
-            if events > options.max_events {
-                let partial = run.finish(network, scene, solved.to_rational());
-                return Err(SolveError::EventBudget {
-                    limit: options.max_events,
-                    reached: t.exact_text(),
-                    until: options.until.to_string(),
-                    solved: partial.until.exact_text(),
-                    partial: Box::new(partial),
-                });
-            }
-            let node = match event {
-                Event::Arrival { line } => {
-                    run.stats.arrivals += 1;
-                    run.lines[line.index()].arrive();
-                    let next = run.lines[line.index()].next_pending().cloned();
-                    run.lines[line.index()].next_arrival = None;
-                    if let Some(next) = next {
-                        let at = next.plus(&run.tau[line.segment().index()]);
-                        schedule_arrival(&mut run.lines, &mut run.queue, line, at);
-                    }
-                    run.target[line.index()]
-                }
-                Event::GapClosure { node, .. } => {
-                    run.stats.gap_closures += 1;
-                    snapped[node.index()] = true;
-                    node
-                }
-            };
-            if events.is_multiple_of(PROGRESS_EVERY) {
-                progress.solving(t.to_f64(), until_approx, events);
-            }
-            if !marked[node.index()] {
-                marked[node.index()] = true;
-                dirty.push(node);
-            }
-        }
-        if dirty.is_empty() {
-            continue; // only voided closures at this instant
-        }
-        run.stats.instants += 1;
-        dirty.sort_unstable();
-        for &node in &dirty {
-            run.decide(node, &t, snapped[node.index()]);
-            snapped[node.index()] = false;
-            marked[node.index()] = false;
-        }
-        dirty.clear();
-        solved = t;
     }
-    Ok(run.finish(network, scene, options.until.clone()))
+
+    /// Solves on to `until` (events at exactly `until` included). When the
+    /// budget runs out the error keeps the solution up to the last instant
+    /// completely solved, and the run cannot go on.
+    ///
+    /// # Panics
+    /// If called again after the budget ran out.
+    pub fn advance(
+        &mut self,
+        until: &BigRational,
+        progress: &dyn Progress,
+    ) -> Result<(), SolveError<T>> {
+        assert!(!self.exhausted, "a run whose budget ran out cannot go on");
+        let (network, run) = (self.network, &mut self.run);
+        let horizon = T::from_rational(until);
+        let until_approx = horizon.to_f64();
+        let mut dirty: Vec<NodeId> = Vec::new();
+        let mut snapped: Vec<bool> = vec![false; network.node_count()];
+        let mut marked: Vec<bool> = vec![false; network.node_count()];
+        while let Some(t) = run.queue.next_time().cloned() {
+            // Events at exactly `until` are included (an inexact backend's
+            // rounding must not push them out).
+            if t.total_cmp(&horizon) == Ordering::Greater && !t.coincides(&horizon) {
+                break;
+            }
+            // Every event of the instant first, then the decisions (P-000, Switching rules).
+            while let Some(event) = run.queue.pop_at(&t) {
+                if let Event::GapClosure { node, generation } = event
+                    && run.constraints[node.index()]
+                        .as_ref()
+                        .is_none_or(|c| c.generation != generation)
+                {
+                    // Voided by a later decision: nothing happens, and it is no
+                    // work of the model's.
+                    continue;
+                }
+                self.events += 1;
+                if self.events > self.max_events {
+                    self.exhausted = true;
+                    let partial = run.snapshot(network, &self.scene, self.solved.to_rational());
+                    return Err(SolveError::EventBudget {
+                        limit: self.max_events,
+                        reached: t.exact_text(),
+                        until: until.to_string(),
+                        solved: partial.until.exact_text(),
+                        partial: Box::new(partial),
+                    });
+                }
+                let node = match event {
+                    Event::Arrival { line } => {
+                        run.stats.arrivals += 1;
+                        run.lines[line.index()].arrive();
+                        let next = run.lines[line.index()].next_pending().cloned();
+                        run.lines[line.index()].next_arrival = None;
+                        if let Some(next) = next {
+                            let at = next.plus(&run.tau[line.segment().index()]);
+                            schedule_arrival(&mut run.lines, &mut run.queue, line, at);
+                        }
+                        run.target[line.index()]
+                    }
+                    Event::GapClosure { node, .. } => {
+                        run.stats.gap_closures += 1;
+                        snapped[node.index()] = true;
+                        node
+                    }
+                };
+                if self.events.is_multiple_of(PROGRESS_EVERY) {
+                    progress.solving(t.to_f64(), until_approx, self.events);
+                }
+                if !marked[node.index()] {
+                    marked[node.index()] = true;
+                    dirty.push(node);
+                }
+            }
+            if dirty.is_empty() {
+                continue; // only voided closures at this instant
+            }
+            run.stats.instants += 1;
+            dirty.sort_unstable();
+            for &node in &dirty {
+                run.decide(node, &t, snapped[node.index()]);
+                snapped[node.index()] = false;
+                marked[node.index()] = false;
+            }
+            dirty.clear();
+            self.solved = t;
+        }
+        self.until = until.clone();
+        Ok(())
+    }
+
+    /// The solution up to the horizon reached.
+    pub fn solution(&self) -> Solution<T> {
+        self.run
+            .snapshot(self.network, &self.scene, self.until.clone())
+    }
+
+    /// The solution up to the horizon reached, without copying it.
+    pub fn into_solution(self) -> Solution<T> {
+        self.run.finish(self.network, &self.scene, self.until)
+    }
+
+    /// Events processed so far.
+    pub fn events(&self) -> u64 {
+        self.events
+    }
 }
 
 struct Run<T> {
@@ -405,26 +474,44 @@ impl<T: Number> Run<T> {
     }
 
     fn finish(self, network: &Network, scene: &str, until: BigRational) -> Solution<T> {
-        let mut transitions = self.transitions;
-        // By time, then by constraint name (times are already in order).
-        transitions.sort_by(|a, b| {
-            a.time
-                .total_cmp(&b.time)
-                .then_with(|| network.node(a.node).name.cmp(&network.node(b.node).name))
-        });
-        let constants = network
+        let lines = self.lines.into_iter().map(|l| l.history).collect();
+        assemble(network, scene, until, lines, self.transitions, self.stats)
+    }
+
+    /// [`finish`](Self::finish) without consuming the run.
+    fn snapshot(&self, network: &Network, scene: &str, until: BigRational) -> Solution<T> {
+        let lines = self.lines.iter().map(|l| l.history.clone()).collect();
+        let transitions = self.transitions.clone();
+        assemble(network, scene, until, lines, transitions, self.stats)
+    }
+}
+
+/// The solution of a run's line histories and transitions.
+fn assemble<T: Number>(
+    network: &Network,
+    scene: &str,
+    until: BigRational,
+    lines: Vec<crate::results::History<T>>,
+    mut transitions: Vec<Transition<T>>,
+    stats: Stats,
+) -> Solution<T> {
+    // By time, then by constraint name (times are already in order).
+    transitions.sort_by(|a, b| {
+        a.time
+            .total_cmp(&b.time)
+            .then_with(|| network.node(a.node).name.cmp(&network.node(b.node).name))
+    });
+    Solution {
+        scene: scene.to_string(),
+        until: T::from_rational(&until),
+        network: network.clone(),
+        constants: network
             .segments()
             .map(|(_, s)| SegmentConstants::of(s))
-            .collect();
-        Solution {
-            scene: scene.to_string(),
-            until: T::from_rational(&until),
-            network: network.clone(),
-            constants,
-            lines: self.lines.into_iter().map(|l| l.history).collect(),
-            transitions,
-            stats: self.stats,
-        }
+            .collect(),
+        lines,
+        transitions,
+        stats,
     }
 }
 

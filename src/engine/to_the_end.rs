@@ -2,10 +2,11 @@
 //! proves that no constraint closes again (P-011), bounded by the work
 //! budget and, optionally, by a horizon.
 //!
-//! The engine's loop stays free of results logic: the run is repeated with
+//! The engine's loop stays free of results logic: one run is continued to
 //! a longer horizon (doubled, or the time the certificate asks for) until
-//! the certificate holds. The total work is at most about twice that of the
-//! last run.
+//! the certificate holds, the solution read off it at each horizon. Only
+//! the certificates are repeated, never the solving, and one work budget
+//! covers the whole run.
 
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -14,7 +15,7 @@ use crate::network::Network;
 use crate::number::Number;
 use crate::results::{EndOfImpact, Solution};
 
-use super::solver::{Progress, SolveError, SolveOptions, solve_with_progress};
+use super::solver::{ContinuedRun, Progress};
 
 /// How a run to the end of impact ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,8 +56,8 @@ pub struct EndRun<T> {
 }
 
 /// Solves until the end of impact is proven (or proven never to come),
-/// the horizon `horizon` (if any) is reached, or a run exceeds
-/// `max_events`.
+/// the horizon `horizon` (if any) is reached, or the run has processed
+/// `max_events` events in all.
 pub fn solve_to_the_end<T: Number>(
     network: &Network,
     scene: &str,
@@ -78,25 +79,25 @@ pub fn solve_to_the_end<T: Number>(
     if let Some(h) = horizon {
         until = until.min(h.clone());
     }
-    // Events of the previous run: a longer run with no more events means
-    // nothing moves any more (no front anywhere, no gap closing).
+    // Events up to the previous horizon: going further with no more events
+    // means nothing moves any more (no front anywhere, no gap closing).
     let mut previous_events: Option<u64> = None;
+    let mut run = ContinuedRun::<T>::new(network, scene, max_events);
     loop {
-        let options = SolveOptions::until(until.clone()).with_max_events(max_events);
-        let solution = match solve_with_progress::<T>(network, scene, &options, progress) {
-            Ok(s) => s,
-            Err(e) => {
-                let SolveError::EventBudget { partial, .. } = &e;
-                let partial = (**partial).clone();
-                let end = partial.end_of_impact();
-                return EndRun {
-                    outcome: outcome_of(&end),
-                    solution: partial,
-                    end,
-                    stopped: Some(e.to_string()),
-                };
-            }
-        };
+        if let Err(e) = run.advance(&until, progress) {
+            let stopped = e.to_string();
+            let partial = e
+                .into_partial()
+                .expect("a budget stop keeps its partial solution");
+            let end = partial.end_of_impact();
+            return EndRun {
+                outcome: outcome_of(&end),
+                solution: partial,
+                end,
+                stopped: Some(stopped),
+            };
+        }
+        let solution = run.solution();
         let end = solution.end_of_impact();
         let outcome = outcome_of(&end);
         let at_horizon = horizon.is_some_and(|h| until >= *h);
@@ -108,7 +109,7 @@ pub fn solve_to_the_end<T: Number>(
                 stopped: None,
             };
         }
-        let events = solution.stats.arrivals + solution.stats.gap_closures;
+        let events = run.events();
         if previous_events == Some(events) {
             return EndRun {
                 solution,
@@ -124,8 +125,9 @@ pub fn solve_to_the_end<T: Number>(
         previous_events = Some(events);
         let doubled = &until * BigRational::from_integer(2.into());
         // The time the certificate asks for, when every constraint is
-        // certified but from beyond this run (the next run, to exactly that
-        // time, evaluates the same certificate); otherwise twice as far.
+        // certified but from beyond this horizon (the run continued to
+        // exactly that time evaluates the same certificate); otherwise
+        // twice as far.
         let mut next = match end.needs_until() {
             Some(t) if t.to_rational() > until => t.to_rational(),
             _ => doubled,
