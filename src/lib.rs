@@ -48,6 +48,10 @@
 //!   ([`engine::line`]); nodes apply the scattering rules of
 //!   [`engine::junction`]; [`engine::queue`] orders the closed set of
 //!   [`engine::event::Event`]s by exact time with a deterministic tie order.
+//!   The loop stops between instants and never depends on the horizon, so
+//!   a run can go on ([`engine::ContinuedRun`]): the run to the end of
+//!   impact (`to_the_end.rs`) continues one run while its certificate
+//!   waits. `estimate.rs` refuses runaway scenes before solving.
 //! - [`results`]: plain data ([`results::Solution`], line
 //!   [`results::History`]s, transitions) and what is derived from it: the
 //!   state at any section and time, the state domains of the x–t plane
@@ -96,7 +100,10 @@
 //! - Results are derived from the line histories alone; the energy and
 //!   momentum accounts recompute from those histories rather than trusting
 //!   the engine's bookkeeping (P-002, P-006).
-//! - Rendering reads only results.
+//! - Rendering reads only results. A report's independent parts (segment
+//!   rows, accounts, end of impact, bodies) are read in parallel with rayon;
+//!   each part is a pure function of the solution, so the report is the
+//!   same whatever the scheduling.
 //! - Exact backends agree bit for bit: `SmallRational` and `BigRational`
 //!   give identical histories (checked by proptests on the arithmetic and
 //!   by the speed report on every benchmark scene).
