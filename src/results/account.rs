@@ -4,7 +4,7 @@
 
 use std::sync::OnceLock;
 
-use crate::network::{End, NodeId, NodeKind, SegmentId, Side};
+use crate::network::{End, Node, NodeId, NodeKind, SegmentId, Side};
 use crate::number::Number;
 
 use super::Solution;
@@ -118,15 +118,7 @@ impl<T: Number> Solution<T> {
     pub fn gap_at(&self, node: NodeId, t: &T) -> Option<T> {
         let n = self.network.node(node);
         let g0 = T::from_rational(n.kind.gap()?);
-        let u = |e: &End| self.end_state(*e, t).displacement;
-        Some(match (&n.kind, n.ends.as_slice()) {
-            (NodeKind::Contact { .. }, [right_end, left_end]) => {
-                g0.plus(&u(left_end)).minus(&u(right_end))
-            }
-            (_, [e]) if e.side == Side::Right => g0.minus(&u(e)),
-            (_, [e]) => g0.plus(&u(e)),
-            _ => unreachable!("constraints have one or two ends"),
-        })
+        Some(gap_of(n, &g0, |e| self.end_state(*e, t).displacement))
     }
 
     /// The energy and momentum account over `[0, until]`.
@@ -142,6 +134,22 @@ impl<T: Number> Solution<T> {
             at_until: self.energy_momentum_at(&self.until),
             external_impulse: impulses.external(),
         }
+    }
+}
+
+/// The gap of a constraint whose ends moved by `u(end)` from where the gap
+/// was `g0`: a contact's grows with its second end's displacement and
+/// shrinks with its first's, a barrier's grows as its end moves away from
+/// the wall. Linear in `u`, so with `g0 = 0` and velocities for `u` it is
+/// the gap's rate of opening.
+pub(crate) fn gap_of<T: Number>(node: &Node, g0: &T, u: impl Fn(&End) -> T) -> T {
+    match (&node.kind, node.ends.as_slice()) {
+        (NodeKind::Contact { .. }, [right_end, left_end]) => {
+            g0.plus(&u(left_end)).minus(&u(right_end))
+        }
+        (_, [e]) if e.side == Side::Right => g0.minus(&u(e)),
+        (_, [e]) => g0.plus(&u(e)),
+        _ => unreachable!("constraints have one or two ends"),
     }
 }
 

@@ -14,6 +14,7 @@ use num_rational::BigRational;
 use crate::network::{End, Network, NodeId, NodeKind, Side};
 use crate::number::Number;
 
+use super::account::gap_of;
 use super::bodies::ProfileSums;
 use super::{Body, Solution, TransitionKind, bodies};
 
@@ -191,23 +192,9 @@ impl<T: Number> Solution<T> {
                 )
             };
             let g0 = T::from_rational(g0);
-            // The same signs as `gap_at`: a contact's gap grows with its
-            // second end's displacement, a barrier's with its end's away
-            // from the wall.
-            let (rigid_gap, opening_rate) = match (&node.kind, node.ends.as_slice()) {
-                (NodeKind::Contact { .. }, [a, b]) => {
-                    let ((ua, va), (ub, vb)) = (rigid(a), rigid(b));
-                    (g0.plus(&ub).minus(&ua), vb.minus(&va))
-                }
-                (_, [e]) => {
-                    let (u, v) = rigid(e);
-                    match e.side {
-                        Side::Right => (g0.minus(&u), v.negated()),
-                        Side::Left => (g0.plus(&u), v),
-                    }
-                }
-                _ => unreachable!("constraints have one or two ends"),
-            };
+            // The same signs as `gap_at`, with the rigid motions.
+            let rigid_gap = gap_of(node, &g0, |e| rigid(e).0);
+            let opening_rate = gap_of(node, &T::zero(), |e| rigid(e).1);
             let vibration_squared: Vec<T> = node
                 .ends
                 .iter()
