@@ -17,15 +17,14 @@ use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
 use exactwave::engine::{
-    EndOutcome, SolveOptions, check_work, estimate, solve_to_the_end, solve_with_progress,
+    SolveOptions, check_work, estimate, solve_to_the_end, solve_with_progress,
 };
 use exactwave::network::{Item, Problem, Problems, unrepresentable_value};
 use exactwave::number::{Number, SmallRational, parse_exact};
 use exactwave::render::{
-    EndOfImpactRow, MeasuresRow, NumberStyle, Probe, Report, ReportTable, TableFormat, TextOptions,
-    render_json, render_text_with, write_report_tables,
+    NumberStyle, Probe, Report, ReportTable, TableFormat, TextOptions, render_json,
+    render_text_with, write_report_tables,
 };
-use exactwave::results::ImpactMeasures;
 use exactwave::scene::{SEED_EXAMPLE_1_ORIGIN, Scene, SceneError};
 
 mod commands;
@@ -528,14 +527,7 @@ fn report<T: Number>(scene: &Scene, options: &SolveOptions, probes: &[Probe]) ->
     let solved = solve_with_progress::<T>(&scene.network, &scene.name, options, &bar);
     bar.0.set_message("reading the results");
     let report = match solved {
-        Ok(solution) => {
-            let mut report = Report::new(&solution, probes);
-            bar.0.set_message("the impact measures");
-            let end = solution.end_of_impact();
-            let t_ii = end.proven.then_some(end.last_transition).flatten();
-            report.measures = Some(measures(&solution, t_ii.as_ref()));
-            report
-        }
+        Ok(solution) => Report::new(&solution, probes),
         Err(e) => {
             let why = e.to_string();
             let partial = e
@@ -584,25 +576,9 @@ fn report_to_the_end<T: Number>(scene: &Scene, max_events: u64, probes: &[Probe]
     bar.0.set_message("reading the results");
     let solved = run.solution.until.to_rational();
     let within: Vec<Probe> = probes.iter().filter(|p| p.t <= solved).cloned().collect();
-    let mut report = Report::new(&run.solution, &within);
-    report.end_of_impact = EndOfImpactRow::of(&run.solution, run.stopped.as_deref());
-    let t_ii = (run.outcome == EndOutcome::Proven)
-        .then(|| run.end.last_transition.clone())
-        .flatten();
-    report.measures = Some(measures(&run.solution, t_ii.as_ref()));
+    let report = Report::with_end(&run.solution, &within, &run.end, run.stopped.as_deref());
     bar.0.finish_and_clear();
     report
-}
-
-/// The seed's impact measures, solving again to `T_I` and `T_II` for the
-/// strain maxima.
-fn measures<T: Number>(
-    solution: &exactwave::results::Solution<T>,
-    t_ii: Option<&T>,
-) -> MeasuresRow {
-    // The solution up to an earlier time is a prefix of this one: no new solve.
-    let up_to = |t: &T| Some(solution.up_to(t));
-    MeasuresRow::of(solution, &ImpactMeasures::of(solution, t_ii, up_to))
 }
 
 /// `SEGMENT:X:T` → a probe, or problems naming the option and the part.

@@ -6,7 +6,7 @@ use serde::{Serialize, Serializer};
 
 use crate::network::SegmentId;
 use crate::number::Number;
-use crate::results::{Domain, Extreme, Solution, bodies};
+use crate::results::{Domain, EndOfImpact, Extreme, Solution, bodies};
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
 
@@ -275,8 +275,42 @@ impl Report {
         self
     }
 
-    /// Reads every figure off a solution (and the state at each probe).
+    /// Reads every figure off a solution (and the state at each probe),
+    /// the end-of-impact certificate and the impact measures included.
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
+        Self::read(sol, probes, || {
+            let end = sol.end_of_impact();
+            (
+                EndOfImpactRow::of_end(sol, &end, None),
+                MeasuresRow::read(sol, &end),
+            )
+        })
+    }
+
+    /// [`new`](Self::new) with the end-of-impact certificate already
+    /// evaluated (a run to the end has it); `budget` is the work-budget
+    /// message when the run stopped on it.
+    pub fn with_end<T: Number>(
+        sol: &Solution<T>,
+        probes: &[Probe],
+        end: &EndOfImpact<T>,
+        budget: Option<&str>,
+    ) -> Report {
+        Self::read(sol, probes, || {
+            (
+                EndOfImpactRow::of_end(sol, end, budget),
+                MeasuresRow::read(sol, end),
+            )
+        })
+    }
+
+    /// The report, with `end_rows` giving the end-of-impact row and the
+    /// measures (run in parallel with the other parts).
+    fn read<T: Number>(
+        sol: &Solution<T>,
+        probes: &[Probe],
+        end_rows: impl FnOnce() -> (EndOfImpactRow, MeasuresRow) + Send,
+    ) -> Report {
         let net = &sol.network;
         let events = sol
             .transitions
@@ -290,7 +324,7 @@ impl Report {
         // The parts read independent things off the solution: they run in
         // parallel (rayon), and each part's result is the same whatever the
         // scheduling, so the report is deterministic.
-        let ((constraints, account), (segments, (end_of_impact, bodies))) = rayon::join(
+        let ((constraints, account), (segments, ((end_of_impact, measures), bodies))) = rayon::join(
             || {
                 // One walk of every line history serves all the impulses.
                 let impulses = sol.impulses_at(&sol.until);
@@ -331,7 +365,7 @@ impl Report {
             || {
                 rayon::join(
                     || segment_rows(sol),
-                    || rayon::join(|| EndOfImpactRow::of(sol, None), || body_rows(sol)),
+                    || rayon::join(end_rows, || body_rows(sol)),
                 )
             },
         );
@@ -376,7 +410,7 @@ impl Report {
             complete: true,
             stopped: None,
             end_of_impact,
-            measures: None,
+            measures: Some(measures),
             work: WorkRow {
                 front_arrivals: sol.stats.arrivals,
                 gap_closures: sol.stats.gap_closures,

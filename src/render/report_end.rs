@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::number::Number;
-use crate::results::{ImpactMeasures, Solution, Verdict};
+use crate::results::{EndOfImpact, ImpactMeasures, Solution, Verdict};
 
 use super::report::Exact;
 
@@ -53,7 +53,15 @@ impl EndOfImpactRow {
     /// The certificate of `sol` (at its last transition); `budget` is the
     /// work-budget message when the run stopped on it.
     pub fn of<T: Number>(sol: &Solution<T>, budget: Option<&str>) -> Self {
-        let end = sol.end_of_impact();
+        Self::of_end(sol, &sol.end_of_impact(), budget)
+    }
+
+    /// [`of`](Self::of), with the certificate already evaluated.
+    pub fn of_end<T: Number>(
+        sol: &Solution<T>,
+        end: &EndOfImpact<T>,
+        budget: Option<&str>,
+    ) -> Self {
         let net = &sol.network;
         let never = end.never();
         let outcome = if end.proven {
@@ -158,6 +166,16 @@ pub struct RepeatedRow {
 
 impl MeasuresRow {
     /// The rows of a solution's impact measures.
+    /// The measures of `sol`, whose end of impact is `end`: the strain
+    /// maxima up to `T_I` and `T_II` are read off prefixes of the solution
+    /// (no new solve).
+    pub fn read<T: Number>(sol: &Solution<T>, end: &EndOfImpact<T>) -> Self {
+        let t_ii = end.proven.then(|| end.last_transition.clone()).flatten();
+        let up_to = |t: &T| Some(sol.up_to(t));
+        Self::of(sol, &ImpactMeasures::of(sol, t_ii.as_ref(), up_to))
+    }
+
+    /// The rows of measures already computed.
     pub fn of<T: Number>(sol: &Solution<T>, m: &ImpactMeasures<T>) -> Self {
         let net = &sol.network;
         let strains = |v: &Option<Vec<Option<T>>>| {
