@@ -135,3 +135,4 @@ pub mod number;
 pub mod render;
 pub mod results;
 pub mod scene;
+pub mod sweep;

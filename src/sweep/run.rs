@@ -1,0 +1,205 @@
+//! Solving the points of a sweep: each to the proven end of impact
+//! (P-011) or to a horizon, with the work budget per point, on all cores.
+//!
+//! The rows come back in the order of the indices asked for, whatever the
+//! thread scheduling: rayon's indexed `collect` keeps the order, and each
+//! point is solved on its own, so the same points give the same rows with
+//! any number of threads.
+
+use num_rational::BigRational;
+use rayon::prelude::*;
+
+use crate::engine::{EndOutcome, SolveOptions, solve_to_the_end};
+use crate::network::NodeId;
+use crate::number::{Number, SmallRational};
+use crate::results::{ImpactMeasures, Solution, TransitionKind};
+
+use super::row::{ConstraintCounts, PointMeasures, PointStatus, SweepRow};
+use super::template::Template;
+
+/// How each point is solved.
+#[derive(Debug, Clone)]
+pub struct SweepOptions {
+    /// A horizon for every point (overrides the template's `until`);
+    /// without one anywhere, each point runs to its proven end.
+    pub until: Option<BigRational>,
+    /// The work budget of each point's run.
+    pub max_events: u64,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        SweepOptions {
+            until: None,
+            max_events: SolveOptions::DEFAULT_MAX_EVENTS,
+        }
+    }
+}
+
+/// Solves grid point `index` of `template` (exact, in machine words
+/// promoted to big integers when needed: the CLI's default backend).
+pub fn solve_point(template: &Template, index: usize, options: &SweepOptions) -> SweepRow {
+    let values = template.point(index);
+    let invalid = |message: String| SweepRow {
+        index,
+        values: values.clone(),
+        status: PointStatus::Invalid,
+        message: Some(message),
+        measures: None,
+    };
+    let scene = match template.scene_at(&values) {
+        Ok(s) => s,
+        Err(e) => return invalid(e.to_string()),
+    };
+    let unrepresentable = scene.network.unrepresentable::<SmallRational>();
+    if !unrepresentable.is_empty() {
+        let lines: Vec<String> = unrepresentable.iter().map(|p| p.to_string()).collect();
+        return invalid(lines.join("\n"));
+    }
+    let horizon = options.until.as_ref().or(scene.until.as_ref());
+    let run = solve_to_the_end::<SmallRational>(
+        &scene.network,
+        &scene.name,
+        horizon,
+        options.max_events,
+        &(),
+    );
+    let status = match run.outcome {
+        EndOutcome::Proven => PointStatus::Proven,
+        EndOutcome::Never => PointStatus::NeverEnds,
+        EndOutcome::NotProven => PointStatus::NotProven,
+    };
+    let message = match (&run.stopped, status) {
+        (Some(why), _) => Some(why.clone()),
+        (None, PointStatus::NotProven) => Some(format!(
+            "not proven by t = {}",
+            run.solution.until.exact_text()
+        )),
+        _ => None,
+    };
+    let t_ii = (status == PointStatus::Proven).then(|| {
+        run.end
+            .last_transition
+            .clone()
+            .unwrap_or_else(SmallRational::zero)
+    });
+    SweepRow {
+        index,
+        values,
+        status,
+        message,
+        measures: Some(measures_of(
+            &run.solution,
+            t_ii.as_ref(),
+            run.end.certificate.as_ref().map(|c| c.at.to_rational()),
+        )),
+    }
+}
+
+/// The rows of `indices`, in that order, solved on rayon's pool (the
+/// caller sets its size); `done` is called once per finished point (for a
+/// progress bar).
+pub fn solve_points(
+    template: &Template,
+    indices: &[usize],
+    options: &SweepOptions,
+    done: &(dyn Fn() + Sync),
+) -> Vec<SweepRow> {
+    indices
+        .par_iter()
+        .map(|&i| {
+            let row = solve_point(template, i, options);
+            done();
+            row
+        })
+        .collect()
+}
+
+fn measures_of<T: Number>(
+    sol: &Solution<T>,
+    t_ii: Option<&T>,
+    certified_at: Option<BigRational>,
+) -> PointMeasures {
+    let m = ImpactMeasures::of(sol, t_ii, |t| Some(sol.up_to(t)));
+    let net = &sol.network;
+    let per_segment = |eps: Option<Vec<Option<T>>>| {
+        eps.map(|v| {
+            net.segments()
+                .zip(v)
+                .map(|((_, s), e)| (s.name.clone(), e.map(|e| e.to_rational())))
+                .collect()
+        })
+    };
+    let count = |id: NodeId, kind: TransitionKind| {
+        sol.transitions_of(id).filter(|t| t.kind == kind).count()
+    };
+    PointMeasures {
+        solved_until: sol.until.to_rational(),
+        certified_at,
+        t_i: m.t_i.map(|t| t.to_rational()),
+        eps_i: per_segment(m.eps_i),
+        t_ii: m.t_ii.map(|t| t.to_rational()),
+        eps_ii: per_segment(m.eps_ii),
+        constraints: m
+            .repeated_collisions
+            .iter()
+            .map(|&(id, repeated)| ConstraintCounts {
+                name: net.node(id).name.clone(),
+                collisions: count(id, TransitionKind::Collision),
+                repeated,
+                separations: count(id, TransitionKind::Separation),
+            })
+            .collect(),
+        events: sol.stats.arrivals + sol.stats.gap_closures,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_exact;
+
+    /// A bar of length 1 at velocity -1 towards a wall at gap g: it arrives
+    /// at t = g, rebounds and leaves the wall at g + 2L/c = g + 2 (P-011's
+    /// "bar off a wall"), so T_I = T_II = g + 2, one collision, no repeat.
+    const BAR: &str = r#"
+        [sweep]
+        g = ["0", "1/2", "-1"]
+        [[segment]]
+        name = "bar"
+        length = "1"
+        area = "1"
+        velocity = "1"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        ends = ["bar.right"]
+        gap = "g"
+    "#;
+
+    #[test]
+    fn a_bar_off_a_wall_at_each_gap() {
+        let t = Template::from_toml_str(BAR, "bar", &[]).unwrap();
+        let rows = solve_points(&t, &[0, 1, 2], &SweepOptions::default(), &|| ());
+        let q = |s: &str| parse_exact(s).unwrap();
+        for (row, g) in rows.iter().zip(["0", "1/2"]) {
+            assert_eq!(row.status, PointStatus::Proven, "{row:?}");
+            let m = row.measures.as_ref().unwrap();
+            assert_eq!(m.t_i, Some(q(g) + q("2")));
+            assert_eq!(m.t_ii, Some(q(g) + q("2")));
+            assert_eq!((m.collisions(), m.repeated(), m.separations()), (1, 0, 1));
+        }
+        // A negative gap is refused by the scene loader: that point only.
+        assert_eq!(rows[2].status, PointStatus::Invalid);
+        assert!(
+            rows[2].message.as_ref().unwrap().contains("gap"),
+            "{:?}",
+            rows[2]
+        );
+        assert_eq!(rows.iter().map(|r| r.index).collect::<Vec<_>>(), [0, 1, 2]);
+    }
+}

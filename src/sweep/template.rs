@@ -1,0 +1,687 @@
+//! Scene templates: a scene TOML whose number fields may be exact
+//! expressions of named parameters ([`super::expression`]), and a `[sweep]`
+//! table giving each parameter's values.
+//!
+//! ```toml
+//! [sweep]
+//! lambda = ["2", "3", "1/2", "1/3"]   # a list (strings or integers)
+//! l1 = "0.2:0.6:0.2"                  # start:stop:step, stop included
+//!
+//! [[segment]]
+//! name = "rod3"
+//! length = "1 - l1 - 0.2"
+//! area = "1/lambda^2"
+//! ```
+//!
+//! Which strings are expressions: every string value of the scene, at any
+//! depth, except `name`, `kind` and the strings of arrays (`ends`). Under
+//! the number keys the scene loader knows (`until`, `length`, `area`,
+//! `modulus`, `wave_speed`, `velocity`, `strain`, `gap`) a string that does
+//! not parse or names an unknown parameter is an error; under any other key
+//! it is left as written, for the scene loader to judge.
+//!
+//! A point of the grid becomes a scene by writing each expression's exact
+//! value into the TOML and loading the result with
+//! [`Scene::from_toml_str`]: the scene loader's validation is the only one.
+
+use num_rational::BigRational;
+use toml::{Table, Value};
+
+use crate::network::{Item, Problem, Problems};
+use crate::number::Number;
+use crate::scene::{Scene, SceneError};
+
+use super::expression::{Expression, ExpressionError};
+
+/// The largest number of values one parameter may take: a range with a
+/// mistyped step is refused rather than run.
+pub const MAX_VALUES: usize = 1_000_000;
+
+/// The scene keys whose values are numbers (P-000, Segments and Nodes).
+const NUMBER_KEYS: &[&str] = &[
+    "until",
+    "length",
+    "area",
+    "modulus",
+    "wave_speed",
+    "velocity",
+    "strain",
+    "gap",
+];
+/// The keys whose strings are words, never expressions.
+const WORD_KEYS: &[&str] = &["name", "kind"];
+
+/// One parameter and the values it takes, in order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    /// Its name, as the expressions use it.
+    pub name: String,
+    /// Its values, exact.
+    pub values: Vec<BigRational>,
+}
+
+/// A step of a path into the TOML document.
+#[derive(Debug, Clone, PartialEq)]
+enum Step {
+    Key(String),
+    Index(usize),
+}
+
+/// A field of the template that holds an expression.
+#[derive(Debug, Clone)]
+struct Field {
+    path: Vec<Step>,
+    /// The item and field it is reported under.
+    item: Item,
+    field: String,
+    text: String,
+    expression: Expression,
+}
+
+/// A parsed template: the scene without its `[sweep]` table, the fields
+/// holding expressions, and the parameters.
+#[derive(Debug, Clone)]
+pub struct Template {
+    /// The file path or label, for messages.
+    pub origin: String,
+    /// The scene's name (its `name`, else the file's stem).
+    pub name: String,
+    /// The parameters in declaration order (the `[sweep]` table's, then
+    /// those added on the command line).
+    pub parameters: Vec<Parameter>,
+    /// The segment names in scene order (for the columns of the rows).
+    pub segments: Vec<String>,
+    /// The unilateral constraints (contacts and barriers) in scene order.
+    pub constraints: Vec<String>,
+    body: Table,
+    fields: Vec<Field>,
+}
+
+impl Template {
+    /// Parses a template; `overrides` are `name=values` texts (the CLI's
+    /// `--param`) that replace or add parameters. Every problem is reported
+    /// at once, each naming its item and field.
+    ///
+    /// ```
+    /// use exactwave::sweep::Template;
+    /// let t = Template::from_toml_str(r#"
+    ///     [sweep]
+    ///     l = "1/2:1:1/4"
+    ///     [[segment]]
+    ///     name = "bar"
+    ///     length = "2*l"
+    ///     area = "1"
+    ///     velocity = "-1"
+    ///     [[node]]
+    ///     name = "tail"
+    ///     kind = "free"
+    ///     ends = ["bar.left"]
+    ///     [[node]]
+    ///     name = "wall"
+    ///     kind = "barrier"
+    ///     ends = ["bar.right"]
+    /// "#, "inline", &[]).unwrap();
+    /// assert_eq!(t.parameters[0].values.len(), 3); // 1/2, 3/4, 1
+    /// let scene = t.scene_at(&t.point(2)).unwrap();
+    /// assert_eq!(scene.network.segment(scene.network.find_segment("bar").unwrap()).length.to_string(), "2");
+    /// ```
+    pub fn from_toml_str(
+        text: &str,
+        origin: &str,
+        overrides: &[String],
+    ) -> Result<Template, SceneError> {
+        let mut body: Table = toml::from_str(text).map_err(|e| SceneError::Syntax {
+            origin: origin.to_string(),
+            message: e.to_string(),
+        })?;
+        let mut problems = Vec::new();
+        let mut parameters = Vec::new();
+        if let Some(sweep) = body.remove("sweep") {
+            match sweep {
+                Value::Table(t) => {
+                    for (name, v) in t {
+                        let place = (Item::Scene, format!("sweep.{name}"));
+                        if let Some(values) = parameter_values(&v, &place, &mut problems) {
+                            push_parameter(&mut parameters, &name, values, &place, &mut problems);
+                        }
+                    }
+                }
+                _ => problems.push(Problem::new(
+                    Item::Scene,
+                    Some("sweep"),
+                    "must be a table of parameters, e.g. [sweep] lambda = [\"1/2\", \"2\"]",
+                )),
+            }
+        }
+        for text in overrides {
+            let item = Item::Option(format!("--param {text:?}"));
+            let Some((name, values)) = text.split_once('=') else {
+                problems.push(Problem::new(
+                    item,
+                    None,
+                    "must be NAME=VALUES, e.g. lambda=1/3,1/2 or l1=0.2:0.6:0.2",
+                ));
+                continue;
+            };
+            let (name, place) = (name.trim(), (item, "VALUES".to_string()));
+            let values = if values.contains(':') {
+                range_values(values, &place, &mut problems)
+            } else {
+                list_values(values.split(',').map(str::to_string), &place, &mut problems)
+            };
+            // An override keeps the parameter's place in the grid order.
+            match (values, parameters.iter_mut().find(|p| p.name == name)) {
+                (Some(values), Some(p)) => p.values = values,
+                (Some(values), None) => {
+                    push_parameter(&mut parameters, name, values, &place, &mut problems)
+                }
+                (None, _) => {}
+            }
+        }
+        let known: Vec<&str> = parameters.iter().map(|p| p.name.as_str()).collect();
+        let mut fields = Vec::new();
+        collect_fields(&body, &mut Vec::new(), &known, &mut fields, &mut problems);
+        if !problems.is_empty() {
+            return Err(SceneError::Invalid {
+                origin: origin.to_string(),
+                problems: Problems(problems),
+            });
+        }
+        let word = |t: &Table, key: &str| t.get(key).and_then(Value::as_str).map(str::to_string);
+        let tables = |key: &str| -> Vec<Table> {
+            body.get(key)
+                .and_then(Value::as_array)
+                .map(|a| a.iter().filter_map(Value::as_table).cloned().collect())
+                .unwrap_or_default()
+        };
+        let segments = tables("segment")
+            .iter()
+            .enumerate()
+            .map(|(i, t)| word(t, "name").unwrap_or_else(|| format!("#{}", i + 1)))
+            .collect();
+        // The unilateral constraints of P-000 (Nodes): the node kinds whose
+        // collisions and separations the rows count.
+        let constraints = tables("node")
+            .iter()
+            .filter(|t| matches!(word(t, "kind").as_deref(), Some("contact" | "barrier")))
+            .filter_map(|t| word(t, "name"))
+            .collect();
+        Ok(Template {
+            origin: origin.to_string(),
+            name: word(&body, "name").unwrap_or_default(),
+            parameters,
+            segments,
+            constraints,
+            body,
+            fields,
+        })
+    }
+
+    /// Reads and parses a template file (named after its stem when the
+    /// scene has no `name`).
+    pub fn from_file(
+        path: impl AsRef<std::path::Path>,
+        overrides: &[String],
+    ) -> Result<Template, SceneError> {
+        let path = path.as_ref();
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
+            origin: origin.clone(),
+            source,
+        })?;
+        let mut t = Self::from_toml_str(&text, &origin, overrides)?;
+        if t.name.is_empty() {
+            t.name = path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+        }
+        Ok(t)
+    }
+
+    /// The number of grid points (the product of the value counts; 1 for
+    /// a template without parameters).
+    pub fn len(&self) -> usize {
+        self.parameters
+            .iter()
+            .map(|p| p.values.len())
+            .fold(1usize, usize::saturating_mul)
+    }
+
+    /// Whether the grid has no point (never: a parameter has at least one
+    /// value).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The parameter values of grid point `index`: parameters in
+    /// declaration order, the last varying fastest.
+    pub fn point(&self, index: usize) -> Vec<BigRational> {
+        let mut rest = index;
+        let mut values: Vec<BigRational> = self
+            .parameters
+            .iter()
+            .rev()
+            .map(|p| {
+                let v = p.values[rest % p.values.len()].clone();
+                rest /= p.values.len();
+                v
+            })
+            .collect();
+        values.reverse();
+        values
+    }
+
+    /// `lambda=2, l1=1/5`: a point as text, for messages.
+    pub fn point_text(&self, values: &[BigRational]) -> String {
+        let parts: Vec<String> = self
+            .parameters
+            .iter()
+            .zip(values)
+            .map(|(p, v)| format!("{}={}", p.name, v.exact_text()))
+            .collect();
+        parts.join(", ")
+    }
+
+    /// The scene at a point (`values` in parameter order): every
+    /// expression evaluated exactly and written into the TOML, then loaded
+    /// by the scene loader. Errors name the point in their origin.
+    pub fn scene_at(&self, values: &[BigRational]) -> Result<Scene, SceneError> {
+        let origin = format!("{} at {}", self.origin, self.point_text(values));
+        let lookup = |name: &str| {
+            self.parameters
+                .iter()
+                .position(|p| p.name == name)
+                .map(|i| values[i].clone())
+        };
+        let mut body = self.body.clone();
+        let mut problems = Vec::new();
+        for f in &self.fields {
+            match f.expression.eval(&lookup) {
+                Ok(v) => *place_mut(&mut body, &f.path) = Value::String(v.exact_text()),
+                Err(e) => problems.push(expression_problem(f.item.clone(), &f.field, &f.text, &e)),
+            }
+        }
+        if !problems.is_empty() {
+            return Err(SceneError::Invalid {
+                origin,
+                problems: Problems(problems),
+            });
+        }
+        let text = toml::to_string(&body).expect("a TOML table always serializes");
+        let mut scene = Scene::from_toml_str(&text, &origin)?;
+        if scene.name.is_empty() {
+            scene.name = self.name.clone();
+        }
+        Ok(scene)
+    }
+}
+
+fn push_parameter(
+    parameters: &mut Vec<Parameter>,
+    name: &str,
+    values: Vec<BigRational>,
+    (item, field): &(Item, String),
+    problems: &mut Vec<Problem>,
+) {
+    let valid = !name.is_empty()
+        && name.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if valid {
+        parameters.push(Parameter {
+            name: name.to_string(),
+            values,
+        });
+    } else {
+        problems.push(Problem::new(
+            item.clone(),
+            Some(field),
+            format!("{name:?} is not a parameter name (letters, digits and _, not starting with a digit)"),
+        ));
+    }
+}
+
+/// A `[sweep]` entry: a list of numbers, or a `start:stop:step` range.
+fn parameter_values(
+    v: &Value,
+    place: &(Item, String),
+    problems: &mut Vec<Problem>,
+) -> Option<Vec<BigRational>> {
+    let bad = |problems: &mut Vec<Problem>, message: String| {
+        problems.push(Problem::new(place.0.clone(), Some(&place.1), message));
+        None
+    };
+    match v {
+        Value::String(s) if s.contains(':') => range_values(s, place, problems),
+        Value::String(s) => list_values([s.clone()], place, problems),
+        Value::Integer(n) => list_values([n.to_string()], place, problems),
+        Value::Array(items) => {
+            let mut texts = Vec::new();
+            for item in items {
+                match item {
+                    Value::String(s) => texts.push(s.clone()),
+                    Value::Integer(n) => texts.push(n.to_string()),
+                    other => {
+                        return bad(
+                            problems,
+                            format!(
+                                "values must be exact numbers as strings (\"0.2\", \"1/3\"), got {other}"
+                            ),
+                        );
+                    }
+                }
+            }
+            list_values(texts, place, problems)
+        }
+        other => bad(
+            problems,
+            format!("must be a list of values or a \"start:stop:step\" range, got {other}"),
+        ),
+    }
+}
+
+/// Each text a constant expression (`"1/3"`, `"2^-1"`); none may repeat.
+fn list_values(
+    texts: impl IntoIterator<Item = String>,
+    (item, field): &(Item, String),
+    problems: &mut Vec<Problem>,
+) -> Option<Vec<BigRational>> {
+    let before = problems.len();
+    let mut values: Vec<BigRational> = Vec::new();
+    for text in texts {
+        match constant(&text) {
+            Ok(v) if values.contains(&v) => problems.push(Problem::new(
+                item.clone(),
+                Some(field),
+                format!("value {text:?} is given twice"),
+            )),
+            Ok(v) => values.push(v),
+            Err(e) => problems.push(expression_problem(item.clone(), field, &text, &e)),
+        }
+    }
+    if values.is_empty() && problems.len() == before {
+        problems.push(Problem::new(item.clone(), Some(field), "has no value"));
+    }
+    (problems.len() == before).then_some(values)
+}
+
+/// `start:stop:step`, exact: start, start + step, … up to stop included.
+fn range_values(
+    text: &str,
+    (item, field): &(Item, String),
+    problems: &mut Vec<Problem>,
+) -> Option<Vec<BigRational>> {
+    let mut bad = |message: String| {
+        problems.push(Problem::new(item.clone(), Some(field), message));
+        None
+    };
+    let parts: Vec<&str> = text.split(':').collect();
+    let [start, stop, step] = parts.as_slice() else {
+        return bad(format!(
+            "range {text:?} must be start:stop:step, e.g. \"0.2:0.6:0.2\""
+        ));
+    };
+    let mut parsed = Vec::new();
+    for (what, t) in [("start", start), ("stop", stop), ("step", step)] {
+        match constant(t) {
+            Ok(v) => parsed.push(v),
+            Err(e) => return bad(format!("range {text:?}: {what} {t:?}: {e}")),
+        }
+    }
+    let [start, stop, step] = <[BigRational; 3]>::try_from(parsed).expect("three parts");
+    let span = stop.clone() - start.clone();
+    if step.is_zero() || (!span.is_zero() && span.is_negative() != step.is_negative()) {
+        return bad(format!(
+            "range {text:?}: the step must be nonzero and go from start towards stop"
+        ));
+    }
+    let count = ((stop - start.clone()) / step.clone()).floor().to_integer();
+    match usize::try_from(count).ok().filter(|n| *n < MAX_VALUES) {
+        Some(n) => Some(
+            (0..=n)
+                .map(|k| start.clone() + step.clone() * BigRational::from_integer(k.into()))
+                .collect(),
+        ),
+        None => bad(format!("range {text:?} has more than {MAX_VALUES} values")),
+    }
+}
+
+/// An expression without parameters.
+fn constant(text: &str) -> Result<BigRational, ExpressionError> {
+    let e = Expression::parse(text)?;
+    if let Some(err) = e.check_names(&[]).into_iter().next() {
+        return Err(err);
+    }
+    e.eval(&|_| None)
+}
+
+fn expression_problem(item: Item, field: &str, text: &str, e: &ExpressionError) -> Problem {
+    Problem::new(item, Some(field), format!("expression {text:?}: {e}"))
+}
+
+/// Walks the document, collecting the string fields that are expressions
+/// and a problem for each number field whose expression is wrong.
+fn collect_fields(
+    table: &Table,
+    path: &mut Vec<Step>,
+    known: &[&str],
+    fields: &mut Vec<Field>,
+    problems: &mut Vec<Problem>,
+) {
+    for (key, value) in table {
+        path.push(Step::Key(key.clone()));
+        match value {
+            Value::String(text) if !WORD_KEYS.contains(&key.as_str()) => {
+                let (item, field) = reported_as(path, table.get("name").and_then(Value::as_str));
+                let parsed = Expression::parse(text).and_then(|e| {
+                    match e.check_names(known).into_iter().next() {
+                        Some(err) => Err(err),
+                        None => Ok(e),
+                    }
+                });
+                match parsed {
+                    Ok(expression) => fields.push(Field {
+                        path: path.clone(),
+                        item,
+                        field,
+                        text: text.clone(),
+                        expression,
+                    }),
+                    Err(e) if NUMBER_KEYS.contains(&key.as_str()) => {
+                        problems.push(expression_problem(item, &field, text, &e));
+                    }
+                    // Not a number key: left for the scene loader to judge.
+                    Err(_) => {}
+                }
+            }
+            Value::Table(t) => collect_fields(t, path, known, fields, problems),
+            Value::Array(items) => {
+                for (i, item) in items.iter().enumerate() {
+                    if let Value::Table(t) = item {
+                        path.push(Step::Index(i));
+                        collect_fields(t, path, known, fields, problems);
+                        path.pop();
+                    }
+                }
+            }
+            _ => {}
+        }
+        path.pop();
+    }
+}
+
+/// How a field is named in problems: `segment "rod3"` / `length` as the
+/// scene loader names them (by position when unnamed), else the scene and
+/// the dotted path.
+fn reported_as(path: &[Step], name: Option<&str>) -> (Item, String) {
+    if let [Step::Key(kind), Step::Index(i), Step::Key(field)] = path {
+        let item = match kind.as_str() {
+            "segment" => Some(Item::named(Item::Segment, name, *i)),
+            "node" => Some(Item::named(Item::Node, name, *i)),
+            _ => None,
+        };
+        if let Some(item) = item {
+            return (item, field.clone());
+        }
+    }
+    let dotted: Vec<String> = path
+        .iter()
+        .map(|s| match s {
+            Step::Key(k) => k.clone(),
+            Step::Index(i) => format!("[{}]", i + 1),
+        })
+        .collect();
+    (Item::Scene, dotted.join(".").replace(".[", "["))
+}
+
+fn place_mut<'a>(table: &'a mut Table, path: &[Step]) -> &'a mut Value {
+    let (Step::Key(first), rest) = path.split_first().expect("a field has a path") else {
+        unreachable!("a path starts with a key")
+    };
+    let mut at = table
+        .get_mut(first)
+        .expect("the path was read from this table");
+    for step in rest {
+        at = match step {
+            Step::Key(k) => at.get_mut(k.as_str()),
+            Step::Index(i) => at.get_mut(*i),
+        }
+        .expect("the path was read from this table");
+    }
+    at
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_exact;
+
+    const BAR: &str = r#"
+        [sweep]
+        l = ["1", "3/2"]
+        v = "1:2:1/2"
+        [[segment]]
+        name = "bar"
+        length = "l"
+        area = "1"
+        velocity = "-v/2"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        ends = ["bar.right"]
+        gap = "l/10"
+    "#;
+
+    fn q(s: &str) -> BigRational {
+        parse_exact(s).unwrap()
+    }
+
+    #[test]
+    fn grid_order_is_declaration_order_last_fastest() {
+        let t = Template::from_toml_str(BAR, "bar", &[]).unwrap();
+        let names: Vec<&str> = t.parameters.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["l", "v"]);
+        // 2 values of l times 3 of v (1, 3/2, 2).
+        assert_eq!(t.len(), 6);
+        assert_eq!(t.point(0), [q("1"), q("1")]);
+        assert_eq!(t.point(1), [q("1"), q("3/2")]);
+        assert_eq!(t.point(3), [q("3/2"), q("1")]);
+        assert_eq!(t.point(5), [q("3/2"), q("2")]);
+        assert_eq!(t.segments, ["bar"]);
+        assert_eq!(t.constraints, ["wall"]);
+    }
+
+    #[test]
+    fn a_point_is_loaded_with_its_exact_values() {
+        let t = Template::from_toml_str(BAR, "bar", &[]).unwrap();
+        let s = t.scene_at(&t.point(4)).unwrap();
+        let bar = s.network.segment(s.network.find_segment("bar").unwrap());
+        // l = 3/2, v = 3/2: velocity -3/4, gap 3/20.
+        assert_eq!(bar.length, q("3/2"));
+        let wall = s.network.node(s.network.find_node("wall").unwrap());
+        assert_eq!(
+            wall.kind,
+            crate::network::NodeKind::Barrier { gap: q("3/20") }
+        );
+    }
+
+    #[test]
+    fn overrides_replace_and_add_parameters() {
+        let overrides = ["v=1/3,1/2".to_string(), "w=0:1:1/2".to_string()];
+        let t = Template::from_toml_str(BAR, "bar", &overrides).unwrap();
+        let names: Vec<&str> = t.parameters.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["l", "v", "w"]);
+        assert_eq!(t.parameters[1].values, [q("1/3"), q("1/2")]);
+        assert_eq!(t.parameters[2].values, [q("0"), q("1/2"), q("1")]);
+    }
+
+    #[test]
+    fn every_bad_field_is_reported_at_once() {
+        let text = BAR
+            .replace("length = \"l\"", "length = \"lx + 1\"")
+            .replace("area = \"1\"", "area = \"(1\"")
+            .replace("gap = \"l/10\"", "gap = \"l/\"");
+        let err = Template::from_toml_str(&text, "bad.toml", &["z=1,1".into()]).unwrap_err();
+        let text = err.to_string();
+        assert!(text.contains(r#"segment "bar": length expression "lx + 1": at position 1: unknown parameter "lx" (known: l, v)"#), "{text}");
+        assert!(
+            text.contains(r#"segment "bar": area expression "(1": at position 3: expected ")""#),
+            "{text}"
+        );
+        assert!(
+            text.contains(r#"node "wall": gap expression "l/": at position 3: expected a number"#),
+            "{text}"
+        );
+        assert!(
+            text.contains(r#"option --param "z=1,1": VALUES value "1" is given twice"#),
+            "{text}"
+        );
+        assert_eq!(err.problems().len(), 4, "{text}");
+    }
+
+    #[test]
+    fn bad_ranges_are_refused() {
+        for (range, words) in [
+            ("1:0:1/2", "towards stop"),
+            ("0:1:0", "nonzero"),
+            ("0:1", "start:stop:step"),
+            ("0:1:x", "unknown parameter"),
+            ("0:1e9:1/1000", "more than"),
+        ] {
+            let err = Template::from_toml_str(BAR, "bar", &[format!("v={range}")]).unwrap_err();
+            assert!(err.to_string().contains(words), "{range}: {err}");
+        }
+        // A decreasing range with a negative step is fine: 1, 1/2, 0.
+        let t = Template::from_toml_str(BAR, "bar", &["v=1:0:-1/2".into()]).unwrap();
+        assert_eq!(t.parameters[1].values, [q("1"), q("1/2"), q("0")]);
+    }
+
+    #[test]
+    fn a_value_that_breaks_the_geometry_fails_that_point_only() {
+        // l = 0 makes the bar's length 0: the scene loader refuses it, and
+        // a division by l fails at that point with the field named.
+        let t = Template::from_toml_str(
+            &BAR.replace("gap = \"l/10\"", "gap = \"1/l\""),
+            "bar",
+            &["l=0,1".into()],
+        )
+        .unwrap();
+        let err = t.scene_at(&t.point(0)).unwrap_err().to_string();
+        assert!(err.contains("bar at l=0, v=1"), "{err}");
+        assert!(
+            err.contains(r#"node "wall": gap expression "1/l": at position 2: division by zero"#),
+            "{err}"
+        );
+        assert!(t.scene_at(&t.point(3)).is_ok());
+        let t = Template::from_toml_str(BAR, "bar", &["l=0,1".into()]).unwrap();
+        let err = t.scene_at(&t.point(0)).unwrap_err().to_string();
+        assert!(
+            err.contains(r#"segment "bar": length must be > 0"#),
+            "{err}"
+        );
+    }
+}
