@@ -30,6 +30,7 @@ use exactwave::results::ImpactMeasures;
 use exactwave::scene::{SEED_EXAMPLE_1_ORIGIN, Scene, SceneError};
 
 mod commands;
+mod sweep_cli;
 
 const EXAMPLES: &str = "\
 Examples:
@@ -52,6 +53,8 @@ Examples:
   exactwave report scene.toml -o report.html  one offline page: tables, diagram, plots
   exactwave completions bash > exactwave.bash shell completions
   exactwave man > exactwave.1                 the manual page
+  exactwave sweep family.toml --param lambda=1/3,2 -o rows.csv
+                                              one row per grid point (resumable)
 
 Exit status: 0 on success, 2 for bad input (every problem is listed, each
 naming its item and field), 1 when a run stops on its event budget.";
@@ -89,6 +92,8 @@ enum Command {
     Plot(commands::PlotArgs),
     /// One self-contained HTML page: tables, the diagram and the plots.
     Report(commands::ReportArgs),
+    /// A template over the grid of its parameters: one row per point (CSV or JSON lines).
+    Sweep(sweep_cli::SweepArgs),
     /// Print a shell completion script to stdout.
     Completions {
         /// The shell to complete for.
@@ -239,6 +244,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let format = match &cli.command {
         Some(Command::Solve(args)) => args.format,
+        Some(Command::Sweep(args)) if args.format == sweep_cli::SweepFormat::Jsonl => Format::Json,
         _ => Format::Text,
     };
     let outcome = run(cli.command).and_then(|out| {
@@ -284,6 +290,7 @@ fn run(command: Option<Command>) -> Result<Output, Failure> {
         Some(Command::Lattice(args)) => commands::lattice(args),
         Some(Command::Plot(args)) => commands::plot(args),
         Some(Command::Report(args)) => commands::report(args),
+        Some(Command::Sweep(args)) => sweep_cli::sweep(args),
         Some(Command::Completions { shell }) => {
             let mut buf = Vec::new();
             clap_complete::generate(shell, &mut Cli::command(), "exactwave", &mut buf);

@@ -18,6 +18,12 @@ use exactwave::number::{BigRational, parse_exact};
 use exactwave::results::{Solution, TransitionKind};
 use exactwave::scene::Scene;
 
+// Table 2's configurations and exact counts, and Fig. 6's exact times,
+// shared with tests/sweep.rs.
+#[path = "common/seed_table_2.rs"]
+mod seed_table_2;
+use seed_table_2::{CONFIGS, FIG_6_EXACT, LAMBDAS, TABLE_2_EXACT};
+
 fn q(s: &str) -> BigRational {
     parse_exact(s).unwrap()
 }
@@ -366,16 +372,6 @@ fn example_2_first_separation_and_strain() {
     assert_eq!(sol.state_at(rod1, &q("1/5"), &q("6/5")).f, q("1/16"));
 }
 
-const CONFIGS: [(&str, &str, &str); 6] = [
-    ("0.2", "0.2", "0.6"),
-    ("0.2", "0.4", "0.4"),
-    ("0.2", "0.6", "0.2"),
-    ("0.4", "0.2", "0.4"),
-    ("0.4", "0.4", "0.2"),
-    ("0.6", "0.2", "0.2"),
-];
-const LAMBDAS: [&str; 4] = ["2", "3", "0.5", "0.33"];
-
 fn table_2_file(c: (&str, &str, &str), lambda: &str) -> String {
     format!(
         "seed-table2-l1_{}-l2_{}-l3_{}-lambda_{lambda}.toml",
@@ -398,17 +394,6 @@ fn repeated(sc: &Scene, sol: &Solution<BigRational>) -> usize {
         })
         .sum()
 }
-
-/// Table 2's exact counts: rows as in the paper; columns lambda = 2, 3,
-/// 1/2, 1/3.
-const TABLE_2_EXACT: [[usize; 4]; 6] = [
-    [1, 3, 0, 0],  // paper 1 2 0 0
-    [3, 2, 0, 0],  // paper 2 2 0 0
-    [2, 5, 0, 0],  // paper 2 3 0 0
-    [6, 17, 0, 0], // paper 3 1 0 0
-    [4, 5, 1, 0],  // paper 3 2 2 0
-    [0, 0, 0, 0],  // paper 0 1 0 0
-];
 
 /// Each of the 24 configurations, solved with no horizon, reaches a proven
 /// end of impact (P-011), and its repeated collisions up to that end are
@@ -508,14 +493,7 @@ fn table_2_every_collision_happens_at_zero_gap() {
 /// agree (P-008).
 #[test]
 fn fig_6_impact_durations() {
-    let cases = [
-        // (config, lambda, T_I, T_II)
-        (("0.2", "0.6", "0.2"), "2", "6/5", "428/145"),
-        (("0.2", "0.6", "0.2"), "3", "6/5", "56/13"),
-        (("0.4", "0.2", "0.4"), "3", "4/5", "2893213/624995"),
-        (("0.2", "0.4", "0.4"), "3", "4/5", "17/4"),
-        (("0.4", "0.4", "0.2"), "0.5", "4/5", "8/5"),
-    ];
+    let cases = FIG_6_EXACT;
     for (c, l, t1, t2) in cases {
         let (sc, sol) = solved(&table_2_file(c, l), "10");
         let contact = sc.network.find_node("contact").unwrap();

@@ -8,6 +8,7 @@
 //! shards.
 
 pub mod expression;
+pub mod output;
 pub mod row;
 pub mod run;
 pub mod template;

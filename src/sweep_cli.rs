@@ -1,0 +1,356 @@
+//! `exactwave sweep`: a template over the grid of its parameters, one row
+//! per point, CSV or JSON lines, on all cores, resumable and sharded.
+//!
+//! Rows are written in grid order, a chunk of points at a time, so that an
+//! interrupted run keeps what it finished: re-running with the same `-o`
+//! skips the points that already have a row (an incomplete last line, the
+//! trace of an interruption, is dropped first) and appends the rest.
+//! `--shard K/N` runs the points `i` with `i mod N = K - 1`; `--merge`
+//! puts shard files back together in grid order.
+
+use std::collections::BTreeMap;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+
+use clap::ValueEnum;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use exactwave::engine::SolveOptions;
+use exactwave::network::{Item, Problem, Problems};
+use exactwave::number::parse_exact;
+use exactwave::scene::SceneError;
+use exactwave::sweep::output::{cells, columns, csv_record, json_line, row_index};
+use exactwave::sweep::{SweepOptions, Template, solve_points};
+
+use super::{Failure, Output};
+
+/// `exactwave sweep`'s arguments.
+#[derive(clap::Args)]
+pub struct SweepArgs {
+    /// The scene template (TOML with a `[sweep]` table and expressions).
+    template: PathBuf,
+    /// A parameter's values, NAME=V1,V2,… or NAME=START:STOP:STEP (stop
+    /// included); replaces the `[sweep]` table's values or adds a parameter
+    /// (repeatable).
+    #[arg(long = "param", value_name = "NAME=VALUES", allow_hyphen_values = true)]
+    params: Vec<String>,
+    /// A horizon for every point, exact; without one (here or in the
+    /// template) each point runs to its proven end of impact.
+    #[arg(long, allow_hyphen_values = true)]
+    until: Option<String>,
+    /// The work budget of each point: a point that exceeds it gets a
+    /// "not proven" row and the sweep goes on.
+    #[arg(long, default_value_t = SolveOptions::DEFAULT_MAX_EVENTS)]
+    max_events: u64,
+    /// Row format (errors too: with `jsonl` they are a JSON object on stderr).
+    #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
+    pub format: SweepFormat,
+    /// Write (or resume, or with --merge: write the merged rows to) FILE.
+    #[arg(short, long, value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Run only shard K of N: the points i with i mod N = K - 1.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    /// Threads (default: one per core).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Merge these row files of the same sweep into grid order instead of
+    /// solving.
+    #[arg(long, value_name = "FILE", num_args = 1..)]
+    merge: Vec<PathBuf>,
+}
+
+/// CSV, or one JSON object per line.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SweepFormat {
+    Csv,
+    Jsonl,
+}
+
+/// Runs (or merges) a sweep.
+pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
+    let mut problems = Vec::new();
+    let option = |name: &str| Item::Option(name.to_string());
+    let until = args
+        .until
+        .as_deref()
+        .and_then(|text| match parse_exact(text) {
+            Ok(u) if u >= num_rational::BigRational::from_integer(0.into()) => Some(u),
+            Ok(u) => {
+                problems.push(Problem::new(
+                    option("--until"),
+                    None,
+                    format!("must be >= 0, got {u}"),
+                ));
+                None
+            }
+            Err(e) => {
+                problems.push(Problem::new(option("--until"), None, e.to_string()));
+                None
+            }
+        });
+    let shard = args
+        .shard
+        .as_deref()
+        .and_then(|s| parse_shard(s, &mut problems));
+    if args.jobs == Some(0) {
+        problems.push(Problem::new(option("--jobs"), None, "must be at least 1"));
+    }
+    let template = match Template::from_file(&args.template, &args.params) {
+        Ok(t) => Some(t),
+        Err(SceneError::Invalid { problems: p, .. }) => {
+            problems.splice(0..0, p.0);
+            None
+        }
+        Err(e) => return Err(Failure::scene(e)),
+    };
+    let (Some(template), true) = (template, problems.is_empty()) else {
+        return Err(Failure::scene(SceneError::Invalid {
+            origin: args.template.display().to_string(),
+            problems: Problems(problems),
+        }));
+    };
+    if !args.merge.is_empty() {
+        return merge(&template, &args);
+    }
+    let options = SweepOptions {
+        until,
+        max_events: args.max_events,
+    };
+    let (k, n) = shard.unwrap_or((1, 1));
+    let mut todo: Vec<usize> = (0..template.len()).filter(|i| i % n == k - 1).collect();
+    let columns = columns(&template);
+    let mut out: Box<dyn Write> = match &args.output {
+        Some(path) => {
+            let done = resume(&template, path, args.format)?;
+            todo.retain(|i| !done.contains_key(i));
+            let fresh = done.is_empty() && !has_header(path);
+            let file = std::fs::OpenOptions::new()
+                .create(true)
+                .append(true)
+                .open(path)
+                .map_err(|e| cannot_write(path, e))?;
+            let mut file: Box<dyn Write> = Box::new(file);
+            if fresh && args.format == SweepFormat::Csv {
+                write_all(&mut file, &csv_line(&columns), Some(path))?;
+            }
+            file
+        }
+        None => {
+            let mut stdout: Box<dyn Write> = Box::new(std::io::stdout());
+            if args.format == SweepFormat::Csv {
+                write_all(&mut stdout, &csv_line(&columns), None)?;
+            }
+            stdout
+        }
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| Failure::bad_input(anyhow::anyhow!("cannot start the threads: {e}")))?;
+    let bar = ProgressBar::new(todo.len() as u64);
+    if std::io::stderr().is_terminal() {
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} points, {per_sec}, ETA {eta}")
+                .expect("a valid template"),
+        );
+    } else {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    // Chunks in grid order: each is written as soon as it is solved.
+    let chunk = 8 * pool.current_num_threads();
+    for points in todo.chunks(chunk) {
+        let rows = pool.install(|| solve_points(&template, points, &options, &|| bar.inc(1)));
+        let mut text = String::new();
+        for row in &rows {
+            let cells = cells(&template, row);
+            text += &match args.format {
+                SweepFormat::Csv => csv_line(&csv_record(&cells)),
+                SweepFormat::Jsonl => json_line(&columns, &cells) + "\n",
+            };
+        }
+        write_all(&mut out, &text, args.output.as_deref())?;
+    }
+    bar.finish_and_clear();
+    Ok(Output::stdout(String::new()))
+}
+
+/// `K/N` with 1 <= K <= N.
+fn parse_shard(text: &str, problems: &mut Vec<Problem>) -> Option<(usize, usize)> {
+    let parsed = text
+        .split_once('/')
+        .and_then(|(k, n)| {
+            Some((
+                k.trim().parse::<usize>().ok()?,
+                n.trim().parse::<usize>().ok()?,
+            ))
+        })
+        .filter(|&(k, n)| k >= 1 && k <= n);
+    if parsed.is_none() {
+        problems.push(Problem::new(
+            Item::Option("--shard".into()),
+            None,
+            format!("must be K/N with 1 <= K <= N, e.g. 3/8, got {text:?}"),
+        ));
+    }
+    parsed
+}
+
+fn csv_line(record: &[String]) -> String {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(record)
+        .expect("writing to memory cannot fail");
+    String::from_utf8(w.into_inner().expect("a Vec flushes")).expect("rows are UTF-8")
+}
+
+fn cannot_write(path: &Path, e: std::io::Error) -> Failure {
+    Failure::bad_input(
+        anyhow::Error::from(e).context(format!("cannot write the rows to {}", path.display())),
+    )
+}
+
+/// Writes and flushes (a closed stdout ends the sweep quietly).
+fn write_all(out: &mut Box<dyn Write>, text: &str, path: Option<&Path>) -> Result<(), Failure> {
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if path.is_none() && e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(match path {
+            Some(p) => cannot_write(p, e),
+            None => Failure::bad_input(anyhow::Error::from(e).context("cannot write to stdout")),
+        }),
+    }
+}
+
+fn has_header(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| m.len() > 0)
+}
+
+/// The rows already in `path` (none if it does not exist), by grid index,
+/// each as its written line. An incomplete last line is dropped from the
+/// file first; a file of another sweep is refused.
+fn resume(
+    template: &Template,
+    path: &Path,
+    format: SweepFormat,
+) -> Result<BTreeMap<usize, String>, Failure> {
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return Ok(BTreeMap::new());
+    };
+    if !text.is_empty() && !text.ends_with('\n') {
+        let keep = text.rfind('\n').map_or(0, |i| i + 1);
+        let file = std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .map_err(|e| cannot_write(path, e))?;
+        file.set_len(keep as u64)
+            .map_err(|e| cannot_write(path, e))?;
+        eprintln!(
+            "note: {}: dropped an incomplete last line (an interrupted run)",
+            path.display()
+        );
+        return read_rows(template, path, &text[..keep], format);
+    }
+    read_rows(template, path, &text, format)
+}
+
+/// Rows of a file written by `exactwave sweep` for this template.
+fn read_rows(
+    template: &Template,
+    path: &Path,
+    text: &str,
+    format: SweepFormat,
+) -> Result<BTreeMap<usize, String>, Failure> {
+    let columns = columns(template);
+    let file = path.display().to_string();
+    let bad = |line: usize, message: String| {
+        Failure::bad_input(anyhow::anyhow!(
+            "{file}: line {line}: {message}; it was not written by this sweep (remove it or choose another -o)"
+        ))
+    };
+    let param_at = |k: usize| 1 + 2 * k;
+    let mut rows = BTreeMap::new();
+    match format {
+        SweepFormat::Csv => {
+            let mut reader = csv::ReaderBuilder::new().from_reader(text.as_bytes());
+            let header = reader.headers().map_err(|e| bad(1, e.to_string()))?.clone();
+            if !text.is_empty() && header.iter().ne(columns.iter().map(String::as_str)) {
+                return Err(bad(1, "its columns are not this sweep's".to_string()));
+            }
+            for (n, record) in reader.records().enumerate() {
+                let record = record.map_err(|e| bad(n + 2, e.to_string()))?;
+                let values: Vec<Option<&str>> = (0..template.parameters.len())
+                    .map(|k| record.get(param_at(k)))
+                    .collect();
+                let i = row_index(template, record.get(0).unwrap_or(""), &values)
+                    .map_err(|e| bad(n + 2, e.to_string()))?;
+                let fields: Vec<String> = record.iter().map(str::to_string).collect();
+                rows.insert(i, csv_line(&fields));
+            }
+        }
+        SweepFormat::Jsonl => {
+            for (n, line) in text
+                .lines()
+                .enumerate()
+                .filter(|(_, l)| !l.trim().is_empty())
+            {
+                let value: serde_json::Value =
+                    serde_json::from_str(line).map_err(|e| bad(n + 1, e.to_string()))?;
+                let index = value
+                    .get("index")
+                    .map(|v| v.to_string())
+                    .unwrap_or_default();
+                let values: Vec<Option<&str>> = template
+                    .parameters
+                    .iter()
+                    .map(|p| value.get(&p.name).and_then(serde_json::Value::as_str))
+                    .collect();
+                let i =
+                    row_index(template, &index, &values).map_err(|e| bad(n + 1, e.to_string()))?;
+                rows.insert(i, format!("{line}\n"));
+            }
+        }
+    }
+    Ok(rows)
+}
+
+/// Shard files of one sweep → one file in grid order; a point with two
+/// different rows is refused, missing points are counted on stderr.
+fn merge(template: &Template, args: &SweepArgs) -> Result<Output, Failure> {
+    let mut all: BTreeMap<usize, String> = BTreeMap::new();
+    for path in &args.merge {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            Failure::bad_input(
+                anyhow::Error::from(e).context(format!("cannot read {}", path.display())),
+            )
+        })?;
+        for (i, row) in read_rows(template, path, &text, args.format)? {
+            if let Some(other) = all.get(&i)
+                && *other != row
+            {
+                return Err(Failure::bad_input(anyhow::anyhow!(
+                    "point {i} ({}) has two different rows; {} is one of them",
+                    template.point_text(&template.point(i)),
+                    path.display()
+                )));
+            }
+            all.insert(i, row);
+        }
+    }
+    let missing = template.len() - all.len();
+    if missing > 0 {
+        eprintln!(
+            "note: {missing} of the {} points have no row",
+            template.len()
+        );
+    }
+    let mut text = match args.format {
+        SweepFormat::Csv => csv_line(&columns(template)),
+        SweepFormat::Jsonl => String::new(),
+    };
+    text.extend(all.into_values());
+    Ok(Output {
+        text,
+        to: args.output.clone(),
+        failure: None,
+    })
+}

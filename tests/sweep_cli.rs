@@ -1,0 +1,143 @@
+//! `exactwave sweep` on the command line: resuming an interrupted run,
+//! shards merged back, and bad input (exit 2, every problem named).
+
+use std::path::Path;
+
+use assert_cmd::Command;
+use assert_cmd::cargo::cargo_bin_cmd;
+
+const FAMILY: &str = "examples/scenes/seed-family.toml";
+
+fn exactwave() -> Command {
+    cargo_bin_cmd!("exactwave")
+}
+
+fn sweep_to(out: &Path, extra: &[&str]) {
+    exactwave()
+        .args(["sweep", FAMILY, "-o"])
+        .arg(out)
+        .args(extra)
+        .assert()
+        .success();
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap()
+}
+
+#[test]
+fn an_interrupted_sweep_resumed_gives_the_file_of_one_run() {
+    let dir = tempdir();
+    for format in ["csv", "jsonl"] {
+        let whole = dir.join(format!("whole.{format}"));
+        sweep_to(&whole, &["--format", format]);
+        let text = read(&whole);
+        let lines: Vec<&str> = text.lines().collect();
+        // CSV: a header and 36 rows; JSON lines: 36 rows.
+        assert_eq!(lines.len(), if format == "csv" { 37 } else { 36 });
+        // An interruption: half the lines, and half of the next one.
+        let half = lines.len() / 2;
+        let cut = lines[..half].join("\n") + "\n" + &lines[half][..10];
+        let resumed = dir.join(format!("resumed.{format}"));
+        std::fs::write(&resumed, cut).unwrap();
+        sweep_to(&resumed, &["--format", format]);
+        assert_eq!(read(&resumed), text, "{format}");
+        // Once complete, a re-run adds nothing.
+        sweep_to(&resumed, &["--format", format]);
+        assert_eq!(read(&resumed), text, "{format}");
+    }
+}
+
+#[test]
+fn shards_merged_give_the_file_of_one_run() {
+    let dir = tempdir();
+    let whole = dir.join("whole.csv");
+    sweep_to(&whole, &["--jobs", "1"]);
+    let shards: Vec<_> = (1..=3).map(|k| dir.join(format!("shard{k}.csv"))).collect();
+    for (k, s) in shards.iter().enumerate() {
+        sweep_to(s, &["--shard", &format!("{}/3", k + 1)]);
+        // Shard k holds the points i with i mod 3 = k - 1: 12 of 36.
+        assert_eq!(read(s).lines().count(), 13);
+    }
+    let merged = dir.join("merged.csv");
+    let mut cmd = exactwave();
+    cmd.args(["sweep", FAMILY, "-o"])
+        .arg(&merged)
+        .arg("--merge");
+    // Out of order on purpose: the merge restores grid order.
+    cmd.args([&shards[2], &shards[0], &shards[1]]);
+    cmd.assert().success();
+    assert_eq!(read(&merged), read(&whole));
+}
+
+#[test]
+fn a_file_of_another_sweep_is_not_resumed() {
+    let dir = tempdir();
+    let out = dir.join("rows.csv");
+    sweep_to(&out, &["--param", "lambda=2"]);
+    let before = read(&out);
+    // lambda = 3 at index 0 is not the row written for lambda = 2.
+    let assert = exactwave()
+        .args(["sweep", FAMILY, "-o"])
+        .arg(&out)
+        .args(["--param", "lambda=3"])
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+    assert!(
+        err.contains("line 2: its lambda = \"2\" is not the grid's value 3 at index 0"),
+        "{err}"
+    );
+    assert_eq!(read(&out), before);
+}
+
+#[test]
+fn bad_sweep_input_names_every_problem_and_exits_2() {
+    let dir = tempdir();
+    let template = dir.join("bad.toml");
+    let text = std::fs::read_to_string(FAMILY)
+        .unwrap()
+        .replace("length = \"1 - l1 - l2\"", "length = \"1 - l1 - l4\"")
+        .replace("area = \"lambda^2\"", "area = \"lambda^\"");
+    std::fs::write(&template, text).unwrap();
+    let assert = exactwave()
+        .args(["sweep"])
+        .arg(&template)
+        .args([
+            "--format", "jsonl", "--shard", "4/3", "--jobs", "0", "--param", "l1=1:0:1",
+        ])
+        .assert()
+        .code(2);
+    let err: serde_json::Value = serde_json::from_slice(&assert.get_output().stderr).unwrap();
+    let messages: Vec<String> = err["problems"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| format!("{} | {} | {}", p["item"], p["field"], p["message"]))
+        .collect();
+    let all = messages.join("\n");
+    for expected in [
+        r#"unknown parameter \"l4\" (known: l1, l2, lambda)"#,
+        r#"segment \"rod1\"" | "area" | "expression \"lambda^\": at position 8"#,
+        "option --shard",
+        "option --jobs",
+        "the step must be nonzero and go from start towards stop",
+    ] {
+        assert!(all.contains(expected), "{expected}\nin\n{all}");
+    }
+    assert_eq!(messages.len(), 5, "{all}");
+}
+
+/// A fresh directory under the target dir (no tempfile crate needed).
+fn tempdir() -> std::path::PathBuf {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "exactwave-sweep-cli-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst)
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
