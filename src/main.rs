@@ -30,6 +30,7 @@ use exactwave::results::ImpactMeasures;
 use exactwave::scene::{SEED_EXAMPLE_1_ORIGIN, Scene, SceneError};
 
 mod commands;
+mod map_cli;
 mod sweep_cli;
 
 const EXAMPLES: &str = "\
@@ -55,6 +56,8 @@ Examples:
   exactwave man > exactwave.1                 the manual page
   exactwave sweep family.toml --param lambda=1/3,2 -o rows.csv
                                               one row per grid point (resumable)
+  exactwave map family.toml --x lambda=1/4:4:200 --y l1=1/10:4/5:200 -o map.svg
+                                              a regime map (--boundaries b.csv)
 
 Exit status: 0 on success, 2 for bad input (every problem is listed, each
 naming its item and field), 1 when a run stops on its event budget.";
@@ -94,6 +97,8 @@ enum Command {
     Report(commands::ReportArgs),
     /// A template over the grid of its parameters: one row per point (CSV or JSON lines).
     Sweep(sweep_cli::SweepArgs),
+    /// A regime map over two parameters as SVG, and its boundaries bisected exactly.
+    Map(map_cli::MapArgs),
     /// Print a shell completion script to stdout.
     Completions {
         /// The shell to complete for.
@@ -291,6 +296,7 @@ fn run(command: Option<Command>) -> Result<Output, Failure> {
         Some(Command::Plot(args)) => commands::plot(args),
         Some(Command::Report(args)) => commands::report(args),
         Some(Command::Sweep(args)) => sweep_cli::sweep(args),
+        Some(Command::Map(args)) => map_cli::map(args),
         Some(Command::Completions { shell }) => {
             let mut buf = Vec::new();
             clap_complete::generate(shell, &mut Cli::command(), "exactwave", &mut buf);

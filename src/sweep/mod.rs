@@ -8,6 +8,7 @@
 //! shards.
 
 pub mod expression;
+pub mod map;
 pub mod output;
 pub mod row;
 pub mod run;
@@ -15,5 +16,5 @@ pub mod template;
 
 pub use expression::{Expression, ExpressionError};
 pub use row::{PointStatus, SweepRow};
-pub use run::{SweepOptions, solve_point, solve_points};
+pub use run::{SweepOptions, solve_point, solve_points, solve_values};
 pub use template::{Parameter, Template};

@@ -39,7 +39,18 @@ impl Default for SweepOptions {
 /// Solves grid point `index` of `template` (exact, in machine words
 /// promoted to big integers when needed: the CLI's default backend).
 pub fn solve_point(template: &Template, index: usize, options: &SweepOptions) -> SweepRow {
-    let values = template.point(index);
+    solve_values(template, index, template.point(index), options)
+}
+
+/// Solves `template` at any parameter values (in parameter order), not
+/// only at grid points (for the bisection of regime boundaries); `index`
+/// is the row's label.
+pub fn solve_values(
+    template: &Template,
+    index: usize,
+    values: Vec<BigRational>,
+    options: &SweepOptions,
+) -> SweepRow {
     let invalid = |message: String| SweepRow {
         index,
         values: values.clone(),

@@ -8,6 +8,7 @@
 
 pub mod html;
 pub mod lattice;
+pub mod map;
 pub mod plot;
 
 use num_rational::BigRational;

@@ -1,0 +1,259 @@
+//! `exactwave map`: a regime map of a template over two parameters as
+//! SVG, and the boundaries of an integer measure, bisected exactly (P-012).
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use num_rational::BigRational;
+
+use exactwave::engine::SolveOptions;
+use exactwave::network::{Item, Problem, Problems};
+use exactwave::number::{Number, parse_exact, to_decimal};
+use exactwave::render::figure::map::map_svg;
+use exactwave::scene::SceneError;
+use exactwave::sweep::map::{Axis, Boundary, Measure, boundaries, solve_map};
+use exactwave::sweep::output::DECIMALS;
+use exactwave::sweep::{SweepOptions, Template};
+
+use super::{Failure, Output};
+
+/// `exactwave map`'s arguments.
+#[derive(clap::Args)]
+pub struct MapArgs {
+    /// The scene template (TOML with expressions; see `exactwave sweep`).
+    template: PathBuf,
+    /// The horizontal axis: NAME=LO:HI:N (N evenly spaced points, both ends included).
+    #[arg(long, value_name = "NAME=LO:HI:N", allow_hyphen_values = true)]
+    x: String,
+    /// The vertical axis: NAME=LO:HI:N.
+    #[arg(long, value_name = "NAME=LO:HI:N", allow_hyphen_values = true)]
+    y: String,
+    /// The measure: repeated_collisions, collisions, separations (integer), T_II or max_eps_II (real).
+    #[arg(long, default_value = "repeated_collisions")]
+    color: String,
+    /// Fix another parameter: NAME=VALUE (repeatable; a map varies only x and y).
+    #[arg(long = "param", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    params: Vec<String>,
+    /// Write the SVG to FILE instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Write the boundaries of the (integer) measure to FILE: JSON lines if it ends in
+    /// .json or .jsonl, else CSV.
+    #[arg(long, value_name = "FILE")]
+    boundaries: Option<PathBuf>,
+    /// The width the boundaries are bisected to, exact, in the varying parameter's units.
+    #[arg(long, default_value = "1/1000")]
+    width: String,
+    /// A horizon for every point; without one each point runs to its proven end.
+    #[arg(long)]
+    until: Option<String>,
+    /// The work budget of each point.
+    #[arg(long, default_value_t = SolveOptions::DEFAULT_MAX_EVENTS)]
+    max_events: u64,
+    /// Threads (default: one per core).
+    #[arg(long)]
+    jobs: Option<usize>,
+}
+
+/// Solves and draws a map (and its boundaries).
+pub fn map(args: MapArgs) -> Result<Output, Failure> {
+    let mut problems = Vec::new();
+    let x = parse_axis("--x", &args.x, &mut problems);
+    let y = parse_axis("--y", &args.y, &mut problems);
+    let bad = |problems: &mut Vec<Problem>, option: &str, message: String| {
+        problems.push(Problem::new(Item::Option(option.into()), None, message));
+    };
+    let measure = Measure::ALL
+        .iter()
+        .find(|(_, n)| *n == args.color)
+        .map(|(m, _)| *m);
+    if measure.is_none() {
+        let known: Vec<&str> = Measure::ALL.iter().map(|(_, n)| *n).collect();
+        bad(
+            &mut problems,
+            "--color",
+            format!(
+                "{:?} is not a measure (known: {})",
+                args.color,
+                known.join(", ")
+            ),
+        );
+    }
+    if measure.is_some_and(|m| !m.is_integer()) && args.boundaries.is_some() {
+        bad(
+            &mut problems,
+            "--boundaries",
+            format!("needs an integer measure; {} is real", args.color),
+        );
+    }
+    let width = parse_exact(&args.width)
+        .map_err(|e| e.to_string())
+        .and_then(|w| {
+            (w > BigRational::from_integer(0.into()))
+                .then_some(w)
+                .ok_or_else(|| "must be > 0".to_string())
+        });
+    let width = width.map_err(|m| bad(&mut problems, "--width", m)).ok();
+    let until = args.until.as_deref().and_then(|u| {
+        parse_exact(u)
+            .map_err(|e| bad(&mut problems, "--until", e.to_string()))
+            .ok()
+    });
+    if args.jobs == Some(0) {
+        bad(&mut problems, "--jobs", "must be at least 1".into());
+    }
+    if let (Some(x), Some(y)) = (&x, &y)
+        && x.name == y.name
+    {
+        bad(
+            &mut problems,
+            "--y",
+            format!("must be another parameter than --x ({})", x.name),
+        );
+    }
+    // The axes' names become parameters (placeholder values, replaced below).
+    let mut overrides = args.params.clone();
+    for axis in [&x, &y].into_iter().flatten() {
+        overrides.push(format!("{}={}", axis.name, axis.values[0].exact_text()));
+    }
+    let template = match Template::from_file(&args.template, &overrides) {
+        Ok(t) => Some(t),
+        Err(SceneError::Invalid { problems: p, .. }) => {
+            problems.splice(0..0, p.0);
+            None
+        }
+        Err(e) => return Err(Failure::scene(e)),
+    };
+    if let Some(t) = &template {
+        for p in &t.parameters {
+            let axis = [&x, &y].into_iter().flatten().any(|a| a.name == p.name);
+            if !axis && p.values.len() != 1 {
+                problems.push(Problem::new(
+                    Item::Scene,
+                    Some(&format!("sweep.{}", p.name)),
+                    format!("has {} values; a map varies only --x and --y: fix it with --param {}=VALUE", p.values.len(), p.name),
+                ));
+            }
+        }
+    }
+    let (Some(template), Some(x), Some(y), Some(measure), Some(width), true) =
+        (template, x, y, measure, width, problems.is_empty())
+    else {
+        return Err(Failure::scene(SceneError::Invalid {
+            origin: args.template.display().to_string(),
+            problems: Problems(problems),
+        }));
+    };
+    let options = SweepOptions {
+        until,
+        max_events: args.max_events,
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| Failure::bad_input(anyhow::anyhow!("cannot start the threads: {e}")))?;
+    let bar = ProgressBar::new((x.values.len() * y.values.len()) as u64);
+    if std::io::stderr().is_terminal() {
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} points, {per_sec}, ETA {eta}")
+                .expect("a valid template"),
+        );
+    } else {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    let map = pool.install(|| solve_map(&template, x, y, measure, &options, &|| bar.inc(1)));
+    bar.finish_and_clear();
+    let title = format!("{}: {}", template.name, measure.name());
+    let svg = map_svg(&map, &title).map_err(|e| Failure::bad_input(anyhow::Error::from(e)))?;
+    if let Some(path) = &args.boundaries {
+        let found = pool.install(|| boundaries(&template, &map, &width, &options));
+        let json = path
+            .extension()
+            .is_some_and(|e| e == "json" || e == "jsonl");
+        std::fs::write(path, boundaries_text(&found, json)).map_err(|e| {
+            Failure::bad_input(
+                anyhow::Error::from(e)
+                    .context(format!("cannot write the boundaries to {}", path.display())),
+            )
+        })?;
+    }
+    Ok(Output {
+        text: svg,
+        to: args.output,
+        failure: None,
+    })
+}
+
+/// `NAME=LO:HI:N` → an axis, or a problem naming the option.
+fn parse_axis(option: &str, text: &str, problems: &mut Vec<Problem>) -> Option<Axis> {
+    let parsed = text.split_once('=').and_then(|(name, range)| {
+        let parts: Vec<&str> = range.split(':').collect();
+        let [lo, hi, n] = parts.as_slice() else {
+            return None;
+        };
+        let (lo, hi) = (parse_exact(lo).ok()?, parse_exact(hi).ok()?);
+        let n: usize = n.trim().parse().ok().filter(|n| *n >= 2)?;
+        (lo < hi).then(|| Axis::evenly(name.trim(), &lo, &hi, n))
+    });
+    if parsed.is_none() {
+        problems.push(Problem::new(
+            Item::Option(format!("{option} {text:?}")),
+            None,
+            "must be NAME=LO:HI:N with exact LO < HI and N >= 2 points, e.g. lambda=1/4:4:200",
+        ));
+    }
+    parsed
+}
+
+/// The boundaries as CSV or JSON lines, each end exact beside its decimal.
+fn boundaries_text(found: &[Boundary], json: bool) -> String {
+    let header = [
+        "along",
+        "at",
+        "at_value",
+        "a",
+        "a_decimal",
+        "b",
+        "b_decimal",
+        "measure_a",
+        "measure_b",
+    ];
+    let exact = |v: &Option<BigRational>| v.as_ref().map_or(String::new(), |v| v.exact_text());
+    let rows: Vec<[String; 9]> = found
+        .iter()
+        .map(|b| {
+            [
+                b.along.clone(),
+                b.at.0.clone(),
+                b.at.1.exact_text(),
+                b.a.exact_text(),
+                to_decimal(&b.a, DECIMALS),
+                b.b.exact_text(),
+                to_decimal(&b.b, DECIMALS),
+                exact(&b.measure_a),
+                exact(&b.measure_b),
+            ]
+        })
+        .collect();
+    if json {
+        rows.iter()
+            .map(|r| {
+                let object: serde_json::Map<String, serde_json::Value> = header
+                    .iter()
+                    .zip(r)
+                    .map(|(k, v)| (k.to_string(), serde_json::Value::from(v.as_str())))
+                    .collect();
+                serde_json::Value::Object(object).to_string() + "\n"
+            })
+            .collect()
+    } else {
+        let mut w = csv::Writer::from_writer(Vec::new());
+        w.write_record(header)
+            .expect("writing to memory cannot fail");
+        for r in &rows {
+            w.write_record(r).expect("writing to memory cannot fail");
+        }
+        String::from_utf8(w.into_inner().expect("a Vec flushes")).expect("UTF-8")
+    }
+}

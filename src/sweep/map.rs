@@ -1,0 +1,313 @@
+//! Regime maps: a measure over a plane of two parameters, and the
+//! boundaries of an integer measure located by exact bisection (P-012).
+//!
+//! Every value in a map is exact: each grid point and each bisection
+//! point is a full exact run ([`super::solve_point`]'s way), and a
+//! boundary is an interval `[a, b]` of exact parameter values with the
+//! exact measure at both ends.
+
+use num_rational::BigRational;
+use rayon::prelude::*;
+
+use super::row::{PointStatus, SweepRow};
+use super::run::{SweepOptions, solve_values};
+use super::template::Template;
+
+/// What colours a map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// Collisions after the first, at all constraints (integer).
+    RepeatedCollisions,
+    /// Collisions at all constraints (integer).
+    Collisions,
+    /// Separations at all constraints (integer).
+    Separations,
+    /// The proven end of impact `T_II` (real).
+    TII,
+    /// The largest `|eps|` of any segment up to `T_II` (real).
+    MaxEpsII,
+}
+
+impl Measure {
+    /// Every measure with its command-line name.
+    pub const ALL: [(Measure, &'static str); 5] = [
+        (Measure::RepeatedCollisions, "repeated_collisions"),
+        (Measure::Collisions, "collisions"),
+        (Measure::Separations, "separations"),
+        (Measure::TII, "T_II"),
+        (Measure::MaxEpsII, "max_eps_II"),
+    ];
+
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        Measure::ALL
+            .iter()
+            .find(|(m, _)| *m == self)
+            .map(|(_, n)| *n)
+            .expect("every measure is listed")
+    }
+
+    /// Whether the measure is a count (its regimes have boundaries).
+    pub fn is_integer(self) -> bool {
+        matches!(
+            self,
+            Measure::RepeatedCollisions | Measure::Collisions | Measure::Separations
+        )
+    }
+
+    /// The measure of a row: `None` for an invalid point, a point whose
+    /// end is not proven (its counts are not final), or a real measure
+    /// that the run did not reach.
+    pub fn of(self, row: &SweepRow) -> Option<BigRational> {
+        let m = row.measures.as_ref()?;
+        if row.status != PointStatus::Proven {
+            return None;
+        }
+        let count = |n: usize| Some(BigRational::from_integer(n.into()));
+        match self {
+            Measure::RepeatedCollisions => count(m.repeated()),
+            Measure::Collisions => count(m.collisions()),
+            Measure::Separations => count(m.separations()),
+            Measure::TII => m.t_ii.clone(),
+            Measure::MaxEpsII => m.max_eps_ii(),
+        }
+    }
+}
+
+/// One axis of a map: a parameter and its values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// The parameter.
+    pub name: String,
+    /// `n` values from `lo` to `hi`, both included, evenly spaced.
+    pub values: Vec<BigRational>,
+}
+
+impl Axis {
+    /// `n >= 2` evenly spaced exact values from `lo` to `hi` (`n = 1`:
+    /// `lo` alone).
+    pub fn evenly(name: &str, lo: &BigRational, hi: &BigRational, n: usize) -> Axis {
+        let steps = BigRational::from_integer((n.max(2) - 1).into());
+        let step = (hi.clone() - lo.clone()) / steps;
+        Axis {
+            name: name.to_string(),
+            values: (0..n)
+                .map(|k| lo.clone() + step.clone() * BigRational::from_integer(k.into()))
+                .collect(),
+        }
+    }
+}
+
+/// A solved map: the rows of its points, x varying slowest.
+#[derive(Debug, Clone)]
+pub struct RegimeMap {
+    /// The horizontal axis.
+    pub x: Axis,
+    /// The vertical axis.
+    pub y: Axis,
+    /// The measure.
+    pub measure: Measure,
+    /// `values[ix * ny + iy]`: the measure at `(x[ix], y[iy])`.
+    pub values: Vec<Option<BigRational>>,
+}
+
+impl RegimeMap {
+    /// The measure at `(ix, iy)`.
+    pub fn at(&self, ix: usize, iy: usize) -> Option<&BigRational> {
+        self.values[ix * self.y.values.len() + iy].as_ref()
+    }
+}
+
+/// A boundary between two regimes of an integer measure, between two
+/// points that differ in one parameter (P-012).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Boundary {
+    /// The parameter that varies along the interval.
+    pub along: String,
+    /// The other axis' parameter and its (fixed) value.
+    pub at: (String, BigRational),
+    /// The interval's ends, `a < b`, at most the width apart (or the grid
+    /// spacing when that is already narrower).
+    pub a: BigRational,
+    /// See `a`.
+    pub b: BigRational,
+    /// The measure at `a` (exact; `None`: no value there).
+    pub measure_a: Option<BigRational>,
+    /// The measure at `b`.
+    pub measure_b: Option<BigRational>,
+}
+
+/// Solves `template` over the plane of `x` × `y` (every other parameter
+/// must have one value: the caller checks), coloured by `measure`.
+pub fn solve_map(
+    template: &Template,
+    x: Axis,
+    y: Axis,
+    measure: Measure,
+    options: &SweepOptions,
+    done: &(dyn Fn() + Sync),
+) -> RegimeMap {
+    let ny = y.values.len();
+    let values = (0..x.values.len() * ny)
+        .into_par_iter()
+        .map(|i| {
+            let v = measure.of(&at_point(
+                template,
+                &x,
+                &y,
+                &x.values[i / ny],
+                &y.values[i % ny],
+                options,
+            ));
+            done();
+            v
+        })
+        .collect();
+    RegimeMap {
+        x,
+        y,
+        measure,
+        values,
+    }
+}
+
+/// The row at `x = xv, y = yv`, every other parameter at its one value.
+fn at_point(
+    template: &Template,
+    x: &Axis,
+    y: &Axis,
+    xv: &BigRational,
+    yv: &BigRational,
+    options: &SweepOptions,
+) -> SweepRow {
+    let values: Vec<BigRational> = template
+        .parameters
+        .iter()
+        .map(|p| match p.name.as_str() {
+            n if n == x.name => xv.clone(),
+            n if n == y.name => yv.clone(),
+            _ => p.values[0].clone(),
+        })
+        .collect();
+    solve_values(template, 0, values, options)
+}
+
+/// Every boundary of the map's integer measure: each pair of neighbouring
+/// grid points whose measures differ, bisected exactly until the interval
+/// is at most `width` wide (P-012).
+pub fn boundaries(
+    template: &Template,
+    map: &RegimeMap,
+    width: &BigRational,
+    options: &SweepOptions,
+) -> Vec<Boundary> {
+    let (nx, ny) = (map.x.values.len(), map.y.values.len());
+    // (varies along x?, ix, iy) of the lower point of each differing pair.
+    let mut pairs = Vec::new();
+    for ix in 0..nx {
+        for iy in 0..ny {
+            if ix + 1 < nx && map.at(ix, iy) != map.at(ix + 1, iy) {
+                pairs.push((true, ix, iy));
+            }
+            if iy + 1 < ny && map.at(ix, iy) != map.at(ix, iy + 1) {
+                pairs.push((false, ix, iy));
+            }
+        }
+    }
+    pairs
+        .par_iter()
+        .map(|&(along_x, ix, iy)| {
+            let (xv, yv) = (&map.x.values[ix], &map.y.values[iy]);
+            let measure_at = |t: &BigRational| {
+                let row = if along_x {
+                    at_point(template, &map.x, &map.y, t, yv, options)
+                } else {
+                    at_point(template, &map.x, &map.y, xv, t, options)
+                };
+                map.measure.of(&row)
+            };
+            let (a, b, ma, mb) = if along_x {
+                (
+                    xv.clone(),
+                    map.x.values[ix + 1].clone(),
+                    map.at(ix, iy),
+                    map.at(ix + 1, iy),
+                )
+            } else {
+                (
+                    yv.clone(),
+                    map.y.values[iy + 1].clone(),
+                    map.at(ix, iy),
+                    map.at(ix, iy + 1),
+                )
+            };
+            let (a, b, measure_a, measure_b) =
+                bisect(a, b, ma.cloned(), mb.cloned(), width, measure_at);
+            let (along, fixed) = if along_x {
+                (&map.x, (&map.y.name, yv))
+            } else {
+                (&map.y, (&map.x.name, xv))
+            };
+            Boundary {
+                along: along.name.clone(),
+                at: (fixed.0.clone(), fixed.1.clone()),
+                a,
+                b,
+                measure_a,
+                measure_b,
+            }
+        })
+        .collect()
+}
+
+/// Halves `[a, b]` (measures `ma != mb`) until it is at most `width` wide,
+/// keeping a change of the measure inside: the midpoint replaces the end
+/// whose measure differs from its own (the `a` end when it equals `ma`).
+pub fn bisect<M: PartialEq + Clone>(
+    mut a: BigRational,
+    mut b: BigRational,
+    mut ma: M,
+    mut mb: M,
+    width: &BigRational,
+    measure_at: impl Fn(&BigRational) -> M,
+) -> (BigRational, BigRational, M, M) {
+    let two = BigRational::from_integer(2.into());
+    while (b.clone() - a.clone()) > *width {
+        let mid = (a.clone() + b.clone()) / two.clone();
+        let m = measure_at(&mid);
+        if m == ma {
+            (a, ma) = (mid, m);
+        } else {
+            (b, mb) = (mid, m);
+        }
+    }
+    (a, b, ma, mb)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::parse_exact;
+
+    fn q(s: &str) -> BigRational {
+        parse_exact(s).unwrap()
+    }
+
+    #[test]
+    fn bisection_keeps_the_change_inside_and_stops_at_the_width() {
+        // A step at 1/3: [0, 1] -> intervals of width <= 1/16 around it.
+        let step = |t: &BigRational| *t >= q("1/3");
+        let (a, b, ma, mb) = bisect(q("0"), q("1"), false, true, &q("1/16"), step);
+        assert!(b.clone() - a.clone() <= q("1/16"));
+        assert!(a < q("1/3") && q("1/3") <= b, "[{a}, {b}]");
+        assert_eq!((ma, mb), (false, true));
+        // Halvings of [0, 1]: 1/2, 1/4, 3/8, 5/16: [5/16, 3/8].
+        assert_eq!((a, b), (q("5/16"), q("3/8")));
+    }
+
+    #[test]
+    fn evenly_spaced_axis_includes_both_ends() {
+        let a = Axis::evenly("x", &q("1/4"), &q("4"), 4);
+        assert_eq!(a.values, [q("1/4"), q("3/2"), q("11/4"), q("4")]);
+    }
+}

@@ -1,0 +1,112 @@
+//! Regime maps: a boundary known in closed form, located by exact
+//! bisection (P-012), and the `exactwave map` command.
+
+use assert_cmd::cargo::cargo_bin_cmd;
+use exactwave::number::{BigRational, parse_exact};
+use exactwave::sweep::map::{Axis, Measure, boundaries, solve_map};
+use exactwave::sweep::{SweepOptions, Template};
+
+const BAR: &str = "examples/scenes/bar-toward-wall.toml";
+
+fn q(s: &str) -> BigRational {
+    parse_exact(s).unwrap()
+}
+
+/// A bar at velocity v towards a wall at gap g (P-012): the gap g - v t
+/// closes iff v > 0, so the number of collisions is 0 for v <= 0 and 1 for
+/// v > 0 (the bar leaves the wall after 2 L / c). On the grid v = -1, -1/3,
+/// 1/3, 1 the change is between -1/3 and 1/3; bisection to width 1/64 asks
+/// v = 0 (0 collisions: a = 0), then 1/6, 1/12, 1/24, 1/48, 1/96 (each 1
+/// collision: b moves down), and stops at [0, 1/96], width 1/96 <= 1/64.
+/// The true change, at v = 0+, lies inside.
+#[test]
+fn a_boundary_known_in_closed_form_is_bracketed_exactly() {
+    let t = Template::from_file(BAR, &[]).unwrap();
+    let x = Axis::evenly("v", &q("-1"), &q("1"), 4);
+    let y = Axis::evenly("g", &q("1/1000"), &q("1/100"), 2);
+    let options = SweepOptions::default();
+    let map = solve_map(&t, x, y, Measure::Collisions, &options, &|| ());
+    let expected = [0, 0, 0, 0, 1, 1, 1, 1].map(|n: i64| Some(BigRational::from_integer(n.into())));
+    assert_eq!(map.values, expected);
+    let found = boundaries(&t, &map, &q("1/64"), &options);
+    assert_eq!(found.len(), 2, "{found:?}");
+    for (b, g) in found.iter().zip(["1/1000", "1/100"]) {
+        assert_eq!(b.along, "v");
+        assert_eq!(b.at, ("g".to_string(), q(g)));
+        assert_eq!((b.a.clone(), b.b.clone()), (q("0"), q("1/96")));
+        assert_eq!(
+            (b.measure_a.clone(), b.measure_b.clone()),
+            (Some(q("0")), Some(q("1")))
+        );
+    }
+}
+
+#[test]
+fn the_map_command_writes_an_svg_and_the_boundaries() {
+    let dir = std::env::temp_dir().join(format!("exactwave-map-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (svg, csv) = (dir.join("m.svg"), dir.join("b.csv"));
+    cargo_bin_cmd!("exactwave")
+        .args([
+            "map",
+            BAR,
+            "--x",
+            "v=-1:1:4",
+            "--y",
+            "g=1/1000:1/100:2",
+            "--color",
+            "collisions",
+        ])
+        .args(["--width", "1/64", "-o"])
+        .arg(&svg)
+        .arg("--boundaries")
+        .arg(&csv)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+    let labels: Vec<&str> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text())
+        .map(str::trim)
+        .collect();
+    // The title, both axis captions, the legend's heading and its values.
+    for label in [
+        "bar toward a wall: collisions",
+        "v",
+        "g",
+        "collisions",
+        "0",
+        "1",
+    ] {
+        assert!(labels.contains(&label), "{label} in {labels:?}");
+    }
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(
+        rows,
+        "along,at,at_value,a,a_decimal,b,b_decimal,measure_a,measure_b\n\
+         v,g,1/1000,0,0.000000000,1/96,0.010416667,0,1\n\
+         v,g,1/100,0,0.000000000,1/96,0.010416667,0,1\n"
+    );
+}
+
+#[test]
+fn bad_map_input_names_every_problem_and_exits_2() {
+    let out = cargo_bin_cmd!("exactwave")
+        .args([
+            "map", BAR, "--x", "v=1:0:4", "--y", "v=0:1:1", "--color", "speed",
+        ])
+        .args(["--width", "0", "--boundaries", "b.csv"])
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+    for words in [
+        "option --x",
+        "option --y",
+        "\"speed\" is not a measure (known: repeated_collisions",
+        "option --width: must be > 0",
+    ] {
+        assert!(err.contains(words), "{words}\n{err}");
+    }
+}
