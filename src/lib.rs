@@ -61,13 +61,21 @@
 //!   streamed state-domain table with the seed's labels, section histories,
 //!   and [`render::figure`]: the characteristics diagram, plots and the
 //!   self-contained HTML report, as SVG drawn with plotters.
+//! - [`sweep`]: parameter sweeps and regime maps. A scene template's number
+//!   fields are exact expressions of named parameters (`"1 - l1 - l2"`,
+//!   `"lambda^2"`), loaded point by point through the scene loader; the
+//!   Cartesian grid is solved on all cores (rayon), each point to its
+//!   proven end of impact, one plain-data row per point in grid order;
+//!   [`sweep::map`] colours a plane of two parameters and bisects the
+//!   boundaries of an integer measure exactly (P-012).
 //! - `baseline`: what exactwave is measured against — a finite-difference
 //!   grid method (lumped-mass leapfrog) and the fixed benchmark scenes. No
 //!   other module uses it, and it is not public API (`#[doc(hidden)]`:
 //!   the speed report and the tests use it).
 //! - `main.rs`: the `exactwave` command line (clap), the only place with I/O
 //!   and with `anyhow`; `commands.rs` beside it holds the table and figure
-//!   subcommands (`domains`, `history`, `lattice`, `plot`, `report`).
+//!   subcommands (`domains`, `history`, `lattice`, `plot`, `report`),
+//!   `sweep_cli.rs` and `map_cli.rs` the `sweep` and `map` subcommands.
 //!
 //! # Features
 //!

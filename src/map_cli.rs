@@ -1,10 +1,8 @@
 //! `exactwave map`: a regime map of a template over two parameters as
 //! SVG, and the boundaries of an integer measure, bisected exactly (P-012).
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use num_rational::BigRational;
 
 use exactwave::engine::SolveOptions;
@@ -16,6 +14,7 @@ use exactwave::sweep::map::{Axis, Boundary, Measure, boundaries, solve_map};
 use exactwave::sweep::output::DECIMALS;
 use exactwave::sweep::{SweepOptions, Template};
 
+use super::sweep_cli::{points_bar, thread_pool};
 use super::{Failure, Output};
 
 /// `exactwave map`'s arguments.
@@ -149,19 +148,8 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
         until,
         max_events: args.max_events,
     };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()
-        .map_err(|e| Failure::bad_input(anyhow::anyhow!("cannot start the threads: {e}")))?;
-    let bar = ProgressBar::new((x.values.len() * y.values.len()) as u64);
-    if std::io::stderr().is_terminal() {
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} points, {per_sec}, ETA {eta}")
-                .expect("a valid template"),
-        );
-    } else {
-        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    }
+    let pool = thread_pool(args.jobs)?;
+    let bar = points_bar(x.values.len() * y.values.len());
     let map = pool.install(|| solve_map(&template, x, y, measure, &options, &|| bar.inc(1)));
     bar.finish_and_clear();
     let title = format!("{}: {}", template.name, measure.name());

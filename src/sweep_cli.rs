@@ -144,19 +144,8 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
             stdout
         }
     };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()
-        .map_err(|e| Failure::bad_input(anyhow::anyhow!("cannot start the threads: {e}")))?;
-    let bar = ProgressBar::new(todo.len() as u64);
-    if std::io::stderr().is_terminal() {
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} points, {per_sec}, ETA {eta}")
-                .expect("a valid template"),
-        );
-    } else {
-        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    }
+    let pool = thread_pool(args.jobs)?;
+    let bar = points_bar(todo.len());
     // Chunks in grid order: each is written as soon as it is solved.
     let chunk = 8 * pool.current_num_threads();
     for points in todo.chunks(chunk) {
@@ -173,6 +162,29 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
     }
     bar.finish_and_clear();
     Ok(Output::stdout(String::new()))
+}
+
+/// rayon's pool with `jobs` threads (default: one per core).
+pub(crate) fn thread_pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, Failure> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| Failure::bad_input(anyhow::anyhow!("cannot start the threads: {e}")))
+}
+
+/// A bar over `n` points with rate and ETA, drawn only when stderr is a
+/// terminal.
+pub(crate) fn points_bar(n: usize) -> ProgressBar {
+    let bar = ProgressBar::new(n as u64);
+    if std::io::stderr().is_terminal() {
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} points, {per_sec}, ETA {eta}")
+                .expect("a valid template"),
+        );
+    } else {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    bar
 }
 
 /// `K/N` with 1 <= K <= N.

@@ -209,28 +209,12 @@ mod tests {
     use super::*;
     use crate::sweep::{SweepOptions, solve_point};
 
-    const BAR: &str = r#"
-        [sweep]
-        g = ["1/3", "-1"]
-        [[segment]]
-        name = "bar"
-        length = "1"
-        area = "1"
-        velocity = "1"
-        [[node]]
-        name = "tail"
-        kind = "free"
-        ends = ["bar.left"]
-        [[node]]
-        name = "wall"
-        kind = "barrier"
-        ends = ["bar.right"]
-        gap = "g"
-    "#;
+    /// A bar at velocity v (1 here) towards a wall at gap g (P-012).
+    const BAR: &str = include_str!("../../examples/scenes/bar-toward-wall.toml");
 
     #[test]
     fn a_row_has_one_cell_per_column_exact_beside_decimal() {
-        let t = Template::from_toml_str(BAR, "bar", &[]).unwrap();
+        let t = Template::from_toml_str(BAR, "bar", &["g=1/3,-1".into()]).unwrap();
         let cols = columns(&t);
         for i in 0..2 {
             let row = solve_point(&t, i, &SweepOptions::default());
@@ -252,24 +236,24 @@ mod tests {
             &cols,
             &cells(&t, &solve_point(&t, 0, &SweepOptions::default())),
         );
-        assert!(line.starts_with(r#"{"index":0,"g":"1/3","g_decimal":"0.333333333","status":"proven","message":null,"#), "{line}");
+        assert!(line.starts_with(r#"{"index":0,"v":"1","v_decimal":"1.000000000","g":"1/3","g_decimal":"0.333333333","status":"proven","message":null,"#), "{line}");
     }
 
     #[test]
     fn a_row_of_another_grid_is_refused() {
-        let t = Template::from_toml_str(BAR, "bar", &[]).unwrap();
-        assert_eq!(row_index(&t, "1", &[Some("-1")]), Ok(1));
-        assert_eq!(row_index(&t, "0", &[Some("2/6")]), Ok(0));
+        let t = Template::from_toml_str(BAR, "bar", &["g=1/3,-1".into()]).unwrap();
+        assert_eq!(row_index(&t, "1", &[Some("1"), Some("-1")]), Ok(1));
+        assert_eq!(row_index(&t, "0", &[Some("1.0"), Some("2/6")]), Ok(0));
         assert!(matches!(
-            row_index(&t, "0", &[Some("1/2")]),
+            row_index(&t, "0", &[Some("1"), Some("1/2")]),
             Err(RowKeyError::Value { .. })
         ));
         assert!(matches!(
-            row_index(&t, "2", &[Some("1/3")]),
+            row_index(&t, "2", &[Some("1"), Some("1/3")]),
             Err(RowKeyError::Index(_))
         ));
         assert!(matches!(
-            row_index(&t, "x", &[None]),
+            row_index(&t, "x", &[None, None]),
             Err(RowKeyError::Index(_))
         ));
     }

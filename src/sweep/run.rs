@@ -173,28 +173,12 @@ mod tests {
     /// A bar of length 1 at velocity -1 towards a wall at gap g: it arrives
     /// at t = g, rebounds and leaves the wall at g + 2L/c = g + 2 (P-011's
     /// "bar off a wall"), so T_I = T_II = g + 2, one collision, no repeat.
-    const BAR: &str = r#"
-        [sweep]
-        g = ["0", "1/2", "-1"]
-        [[segment]]
-        name = "bar"
-        length = "1"
-        area = "1"
-        velocity = "1"
-        [[node]]
-        name = "tail"
-        kind = "free"
-        ends = ["bar.left"]
-        [[node]]
-        name = "wall"
-        kind = "barrier"
-        ends = ["bar.right"]
-        gap = "g"
-    "#;
+    /// A bar at velocity v (1 here) towards a wall at gap g (P-012).
+    const BAR: &str = include_str!("../../examples/scenes/bar-toward-wall.toml");
 
     #[test]
     fn a_bar_off_a_wall_at_each_gap() {
-        let t = Template::from_toml_str(BAR, "bar", &[]).unwrap();
+        let t = Template::from_toml_str(BAR, "bar", &["g=0,1/2,-1".into()]).unwrap();
         let rows = solve_points(&t, &[0, 1, 2], &SweepOptions::default(), &|| ());
         let q = |s: &str| parse_exact(s).unwrap();
         for (row, g) in rows.iter().zip(["0", "1/2"]) {
