@@ -119,12 +119,28 @@ fn benches(c: &mut Criterion) {
     }
 }
 
+/// The seed's Table 2 grid (36 points, 24 solved to their proven end) as a
+/// sweep, on rayon's default pool.
+fn sweep(c: &mut Criterion) {
+    let template = exactwave::sweep::Template::from_toml_str(
+        include_str!("../scenes/seed-family.toml"),
+        "seed-family.toml",
+        &[],
+    )
+    .unwrap();
+    let indices: Vec<usize> = (0..template.len()).collect();
+    let options = exactwave::sweep::SweepOptions::default();
+    c.bench_function("sweep/seed-family-36", |b| {
+        b.iter(|| exactwave::sweep::solve_points(&template, &indices, &options, &|| ()))
+    });
+}
+
 criterion_group! {
     name = solve_benches;
     config = Criterion::default()
         .sample_size(10)
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = benches, jobs
+    targets = benches, jobs, sweep
 }
 criterion_main!(solve_benches);
