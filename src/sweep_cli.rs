@@ -20,7 +20,7 @@ use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::parse_exact;
 use exactwave::scene::SceneError;
 use exactwave::sweep::output::{cells, columns, csv_record, json_line, row_index};
-use exactwave::sweep::{SweepOptions, Template, solve_points};
+use exactwave::sweep::{SweepOptions, Template, solve_in_order};
 
 use super::{Failure, Output};
 
@@ -146,19 +146,21 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
     };
     let pool = thread_pool(args.jobs)?;
     let bar = points_bar(todo.len());
-    // Chunks in grid order: each is written as soon as it is solved.
-    let chunk = 8 * pool.current_num_threads();
-    for points in todo.chunks(chunk) {
-        let rows = pool.install(|| solve_points(&template, points, &options, &|| bar.inc(1)));
-        let mut text = String::new();
-        for row in &rows {
-            let cells = cells(&template, row);
-            text += &match args.format {
-                SweepFormat::Csv => csv_line(&csv_record(&cells)),
-                SweepFormat::Jsonl => json_line(&columns, &cells) + "\n",
-            };
-        }
-        write_all(&mut out, &text, args.output.as_deref())?;
+    // Each row is written (and flushed) as soon as every point before it
+    // is solved: an interruption keeps a prefix in grid order.
+    let mut failed = None;
+    solve_in_order(&template, &todo, &options, &pool, |row| {
+        bar.inc(1);
+        let cells = cells(&template, &row);
+        let text = match args.format {
+            SweepFormat::Csv => csv_line(&csv_record(&cells)),
+            SweepFormat::Jsonl => json_line(&columns, &cells) + "\n",
+        };
+        failed = write_all(&mut out, &text, args.output.as_deref()).err();
+        failed.is_none()
+    });
+    if let Some(failure) = failed {
+        return Err(failure);
     }
     bar.finish_and_clear();
     Ok(Output::stdout(String::new()))

@@ -141,3 +141,13 @@ fn tempdir() -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+#[test]
+fn sweep_output_is_identical_with_one_and_two_jobs() {
+    let dir = tempdir();
+    let (one, two) = (dir.join("one.jsonl"), dir.join("two.jsonl"));
+    sweep_to(&one, &["--jobs", "1", "--format", "jsonl"]);
+    sweep_to(&two, &["--jobs", "2", "--format", "jsonl"]);
+    assert_eq!(read(&one), read(&two));
+    assert_eq!(read(&one).lines().count(), 36);
+}

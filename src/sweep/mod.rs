@@ -16,5 +16,5 @@ pub mod template;
 
 pub use expression::{Expression, ExpressionError};
 pub use row::{PointStatus, SweepRow};
-pub use run::{SweepOptions, solve_point, solve_points, solve_values};
+pub use run::{SweepOptions, solve_in_order, solve_point, solve_points, solve_values};
 pub use template::{Parameter, Template};

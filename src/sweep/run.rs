@@ -126,6 +126,56 @@ pub fn solve_points(
         .collect()
 }
 
+/// Solves `indices` on `pool` and hands each row to `on_row` in the order
+/// of `indices`, as soon as it and all before it are solved (for writing
+/// rows as a sweep goes: an interruption keeps a prefix in grid order).
+/// The threads take the points in order, one at a time, so one slow point
+/// never holds the others back; `on_row` returning `false` stops the
+/// sweep (points being solved are finished, no new one is started).
+pub fn solve_in_order(
+    template: &Template,
+    indices: &[usize],
+    options: &SweepOptions,
+    pool: &rayon::ThreadPool,
+    mut on_row: impl FnMut(SweepRow) -> bool,
+) {
+    use std::collections::BTreeMap;
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    let next = AtomicUsize::new(0);
+    let stop = AtomicBool::new(false);
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::scope(|scope| {
+        let (next, stop) = (&next, &stop);
+        scope.spawn(move || {
+            pool.broadcast(|_| {
+                loop {
+                    let k = next.fetch_add(1, Ordering::SeqCst);
+                    if k >= indices.len() || stop.load(Ordering::SeqCst) {
+                        break;
+                    }
+                    let row = solve_point(template, indices[k], options);
+                    if tx.send((k, row)).is_err() {
+                        break;
+                    }
+                }
+            });
+            // Every worker is done: the channel closes when `tx` drops.
+        });
+        let mut pending = BTreeMap::new();
+        let mut first = 0;
+        for (k, row) in rx.iter() {
+            pending.insert(k, row);
+            while let Some(row) = pending.remove(&first) {
+                first += 1;
+                if !on_row(row) {
+                    stop.store(true, Ordering::SeqCst);
+                    return;
+                }
+            }
+        }
+    });
+}
+
 fn measures_of<T: Number>(
     sol: &Solution<T>,
     t_ii: Option<&T>,
@@ -175,6 +225,32 @@ mod tests {
     /// "bar off a wall"), so T_I = T_II = g + 2, one collision, no repeat.
     /// A bar at velocity v (1 here) towards a wall at gap g (P-012).
     const BAR: &str = include_str!("../../examples/scenes/bar-toward-wall.toml");
+
+    #[test]
+    fn rows_come_in_order_whatever_the_threads() {
+        let t = Template::from_toml_str(BAR, "bar", &["g=0:3:1/4".into()]).unwrap();
+        let indices: Vec<usize> = (0..t.len()).rev().collect();
+        let expected = solve_points(&t, &indices, &SweepOptions::default(), &|| ());
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut rows = Vec::new();
+            solve_in_order(&t, &indices, &SweepOptions::default(), &pool, |r| {
+                rows.push(r);
+                true
+            });
+            assert_eq!(rows, expected, "{threads} threads");
+            // Stopping after 3 rows hands over exactly those.
+            let mut n = 0;
+            solve_in_order(&t, &indices, &SweepOptions::default(), &pool, |_| {
+                n += 1;
+                n < 3
+            });
+            assert_eq!(n, 3);
+        }
+    }
 
     #[test]
     fn a_bar_off_a_wall_at_each_gap() {
