@@ -146,7 +146,7 @@ fn unknown_kind_is_named_and_its_ends_still_count() {
     assert_problems(
         &text,
         &[
-            r#"node "tail": kind "fre" is not a node kind (did you mean "free"?): use free, fixed, weld, contact or barrier"#,
+            r#"node "tail": kind "fre" is not a node kind (did you mean "free"?): use free, fixed, weld, contact, barrier, dashpot, absorbing, force or velocity"#,
         ],
     );
 }

@@ -6,7 +6,7 @@ use super::line::LineId;
 
 /// An event of the queue. The derived order is the deterministic tie order
 /// between events of one instant (arrivals first, by line, then gap
-/// closures, by node); it never changes a result, because every event of an
+/// closures, by node, then history steps); it never changes a result, because every event of an
 /// instant is applied before any node decides (P-000, Switching rules), but it fixes the
 /// order of the work.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -23,5 +23,12 @@ pub enum Event {
         node: NodeId,
         /// Its decision count when the closure was scheduled.
         generation: u32,
+    },
+    /// A prescribed history's step takes effect (P-016).
+    Step {
+        /// The force or velocity end.
+        node: NodeId,
+        /// The step's position in the node's history.
+        index: u32,
     },
 }

@@ -21,6 +21,9 @@ pub struct Junction<T> {
     pub incoming: Vec<LineId>,
     /// The line taking waves away from each end (same order).
     pub outgoing: Vec<LineId>,
+    /// A prescribed history's steps `(time, value)` in `T` (empty for every
+    /// other node).
+    pub steps: Vec<(T, T)>,
 }
 
 /// A node's scattering rule with its coefficients (P-001).
@@ -49,6 +52,25 @@ pub enum Rule<T> {
         side: Side,
         /// `2 Z` of the end's segment.
         twice_z: T,
+    },
+    /// A dashpot (or absorbing) end: outgoing = `reflect` · incoming, with
+    /// `reflect = (Z − C)/(Z + C)` (P-014).
+    Dashpot {
+        /// `(Z − C)/(Z + C)`, 0 for an absorbing end.
+        reflect: T,
+    },
+    /// A prescribed force: outgoing = incoming + `per_z` · `value`, with
+    /// `per_z = 1/Z` at a right end and `−1/Z` at a left end (P-016).
+    Force {
+        /// `±1/Z`.
+        per_z: T,
+        /// The force prescribed now (tension > 0).
+        value: T,
+    },
+    /// A prescribed velocity: outgoing = `value` − incoming (P-016).
+    Velocity {
+        /// The velocity prescribed now.
+        value: T,
     },
 }
 
@@ -84,12 +106,48 @@ impl<T: Number> Junction<T> {
                 side: node.ends[0].side,
                 twice_z: two.times(&z[0]),
             },
+            NodeKind::Dashpot { damping } => {
+                let c = T::from_rational(damping);
+                Rule::Dashpot {
+                    reflect: z[0].minus(&c).divided_by(&z[0].plus(&c)),
+                }
+            }
+            NodeKind::Absorbing => Rule::Dashpot { reflect: T::zero() },
+            NodeKind::Force { .. } => {
+                let per_z = T::from_integer(1).divided_by(&z[0]);
+                Rule::Force {
+                    per_z: match node.ends[0].side {
+                        Side::Right => per_z,
+                        Side::Left => per_z.negated(),
+                    },
+                    value: T::zero(),
+                }
+            }
+            NodeKind::Velocity { .. } => Rule::Velocity { value: T::zero() },
         };
+        let steps = node
+            .kind
+            .history()
+            .unwrap_or_default()
+            .iter()
+            .map(|s| (T::from_rational(&s.time), T::from_rational(&s.value)))
+            .collect();
         Junction {
             rule,
             ends: node.ends.clone(),
             incoming: node.ends.iter().map(|e| LineId::incoming(*e)).collect(),
             outgoing: node.ends.iter().map(|e| LineId::outgoing(*e)).collect(),
+            steps,
+        }
+    }
+
+    /// A prescribed history's step `index` takes effect: the value the
+    /// rule applies from now on.
+    pub fn take_step(&mut self, index: usize) {
+        let value = self.steps[index].1.clone();
+        match &mut self.rule {
+            Rule::Force { value: v, .. } | Rule::Velocity { value: v } => *v = value,
+            _ => unreachable!("only prescribed histories have steps"),
         }
     }
 }
@@ -153,6 +211,18 @@ pub fn scatter<T: Number>(rule: &Rule<T>, closed: bool, w: &[T], out: &mut Vec<T
         Rule::Contact { coef, .. } if closed => scatter_weld(coef, w, out),
         Rule::Barrier { .. } if closed => scatter_fixed(w, out),
         Rule::Contact { .. } | Rule::Barrier { .. } => scatter_free(w, out),
+        Rule::Dashpot { reflect } => {
+            out.clear();
+            out.push(reflect.times(&w[0]));
+        }
+        Rule::Force { per_z, value } => {
+            out.clear();
+            out.push(w[0].plus(&per_z.times(value)));
+        }
+        Rule::Velocity { value } => {
+            out.clear();
+            out.push(value.minus(&w[0]));
+        }
     }
 }
 

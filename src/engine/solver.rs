@@ -194,6 +194,10 @@ pub fn solve_with_progress<T: Number>(
                     snapped[node.index()] = true;
                     node
                 }
+                Event::Step { node, index } => {
+                    run.junctions[node.index()].take_step(index as usize);
+                    node
+                }
             };
             if events.is_multiple_of(PROGRESS_EVERY) {
                 progress.solving(t.to_f64(), until_approx, events);
@@ -279,7 +283,19 @@ impl<T: Number> Run<T> {
     fn decide_all_at_zero(&mut self) {
         let zero = T::zero();
         for i in 0..self.junctions.len() {
-            self.decide(NodeId(i as u32), &zero, false);
+            let node = NodeId(i as u32);
+            // A history's steps at 0 hold from the start; the later ones
+            // are events (P-016). Only force and velocity ends have steps.
+            for k in 0..self.junctions[i].steps.len() {
+                let at = self.junctions[i].steps[k].0.clone();
+                if at.is_zero() {
+                    self.junctions[i].take_step(k);
+                } else {
+                    let index = k as u32;
+                    self.queue.push(at, Event::Step { node, index });
+                }
+            }
+            self.decide(node, &zero, false);
         }
         self.stats.instants += 1;
     }

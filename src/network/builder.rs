@@ -152,6 +152,7 @@ impl NetworkBuilder {
                     format!("must be >= 0, got {gap}"),
                 ));
             }
+            problems.extend(load_problems(&item, kind));
             // A contact always lists the right end (left body) first.
             if matches!(kind, NodeKind::Contact { .. })
                 && list.len() == 2
@@ -219,13 +220,74 @@ impl NetworkBuilder {
     }
 }
 
+/// Problems with the values of a dashpot or a prescribed history (P-014,
+/// P-016): a negative damping; step times that are negative, repeated or
+/// out of order.
+fn load_problems(item: &Item, kind: &NodeKind) -> Vec<Problem> {
+    let zero = BigRational::from_integer(0.into());
+    let mut out = Vec::new();
+    if let NodeKind::Dashpot { damping } = kind
+        && *damping < zero
+    {
+        out.push(Problem::new(
+            item.clone(),
+            Some("damping"),
+            format!("must be >= 0, got {damping}"),
+        ));
+    }
+    let Some(history) = kind.history() else {
+        return out;
+    };
+    for (k, step) in history.iter().enumerate() {
+        if step.time < zero {
+            out.push(Problem::new(
+                item.clone(),
+                Some("history"),
+                format!("step {} has time {}, which is negative", k + 1, step.time),
+            ));
+        }
+        if let Some(prev) = k.checked_sub(1).map(|j| &history[j]) {
+            if step.time == prev.time {
+                out.push(Problem::new(
+                    item.clone(),
+                    Some("history"),
+                    format!("steps {} and {} share the time {}", k, k + 1, step.time),
+                ));
+            } else if step.time < prev.time {
+                out.push(Problem::new(
+                    item.clone(),
+                    Some("history"),
+                    format!(
+                        "step {} at time {} comes before step {} at time {}: list the steps in increasing time",
+                        k + 1,
+                        step.time,
+                        k,
+                        prev.time
+                    ),
+                ));
+            }
+        }
+    }
+    out
+}
+
 fn arity_problems(item: &Item, kind: &NodeKind, ends: &[(String, Side)]) -> Vec<Problem> {
     let n = ends.len();
     let wrong = |msg: String| vec![Problem::new(item.clone(), Some("ends"), msg)];
     match kind {
-        NodeKind::Free | NodeKind::Fixed | NodeKind::Barrier { .. } if n != 1 => wrong(format!(
-            "must list exactly one end for a {kind} node, got {n}"
-        )),
+        NodeKind::Free
+        | NodeKind::Fixed
+        | NodeKind::Barrier { .. }
+        | NodeKind::Dashpot { .. }
+        | NodeKind::Absorbing
+        | NodeKind::Force { .. }
+        | NodeKind::Velocity { .. }
+            if n != 1 =>
+        {
+            wrong(format!(
+                "must list exactly one end for a {kind} node, got {n}"
+            ))
+        }
         NodeKind::Weld if n < 2 => wrong(format!("must list two or more ends for a weld, got {n}")),
         NodeKind::Contact { .. } if n != 2 => {
             wrong(format!("must list exactly two ends for a contact, got {n}"))

@@ -12,7 +12,7 @@ mod representable;
 mod segment;
 
 pub use builder::NetworkBuilder;
-pub use node::{End, Node, NodeKind, Side};
+pub use node::{End, Node, NodeKind, Side, Step, Steps, step_value_at};
 pub use problem::{Item, Problem, Problems};
 pub use representable::unrepresentable_value;
 pub use segment::Segment;

@@ -201,12 +201,18 @@ pub struct SegmentRow {
 }
 
 #[derive(Debug, Clone, Serialize)]
-/// Energy at the start and at `until`: equal, the model is lossless (P-002).
+/// Energy in the rods at the start and at `until`, and what crossed the
+/// loaded ends: `final = initial + work − dissipated` exactly (P-002,
+/// P-014, P-016).
 pub struct EnergyRow {
     /// At t = 0.
     pub initial: Exact,
-    /// At `until`.
+    /// In the rods at `until`.
     pub r#final: Exact,
+    /// Done on the rods by prescribed forces and velocities.
+    pub work: Exact,
+    /// Dissipated in dashpot and absorbing ends.
+    pub dissipated: Exact,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -216,7 +222,8 @@ pub struct MomentumRow {
     pub initial: Exact,
     /// At `until`.
     pub r#final: Exact,
-    /// Given by barriers and fixed ends; `final = initial + external_impulse`.
+    /// Given by fixed ends, barriers, dashpots and prescribed histories;
+    /// `final = initial + external_impulse`.
     pub external_impulse: Exact,
 }
 
@@ -406,6 +413,8 @@ impl Report {
             energy: EnergyRow {
                 initial: exact(&account.initial.energy),
                 r#final: exact(&account.at_until.energy),
+                work: exact(&account.work),
+                dissipated: exact(&account.dissipated),
             },
             momentum: MomentumRow {
                 initial: exact(&account.initial.momentum),

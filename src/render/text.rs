@@ -467,7 +467,17 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
         );
     }
 
-    let energy_gap = &r.energy.r#final.value - &r.energy.initial.value;
+    let e = &r.energy;
+    let energy_gap = &e.r#final.value - &e.initial.value - &e.work.value + &e.dissipated.value;
+    let exchanged = if e.work.value.is_zero() && e.dissipated.value.is_zero() {
+        "0 (no work)".to_string()
+    } else {
+        format!(
+            "work {} − dissipated {}",
+            s.num(&e.work),
+            s.num(&e.dissipated)
+        )
+    };
     let m = &r.momentum;
     let momentum_gap = &m.r#final.value - &m.initial.value - &m.external_impulse.value;
     let rows = vec![
@@ -475,7 +485,7 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
             "energy".to_string(),
             s.num(&r.energy.initial),
             s.num(&r.energy.r#final),
-            "0 (no work)".to_string(),
+            exchanged,
             balance(r.exact, &energy_gap),
         ],
         vec![
@@ -490,13 +500,7 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
         &mut out,
         "Energy and momentum",
         options,
-        &[
-            "quantity",
-            "t = 0",
-            "t = until",
-            "from barriers and fixed ends",
-            "balance",
-        ],
+        &["quantity", "t = 0", "t = until", "from outside", "balance"],
         rows,
     );
 

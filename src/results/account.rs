@@ -25,9 +25,25 @@ pub struct Account<T> {
     pub initial: EnergyMomentum<T>,
     /// At the horizon `until`.
     pub at_until: EnergyMomentum<T>,
-    /// Momentum given to the rods by barriers and fixed ends over
-    /// `[0, until]`; `at_until.momentum = initial.momentum + external_impulse`.
+    /// Momentum given to the rods over `[0, until]` by the ends that hold
+    /// them against the outside (fixed ends, barriers, dashpots, prescribed
+    /// histories); `at_until.momentum = initial.momentum + external_impulse`.
     pub external_impulse: T,
+    /// Work done on the rods by prescribed forces and velocities over
+    /// `[0, until]` (P-016).
+    pub work: T,
+    /// Energy dissipated in dashpot and absorbing ends over `[0, until]`
+    /// (P-014); `at_until.energy = initial.energy + work − dissipated`.
+    pub dissipated: T,
+}
+
+/// What crossed the loaded ends (P-014, P-016) over `[0, t]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exchange<T> {
+    /// Work of prescribed forces and velocities on the rods.
+    pub work: T,
+    /// Energy taken out by dashpots.
+    pub dissipated: T,
 }
 
 impl<T: Number> Solution<T> {
@@ -96,7 +112,106 @@ impl<T: Number> Solution<T> {
             .negated()
     }
 
-    /// Momentum given by barriers and fixed ends over `[0, t]`.
+    /// Work of the prescribed loads and energy dissipated in the dashpots
+    /// over `[0, t]`, each integrated exactly over the constant pieces of
+    /// the end's velocity and force, read off the line histories: `C v²` at
+    /// a dashpot, force × velocity at a prescribed end, the prescribed
+    /// value taken from the scene (P-014, P-016). Zero, with no work at
+    /// all, for a network without such ends.
+    pub fn exchange_at(&self, t: &T) -> Exchange<T> {
+        let mut work = T::zero();
+        let mut dissipated = T::zero();
+        for (_, node) in self.network.nodes().filter(|(_, n)| n.kind.is_load()) {
+            let end = node.ends[0];
+            let z = &self.constants(end.segment).impedance;
+            // The force the end exerts on its rod in +x: +N at a right
+            // end, −N at a left end (P-001).
+            let on_rod = |n: T| match end.side {
+                Side::Right => n,
+                Side::Left => n.negated(),
+            };
+            let history = node.kind.history().unwrap_or_default();
+            let steps: Vec<(T, T)> = history
+                .iter()
+                .map(|s| (T::from_rational(&s.time), T::from_rational(&s.value)))
+                .collect();
+            let prescribed = |s: &T| {
+                let k = steps.partition_point(|(at, _)| at.total_cmp(s).is_le());
+                if k == 0 {
+                    T::zero()
+                } else {
+                    steps[k - 1].1.clone()
+                }
+            };
+            let step_times: Vec<&T> = steps.iter().map(|(at, _)| at).collect();
+            self.for_each_end_piece(end, t, &step_times, |from, to, w, o| {
+                let dt = to.minus(from);
+                let v = w.plus(o);
+                match &node.kind {
+                    NodeKind::Dashpot { damping } => {
+                        let c = T::from_rational(damping);
+                        dissipated = dissipated.plus(&c.times(&v).times(&v).times(&dt));
+                    }
+                    NodeKind::Absorbing => {
+                        dissipated = dissipated.plus(&z.times(&v).times(&v).times(&dt));
+                    }
+                    NodeKind::Force { .. } => {
+                        let f = on_rod(prescribed(from));
+                        work = work.plus(&f.times(&v).times(&dt));
+                    }
+                    NodeKind::Velocity { .. } => {
+                        // N = Z (o − w) at a right end, Z (w − o) at a left
+                        // end, so the force on the rod is Z (o − w) at both.
+                        let f = z.times(&o.minus(w));
+                        work = work.plus(&f.times(&prescribed(from)).times(&dt));
+                    }
+                    _ => unreachable!("only loaded ends"),
+                }
+            });
+        }
+        Exchange { work, dissipated }
+    }
+
+    /// Calls `visit(from, to, w, o)` for each piece of `[0, t]` over which
+    /// the wave arriving at `end` (`w`), the wave leaving it (`o`) and a
+    /// prescribed history (its step times `extra`) are all constant.
+    fn for_each_end_piece(
+        &self,
+        end: End,
+        t: &T,
+        extra: &[&T],
+        mut visit: impl FnMut(&T, &T, &T, &T),
+    ) {
+        let s = end.segment;
+        let tau = &self.constants(s).tau;
+        let (incoming, outgoing) = match end.side {
+            Side::Right => (self.f_line(s), self.phi_line(s)),
+            Side::Left => (self.phi_line(s), self.f_line(s)),
+        };
+        let zero = T::zero();
+        let inside = |x: &T| x.is_positive() && x.total_cmp(t).is_lt();
+        let mut cuts: Vec<T> = outgoing
+            .emissions
+            .iter()
+            .map(|(at, _)| at.clone())
+            .chain(incoming.emissions.iter().map(|(at, _)| at.plus(tau)))
+            .chain(extra.iter().map(|&at| at.clone()))
+            .filter(|x| inside(x))
+            .collect();
+        cuts.push(zero.clone());
+        cuts.push(t.clone());
+        cuts.sort_by(|a, b| a.total_cmp(b));
+        cuts.dedup_by(|a, b| a.total_cmp(b).is_eq());
+        for pair in cuts.windows(2) {
+            let (from, to) = (&pair[0], &pair[1]);
+            let w = incoming.at(&from.minus(tau));
+            let o = outgoing.at(from);
+            visit(from, to, w, o);
+        }
+    }
+
+    /// Momentum given over `[0, t]` by fixed ends, barriers, dashpots and
+    /// prescribed histories.
     pub fn external_impulse(&self, t: &T) -> T {
         self.impulses_at(t).external()
     }
@@ -137,10 +252,13 @@ impl<T: Number> Solution<T> {
     /// [`account`](Self::account), with the impulses over `[0, until]`
     /// already walked.
     pub fn account_with(&self, impulses: &Impulses<'_, T>) -> Account<T> {
+        let exchange = self.exchange_at(&self.until);
         Account {
             initial: self.energy_momentum_at(&T::zero()),
             at_until: self.energy_momentum_at(&self.until),
             external_impulse: impulses.external(),
+            work: exchange.work,
+            dissipated: exchange.dissipated,
         }
     }
 }
@@ -243,12 +361,13 @@ impl<T: Number> Impulses<'_, T> {
         self.end(self.solution.network.node(node).ends[0]).negated()
     }
 
-    /// Momentum given by barriers and fixed ends.
+    /// Momentum given by the ends held against the outside: fixed ends,
+    /// barriers, dashpots and prescribed histories.
     pub fn external(&self) -> T {
         self.solution
             .network
             .nodes()
-            .filter(|(_, n)| matches!(n.kind, NodeKind::Fixed | NodeKind::Barrier { .. }))
+            .filter(|(_, n)| n.kind.is_external())
             .fold(T::zero(), |acc, (id, _)| acc.plus(&self.node(id)))
     }
 }

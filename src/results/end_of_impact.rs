@@ -244,7 +244,10 @@ impl<T: Number> Solution<T> {
             .network
             .nodes()
             .any(|(id, n)| n.kind.is_constraint() && self.closed_after(id, &self.until));
-        if closed {
+        // A dashpot or a prescribed load changes a body's momentum and
+        // energy while every constraint is open, so the certificate's free
+        // bodies do not exist: not proven (P-014, P-016).
+        if closed || self.network.nodes().any(|(_, n)| n.kind.is_load()) {
             return EndOfImpact {
                 last_transition,
                 proven: false,

@@ -20,7 +20,7 @@ mod probe;
 mod profile;
 mod summary;
 
-pub use account::{Account, EnergyMomentum, Impulses};
+pub use account::{Account, EnergyMomentum, Exchange, Impulses};
 pub use bodies::{Body, BodyState, Restitution, bodies};
 pub use domains::{Domain, Extreme, SegmentDomains, SegmentExtremes};
 pub use end_of_impact::{BodyBound, Certificate, ConstraintCertificate, EndOfImpact, Verdict};

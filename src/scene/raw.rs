@@ -44,6 +44,10 @@ pub struct RawSegment {
     pub velocity: Option<Value>,
     /// `strain`: the initial uniform strain, compression < 0 (default 0).
     pub strain: Option<Value>,
+    /// `initial`: a piecewise-constant initial state instead of `velocity`
+    /// and `strain`, as `[[segment.initial]]` tables with `from`, `to`,
+    /// `velocity` and `strain` (P-015).
+    pub initial: Option<Value>,
     /// Every other key, reported as unknown.
     #[serde(flatten)]
     pub unknown: BTreeMap<String, Value>,
@@ -54,12 +58,18 @@ pub struct RawSegment {
 pub struct RawNode {
     /// `name`: unique among the nodes.
     pub name: Option<Value>,
-    /// `kind`: `free`, `fixed`, `weld`, `contact` or `barrier`.
+    /// `kind`: `free`, `fixed`, `weld`, `contact`, `barrier`, `dashpot`,
+    /// `absorbing`, `force` or `velocity`.
     pub kind: Option<Value>,
     /// `ends`: the segment ends it joins, `"SEGMENT.left"` or `"SEGMENT.right"`.
     pub ends: Option<Value>,
     /// `gap` of a contact or barrier (default 0, >= 0).
     pub gap: Option<Value>,
+    /// `damping` `C` of a dashpot end (required, >= 0, P-014).
+    pub damping: Option<Value>,
+    /// `history` of a force or velocity end: `[["TIME", "VALUE"], …]`
+    /// steps in increasing time (required, P-016).
+    pub history: Option<Value>,
     /// Every other key, reported as unknown.
     #[serde(flatten)]
     pub unknown: BTreeMap<String, Value>,
@@ -77,6 +87,9 @@ pub const SEGMENT_KEYS: &[&str] = &[
     "wave_speed",
     "velocity",
     "strain",
+    "initial",
 ];
+/// The keys of a `[[segment.initial]]` piece.
+pub const PIECE_KEYS: &[&str] = &["from", "to", "velocity", "strain"];
 /// The keys of a `[[node]]` table.
-pub const NODE_KEYS: &[&str] = &["name", "kind", "ends", "gap"];
+pub const NODE_KEYS: &[&str] = &["name", "kind", "ends", "gap", "damping", "history"];

@@ -9,8 +9,8 @@ use num_traits::One;
 use toml::Value;
 
 use super::Scene;
-use super::raw::{NODE_KEYS, RawNode, RawScene, RawSegment, SCENE_KEYS, SEGMENT_KEYS};
-use crate::network::{Item, NetworkBuilder, NodeKind, Problem, Problems, Segment, Side};
+use super::raw::{NODE_KEYS, PIECE_KEYS, RawNode, RawScene, RawSegment, SCENE_KEYS, SEGMENT_KEYS};
+use crate::network::{Item, NetworkBuilder, NodeKind, Problem, Problems, Segment, Side, Step};
 use crate::number::parse_exact;
 
 /// Collects problems for one item.
@@ -27,6 +27,10 @@ impl Checker<'_> {
 
     fn unknown_keys(&mut self, unknown: &BTreeMap<String, Value>, known: &[&str]) {
         for key in unknown.keys() {
+            if let Some((_, why)) = OUTSIDE_THE_MODEL.iter().find(|(k, _)| k == key) {
+                self.problem(Some(key), *why);
+                continue;
+            }
             let hint = closest(key, known)
                 .map(|k| format!(" (did you mean {k:?}?)"))
                 .unwrap_or_default();
@@ -79,6 +83,50 @@ impl Checker<'_> {
         self.number(field, value)
     }
 
+    /// A prescribed history `[["TIME", "VALUE"], …]`; its order is checked
+    /// with the network (P-016).
+    fn history(&mut self, value: &Value) -> Option<Vec<Step>> {
+        let Value::Array(items) = value else {
+            self.problem(
+                Some("history"),
+                format!(
+                    "must be an array of [\"TIME\", \"VALUE\"] steps, got {}",
+                    value.type_str()
+                ),
+            );
+            return None;
+        };
+        if items.is_empty() {
+            self.problem(Some("history"), "must list at least one step");
+            return None;
+        }
+        let mut steps = Vec::new();
+        let mut ok = true;
+        for (k, item) in items.iter().enumerate() {
+            match item {
+                Value::Array(pair) if pair.len() == 2 => {
+                    let time = self.number(&format!("history step {} time", k + 1), Some(&pair[0]));
+                    let v = self.number(&format!("history step {} value", k + 1), Some(&pair[1]));
+                    match (time, v) {
+                        (Some(time), Some(value)) => steps.push(Step { time, value }),
+                        _ => ok = false,
+                    }
+                }
+                other => {
+                    self.problem(
+                        Some("history"),
+                        format!(
+                            "step {} must be a pair [\"TIME\", \"VALUE\"], got {other}",
+                            k + 1
+                        ),
+                    );
+                    ok = false;
+                }
+            }
+        }
+        ok.then_some(steps)
+    }
+
     fn string(&mut self, field: &str, value: Option<&Value>) -> Option<String> {
         match value? {
             Value::String(s) if !s.trim().is_empty() => Some(s.clone()),
@@ -120,15 +168,48 @@ pub fn validate(raw: RawScene) -> Result<Scene, Problems> {
     }
 
     let mut builder = NetworkBuilder::new();
+    // A segment given in pieces is solved as its pieces joined by
+    // transparent welds (P-015); its own ends are those of its first and
+    // last pieces.
+    let mut renamed: BTreeMap<String, (String, String)> = BTreeMap::new();
     for (i, seg) in raw.segment.iter().enumerate() {
-        builder.segment(segment(seg, i, &mut problems));
+        let whole = segment(seg, i, &mut problems);
+        match pieces(seg, &whole, &mut problems) {
+            None => {
+                builder.segment(whole);
+            }
+            Some(parts) => {
+                let name = |k: usize| format!("{}[{}]", whole.name, k + 1);
+                for (k, part) in parts.into_iter().enumerate() {
+                    if k > 0 {
+                        let joint = format!("{}[{}|{}]", whole.name, k, k + 1);
+                        let (a, b) = (name(k - 1), name(k));
+                        builder.node(
+                            &joint,
+                            NodeKind::Weld,
+                            &[(&a, Side::Right), (&b, Side::Left)],
+                        );
+                    }
+                    builder.segment(part);
+                }
+                let last = name(seg_piece_count(seg) - 1);
+                renamed.insert(whole.name.clone(), (name(0), last));
+            }
+        }
     }
     for (i, node) in raw.node.iter().enumerate() {
         let (name, kind, ends) = node_spec(node, i, &mut problems);
         let listed: Vec<(&str, Side)> = ends
             .iter()
             .flatten()
-            .map(|(s, side)| (s.as_str(), *side))
+            .map(|(s, side)| {
+                let s = match (renamed.get(s), side) {
+                    (Some((first, _)), Side::Left) => first.as_str(),
+                    (Some((_, last)), Side::Right) => last.as_str(),
+                    (None, _) => s.as_str(),
+                };
+                (s, *side)
+            })
             .collect();
         match (kind, ends.is_some()) {
             (Some(kind), true) => builder.node(&name, kind, &listed),
@@ -193,6 +274,16 @@ fn segment(raw: &RawSegment, index: usize, problems: &mut Vec<Problem>) -> Segme
         .number("velocity", raw.velocity.as_ref())
         .unwrap_or_else(zero);
     let strain = c.number("strain", raw.strain.as_ref()).unwrap_or_else(zero);
+    if raw.initial.is_some() {
+        for (field, value) in [("velocity", &raw.velocity), ("strain", &raw.strain)] {
+            if value.is_some() {
+                c.problem(
+                    Some(field),
+                    "cannot be given with \"initial\" pieces: give it per piece",
+                );
+            }
+        }
+    }
     Segment {
         name,
         length,
@@ -202,6 +293,109 @@ fn segment(raw: &RawSegment, index: usize, problems: &mut Vec<Problem>) -> Segme
         velocity,
         strain,
     }
+}
+
+/// How many pieces a segment's `initial` lists (after [`pieces`] accepted
+/// them).
+fn seg_piece_count(raw: &RawSegment) -> usize {
+    match &raw.initial {
+        Some(Value::Array(items)) => items.len(),
+        _ => 0,
+    }
+}
+
+/// The pieces of a segment's piecewise-constant initial state, each a
+/// segment of its own (P-015); `None` when it has no `initial`, or when
+/// the pieces have problems (reported: the scene then fails).
+fn pieces(raw: &RawSegment, whole: &Segment, problems: &mut Vec<Problem>) -> Option<Vec<Segment>> {
+    let items = raw.initial.as_ref()?;
+    let mut c = Checker {
+        item: Item::named(Item::Segment, Some(&whole.name), 0),
+        problems,
+    };
+    let Value::Array(items) = items else {
+        c.problem(
+            Some("initial"),
+            format!(
+                "must be [[segment.initial]] tables with from, to, velocity and strain, got {}",
+                items.type_str()
+            ),
+        );
+        return None;
+    };
+    if items.is_empty() {
+        c.problem(Some("initial"), "must list at least one piece");
+        return None;
+    }
+    let before = c.problems.len();
+    let mut parts = Vec::new();
+    let mut reached = zero();
+    for (k, item) in items.iter().enumerate() {
+        let field = format!("initial piece {}", k + 1);
+        let Value::Table(table) = item else {
+            c.problem(
+                Some(&field),
+                format!("must be a table, got {}", item.type_str()),
+            );
+            continue;
+        };
+        for key in table.keys().filter(|k| !PIECE_KEYS.contains(&k.as_str())) {
+            c.problem(
+                Some(&field),
+                format!("has the unknown key {key:?}: a piece has from, to, velocity and strain"),
+            );
+        }
+        let from = c.required_number(&format!("{field} from"), table.get("from"));
+        let to = c.required_number(&format!("{field} to"), table.get("to"));
+        let velocity = c.number(&format!("{field} velocity"), table.get("velocity"));
+        let strain = c.number(&format!("{field} strain"), table.get("strain"));
+        let (Some(from), Some(to)) = (from, to) else {
+            continue;
+        };
+        if from != reached {
+            let what = if k == 0 {
+                "the segment's left end is at 0".to_string()
+            } else if from > reached {
+                format!("leaves a gap after the previous piece, which ends at {reached}")
+            } else {
+                format!("overlaps the previous piece, which ends at {reached}")
+            };
+            c.problem(Some(&field), format!("starts at {from}, but {what}"));
+        }
+        if to <= from {
+            c.problem(
+                Some(&field),
+                format!("must have to > from, got from {from} and to {to}"),
+            );
+        }
+        if to > whole.length {
+            c.problem(
+                Some(&field),
+                format!(
+                    "ends at {to}, outside the segment (length {})",
+                    whole.length
+                ),
+            );
+        }
+        parts.push(Segment {
+            name: format!("{}[{}]", whole.name, k + 1),
+            length: &to - &from,
+            velocity: velocity.unwrap_or_else(zero),
+            strain: strain.unwrap_or_else(zero),
+            ..whole.clone()
+        });
+        reached = to;
+    }
+    if c.problems.len() == before && reached != whole.length {
+        c.problem(
+            Some("initial"),
+            format!(
+                "pieces end at {reached}, short of the segment's right end at {}",
+                whole.length
+            ),
+        );
+    }
+    (c.problems.len() == before).then_some(parts)
 }
 
 /// A node as far as it could be read: a missing name becomes `#N`, an
@@ -226,7 +420,21 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
         format!("#{}", index + 1)
     });
     let gap = c.number("gap", raw.gap.as_ref());
-    let kind = match c.string("kind", raw.kind.as_ref()).as_deref() {
+    let damping = c.number("damping", raw.damping.as_ref());
+    let kind_text = c.string("kind", raw.kind.as_ref());
+    let history = match kind_text.as_deref() {
+        Some("force" | "velocity") => {
+            if raw.history.is_none() {
+                c.problem(
+                    Some("history"),
+                    "is missing: list the steps as [[\"TIME\", \"VALUE\"], …]",
+                );
+            }
+            raw.history.as_ref().and_then(|h| c.history(h))
+        }
+        _ => None,
+    };
+    let kind = match kind_text.as_deref() {
         Some("free") => Some(NodeKind::Free),
         Some("fixed") => Some(NodeKind::Fixed),
         Some("weld") => Some(NodeKind::Weld),
@@ -236,6 +444,27 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
         Some("barrier") => Some(NodeKind::Barrier {
             gap: gap.clone().unwrap_or_else(zero),
         }),
+        Some("dashpot") => {
+            if raw.damping.is_none() {
+                c.problem(
+                    Some("damping"),
+                    "is missing: a dashpot end needs its damping C (use kind = \"absorbing\" for C = Z)",
+                );
+            }
+            damping.clone().map(|damping| NodeKind::Dashpot { damping })
+        }
+        Some("absorbing") => Some(NodeKind::Absorbing),
+        Some("force") => history.clone().map(|history| NodeKind::Force { history }),
+        Some("velocity") => history
+            .clone()
+            .map(|history| NodeKind::Velocity { history }),
+        Some(word @ ("mass" | "spring")) => {
+            c.problem(
+                Some("kind"),
+                format!("{word:?} is {}", OUTSIDE_THE_MODEL_KINDS),
+            );
+            None
+        }
         Some(other) => {
             let hint = closest(other, KINDS)
                 .map(|k| format!(" (did you mean {k:?}?)"))
@@ -243,7 +472,7 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
             c.problem(
                 Some("kind"),
                 format!(
-                    "{other:?} is not a node kind{hint}: use free, fixed, weld, contact or barrier"
+                    "{other:?} is not a node kind{hint}: use free, fixed, weld, contact, barrier, dashpot, absorbing, force or velocity"
                 ),
             );
             None
@@ -263,6 +492,24 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
             Some("gap"),
             format!("is only for contact and barrier nodes, not {k}"),
         );
+    }
+    match (&kind, kind_text.as_deref()) {
+        (_, Some("dashpot")) | (_, None) => {}
+        (Some(k), _) if k.is_constraint() && raw.damping.is_some() => c.problem(
+            Some("damping"),
+            format!(
+                "is refused on a {k}: a dashpot that acts only while the {k} is closed does nothing \
+                 (closed, the relative velocity it would damp is 0, P-014); to damp the end, use a \
+                 dashpot end"
+            ),
+        ),
+        _ if raw.damping.is_some() => {
+            c.problem(Some("damping"), "is only for dashpot nodes")
+        }
+        _ => {}
+    }
+    if raw.history.is_some() && !matches!(kind_text.as_deref(), Some("force" | "velocity")) {
+        c.problem(Some("history"), "is only for force and velocity nodes");
     }
     let ends = match &raw.ends {
         None => {
@@ -293,7 +540,50 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
     (name, kind, ends)
 }
 
-const KINDS: &[&str] = &["free", "fixed", "weld", "contact", "barrier"];
+const KINDS: &[&str] = &[
+    "free",
+    "fixed",
+    "weld",
+    "contact",
+    "barrier",
+    "dashpot",
+    "absorbing",
+    "force",
+    "velocity",
+];
+
+/// Why a lumped mass or a spring at an end is refused (P-017).
+const OUTSIDE_THE_MODEL_KINDS: &str = "outside the exact model: a lumped mass or a linear spring at an end \
+     makes the reflected wave an exponential in time, not a finite set of fronts (P-017); \
+     model it as a short segment instead (a mass: a short, stiff, heavy segment; a spring: a short, \
+     light, compliant one)";
+
+/// Keys that describe something outside the exact model, with the reason
+/// and what to write instead (P-017).
+const OUTSIDE_THE_MODEL: &[(&str, &str)] = &[
+    (
+        "area_from",
+        "is refused: a continuously varying cross-section reflects at every section and makes \
+         no finite set of fronts (P-017); approximate it by a staircase of uniform segments \
+         joined by welds",
+    ),
+    (
+        "area_to",
+        "is refused: a continuously varying cross-section reflects at every section and makes \
+         no finite set of fronts (P-017); approximate it by a staircase of uniform segments \
+         joined by welds",
+    ),
+    (
+        "mass",
+        "is refused: a lumped mass makes the reflected wave an exponential in time, not a \
+         finite set of fronts (P-017); model it as a short, stiff, heavy segment",
+    ),
+    (
+        "stiffness",
+        "is refused: a spring makes the reflected wave an exponential in time, not a finite \
+         set of fronts (P-017); model it as a short, light, compliant segment",
+    ),
+];
 
 fn zero() -> BigRational {
     BigRational::from_integer(0.into())

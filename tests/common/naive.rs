@@ -103,6 +103,14 @@ pub fn solve_naive(
     for (_, s) in network.segments() {
         h = rational_gcd(&h, &(&s.length / &s.wave_speed));
     }
+    // A prescribed history's steps happen on the grid too.
+    for (_, n) in network.nodes() {
+        for step in n.kind.history().unwrap_or_default() {
+            if step.time.is_positive() && step.time < *until {
+                h = rational_gcd(&h, &step.time);
+            }
+        }
+    }
     loop {
         let steps = (until / &h).to_integer();
         let cells: BigInt = network
@@ -202,10 +210,32 @@ fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
             let free = |w: &[BigRational]| -> Vec<BigRational> { w.to_vec() };
             let fixed =
                 |w: &[BigRational]| -> Vec<BigRational> { w.iter().map(|x| -x.clone()).collect() };
+            // A one-ended load: at either side the force on the rod in +x is
+            // Z (o - w) and v = w + o (P-001).
             let out = match &node.kind {
                 NodeKind::Free => free(&w),
                 NodeKind::Fixed => fixed(&w),
                 NodeKind::Weld => weld(&w),
+                // Z (o - w) = -C (w + o).
+                NodeKind::Dashpot { damping } => {
+                    vec![(&zs[0] - damping) / (&zs[0] + damping) * &w[0]]
+                }
+                // The dashpot with C = Z: Z (o - w) = -Z (w + o), o = 0.
+                NodeKind::Absorbing => vec![zero.clone()],
+                NodeKind::Force { history } | NodeKind::Velocity { history } => {
+                    let value = history
+                        .iter()
+                        .rev()
+                        .find(|st| st.time <= t)
+                        .map_or_else(BigRational::zero, |st| st.value.clone());
+                    match (&node.kind, node.ends[0].side) {
+                        // Z (o - w) = +N at a right end, -N at a left end.
+                        (NodeKind::Force { .. }, Side::Right) => vec![&w[0] + &value / &zs[0]],
+                        (NodeKind::Force { .. }, Side::Left) => vec![&w[0] - &value / &zs[0]],
+                        // w + o = V.
+                        _ => vec![&value - &w[0]],
+                    }
+                }
                 NodeKind::Contact { .. } | NodeKind::Barrier { .. } => {
                     let c = constraints[id.index()].as_mut().expect("constraint state");
                     // Force the constraint would carry closed (tension > 0), at
