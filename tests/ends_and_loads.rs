@@ -260,3 +260,78 @@ fn a_half_moving_bar_emits_its_two_fronts_at_the_breakpoint() {
     assert_eq!(a.initial.momentum, q("1/2"));
     assert_balances(&sol);
 }
+
+fn example(file: &str) -> (Scene, Solution<BigRational>) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/scenes")
+        .join(file);
+    let scene = Scene::from_file(&path).unwrap();
+    let until = scene.until.clone().unwrap();
+    let sol = scene
+        .solve::<BigRational>(&SolveOptions::until(until))
+        .unwrap();
+    (scene, sol)
+}
+
+/// The Hopkinson bar example: the force pulse N = -1 for 1/10 at the
+/// incident bar's left end (Z = 40) enters as f = 0 - N/Z = 1/40, then 0
+/// (P-016); it reaches the specimen at tau = 1/5, where the front face
+/// closes. Work: the end moves at v = w + o = 1/40 while the force on the
+/// rod is -N = 1, for 1/10: 1/400; after 1/10 the force is 0, so that is
+/// all the work up to `until`.
+#[test]
+fn hopkinson_bar_example_sends_its_pulse_and_balances() {
+    let (scene, sol) = example("hopkinson-bar.toml");
+    let f = fronts(&sol, &scene, "incident.f");
+    assert_eq!(f[..2], pairs(&[("0", "1/40"), ("1/10", "0")])[..]);
+    let front = scene.network.find_node("front-face").unwrap();
+    let first = sol.transitions_of(front).next().unwrap();
+    assert_eq!(first.time, q("1/5"));
+    let a = sol.account();
+    assert_eq!(a.work, q("1/400"));
+    assert!(
+        a.dissipated > q("0"),
+        "the far end absorbs what came through"
+    );
+    assert_balances(&sol);
+}
+
+/// The pile example: the head is driven at 2 for 1/2 and then held (Z =
+/// 4): f = 2 from 0, f = 0 - w = 0 from 1/2 (P-016). The toe (C = 2)
+/// meets f = 2 at tau = 5/2 and reflects (4 - 2)/(4 + 2) · 2 = 2/3
+/// (P-014), then 0 at 3. Work of the blow: force on the rod Z (o - w) = 8
+/// times v = 2 for 1/2: 8.
+#[test]
+fn pile_example_drives_the_toe_and_balances() {
+    let (scene, sol) = example("pile-hammer-blow.toml");
+    let f = fronts(&sol, &scene, "pile.f");
+    assert_eq!(f[..2], pairs(&[("0", "2"), ("1/2", "0")])[..]);
+    let phi = fronts(&sol, &scene, "pile.phi");
+    assert_eq!(phi[..2], pairs(&[("5/2", "2/3"), ("3", "0")])[..]);
+    let (_, early) = solve(
+        &std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("examples/scenes/pile-hammer-blow.toml"),
+        )
+        .unwrap(),
+        "2",
+    );
+    assert_eq!(early.account().work, q("8"));
+    assert_balances(&sol);
+}
+
+/// The half-moving bar example: the breakpoint's fronts at t = 0 (P-015),
+/// then the bar reaches the wall 1/4 away: its right end rests until the
+/// front f = 1/2 arrives at 1/2 and moves at 2 · 1/2 = 1, closing the gap
+/// at 1/2 + 1/4 = 3/4.
+#[test]
+fn half_moving_bar_example_hits_the_wall_at_three_quarters() {
+    let (scene, sol) = example("half-moving-bar.toml");
+    assert_eq!(
+        fronts(&sol, &scene, "bar[2].f")[0],
+        ("0".into(), "1/2".into())
+    );
+    let wall = scene.network.find_node("wall").unwrap();
+    assert_eq!(sol.transitions_of(wall).next().unwrap().time, q("3/4"));
+    assert_balances(&sol);
+}

@@ -154,6 +154,16 @@ impl Spec {
             if let Some(g) = n.kind.gap() {
                 s += &format!("gap = \"{}\"\n", text(g));
             }
+            if let NodeKind::Dashpot { damping } = &n.kind {
+                s += &format!("damping = \"{}\"\n", text(damping));
+            }
+            if let Some(history) = n.kind.history() {
+                let steps: Vec<String> = history
+                    .iter()
+                    .map(|st| format!("[\"{}\", \"{}\"]", text(&st.time), text(&st.value)))
+                    .collect();
+                s += &format!("history = [{}]\n", steps.join(", "));
+            }
         }
         s
     }
