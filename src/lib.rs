@@ -46,7 +46,8 @@
 //!   The seed's Example 1 is embedded here.
 //! - [`engine`]: the event loop. Each segment is a pair of delay lines
 //!   ([`engine::line`]); nodes apply the scattering rules of
-//!   [`engine::junction`]; [`engine::queue`] orders the closed set of
+//!   [`engine::junction`] (P-001; dashpot, absorbing and prescribed ends:
+//!   P-014, P-016, a history's steps being events too); [`engine::queue`] orders the closed set of
 //!   [`engine::event::Event`]s by exact time with a deterministic tie order.
 //! - [`results`]: plain data ([`results::Solution`], line
 //!   [`results::History`]s, transitions) and what is derived from it: the

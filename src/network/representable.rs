@@ -23,7 +23,8 @@ pub fn unrepresentable_value<T: Number>(
 }
 
 impl Network {
-    /// Every segment value, derived segment constant and gap that backend
+    /// Every segment value, derived segment constant, gap, damping and
+    /// history value that backend
     /// `T` cannot represent, each naming its item and field (the horizon is
     /// the caller's: it may come from the scene or an option).
     ///
@@ -75,9 +76,17 @@ impl Network {
             );
         }
         for (_, n) in self.nodes() {
+            let item = Item::Node(shown_name(&n.name));
             if let Some(gap) = n.kind.gap() {
-                let item = Item::Node(shown_name(&n.name));
                 problems.extend(unrepresentable_value::<T>(&item, Some("gap"), gap));
+            }
+            if let super::NodeKind::Dashpot { damping } = &n.kind {
+                problems.extend(unrepresentable_value::<T>(&item, Some("damping"), damping));
+            }
+            for step in n.kind.history().unwrap_or_default() {
+                for v in [&step.time, &step.value] {
+                    problems.extend(unrepresentable_value::<T>(&item, Some("history"), v));
+                }
             }
         }
         problems
