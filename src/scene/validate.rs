@@ -86,20 +86,12 @@ impl Checker<'_> {
     /// A prescribed history `[["TIME", "VALUE"], …]`; its order is checked
     /// with the network (P-016).
     fn history(&mut self, value: &Value) -> Option<Vec<Step>> {
-        let Value::Array(items) = value else {
-            self.problem(
-                Some("history"),
-                format!(
-                    "must be an array of [\"TIME\", \"VALUE\"] steps, got {}",
-                    value.type_str()
-                ),
-            );
-            return None;
-        };
-        if items.is_empty() {
-            self.problem(Some("history"), "must list at least one step");
-            return None;
-        }
+        let items = self.listed(
+            "history",
+            value,
+            "an array of [\"TIME\", \"VALUE\"] steps",
+            "step",
+        )?;
         let mut steps = Vec::new();
         let mut ok = true;
         for (k, item) in items.iter().enumerate() {
@@ -125,6 +117,30 @@ impl Checker<'_> {
             }
         }
         ok.then_some(steps)
+    }
+
+    /// A non-empty array (`what` it must be, each entry an `entry`).
+    fn listed<'v>(
+        &mut self,
+        field: &str,
+        value: &'v Value,
+        what: &str,
+        entry: &str,
+    ) -> Option<&'v Vec<Value>> {
+        match value {
+            Value::Array(items) if items.is_empty() => {
+                self.problem(Some(field), format!("must list at least one {entry}"));
+                None
+            }
+            Value::Array(items) => Some(items),
+            other => {
+                self.problem(
+                    Some(field),
+                    format!("must be {what}, got {}", other.type_str()),
+                );
+                None
+            }
+        }
     }
 
     fn string(&mut self, field: &str, value: Option<&Value>) -> Option<String> {
@@ -313,20 +329,12 @@ fn pieces(raw: &RawSegment, whole: &Segment, problems: &mut Vec<Problem>) -> Opt
         item: Item::named(Item::Segment, Some(&whole.name), 0),
         problems,
     };
-    let Value::Array(items) = items else {
-        c.problem(
-            Some("initial"),
-            format!(
-                "must be [[segment.initial]] tables with from, to, velocity and strain, got {}",
-                items.type_str()
-            ),
-        );
-        return None;
-    };
-    if items.is_empty() {
-        c.problem(Some("initial"), "must list at least one piece");
-        return None;
-    }
+    let items = c.listed(
+        "initial",
+        items,
+        "[[segment.initial]] tables with from, to, velocity and strain",
+        "piece",
+    )?;
     let before = c.problems.len();
     let mut parts = Vec::new();
     let mut reached = zero();
@@ -558,21 +566,16 @@ const OUTSIDE_THE_MODEL_KINDS: &str = "outside the exact model: a lumped mass or
      model it as a short segment instead (a mass: a short, stiff, heavy segment; a spring: a short, \
      light, compliant one)";
 
+/// Why a tapered segment is refused (P-017).
+const TAPER: &str = "is refused: a continuously varying cross-section reflects at every section and \
+     makes no finite set of fronts (P-017); approximate it by a staircase of uniform segments \
+     joined by welds";
+
 /// Keys that describe something outside the exact model, with the reason
 /// and what to write instead (P-017).
 const OUTSIDE_THE_MODEL: &[(&str, &str)] = &[
-    (
-        "area_from",
-        "is refused: a continuously varying cross-section reflects at every section and makes \
-         no finite set of fronts (P-017); approximate it by a staircase of uniform segments \
-         joined by welds",
-    ),
-    (
-        "area_to",
-        "is refused: a continuously varying cross-section reflects at every section and makes \
-         no finite set of fronts (P-017); approximate it by a staircase of uniform segments \
-         joined by welds",
-    ),
+    ("area_from", TAPER),
+    ("area_to", TAPER),
     (
         "mass",
         "is refused: a lumped mass makes the reflected wave an exponential in time, not a \
