@@ -335,3 +335,38 @@ fn half_moving_bar_example_hits_the_wall_at_three_quarters() {
     assert_eq!(sol.transitions_of(wall).next().unwrap().time, q("3/4"));
     assert_balances(&sol);
 }
+
+/// Without a horizon, a scene with a load cannot be certified (P-011
+/// needs free bodies): the run stops after its first horizon, twice the
+/// sum of the travel times (2 · 1 = 2 for the damped bar), instead of
+/// doubling it until the budget runs out.
+#[test]
+fn a_run_without_horizon_with_a_load_stops_at_once_not_proven() {
+    let scene = Scene::from_toml_str(DAMPED_BAR, "test").unwrap();
+    let run = exactwave::engine::solve_to_the_end::<BigRational>(
+        &scene.network,
+        "test",
+        None,
+        1_000_000,
+        &(),
+    );
+    assert_eq!(run.outcome, exactwave::engine::EndOutcome::NotProven);
+    assert_eq!(run.solution.until, q("2"));
+    assert!(run.stopped.unwrap().contains("give a horizon"));
+}
+
+/// The JSON report carries the balance's terms: the damped bar at t = 1/2
+/// (see `dashpot_and_absorbing_ends_dissipate_c_v_squared`).
+#[test]
+fn json_report_has_work_and_dissipated() {
+    let (_, sol) = solve(DAMPED_BAR, "1/2");
+    let report = exactwave::render::Report::new(&sol, &[]);
+    let json: serde_json::Value =
+        serde_json::from_str(&exactwave::render::render_json(&report)).unwrap();
+    let energy = &json["energy"];
+    assert_eq!(energy["initial"], "1");
+    assert_eq!(energy["final"], "5/8");
+    assert_eq!(energy["work"], "0");
+    assert_eq!(energy["dissipated"], "3/8");
+    assert_eq!(json["momentum"]["external_impulse"], "-3/4");
+}

@@ -9,6 +9,8 @@
 //! - the engine agrees with the naive fixed-step method
 //!   (`tests/common/naive.rs`, which applies the rules of P-014 and P-016
 //!   written from the proofs alone) on every line value at every grid slot;
+//! - the fast exact backend (`SmallRational`) gives the same histories, work
+//!   and dissipation bit for bit;
 //! - a segment given in pieces solves exactly as its pieces welded.
 //!
 //! `EXACTWAVE_LOAD_CASES` sets the number of cases (default 48; e.g.
@@ -20,9 +22,10 @@ use common::{
     NodeSpec, Spec, TAME, any_scene, cases_config, check_against_naive, check_times, frac,
     on_scene, pick, text,
 };
+use exactwave::engine::{SolveOptions, solve};
 use exactwave::network::{NodeKind, Side, Step};
-use exactwave::number::BigRational;
-use exactwave::results::Solution;
+use exactwave::number::{BigRational, Number, SmallRational};
+use exactwave::results::{History, Solution};
 use exactwave::scene::Scene;
 use proptest::prelude::*;
 
@@ -152,6 +155,35 @@ fn check_balances(sol: &Solution<BigRational>, times: &[BigRational]) -> Result<
     Ok(())
 }
 
+/// The fast exact backend gives the same line histories and the same
+/// work and dissipation, bit for bit.
+fn check_fast_backend(spec: &Spec, exact: &Solution<BigRational>) -> Result<(), TestCaseError> {
+    let scene = spec.scene();
+    let options = SolveOptions::until(spec.until.clone()).with_max_events(200_000);
+    let fast = solve::<SmallRational>(&scene.network, &scene.name, &options)
+        .map_err(|e| TestCaseError::fail(format!("fast backend stopped: {e}")))?;
+    let as_exact = |h: &History<SmallRational>| History {
+        initial: h.initial.to_rational(),
+        emissions: h
+            .emissions
+            .iter()
+            .map(|(t, v)| (t.to_rational(), v.to_rational()))
+            .collect(),
+    };
+    for id in exact.network.segment_ids() {
+        prop_assert_eq!(&as_exact(fast.f_line(id)), exact.f_line(id), "fast f line");
+        prop_assert_eq!(
+            &as_exact(fast.phi_line(id)),
+            exact.phi_line(id),
+            "fast phi line"
+        );
+    }
+    let (x, y) = (fast.account(), exact.account());
+    prop_assert_eq!(x.work.to_rational(), y.work);
+    prop_assert_eq!(x.dissipated.to_rational(), y.dissipated);
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(cases_config("EXACTWAVE_LOAD_CASES", 48))]
 
@@ -169,6 +201,7 @@ proptest! {
             &(&account.initial.energy + &account.work - &account.dissipated)
         );
         on_scene(&spec, check_against_naive(&spec, &sol, 400_000).map(|_| ()))?;
+        on_scene(&spec, check_fast_backend(&spec, &sol))?;
     }
 
     /// P-015: a segment given as 2..=3 pieces of its own velocity and
@@ -245,7 +278,7 @@ proptest! {
             });
         }
 
-        let options = exactwave::engine::SolveOptions::until(spec.until.clone())
+        let options = SolveOptions::until(spec.until.clone())
             .with_max_events(200_000);
         let a = scene.solve::<BigRational>(&options)
             .map_err(|e| TestCaseError::fail(format!("{e}\n{toml}")))?;

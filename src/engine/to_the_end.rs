@@ -99,6 +99,21 @@ pub fn solve_to_the_end<T: Number>(
         let end = solution.end_of_impact();
         let outcome = outcome_of(&end);
         let at_horizon = horizon.is_some_and(|h| until >= *h);
+        // A dashpot or a prescribed load keeps acting on its body: the
+        // certificate can never hold, so a longer run would only spend
+        // the budget (P-014, P-016).
+        if network.nodes().any(|(_, n)| n.kind.is_load()) {
+            return EndRun {
+                solution,
+                end,
+                outcome,
+                stopped: Some(
+                    "the end of impact cannot be certified with a dashpot, absorbing, force \
+                     or velocity end (P-011 needs freely moving bodies): give a horizon"
+                        .to_string(),
+                ),
+            };
+        }
         if outcome != EndOutcome::NotProven || at_horizon {
             return EndRun {
                 solution,
