@@ -46,7 +46,8 @@
 //!   The seed's Example 1 is embedded here.
 //! - [`engine`]: the event loop. Each segment is a pair of delay lines
 //!   ([`engine::line`]); nodes apply the scattering rules of
-//!   [`engine::junction`]; [`engine::queue`] orders the closed set of
+//!   [`engine::junction`] (P-001; dashpot, absorbing and prescribed ends:
+//!   P-014, P-016, a history's steps being events too); [`engine::queue`] orders the closed set of
 //!   [`engine::event::Event`]s by exact time with a deterministic tie order.
 //!   The loop stops between instants and never depends on the horizon, so
 //!   a run can go on ([`engine::ContinuedRun`]): the run to the end of
