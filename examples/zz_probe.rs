@@ -11,7 +11,10 @@ fn main() {
     let t0 = std::time::Instant::now();
     let r = scene.solve::<BigRational>(&options);
     eprintln!("solve {:?}", t0.elapsed());
-    let sol = match r { Ok(s) => s, Err(SolveError::EventBudget { partial, .. }) => *partial, };
+    let sol = match r {
+        Ok(s) => s,
+        Err(SolveError::EventBudget { partial, .. }) => *partial,
+    };
     let t0 = std::time::Instant::now();
     let report = Report::new(&sol, &[]);
     eprintln!("report {:?}", t0.elapsed());

@@ -131,6 +131,18 @@ proptest! {
         prop_assume!(compared, "naive grid too fine for this scene");
     }
 
+    /// The signed state — f, phi, strain, force, velocity, displacement — at
+    /// sample points of the naive grid off every front (see
+    /// `check_states_against_naive`), against the naive method's cells.
+    /// Shares the naive comparison's configuration and budget.
+    #[test]
+    fn signed_states_agree_with_the_naive_method(spec in any_scene(&TAME)) {
+        let naive = naive::solve_naive(&spec.network(), &spec.until, NAIVE_BUDGET);
+        prop_assume!(naive.is_ok(), "naive grid too fine for this scene");
+        let naive = naive.expect("checked");
+        on_scene(&spec, spec.solve().and_then(|sol| check_states_against_naive(&sol, &naive)))?;
+    }
+
     /// Generic rationals too, where the naive grid allows.
     #[test]
     fn naive_method_agrees_exactly_on_generic_rationals(spec in any_scene(&WILD)) {

@@ -945,6 +945,16 @@ pub fn check_against_naive(
         Ok(n) => n,
         Err(naive::NaiveError::TooFine { .. }) => return Ok(false),
     };
+    check_lines_against_naive(sol, &naive)?;
+    Ok(true)
+}
+
+/// [`check_against_naive`] on a naive solution already computed.
+pub fn check_lines_against_naive(
+    sol: &Solution<BigRational>,
+    naive: &naive::NaiveSolution,
+) -> Result<(), TestCaseError> {
+    let network = &sol.network;
     let mut engine_tr = named_transitions(sol);
     engine_tr.sort();
     let mut naive_tr = naive.transitions.clone();
@@ -995,7 +1005,80 @@ pub fn check_against_naive(
             seg.name
         );
     }
-    Ok(true)
+    Ok(())
+}
+
+/// Sample points per segment of [`check_states_against_naive`].
+pub const STATE_SAMPLES: usize = 48;
+
+/// The engine's signed state — `f`, `phi`, strain, force, velocity,
+/// displacement — read with `state_at` at sample points, against the same
+/// quantities computed from the naive method's cells with P-000's formulas
+/// (`v = f + phi`, `c eps = phi - f`, `N = Z (phi - f)` with `Z = E A / c`,
+/// `u = ∫ v dt` summed over the steps), all exactly equal.
+///
+/// The sample points are `x = j c h` (a grid node, `0 <= j <= n` for a
+/// segment of `n` cells) at `t = (k + 1/2) h` (the middle of a step,
+/// `0 <= k < steps`). Every front of the naive solution is emitted at a grid
+/// instant, so along either characteristic through such a point the
+/// emission time, `t - x/c = (k - j + 1/2) h` or `t - (L - x)/c =
+/// (k - n + j + 1/2) h`, lies strictly inside a step: the point is on no
+/// front, its state is the single value of one cell on each line (`f` slot
+/// `k - j`, `phi` slot `k - n + j`), and no right- or left-continuity
+/// convention enters the comparison. Over each step `[m h, (m+1) h)` the
+/// velocity at such an `x` is constant, so the displacement is the exact sum
+/// `h Σ_{m<k} v_m + (h/2) v_k`. A strain or force of the wrong sign differs
+/// wherever `phi != f`, and the generators' initial strains and velocities
+/// make that most of the plane. At most [`STATE_SAMPLES`] points per
+/// segment, spread over the whole `(j, k)` grid.
+pub fn check_states_against_naive(
+    sol: &Solution<BigRational>,
+    naive: &naive::NaiveSolution,
+) -> Result<(), TestCaseError> {
+    let h = &naive.h;
+    let half = frac(1, 2);
+    for (id, seg) in sol.network.segments() {
+        let s = id.index();
+        let n = naive.cells[s];
+        let steps = naive.steps;
+        let points = (n + 1) * steps;
+        let picks: Vec<usize> = if points <= STATE_SAMPLES {
+            (0..points).collect()
+        } else {
+            (0..STATE_SAMPLES)
+                .map(|i| i * points / STATE_SAMPLES)
+                .collect()
+        };
+        // The naive cells seen at section j during step m.
+        let f_at = |j: usize, m: usize| &naive.f[s][m + n - j];
+        let phi_at = |j: usize, m: usize| &naive.phi[s][m + j];
+        let z = &seg.modulus * &seg.area / &seg.wave_speed;
+        for p in picks {
+            let (j, k) = (p % (n + 1), p / (n + 1));
+            let x = &seg.wave_speed * h * int(j as i64);
+            let t = h * (int(k as i64) + &half);
+            let (f, phi) = (f_at(j, k), phi_at(j, k));
+            let velocity = f + phi;
+            let mut displacement = &velocity * h * &half;
+            for m in 0..k {
+                displacement += (f_at(j, m) + phi_at(j, m)) * h;
+            }
+            let got = sol.state_at(id, &x, &t);
+            let at = || format!("{} at x = {}, t = {}", seg.name, text(&x), text(&t));
+            prop_assert_eq!(&got.f, f, "f of {}", at());
+            prop_assert_eq!(&got.phi, phi, "phi of {}", at());
+            prop_assert_eq!(&got.velocity, &velocity, "velocity of {}", at());
+            prop_assert_eq!(
+                &got.strain,
+                &((phi - f) / &seg.wave_speed),
+                "strain of {}",
+                at()
+            );
+            prop_assert_eq!(&got.force, &(&z * (phi - f)), "force of {}", at());
+            prop_assert_eq!(&got.displacement, &displacement, "displacement of {}", at());
+        }
+    }
+    Ok(())
 }
 
 /// The larger of two optional values.
