@@ -143,11 +143,22 @@ proptest! {
         on_scene(&spec, spec.solve().and_then(|sol| check_states_against_naive(&sol, &naive)))?;
     }
 
-    /// Generic rationals too, where the naive grid allows.
+    /// Generic rationals too: against the uniform naive grid where it fits
+    /// the budget, else against the lattice method (`tests/common/lattice.rs`:
+    /// the grid chosen per scene, a shifted copy of the travel-time lattice
+    /// added at each off-grid closing), which compares transitions and every
+    /// line's every emission. With the uniform grid alone 122 of 300
+    /// fixed-seed scenes (40.7 %) were skipped, 109 of them because an
+    /// off-grid closing refined the grid past the budget; with the lattice
+    /// fallback 16 of 300 (5.3 %) are (178 on the grid, 106 on the lattice),
+    /// all where the travel times' own lattice is too fine (the uniform grid
+    /// alone skips 300 − Grid of the figures printed). Measured with
+    /// `cargo test --test properties generic_rational_skip_rate -- --ignored
+    /// --nocapture`.
     #[test]
     fn naive_method_agrees_exactly_on_generic_rationals(spec in any_scene(&WILD)) {
-        let compared = on_scene(&spec, spec.solve().and_then(|sol| check_against_naive(&spec, &sol, NAIVE_BUDGET)))?;
-        prop_assume!(compared, "naive grid too fine for this scene");
+        let compared = on_scene(&spec, spec.solve().and_then(|sol| check_against_grid_or_lattice(&spec, &sol, NAIVE_BUDGET)))?;
+        prop_assume!(compared != Compared::Skipped, "naive grid and lattice too fine for this scene");
     }
 }
 
@@ -566,4 +577,31 @@ fn hard_generator_shares_are_reported() {
     assert!(share(&reach, |r| r.branch_points >= 2) >= 15.0);
     assert!(share(&reach, |r| r.tiny_gap) >= 30.0);
     assert!(share(&reach, |r| r.extreme_magnitude) >= 10.0);
+}
+
+/// The skip rate of `naive_method_agrees_exactly_on_generic_rationals`,
+/// measured over 300 generic-rational scenes drawn with a fixed seed and
+/// printed (about 100 s in a debug build; the figures are quoted in that
+/// property's doc comment):
+/// `cargo test --test properties generic_rational_skip_rate -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement (about 100 s); run with -- --ignored --nocapture"]
+fn generic_rational_skip_rate() {
+    let specs = sample(any_scene(&WILD), 300);
+    let mut counts = std::collections::BTreeMap::new();
+    for spec in &specs {
+        let sol = spec.solve().unwrap();
+        let compared = on_scene(
+            spec,
+            check_against_grid_or_lattice(spec, &sol, NAIVE_BUDGET),
+        )
+        .unwrap();
+        *counts.entry(format!("{compared:?}")).or_insert(0usize) += 1;
+    }
+    let skipped = counts.get("Skipped").copied().unwrap_or(0);
+    println!(
+        "{} scenes: {counts:?}; skipped {:.1} %",
+        specs.len(),
+        100.0 * skipped as f64 / specs.len() as f64
+    );
 }

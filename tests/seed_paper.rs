@@ -13,6 +13,8 @@
 //! paper's rounded value is within +-0.005 of the exact one; "ERRATUM" means
 //! it is not, see proofs/P-007-seed-paper-errata.md.
 
+mod common;
+
 use exactwave::engine::{SolveOptions, solve};
 use exactwave::number::{BigRational, parse_exact};
 use exactwave::results::{Solution, TransitionKind};
@@ -386,13 +388,18 @@ fn table_2_file(c: (&str, &str, &str), lambda: &str) -> String {
 /// Repeated collisions: collisions after the first, at the contact and at
 /// the barrier, summed (P-000, Impact measures). Horizon 10 (the counts are the same with
 /// horizon 40 in the independent solver of P-007).
-fn repeated(sc: &Scene, sol: &Solution<BigRational>) -> usize {
+fn repeated(sol: &Solution<BigRational>) -> usize {
+    repeated_of(&common::named_transitions(sol))
+}
+
+/// [`repeated`] from a list of `(time, constraint name, kind)`.
+fn repeated_of(transitions: &[common::NamedTransition]) -> usize {
     ["contact", "barrier"]
         .iter()
         .map(|n| {
-            let id = sc.network.find_node(n).unwrap();
-            sol.transitions_of(id)
-                .filter(|t| t.kind == TransitionKind::Collision)
+            transitions
+                .iter()
+                .filter(|(_, name, kind)| name == n && *kind == TransitionKind::Collision)
                 .count()
                 .saturating_sub(1)
         })
@@ -426,7 +433,7 @@ fn table_2_runs_to_a_proven_end() {
                 SolveOptions::DEFAULT_MAX_EVENTS,
                 &(),
             );
-            let got = repeated(&sc, &run.solution);
+            let got = repeated(&run.solution);
             if run.outcome != exactwave::engine::EndOutcome::Proven || got != TABLE_2_EXACT[i][j] {
                 wrong.push(format!(
                     "{}: {:?}, {got} repeated collisions, expected {}",
@@ -442,17 +449,17 @@ fn table_2_runs_to_a_proven_end() {
 
 /// Table 2, exact counts of repeated collisions for the 24 configurations
 /// (lambda = 0.33 read as 1/3). Paper's counts in the comments; they
-/// disagree in 9 of the 24 cells (P-008). The stored counts were checked
-/// once against the independent Python solver of P-008's appendix, run by
-/// hand; this test guards that the engine still gives them.
+/// disagree in 9 of the 24 cells (P-008). This test guards that the engine
+/// still gives the stored counts; `table_2_counts_from_an_independent_method`
+/// recomputes them with the lattice method on every run.
 #[test]
 fn table_2_repeated_collision_counts() {
     let exact = TABLE_2_EXACT;
     let mut wrong = Vec::new();
     for (i, c) in CONFIGS.iter().enumerate() {
         for (j, l) in LAMBDAS.iter().enumerate() {
-            let (sc, sol) = solved(&table_2_file(*c, l), "10");
-            let got = repeated(&sc, &sol);
+            let (_, sol) = solved(&table_2_file(*c, l), "10");
+            let got = repeated(&sol);
             if got != exact[i][j] {
                 wrong.push(format!(
                     "{}: got {got}, expected {}",
@@ -532,4 +539,70 @@ fn fig_6_impact_durations() {
             .unwrap();
         assert_eq!((first, last), (q(t1), q(t2)), "{}", table_2_file(c, l));
     }
+}
+
+/// Work the lattice method may spend on one Table 2 scene (node decisions).
+const TABLE_2_LATTICE_BUDGET: usize = 2_000_000;
+
+/// Table 2's counts from an independent exact method: the deliberately
+/// naive lattice method of `tests/common/lattice.rs` (P-000's rules applied
+/// at every instant of a grid grown by a shifted lattice at each off-grid
+/// closing; no fronts, queue or scheduled closures) solves each
+/// configuration to t = 10. Its repeated collisions are the stored counts,
+/// and the engine's run agrees with it event for event and on every line's
+/// every emission (P-008).
+#[test]
+fn table_2_counts_from_an_independent_method() {
+    let mut wrong = Vec::new();
+    let cells = (0..CONFIGS.len()).flat_map(|i| (0..LAMBDAS.len()).map(move |j| (i, j)));
+    for (i, j) in cells {
+        let file = table_2_file(CONFIGS[i], LAMBDAS[j]);
+        let (sc, sol) = solved(&file, "10");
+        let lattice = common::lattice::solve_lattice(&sc.network, &q("10"), TABLE_2_LATTICE_BUDGET)
+            .unwrap_or_else(|e| panic!("{file}: the lattice method gave up: {e:?}"));
+        let mut transitions = lattice.transitions.clone();
+        transitions.sort();
+        let got = repeated_of(&transitions);
+        if std::env::var_os("EXACTWAVE_SHOW_LATTICE").is_some() {
+            println!(
+                "{file}: {} instants, {got} repeated",
+                lattice.instants.len()
+            );
+        }
+        if got != TABLE_2_EXACT[i][j] {
+            wrong.push(format!(
+                "{file}: the lattice method counts {got}, stored {}",
+                TABLE_2_EXACT[i][j]
+            ));
+        }
+        if let Err(e) = common::check_against_lattice(&sol, &lattice) {
+            wrong.push(format!("{file}: {e}"));
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+/// The lattice method on Example 1, against the hand derivation (P-007):
+/// contact collision at 0, separation at 4/5, collision at 37/20,
+/// separation at 14/5; barrier collision at 4/5, separation at 77/20,
+/// collision at 289/70 (off the travel-time lattice of step 1/5, so it
+/// needs a shifted lattice), separation at 17/4.
+#[test]
+fn lattice_method_reproduces_example_1_by_hand() {
+    let (sc, _) = example_1();
+    let lattice = common::lattice::solve_lattice(&sc.network, &q("5"), 100_000).unwrap();
+    let times = |name: &str| -> Vec<BigRational> {
+        lattice
+            .transitions
+            .iter()
+            .filter(|(_, n, _)| n == name)
+            .map(|(t, _, _)| t.clone())
+            .collect()
+    };
+    assert_eq!(times("contact"), [q("0"), q("4/5"), q("37/20"), q("14/5")]);
+    assert_eq!(
+        times("barrier"),
+        [q("4/5"), q("77/20"), q("289/70"), q("17/4")]
+    );
+    assert!(lattice.instants.contains(&q("289/70")));
 }

@@ -8,7 +8,10 @@
 //! - generators of random valid scenes (chains of bodies, branched networks),
 //!   transformations (split a segment, mirror, scale) and the checks shared by
 //!   `tests/properties.rs` and `tests/hard_cases.rs`.
-//! - [`naive`]: an independent, deliberately naive fixed-step exact solver.
+//! - [`naive`]: an independent, deliberately naive fixed-step exact solver,
+//!   and [`lattice`], its variant whose grid grows by a shifted lattice at
+//!   each off-grid closing (for scenes whose uniform grid would be too fine);
+//!   both apply the node rules of [`rules`].
 //!
 //! Every comparison is an exact equality of rationals.
 
@@ -16,7 +19,9 @@
 
 pub mod float;
 pub mod hard;
+pub mod lattice;
 pub mod naive;
+pub mod rules;
 
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
@@ -1093,4 +1098,74 @@ pub fn max_opt(a: Option<BigRational>, b: Option<BigRational>) -> Option<BigRati
 /// `|x|`.
 pub fn abs(x: &BigRational) -> BigRational {
     x.abs()
+}
+
+// ---------------------------------------------------------------------------
+// Differential comparison against the lattice method.
+
+/// The engine and the lattice method agree exactly: the same transitions and,
+/// on every line, the same initial content and the same list of changes
+/// `(time, value)` up to `until` (so the same solution everywhere).
+pub fn check_against_lattice(
+    sol: &Solution<BigRational>,
+    lattice: &lattice::LatticeSolution,
+) -> Result<(), TestCaseError> {
+    let mut lattice_tr = lattice.transitions.clone();
+    lattice_tr.sort();
+    prop_assert_eq!(
+        named_transitions(sol),
+        lattice_tr,
+        "transitions differ from the lattice method's (h = {})",
+        text(&lattice.h)
+    );
+    for (id, seg) in sol.network.segments() {
+        let s = id.index();
+        for (line, record, name) in [
+            (sol.f_line(id), &lattice.f[s], "f"),
+            (sol.phi_line(id), &lattice.phi[s], "phi"),
+        ] {
+            prop_assert_eq!(
+                &line.initial,
+                &record.initial,
+                "initial {} of {}",
+                name,
+                seg.name
+            );
+            let engine: Vec<&(BigRational, BigRational)> = line
+                .emissions
+                .iter()
+                .filter(|(t, _)| *t <= sol.until)
+                .collect();
+            let lattice: Vec<&(BigRational, BigRational)> = record.changes.iter().collect();
+            prop_assert_eq!(engine, lattice, "{} emitted by {}", name, seg.name);
+        }
+    }
+    Ok(())
+}
+
+/// How a scene was compared with an independent method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Compared {
+    /// With the uniform naive grid (transitions, lines, maxima).
+    Grid,
+    /// With the lattice method (transitions and lines).
+    Lattice,
+    /// Neither method fits its budget.
+    Skipped,
+}
+
+/// Compares with the uniform naive grid where it fits `budget`, else with
+/// the lattice method where that fits.
+pub fn check_against_grid_or_lattice(
+    spec: &Spec,
+    sol: &Solution<BigRational>,
+    budget: usize,
+) -> Result<Compared, TestCaseError> {
+    if check_against_naive(spec, sol, budget)? {
+        return Ok(Compared::Grid);
+    }
+    match lattice::solve_lattice(&sol.network, &spec.until, budget) {
+        Ok(lat) => check_against_lattice(sol, &lat).map(|()| Compared::Lattice),
+        Err(_) => Ok(Compared::Skipped),
+    }
 }

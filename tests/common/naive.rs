@@ -19,14 +19,14 @@
 //! inside a step. A run whose grid would need more than `budget` cell
 //! updates gives up with [`NaiveError::TooFine`].
 
-use std::cmp::Ordering;
-
-use exactwave::network::{Network, NodeKind, Side};
+use exactwave::network::{Network, Segment, Side};
 use exactwave::number::BigRational;
 use exactwave::results::TransitionKind;
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{Signed, ToPrimitive, Zero};
+
+use super::rules::{self, ConstraintState, two};
 
 /// Everything the naive method computed.
 #[derive(Debug, Clone)]
@@ -82,8 +82,37 @@ fn rational_gcd(a: &BigRational, b: &BigRational) -> BigRational {
     BigRational::new(n, d)
 }
 
-fn two() -> BigRational {
-    BigRational::from_integer(BigInt::from(2))
+/// A segment's initial waves `(f, phi) = ((v - c eps) / 2, (v + c eps) / 2)`.
+pub fn initial_waves(s: &Segment) -> (BigRational, BigRational) {
+    (
+        (&s.velocity - &s.wave_speed * &s.strain) / two(),
+        (&s.velocity + &s.wave_speed * &s.strain) / two(),
+    )
+}
+
+/// Every segment's impedance `Z = E A / c`, in network order.
+pub fn impedances(network: &Network) -> Vec<BigRational> {
+    network
+        .segments()
+        .map(|(_, s)| &s.modulus * &s.area / &s.wave_speed)
+        .collect()
+}
+
+/// Per node (by index): the state of a contact or barrier, open with its
+/// initial gap; `None` for other kinds.
+pub fn constraint_states(network: &Network) -> Vec<Option<ConstraintState>> {
+    network
+        .nodes()
+        .map(|(_, n)| n.kind.gap().map(ConstraintState::new))
+        .collect()
+}
+
+/// The rational gcd of travel times: the coarsest step they are all
+/// multiples of.
+pub fn travel_time_step(network: &Network, start: &BigRational) -> BigRational {
+    network.segments().fold(start.clone(), |h, (_, s)| {
+        rational_gcd(&h, &(&s.length / &s.wave_speed))
+    })
 }
 
 /// One grid run: `Ok` when every event was on the grid, `Err(t)` with a
@@ -99,10 +128,7 @@ pub fn solve_naive(
     until: &BigRational,
     budget: usize,
 ) -> Result<NaiveSolution, NaiveError> {
-    let mut h = until.clone();
-    for (_, s) in network.segments() {
-        h = rational_gcd(&h, &(&s.length / &s.wave_speed));
-    }
+    let mut h = travel_time_step(network, until);
     loop {
         let steps = (until / &h).to_integer();
         let cells: BigInt = network
@@ -126,18 +152,10 @@ pub fn solve_naive(
     }
 }
 
-/// Per constraint: closed, and the gap at the current instant.
-#[derive(Clone)]
-struct Constraint {
-    closed: bool,
-    gap: BigRational,
-}
-
 fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
     let steps = (until / h).to_integer().to_usize().expect("steps fit");
     let nseg = network.segment_count();
     let mut cells = Vec::with_capacity(nseg);
-    let mut z = Vec::with_capacity(nseg);
     let mut f: Vec<Vec<BigRational>> = Vec::with_capacity(nseg);
     let mut phi: Vec<Vec<BigRational>> = Vec::with_capacity(nseg);
     for (_, s) in network.segments() {
@@ -147,9 +165,7 @@ fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
             .expect("cells fit");
         assert!(n >= 1);
         cells.push(n);
-        z.push(&s.modulus * &s.area / &s.wave_speed);
-        let f0 = (&s.velocity - &s.wave_speed * &s.strain) / two();
-        let phi0 = (&s.velocity + &s.wave_speed * &s.strain) / two();
+        let (f0, phi0) = initial_waves(s);
         let mut fv = Vec::with_capacity(n + steps + 1);
         let mut pv = Vec::with_capacity(n + steps + 1);
         fv.resize(n, f0);
@@ -157,17 +173,9 @@ fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
         f.push(fv);
         phi.push(pv);
     }
-    let mut constraints: Vec<Option<Constraint>> = network
-        .nodes()
-        .map(|(_, n)| {
-            n.kind.gap().map(|g| Constraint {
-                closed: false,
-                gap: g.clone(),
-            })
-        })
-        .collect();
+    let z = impedances(network);
+    let mut constraints = constraint_states(network);
     let mut transitions = Vec::new();
-    let zero = BigRational::zero();
 
     for k in 0..=steps {
         let t = h * BigRational::from_integer(BigInt::from(k));
@@ -193,93 +201,17 @@ fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
                 .iter()
                 .map(|e| z[e.segment.index()].clone())
                 .collect();
-            let weld = |w: &[BigRational]| -> Vec<BigRational> {
-                let num: BigRational = zs.iter().zip(w).map(|(a, b)| a * b).sum();
-                let den: BigRational = zs.iter().sum();
-                let v = two() * num / den;
-                w.iter().map(|wk| &v - wk).collect()
-            };
-            let free = |w: &[BigRational]| -> Vec<BigRational> { w.to_vec() };
-            let fixed =
-                |w: &[BigRational]| -> Vec<BigRational> { w.iter().map(|x| -x.clone()).collect() };
-            let out = match &node.kind {
-                NodeKind::Free => free(&w),
-                NodeKind::Fixed => fixed(&w),
-                NodeKind::Weld => weld(&w),
-                NodeKind::Contact { .. } | NodeKind::Barrier { .. } => {
-                    let c = constraints[id.index()].as_mut().expect("constraint state");
-                    // Force the constraint would carry closed (tension > 0), at
-                    // its right-side end for a contact, and its open gap rate.
-                    let (closed_out, closed_force, rate) = match &node.kind {
-                        NodeKind::Contact { .. } => {
-                            let r = node
-                                .ends
-                                .iter()
-                                .position(|e| e.side == Side::Right)
-                                .expect("a right end");
-                            let l = 1 - r;
-                            let out = weld(&w);
-                            // At a right end f is incoming and phi outgoing: N = Z (phi - f).
-                            let force = &zs[r] * (&out[r] - &w[r]);
-                            // Open: both ends free, v = 2 w.
-                            let rate = two() * &w[l] - two() * &w[r];
-                            (out, force, rate)
-                        }
-                        _ => {
-                            let out = fixed(&w);
-                            let (force, rate) = match node.ends[0].side {
-                                // Wall on +x: N = Z (phi - f) = Z (-w - w); dg/dt = -v = -2 w.
-                                Side::Right => (&zs[0] * (&out[0] - &w[0]), -(two() * &w[0])),
-                                // Wall on -x: N = Z (phi - f) = Z (w - (-w)); dg/dt = +v = 2 w.
-                                Side::Left => (&zs[0] * (&w[0] - &out[0]), two() * &w[0]),
-                            };
-                            (out, force, rate)
-                        }
-                    };
-                    if k == 0 {
-                        // Start: a zero gap is closed exactly when the closed force is compressive.
-                        if c.gap.is_zero() && closed_force < zero {
-                            c.closed = true;
-                            transitions.push((
-                                t.clone(),
-                                node.name.clone(),
-                                TransitionKind::Collision,
-                            ));
-                        }
-                    } else if c.closed {
-                        if closed_force > zero {
-                            c.closed = false;
-                            c.gap = zero.clone();
-                            transitions.push((
-                                t.clone(),
-                                node.name.clone(),
-                                TransitionKind::Separation,
-                            ));
-                        }
-                    } else if c.gap.is_zero() && rate < zero {
-                        c.closed = true;
-                        transitions.push((t.clone(), node.name.clone(), TransitionKind::Collision));
-                    }
-                    if c.closed {
-                        closed_out
-                    } else {
-                        if k < steps {
-                            let next = &c.gap + &rate * h;
-                            match next.cmp(&zero) {
-                                Ordering::Less => {
-                                    assert!(
-                                        !c.gap.is_zero(),
-                                        "an open zero gap with a closing rate at t = {t}"
-                                    );
-                                    return Attempt::OffGrid(&t + &c.gap / -rate);
-                                }
-                                _ => c.gap = next,
-                            }
-                        }
-                        free(&w)
-                    }
+            let c = constraints[id.index()].as_mut();
+            let (out, transition) = rules::decide(node, &w, &zs, c, &t);
+            if let Some(kind) = transition {
+                transitions.push((t.clone(), node.name.clone(), kind));
+            }
+            if let Some(c) = &constraints[id.index()] {
+                // A closing strictly inside the coming step is off the grid.
+                if let Some(tc) = c.closing_time().filter(|tc| k < steps && *tc < &t + h) {
+                    return Attempt::OffGrid(tc);
                 }
-            };
+            }
             for (e, o) in node.ends.iter().zip(out) {
                 let s = e.segment.index();
                 match e.side {
