@@ -134,9 +134,11 @@ proptest! {
     /// The signed state — f, phi, strain, force, velocity, displacement — at
     /// sample points of the naive grid off every front (see
     /// `check_states_against_naive`), against the naive method's cells.
-    /// Shares the naive comparison's configuration and budget.
+    /// Shares the naive comparison's configuration and budget; tame and
+    /// generic-rational scenes alike (the latter skipped where the uniform
+    /// grid is too fine).
     #[test]
-    fn signed_states_agree_with_the_naive_method(spec in any_scene(&TAME)) {
+    fn signed_states_agree_with_the_naive_method(spec in prop_oneof![any_scene(&TAME), any_scene(&WILD)]) {
         let naive = naive::solve_naive(&spec.network(), &spec.until, NAIVE_BUDGET);
         prop_assume!(naive.is_ok(), "naive grid too fine for this scene");
         let naive = naive.expect("checked");
@@ -483,6 +485,8 @@ fn naive_method_agrees_on_the_seed_example() {
         check_against_naive(&spec, &sol, 1_000_000).unwrap(),
         "the seed scene fits the naive budget"
     );
+    let naive = naive::solve_naive(&sol.network, &spec.until, 1_000_000).unwrap();
+    check_states_against_naive(&sol, &naive).unwrap();
     check_energy(&sol).unwrap();
     check_momentum(&sol).unwrap();
     check_signorini(&sol).unwrap();
