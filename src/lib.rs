@@ -47,7 +47,9 @@
 //! - [`engine`]: the event loop. Each segment is a pair of delay lines
 //!   ([`engine::line`]); nodes apply the scattering rules of
 //!   [`engine::junction`]; [`engine::queue`] orders the closed set of
-//!   [`engine::event::Event`]s by exact time with a deterministic tie order.
+//!   [`engine::event::Event`]s by exact time with a deterministic tie order;
+//!   `estimate.rs` refuses runaway runs before solving (work estimate
+//!   `⌈2 Σ until/τ⌉`, neither a lower nor an upper bound: P-013).
 //! - [`results`]: plain data ([`results::Solution`], line
 //!   [`results::History`]s, transitions) and what is derived from it: the
 //!   state at any section and time, the state domains of the x–t plane
