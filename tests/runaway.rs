@@ -22,10 +22,11 @@ fn example(name: &str) -> Scene {
     Scene::from_file(&path).unwrap()
 }
 
-#[test]
-fn runaway_estimate_is_of_the_order_of_the_real_work_of_the_example_scenes() {
+/// Every scene of `examples/scenes/` solved at its own horizon: (path, real
+/// work = arrivals + gap closures, the estimate).
+fn example_work() -> Vec<(String, u64, BigInt)> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes");
-    let mut seen = 0;
+    let mut out = Vec::new();
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "toml") {
@@ -40,12 +41,23 @@ fn runaway_estimate_is_of_the_order_of_the_real_work_of_the_example_scenes() {
         )
         .unwrap();
         let work = sol.stats.arrivals + sol.stats.gap_closures;
-        let estimate = estimated_events(&scene.network, &until);
+        out.push((
+            path.display().to_string(),
+            work,
+            estimated_events(&scene.network, &until),
+        ));
+    }
+    out
+}
+
+#[test]
+fn runaway_estimate_is_of_the_order_of_the_real_work_of_the_example_scenes() {
+    let mut seen = 0;
+    for (path, work, estimate) in example_work() {
         // work >= 0.4 estimate, exactly: 5 work >= 2 estimate.
         assert!(
             BigInt::from(5 * work) >= estimate.clone() * BigInt::from(2),
-            "{}: real work {work} < 0.4 × the estimate {estimate}",
-            path.display()
+            "{path}: real work {work} < 0.4 × the estimate {estimate}"
         );
         seen += 1;
     }
@@ -97,27 +109,12 @@ fn runaway_estimate_is_not_a_lower_bound_a_bar_in_uniform_motion_does_no_work() 
 /// (the smallest 95 / 234 ≈ 0.41). The test requires more than 5.
 #[test]
 fn runaway_estimate_is_not_an_upper_bound_work_over_estimate_ratios() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes");
     let mut largest = (0u64, BigInt::from(1), String::new());
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_none_or(|e| e != "toml") {
-            continue;
-        }
-        let scene = Scene::from_file(&path).unwrap();
-        let until = scene.until.clone().unwrap();
-        let sol = solve::<SmallRational>(
-            &scene.network,
-            &scene.name,
-            &SolveOptions::until(until.clone()),
-        )
-        .unwrap();
-        let work = sol.stats.arrivals + sol.stats.gap_closures;
-        let estimate = estimated_events(&scene.network, &until);
-        println!("{}: work {work}, estimate {estimate}", path.display());
+    for (path, work, estimate) in example_work() {
+        println!("{path}: work {work}, estimate {estimate}");
         // work / estimate > largest.0 / largest.1, exactly.
         if BigInt::from(work) * &largest.1 > BigInt::from(largest.0) * &estimate {
-            largest = (work, estimate, path.display().to_string());
+            largest = (work, estimate, path);
         }
     }
     assert!(

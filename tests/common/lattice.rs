@@ -126,23 +126,13 @@ pub fn solve_lattice(
         // before this instant; emissions are applied after all have decided.
         let mut emitted: Vec<(usize, Side, BigRational)> = Vec::new();
         for (id, node) in network.nodes() {
-            let w: Vec<BigRational> = node
-                .ends
-                .iter()
-                .map(|e| {
-                    let s = e.segment.index();
-                    let sent = &t - &taus[s];
-                    match e.side {
-                        Side::Right => f[s].at(&sent).clone(),
-                        Side::Left => phi[s].at(&sent).clone(),
-                    }
-                })
-                .collect();
-            let zs: Vec<BigRational> = node
-                .ends
-                .iter()
-                .map(|e| z[e.segment.index()].clone())
-                .collect();
+            let (w, zs) = rules::incoming(node, &z, |s, side| {
+                let sent = &t - &taus[s];
+                match side {
+                    Side::Right => f[s].at(&sent).clone(),
+                    Side::Left => phi[s].at(&sent).clone(),
+                }
+            });
             let (out, transition) =
                 rules::decide(node, &w, &zs, constraints[id.index()].as_mut(), &t);
             if let Some(kind) = transition {

@@ -184,23 +184,10 @@ fn attempt(network: &Network, until: &BigRational, h: &BigRational) -> Attempt {
         let mut emit_f: Vec<Option<BigRational>> = vec![None; nseg];
         let mut emit_phi: Vec<Option<BigRational>> = vec![None; nseg];
         for (id, node) in network.nodes() {
-            // Incoming wave at each end: f arriving at a right end, phi at a left end.
-            let w: Vec<BigRational> = node
-                .ends
-                .iter()
-                .map(|e| {
-                    let s = e.segment.index();
-                    match e.side {
-                        Side::Right => f[s][k].clone(),
-                        Side::Left => phi[s][k].clone(),
-                    }
-                })
-                .collect();
-            let zs: Vec<BigRational> = node
-                .ends
-                .iter()
-                .map(|e| z[e.segment.index()].clone())
-                .collect();
+            let (w, zs) = rules::incoming(node, &z, |s, side| match side {
+                Side::Right => f[s][k].clone(),
+                Side::Left => phi[s][k].clone(),
+            });
             let c = constraints[id.index()].as_mut();
             let (out, transition) = rules::decide(node, &w, &zs, c, &t);
             if let Some(kind) = transition {

@@ -53,6 +53,23 @@ impl ConstraintState {
     }
 }
 
+/// The waves arriving at `node`'s ends — `f` at a right end, `phi` at a left
+/// end, as `arriving(segment index, side)` reads them — and the impedances
+/// `z` (by segment index) of those ends, in the node's end order.
+pub fn incoming(
+    node: &Node,
+    z: &[BigRational],
+    arriving: impl Fn(usize, Side) -> BigRational,
+) -> (Vec<BigRational>, Vec<BigRational>) {
+    node.ends
+        .iter()
+        .map(|e| {
+            let s = e.segment.index();
+            (arriving(s, e.side), z[s].clone())
+        })
+        .unzip()
+}
+
 /// The weld rule: common velocity `V = 2 Σ Z w / Σ Z`, outgoing `V - w`.
 fn weld(w: &[BigRational], zs: &[BigRational]) -> Vec<BigRational> {
     let num: BigRational = zs.iter().zip(w).map(|(a, b)| a * b).sum();
