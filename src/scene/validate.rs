@@ -354,5 +354,49 @@ mod tests {
         assert_eq!(closest("lenght", SEGMENT_KEYS), Some("length"));
         assert_eq!(closest("wavespeed", SEGMENT_KEYS), Some("wave_speed"));
         assert_eq!(closest("colour", SEGMENT_KEYS), None);
+        // Keys of 9 letters or more allow len / 3 edits: "wav_spd" is
+        // "wave_speed" with three e's deleted.
+        assert_eq!(closest("wav_spd", SEGMENT_KEYS), Some("wave_speed"));
+    }
+
+    /// Hand-counted edit distances: deletions, insertions, substitutions.
+    #[test]
+    fn levenshtein_counts_each_kind_of_edit() {
+        assert_eq!(levenshtein("abc", ""), 3);
+        assert_eq!(levenshtein("", "abc"), 3);
+        assert_eq!(levenshtein("abc", "ab"), 1);
+        assert_eq!(levenshtein("ab", "abc"), 1);
+        assert_eq!(levenshtein("kitten", "sitting"), 3);
+    }
+
+    fn scene_problems(text: &str) -> Vec<String> {
+        match crate::scene::Scene::from_toml_str(text, "test") {
+            Ok(_) => Vec::new(),
+            Err(e) => e.problems().iter().map(|p| p.to_string()).collect(),
+        }
+    }
+
+    const BAR: &str = "[[segment]]\nname = \"bar\"\nlength = \"1\"\narea = \"1\"\n\
+        [[node]]\nname = \"a\"\nkind = \"free\"\nends = [\"bar.left\"]\n\
+        [[node]]\nname = \"b\"\nkind = \"free\"\nends = [\"bar.right\"]\n";
+
+    /// A blank name is refused, not kept.
+    #[test]
+    fn a_blank_scene_name_is_refused() {
+        assert_eq!(
+            scene_problems(&format!("name = \"  \"\n{BAR}")),
+            ["scene: name must not be empty"]
+        );
+    }
+
+    /// `until` may be 0 but not negative.
+    #[test]
+    fn a_negative_horizon_is_refused_and_zero_accepted() {
+        assert_eq!(
+            scene_problems(&format!("until = \"-1\"\n{BAR}")),
+            ["scene: until must be >= 0, got -1"]
+        );
+        assert!(scene_problems(&format!("until = \"0\"\n{BAR}")).is_empty());
+        assert!(scene_problems(&format!("until = \"1\"\n{BAR}")).is_empty());
     }
 }
