@@ -52,7 +52,8 @@
 //!   The loop stops between instants and never depends on the horizon, so
 //!   a run can go on ([`engine::ContinuedRun`]): the run to the end of
 //!   impact (`to_the_end.rs`) continues one run while its certificate
-//!   waits. `estimate.rs` refuses runaway scenes before solving.
+//!   waits. `estimate.rs` refuses runaway runs before solving (work estimate
+//!   `⌈2 Σ until/τ⌉`, neither a lower nor an upper bound: P-013).
 //! - [`results`]: plain data ([`results::Solution`], line
 //!   [`results::History`]s, transitions) and what is derived from it: the
 //!   state at any section and time, the state domains of the x–t plane
