@@ -148,7 +148,10 @@ fn solve_tables_in_csv_and_markdown() {
     );
     assert!(csv.contains("\n37/20,contact,collision\n"), "{csv}");
     let md = ok(&["solve", &seed(), "--format", "md", "--table", "account"]);
-    assert!(md.contains("| energy | 9/10 | 9/10 | — |"), "{md}");
+    // Lossless and without loads: no work from outside, nothing dissipated;
+    // the momentum starts as the striker's (M = 9/5, v = 1).
+    assert!(md.contains("| energy | 9/10 | 9/10 | 0 | 0 |"), "{md}");
+    assert!(md.contains("| momentum | 9/5 | "), "{md}");
 }
 
 /// Bodies at until = 4/5, by hand from the velocities of the seed's Fig.

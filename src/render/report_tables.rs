@@ -23,7 +23,9 @@ pub enum ReportTable {
     /// Per body at `until`: mass, momentum, rigid-body velocity `P / M`,
     /// kinetic and strain energy (P-082).
     Bodies,
-    /// Energy and momentum at `t = 0` and at `until`, and the external impulse
+    /// Energy and momentum at `t = 0` and at `until`, what came from outside
+    /// (the work of prescribed loads; the impulse of supports and loads) and
+    /// the energy dissipated in dashpot and absorbing ends: the balance
     /// (P-002, P-006).
     Account,
 }
@@ -188,24 +190,30 @@ fn write_one(
         }
         ReportTable::Account => {
             let title = format!("Energy and momentum of {scene}, t = 0 and t = {until}");
+            // The balance: t = until = t = 0 + from outside − dissipated,
+            // where "from outside" is the work of prescribed loads (energy)
+            // and the impulse of supports and loads (momentum).
             let columns = [
                 Column::text("quantity"),
                 Column::number("t = 0"),
                 Column::number("t = until"),
-                Column::number("external impulse"),
+                Column::number("from outside"),
+                Column::number("dissipated"),
             ];
             let mut w = TableWriter::begin(out, format, style, &title, &columns)?;
             w.row(&[
                 Cell::Text("energy".into()),
                 num(&r.energy.initial),
                 num(&r.energy.r#final),
-                Cell::Missing,
+                num(&r.energy.work),
+                num(&r.energy.dissipated),
             ])?;
             w.row(&[
                 Cell::Text("momentum".into()),
                 num(&r.momentum.initial),
                 num(&r.momentum.r#final),
                 num(&r.momentum.external_impulse),
+                Cell::Missing,
             ])?;
             w.end()
         }
