@@ -94,10 +94,11 @@ fn significant(r: &BigRational) -> (String, bool) {
         return ("0".to_string(), true);
     }
     let a = r.abs();
-    // The exponent e with 10^e <= a < 10^(e+1), from the digit counts
-    // (off by at most one), then corrected.
-    let len = |n: &BigInt| n.to_string().len() as i64;
-    let mut e = len(a.numer()) - len(a.denom());
+    // The exponent e with 10^e <= a < 10^(e+1), estimated from the bit
+    // lengths (off by at most one or two: no decimal conversion of numbers
+    // of thousands of bits), then corrected exactly.
+    let bits = |n: &BigInt| n.bits() as f64;
+    let mut e = ((bits(a.numer()) - bits(a.denom())) * std::f64::consts::LOG10_2).floor() as i64;
     while a < pow10(e) {
         e -= 1;
     }
