@@ -81,6 +81,50 @@ fn a_bar_rebounding_off_a_barrier_ends_at_its_separation() {
     );
 }
 
+/// Regression: a body in rigid flight makes no event until it arrives, and
+/// the run to the end once stopped on "no event in the last doubling"
+/// before the collision. The bar (L = E = A = c = 1) flies at v = 1/96
+/// toward a wall 1/2 away: it touches at t = (1/2) / (1/96) = 48, leaves
+/// after 2 L / c at 50 with v = -1/96 and no strain, and is certified open
+/// from the first multiple of 10^-6 after 50.
+#[test]
+fn a_slow_flight_toward_a_wall_is_waited_for() {
+    let sc = scene(
+        r#"
+        [[segment]]
+        name = "bar"
+        length = "1"
+        area = "1"
+        velocity = "1/96"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        ends = ["bar.right"]
+        gap = "1/2"
+        "#,
+    );
+    let run = to_the_end(&sc);
+    assert_eq!(run.outcome, EndOutcome::Proven, "{:?}", run.stopped);
+    let times: Vec<BigRational> = run
+        .solution
+        .transitions
+        .iter()
+        .map(|t| t.time.clone())
+        .collect();
+    assert_eq!(times, vec![q("48"), q("50")]);
+    let wall = sc.network.find_node("wall").unwrap();
+    assert_eq!(
+        verdict_of(&run, wall),
+        Verdict::OpenFrom {
+            from: q("50.000001")
+        }
+    );
+}
+
 /// Equal impedances, striker L = 1 at v = 1 on a bar L = 2 at rest (E = A
 /// = c = 1). At t = 2 the striker's wave is back: the striker is at rest
 /// and unstrained (B = 0); the bar's left end stays at rest, at zero force,

@@ -125,7 +125,15 @@ pub fn solve_to_the_end<T: Number>(
             };
         }
         let events = run.events();
-        if previous_events == Some(events) {
+        // A body in rigid flight toward a constraint makes no event until
+        // it arrives: only a doubling without events and without an
+        // approaching gap means nothing moves any more.
+        let approaching = end.certificate.as_ref().is_some_and(|c| {
+            c.constraints
+                .iter()
+                .any(|k| k.verdict == crate::results::Verdict::Approaching)
+        });
+        if previous_events == Some(events) && !approaching {
             return EndRun {
                 solution,
                 end,
