@@ -1,5 +1,5 @@
 //! The seed paper's Table 2 and Fig. 6 as a sweep of
-//! `examples/scenes/seed-family.toml`: every cell exact, the paper's value
+//! `examples/templates/seed-family.toml`: every cell exact, the paper's value
 //! beside it, every differing cell flagged with P-008's explanation.
 //!
 //! ```text
@@ -18,7 +18,8 @@ fn q(s: &str) -> BigRational {
 }
 
 fn main() {
-    let t = Template::from_file("examples/scenes/seed-family.toml", &[]).expect("a valid template");
+    let t =
+        Template::from_file("examples/templates/seed-family.toml", &[]).expect("a valid template");
     let indices: Vec<usize> = (0..t.len()).collect();
     let rows = solve_points(&t, &indices, &SweepOptions::default(), &|| ());
     // 0.33 in the paper is its intended 1/3 (P-008).

@@ -6,7 +6,7 @@ use exactwave::number::{BigRational, parse_exact};
 use exactwave::sweep::map::{Axis, Measure, boundaries, solve_map};
 use exactwave::sweep::{SweepOptions, Template};
 
-const BAR: &str = "examples/scenes/bar-toward-wall.toml";
+const BAR: &str = "examples/templates/bar-toward-wall.toml";
 
 fn q(s: &str) -> BigRational {
     parse_exact(s).unwrap()

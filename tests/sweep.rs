@@ -1,5 +1,5 @@
 //! Sweeps through the library: the seed's Table 2 and Fig. 6 as a sweep of
-//! `examples/scenes/seed-family.toml`, checked against the exact values
+//! `examples/templates/seed-family.toml`, checked against the exact values
 //! P-008 established independently (stored in tests/common/seed_table_2.rs,
 //! shared with tests/seed_paper.rs), and rows independent of the number of
 //! threads.
@@ -22,7 +22,7 @@ fn lambda(s: &str) -> BigRational {
 }
 
 fn family() -> Template {
-    Template::from_file("examples/scenes/seed-family.toml", &[]).unwrap()
+    Template::from_file("examples/templates/seed-family.toml", &[]).unwrap()
 }
 
 fn all_rows(t: &Template) -> Vec<SweepRow> {

@@ -6,7 +6,7 @@ use std::path::Path;
 use assert_cmd::Command;
 use assert_cmd::cargo::cargo_bin_cmd;
 
-const FAMILY: &str = "examples/scenes/seed-family.toml";
+const FAMILY: &str = "examples/templates/seed-family.toml";
 
 fn exactwave() -> Command {
     cargo_bin_cmd!("exactwave")

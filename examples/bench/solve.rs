@@ -123,7 +123,7 @@ fn benches(c: &mut Criterion) {
 /// sweep, on rayon's default pool.
 fn sweep(c: &mut Criterion) {
     let template = exactwave::sweep::Template::from_toml_str(
-        include_str!("../scenes/seed-family.toml"),
+        include_str!("../templates/seed-family.toml"),
         "seed-family.toml",
         &[],
     )

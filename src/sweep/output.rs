@@ -210,7 +210,7 @@ mod tests {
     use crate::sweep::{SweepOptions, solve_point};
 
     /// A bar at velocity v (1 here) towards a wall at gap g (P-012).
-    const BAR: &str = include_str!("../../examples/scenes/bar-toward-wall.toml");
+    const BAR: &str = include_str!("../../examples/templates/bar-toward-wall.toml");
 
     #[test]
     fn a_row_has_one_cell_per_column_exact_beside_decimal() {

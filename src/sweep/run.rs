@@ -224,7 +224,7 @@ mod tests {
     /// at t = g, rebounds and leaves the wall at g + 2L/c = g + 2 (P-011's
     /// "bar off a wall"), so T_I = T_II = g + 2, one collision, no repeat.
     /// A bar at velocity v (1 here) towards a wall at gap g (P-012).
-    const BAR: &str = include_str!("../../examples/scenes/bar-toward-wall.toml");
+    const BAR: &str = include_str!("../../examples/templates/bar-toward-wall.toml");
 
     #[test]
     fn rows_come_in_order_whatever_the_threads() {
