@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::number::Number;
-use crate::results::{ImpactMeasures, Solution, Verdict};
+use crate::results::{EndOfImpact, ImpactMeasures, Solution, Verdict};
 
 use super::report::Exact;
 
@@ -53,7 +53,15 @@ impl EndOfImpactRow {
     /// The certificate of `sol` (at its last transition); `budget` is the
     /// work-budget message when the run stopped on it.
     pub fn of<T: Number>(sol: &Solution<T>, budget: Option<&str>) -> Self {
-        let end = sol.end_of_impact();
+        Self::of_end(sol, &sol.end_of_impact(), budget)
+    }
+
+    /// [`of`](Self::of), with the certificate already evaluated.
+    pub fn of_end<T: Number>(
+        sol: &Solution<T>,
+        end: &EndOfImpact<T>,
+        budget: Option<&str>,
+    ) -> Self {
         let net = &sol.network;
         let never = end.never();
         let outcome = if end.proven {
@@ -97,6 +105,12 @@ impl EndOfImpactRow {
             None
         } else if let Some(b) = budget {
             Some(b.to_string())
+        } else if sol.network.nodes().any(|(_, n)| n.kind.is_load()) {
+            Some(
+                "the certificate (P-011) needs freely moving bodies, and a dashpot or a \
+                 prescribed load acts on a body while every constraint is open"
+                    .to_string(),
+            )
         } else if end.certificate.is_none() {
             Some("a constraint is closed at the end of the run".to_string())
         } else {
@@ -158,6 +172,16 @@ pub struct RepeatedRow {
 
 impl MeasuresRow {
     /// The rows of a solution's impact measures.
+    /// The measures of `sol`, whose end of impact is `end`: the strain
+    /// maxima up to `T_I` and `T_II` are read off prefixes of the solution
+    /// (no new solve).
+    pub fn read<T: Number>(sol: &Solution<T>, end: &EndOfImpact<T>) -> Self {
+        let t_ii = end.proven.then(|| end.last_transition.clone()).flatten();
+        let up_to = |t: &T| Some(sol.up_to(t));
+        Self::of(sol, &ImpactMeasures::of(sol, t_ii.as_ref(), up_to))
+    }
+
+    /// The rows of measures already computed.
     pub fn of<T: Number>(sol: &Solution<T>, m: &ImpactMeasures<T>) -> Self {
         let net = &sol.network;
         let strains = |v: &Option<Vec<Option<T>>>| {

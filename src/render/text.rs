@@ -94,10 +94,11 @@ fn significant(r: &BigRational) -> (String, bool) {
         return ("0".to_string(), true);
     }
     let a = r.abs();
-    // The exponent e with 10^e <= a < 10^(e+1), from the digit counts
-    // (off by at most one), then corrected.
-    let len = |n: &BigInt| n.to_string().len() as i64;
-    let mut e = len(a.numer()) - len(a.denom());
+    // The exponent e with 10^e <= a < 10^(e+1), estimated from the bit
+    // lengths (off by at most one or two: no decimal conversion of numbers
+    // of thousands of bits), then corrected exactly.
+    let bits = |n: &BigInt| n.bits() as f64;
+    let mut e = ((bits(a.numer()) - bits(a.denom())) * std::f64::consts::LOG10_2).floor() as i64;
     while a < pow10(e) {
         e -= 1;
     }
@@ -467,7 +468,17 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
         );
     }
 
-    let energy_gap = &r.energy.r#final.value - &r.energy.initial.value;
+    let e = &r.energy;
+    let energy_gap = &e.r#final.value - &e.initial.value - &e.work.value + &e.dissipated.value;
+    let exchanged = if e.work.value.is_zero() && e.dissipated.value.is_zero() {
+        "0 (no work)".to_string()
+    } else {
+        format!(
+            "work {} − dissipated {}",
+            s.num(&e.work),
+            s.num(&e.dissipated)
+        )
+    };
     let m = &r.momentum;
     let momentum_gap = &m.r#final.value - &m.initial.value - &m.external_impulse.value;
     let rows = vec![
@@ -475,7 +486,7 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
             "energy".to_string(),
             s.num(&r.energy.initial),
             s.num(&r.energy.r#final),
-            "0 (no work)".to_string(),
+            exchanged,
             balance(r.exact, &energy_gap),
         ],
         vec![
@@ -490,13 +501,7 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
         &mut out,
         "Energy and momentum",
         options,
-        &[
-            "quantity",
-            "t = 0",
-            "t = until",
-            "from barriers and fixed ends",
-            "balance",
-        ],
+        &["quantity", "t = 0", "t = until", "from outside", "balance"],
         rows,
     );
 

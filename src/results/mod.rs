@@ -20,7 +20,7 @@ mod probe;
 mod profile;
 mod summary;
 
-pub use account::{Account, EnergyMomentum, Impulses};
+pub use account::{Account, EnergyMomentum, Exchange, Impulses};
 pub use bodies::{Body, BodyState, Restitution, bodies};
 pub use domains::{Domain, Extreme, SegmentDomains, SegmentExtremes};
 pub use end_of_impact::{BodyBound, Certificate, ConstraintCertificate, EndOfImpact, Verdict};
@@ -47,6 +47,7 @@ pub fn strain_of<T: Number>(f: &T, phi: &T, wave_speed: &T) -> T {
 
 /// What happened to a constraint at an instant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[non_exhaustive]
 pub enum TransitionKind {
     /// open → closed (a constraint closed at `t = 0` reports one at 0).
     Collision,

@@ -9,8 +9,8 @@ use num_traits::One;
 use toml::Value;
 
 use super::Scene;
-use super::raw::{NODE_KEYS, RawNode, RawScene, RawSegment, SCENE_KEYS, SEGMENT_KEYS};
-use crate::network::{Item, NetworkBuilder, NodeKind, Problem, Problems, Segment, Side};
+use super::raw::{NODE_KEYS, PIECE_KEYS, RawNode, RawScene, RawSegment, SCENE_KEYS, SEGMENT_KEYS};
+use crate::network::{Item, NetworkBuilder, NodeKind, Problem, Problems, Segment, Side, Step};
 use crate::number::parse_exact;
 
 /// Collects problems for one item.
@@ -27,6 +27,10 @@ impl Checker<'_> {
 
     fn unknown_keys(&mut self, unknown: &BTreeMap<String, Value>, known: &[&str]) {
         for key in unknown.keys() {
+            if let Some((_, why)) = OUTSIDE_THE_MODEL.iter().find(|(k, _)| k == key) {
+                self.problem(Some(key), *why);
+                continue;
+            }
             let hint = closest(key, known)
                 .map(|k| format!(" (did you mean {k:?}?)"))
                 .unwrap_or_default();
@@ -79,6 +83,66 @@ impl Checker<'_> {
         self.number(field, value)
     }
 
+    /// A prescribed history `[["TIME", "VALUE"], …]`; its order is checked
+    /// with the network (P-016).
+    fn history(&mut self, value: &Value) -> Option<Vec<Step>> {
+        let items = self.listed(
+            "history",
+            value,
+            "an array of [\"TIME\", \"VALUE\"] steps",
+            "step",
+        )?;
+        let mut steps = Vec::new();
+        let mut ok = true;
+        for (k, item) in items.iter().enumerate() {
+            match item {
+                Value::Array(pair) if pair.len() == 2 => {
+                    let time = self.number(&format!("history step {} time", k + 1), Some(&pair[0]));
+                    let v = self.number(&format!("history step {} value", k + 1), Some(&pair[1]));
+                    match (time, v) {
+                        (Some(time), Some(value)) => steps.push(Step { time, value }),
+                        _ => ok = false,
+                    }
+                }
+                other => {
+                    self.problem(
+                        Some("history"),
+                        format!(
+                            "step {} must be a pair [\"TIME\", \"VALUE\"], got {other}",
+                            k + 1
+                        ),
+                    );
+                    ok = false;
+                }
+            }
+        }
+        ok.then_some(steps)
+    }
+
+    /// A non-empty array (`what` it must be, each entry an `entry`).
+    fn listed<'v>(
+        &mut self,
+        field: &str,
+        value: &'v Value,
+        what: &str,
+        entry: &str,
+    ) -> Option<&'v Vec<Value>> {
+        match value {
+            Value::Array(items) if items.is_empty() => {
+                self.problem(Some(field), format!("must list at least one {entry}"));
+                None
+            }
+            Value::Array(items) => Some(items),
+            other => {
+                self.problem(
+                    Some(field),
+                    format!("must be {what}, got {}", other.type_str()),
+                );
+                None
+            }
+        }
+    }
+
     fn string(&mut self, field: &str, value: Option<&Value>) -> Option<String> {
         match value? {
             Value::String(s) if !s.trim().is_empty() => Some(s.clone()),
@@ -120,15 +184,48 @@ pub fn validate(raw: RawScene) -> Result<Scene, Problems> {
     }
 
     let mut builder = NetworkBuilder::new();
+    // A segment given in pieces is solved as its pieces joined by
+    // transparent welds (P-015); its own ends are those of its first and
+    // last pieces.
+    let mut renamed: BTreeMap<String, (String, String)> = BTreeMap::new();
     for (i, seg) in raw.segment.iter().enumerate() {
-        builder.segment(segment(seg, i, &mut problems));
+        let whole = segment(seg, i, &mut problems);
+        match pieces(seg, &whole, &mut problems) {
+            None => {
+                builder.segment(whole);
+            }
+            Some(parts) => {
+                let name = |k: usize| format!("{}[{}]", whole.name, k + 1);
+                for (k, part) in parts.into_iter().enumerate() {
+                    if k > 0 {
+                        let joint = format!("{}[{}|{}]", whole.name, k, k + 1);
+                        let (a, b) = (name(k - 1), name(k));
+                        builder.node(
+                            &joint,
+                            NodeKind::Weld,
+                            &[(&a, Side::Right), (&b, Side::Left)],
+                        );
+                    }
+                    builder.segment(part);
+                }
+                let last = name(seg_piece_count(seg) - 1);
+                renamed.insert(whole.name.clone(), (name(0), last));
+            }
+        }
     }
     for (i, node) in raw.node.iter().enumerate() {
         let (name, kind, ends) = node_spec(node, i, &mut problems);
         let listed: Vec<(&str, Side)> = ends
             .iter()
             .flatten()
-            .map(|(s, side)| (s.as_str(), *side))
+            .map(|(s, side)| {
+                let s = match (renamed.get(s), side) {
+                    (Some((first, _)), Side::Left) => first.as_str(),
+                    (Some((_, last)), Side::Right) => last.as_str(),
+                    (None, _) => s.as_str(),
+                };
+                (s, *side)
+            })
             .collect();
         match (kind, ends.is_some()) {
             (Some(kind), true) => builder.node(&name, kind, &listed),
@@ -193,6 +290,16 @@ fn segment(raw: &RawSegment, index: usize, problems: &mut Vec<Problem>) -> Segme
         .number("velocity", raw.velocity.as_ref())
         .unwrap_or_else(zero);
     let strain = c.number("strain", raw.strain.as_ref()).unwrap_or_else(zero);
+    if raw.initial.is_some() {
+        for (field, value) in [("velocity", &raw.velocity), ("strain", &raw.strain)] {
+            if value.is_some() {
+                c.problem(
+                    Some(field),
+                    "cannot be given with \"initial\" pieces: give it per piece",
+                );
+            }
+        }
+    }
     Segment {
         name,
         length,
@@ -202,6 +309,101 @@ fn segment(raw: &RawSegment, index: usize, problems: &mut Vec<Problem>) -> Segme
         velocity,
         strain,
     }
+}
+
+/// How many pieces a segment's `initial` lists (after [`pieces`] accepted
+/// them).
+fn seg_piece_count(raw: &RawSegment) -> usize {
+    match &raw.initial {
+        Some(Value::Array(items)) => items.len(),
+        _ => 0,
+    }
+}
+
+/// The pieces of a segment's piecewise-constant initial state, each a
+/// segment of its own (P-015); `None` when it has no `initial`, or when
+/// the pieces have problems (reported: the scene then fails).
+fn pieces(raw: &RawSegment, whole: &Segment, problems: &mut Vec<Problem>) -> Option<Vec<Segment>> {
+    let items = raw.initial.as_ref()?;
+    let mut c = Checker {
+        item: Item::named(Item::Segment, Some(&whole.name), 0),
+        problems,
+    };
+    let items = c.listed(
+        "initial",
+        items,
+        "[[segment.initial]] tables with from, to, velocity and strain",
+        "piece",
+    )?;
+    let before = c.problems.len();
+    let mut parts = Vec::new();
+    let mut reached = zero();
+    for (k, item) in items.iter().enumerate() {
+        let field = format!("initial piece {}", k + 1);
+        let Value::Table(table) = item else {
+            c.problem(
+                Some(&field),
+                format!("must be a table, got {}", item.type_str()),
+            );
+            continue;
+        };
+        for key in table.keys().filter(|k| !PIECE_KEYS.contains(&k.as_str())) {
+            c.problem(
+                Some(&field),
+                format!("has the unknown key {key:?}: a piece has from, to, velocity and strain"),
+            );
+        }
+        let from = c.required_number(&format!("{field} from"), table.get("from"));
+        let to = c.required_number(&format!("{field} to"), table.get("to"));
+        let velocity = c.number(&format!("{field} velocity"), table.get("velocity"));
+        let strain = c.number(&format!("{field} strain"), table.get("strain"));
+        let (Some(from), Some(to)) = (from, to) else {
+            continue;
+        };
+        if from != reached {
+            let what = if k == 0 {
+                "the segment's left end is at 0".to_string()
+            } else if from > reached {
+                format!("leaves a gap after the previous piece, which ends at {reached}")
+            } else {
+                format!("overlaps the previous piece, which ends at {reached}")
+            };
+            c.problem(Some(&field), format!("starts at {from}, but {what}"));
+        }
+        if to <= from {
+            c.problem(
+                Some(&field),
+                format!("must have to > from, got from {from} and to {to}"),
+            );
+        }
+        if to > whole.length {
+            c.problem(
+                Some(&field),
+                format!(
+                    "ends at {to}, outside the segment (length {})",
+                    whole.length
+                ),
+            );
+        }
+        parts.push(Segment {
+            name: format!("{}[{}]", whole.name, k + 1),
+            length: &to - &from,
+            velocity: velocity.unwrap_or_else(zero),
+            strain: strain.unwrap_or_else(zero),
+            ..whole.clone()
+        });
+        reached = to;
+    }
+    if c.problems.len() == before && reached != whole.length {
+        c.problem(
+            Some("initial"),
+            format!(
+                "pieces end at {reached}, short of the segment's right end at {}",
+                whole.length
+            ),
+        );
+    }
+    (c.problems.len() == before).then_some(parts)
 }
 
 /// A node as far as it could be read: a missing name becomes `#N`, an
@@ -226,7 +428,21 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
         format!("#{}", index + 1)
     });
     let gap = c.number("gap", raw.gap.as_ref());
-    let kind = match c.string("kind", raw.kind.as_ref()).as_deref() {
+    let damping = c.number("damping", raw.damping.as_ref());
+    let kind_text = c.string("kind", raw.kind.as_ref());
+    let history = match kind_text.as_deref() {
+        Some("force" | "velocity") => {
+            if raw.history.is_none() {
+                c.problem(
+                    Some("history"),
+                    "is missing: list the steps as [[\"TIME\", \"VALUE\"], …]",
+                );
+            }
+            raw.history.as_ref().and_then(|h| c.history(h))
+        }
+        _ => None,
+    };
+    let kind = match kind_text.as_deref() {
         Some("free") => Some(NodeKind::Free),
         Some("fixed") => Some(NodeKind::Fixed),
         Some("weld") => Some(NodeKind::Weld),
@@ -236,6 +452,27 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
         Some("barrier") => Some(NodeKind::Barrier {
             gap: gap.clone().unwrap_or_else(zero),
         }),
+        Some("dashpot") => {
+            if raw.damping.is_none() {
+                c.problem(
+                    Some("damping"),
+                    "is missing: a dashpot end needs its damping C (use kind = \"absorbing\" for C = Z)",
+                );
+            }
+            damping.clone().map(|damping| NodeKind::Dashpot { damping })
+        }
+        Some("absorbing") => Some(NodeKind::Absorbing),
+        Some("force") => history.clone().map(|history| NodeKind::Force { history }),
+        Some("velocity") => history
+            .clone()
+            .map(|history| NodeKind::Velocity { history }),
+        Some(word @ ("mass" | "spring")) => {
+            c.problem(
+                Some("kind"),
+                format!("{word:?} is {}", OUTSIDE_THE_MODEL_KINDS),
+            );
+            None
+        }
         Some(other) => {
             let hint = closest(other, KINDS)
                 .map(|k| format!(" (did you mean {k:?}?)"))
@@ -243,7 +480,7 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
             c.problem(
                 Some("kind"),
                 format!(
-                    "{other:?} is not a node kind{hint}: use free, fixed, weld, contact or barrier"
+                    "{other:?} is not a node kind{hint}: use free, fixed, weld, contact, barrier, dashpot, absorbing, force or velocity"
                 ),
             );
             None
@@ -263,6 +500,24 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
             Some("gap"),
             format!("is only for contact and barrier nodes, not {k}"),
         );
+    }
+    match (&kind, kind_text.as_deref()) {
+        (_, Some("dashpot")) | (_, None) => {}
+        (Some(k), _) if k.is_constraint() && raw.damping.is_some() => c.problem(
+            Some("damping"),
+            format!(
+                "is refused on a {k}: a dashpot that acts only while the {k} is closed does nothing \
+                 (closed, the relative velocity it would damp is 0, P-014); to damp the end, use a \
+                 dashpot end"
+            ),
+        ),
+        _ if raw.damping.is_some() => {
+            c.problem(Some("damping"), "is only for dashpot nodes")
+        }
+        _ => {}
+    }
+    if raw.history.is_some() && !matches!(kind_text.as_deref(), Some("force" | "velocity")) {
+        c.problem(Some("history"), "is only for force and velocity nodes");
     }
     let ends = match &raw.ends {
         None => {
@@ -293,7 +548,45 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
     (name, kind, ends)
 }
 
-const KINDS: &[&str] = &["free", "fixed", "weld", "contact", "barrier"];
+const KINDS: &[&str] = &[
+    "free",
+    "fixed",
+    "weld",
+    "contact",
+    "barrier",
+    "dashpot",
+    "absorbing",
+    "force",
+    "velocity",
+];
+
+/// Why a lumped mass or a spring at an end is refused (P-017).
+const OUTSIDE_THE_MODEL_KINDS: &str = "outside the exact model: a lumped mass or a linear spring at an end \
+     makes the reflected wave an exponential in time, not a finite set of fronts (P-017); \
+     model it as a short segment instead (a mass: a short, stiff, heavy segment; a spring: a short, \
+     light, compliant one)";
+
+/// Why a tapered segment is refused (P-017).
+const TAPER: &str = "is refused: a continuously varying cross-section reflects at every section and \
+     makes no finite set of fronts (P-017); approximate it by a staircase of uniform segments \
+     joined by welds";
+
+/// Keys that describe something outside the exact model, with the reason
+/// and what to write instead (P-017).
+const OUTSIDE_THE_MODEL: &[(&str, &str)] = &[
+    ("area_from", TAPER),
+    ("area_to", TAPER),
+    (
+        "mass",
+        "is refused: a lumped mass makes the reflected wave an exponential in time, not a \
+         finite set of fronts (P-017); model it as a short, stiff, heavy segment",
+    ),
+    (
+        "stiffness",
+        "is refused: a spring makes the reflected wave an exponential in time, not a finite \
+         set of fronts (P-017); model it as a short, light, compliant segment",
+    ),
+];
 
 fn zero() -> BigRational {
     BigRational::from_integer(0.into())
@@ -354,5 +647,49 @@ mod tests {
         assert_eq!(closest("lenght", SEGMENT_KEYS), Some("length"));
         assert_eq!(closest("wavespeed", SEGMENT_KEYS), Some("wave_speed"));
         assert_eq!(closest("colour", SEGMENT_KEYS), None);
+        // Keys of 9 letters or more allow len / 3 edits: "wav_spd" is
+        // "wave_speed" with three e's deleted.
+        assert_eq!(closest("wav_spd", SEGMENT_KEYS), Some("wave_speed"));
+    }
+
+    /// Hand-counted edit distances: deletions, insertions, substitutions.
+    #[test]
+    fn levenshtein_counts_each_kind_of_edit() {
+        assert_eq!(levenshtein("abc", ""), 3);
+        assert_eq!(levenshtein("", "abc"), 3);
+        assert_eq!(levenshtein("abc", "ab"), 1);
+        assert_eq!(levenshtein("ab", "abc"), 1);
+        assert_eq!(levenshtein("kitten", "sitting"), 3);
+    }
+
+    fn scene_problems(text: &str) -> Vec<String> {
+        match crate::scene::Scene::from_toml_str(text, "test") {
+            Ok(_) => Vec::new(),
+            Err(e) => e.problems().iter().map(|p| p.to_string()).collect(),
+        }
+    }
+
+    const BAR: &str = "[[segment]]\nname = \"bar\"\nlength = \"1\"\narea = \"1\"\n\
+        [[node]]\nname = \"a\"\nkind = \"free\"\nends = [\"bar.left\"]\n\
+        [[node]]\nname = \"b\"\nkind = \"free\"\nends = [\"bar.right\"]\n";
+
+    /// A blank name is refused, not kept.
+    #[test]
+    fn a_blank_scene_name_is_refused() {
+        assert_eq!(
+            scene_problems(&format!("name = \"  \"\n{BAR}")),
+            ["scene: name must not be empty"]
+        );
+    }
+
+    /// `until` may be 0 but not negative.
+    #[test]
+    fn a_negative_horizon_is_refused_and_zero_accepted() {
+        assert_eq!(
+            scene_problems(&format!("until = \"-1\"\n{BAR}")),
+            ["scene: until must be >= 0, got -1"]
+        );
+        assert!(scene_problems(&format!("until = \"0\"\n{BAR}")).is_empty());
+        assert!(scene_problems(&format!("until = \"1\"\n{BAR}")).is_empty());
     }
 }
