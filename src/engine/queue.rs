@@ -138,6 +138,8 @@ mod tests {
         queue.push(q("1/3"), Event::Arrival { line: LineId(5) });
         queue.push(q("1/4"), Event::Arrival { line: LineId(9) });
         queue.push(q("1/3"), Event::Arrival { line: LineId(2) });
+        // Four scheduled, none popped yet.
+        assert_eq!((queue.len(), queue.is_empty()), (4, false));
         let t = queue.next_time().unwrap().clone();
         assert_eq!(t, q("1/4"));
         assert_eq!(queue.pop_at(&t), Some(Event::Arrival { line: LineId(9) }));
@@ -155,5 +157,6 @@ mod tests {
                 },
             ]
         );
+        assert_eq!((queue.len(), queue.is_empty()), (0, true));
     }
 }
