@@ -2,6 +2,8 @@
 //! `src/engine/solver.rs` skips a closure only when it is surely after the
 //! next arrival on the constraint's lines).
 
+mod common;
+
 use exactwave::engine::{SolveOptions, solve};
 use exactwave::number::{BigRational, parse_exact};
 use exactwave::results::TransitionKind;
@@ -53,19 +55,8 @@ fn a_closure_before_the_next_arrival_is_kept() {
     .unwrap();
     let sol =
         solve::<BigRational>(&scene.network, &scene.name, &SolveOptions::until(q("5"))).unwrap();
-    let events: Vec<(BigRational, String, TransitionKind)> = sol
-        .transitions
-        .iter()
-        .map(|t| {
-            (
-                t.time.clone(),
-                sol.network.node(t.node).name.clone(),
-                t.kind,
-            )
-        })
-        .collect();
     assert_eq!(
-        events,
+        common::named_transitions(&sol),
         [
             (q("0"), "contact".to_string(), TransitionKind::Collision),
             (q("24/5"), "wall".to_string(), TransitionKind::Collision),
