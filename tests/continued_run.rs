@@ -39,6 +39,10 @@ fn continued_equals_fresh<T: Number>(spec: &Spec) -> Result<(), TestCaseError> {
         )
         .map_err(|e| TestCaseError::fail(format!("fresh run stopped: {e}")))?;
         same(&run.solution(), &fresh)?;
+        // Read in place (the histories lent and taken back): the same, and
+        // the run goes on unharmed (the next step compares again).
+        let lent = run.with_solution(|s| s.clone());
+        same(&lent, &fresh)?;
     }
     Ok(())
 }

@@ -312,6 +312,37 @@ impl<'n, T: Number> ContinuedRun<'n, T> {
             .snapshot(self.network, &self.scene, self.until.clone())
     }
 
+    /// Reads the solution up to the horizon reached without copying its
+    /// line histories: they are lent to a [`Solution`] for the call and
+    /// taken back, so that a long run read at each horizon (the run to the
+    /// end of impact) holds its histories once.
+    pub fn with_solution<R>(&mut self, read: impl FnOnce(&Solution<T>) -> R) -> R {
+        let empty = || crate::results::History {
+            initial: T::zero(),
+            emissions: Vec::new(),
+        };
+        let lines = self
+            .run
+            .lines
+            .iter_mut()
+            .map(|l| std::mem::replace(&mut l.history, empty()))
+            .collect();
+        let transitions = self.run.transitions.clone();
+        let sol = assemble(
+            self.network,
+            &self.scene,
+            self.until.clone(),
+            lines,
+            transitions,
+            self.run.stats,
+        );
+        let out = read(&sol);
+        for (line, history) in self.run.lines.iter_mut().zip(sol.lines) {
+            line.history = history;
+        }
+        out
+    }
+
     /// The solution up to the horizon reached, without copying it.
     pub fn into_solution(self) -> Solution<T> {
         self.run.finish(self.network, &self.scene, self.until)

@@ -97,8 +97,9 @@ pub fn solve_to_the_end<T: Number>(
                 stopped: Some(stopped),
             };
         }
-        let solution = run.solution();
-        let end = solution.end_of_impact();
+        // The certificate reads the run in place; the solution is taken
+        // only when the run ends.
+        let end = run.with_solution(|s| s.end_of_impact());
         let outcome = outcome_of(&end);
         let at_horizon = horizon.is_some_and(|h| until >= *h);
         // A dashpot or a prescribed load keeps acting on its body: the
@@ -106,7 +107,7 @@ pub fn solve_to_the_end<T: Number>(
         // the budget (P-014, P-016).
         if network.nodes().any(|(_, n)| n.kind.is_load()) {
             return EndRun {
-                solution,
+                solution: run.into_solution(),
                 end,
                 outcome,
                 stopped: Some(
@@ -118,7 +119,7 @@ pub fn solve_to_the_end<T: Number>(
         }
         if outcome != EndOutcome::NotProven || at_horizon {
             return EndRun {
-                solution,
+                solution: run.into_solution(),
                 end,
                 outcome,
                 stopped: None,
@@ -135,7 +136,7 @@ pub fn solve_to_the_end<T: Number>(
         });
         if previous_events == Some(events) && !approaching {
             return EndRun {
-                solution,
+                solution: run.into_solution(),
                 end,
                 outcome,
                 stopped: Some(
