@@ -331,12 +331,17 @@ impl Report {
         // The parts read independent things off the solution: they run in
         // parallel (rayon), and each part's result is the same whatever the
         // scheduling, so the report is deterministic.
-        let ((constraints, account), (segments, ((end_of_impact, measures), bodies))) = rayon::join(
+        let parallel = worth_threads(sol);
+        let ((constraints, account), (segments, ((end_of_impact, measures), bodies))) = join_if(
+            parallel,
             || {
                 // One walk of every line history serves all the impulses.
                 let impulses = sol.impulses_at(&sol.until);
-                let (restitutions, account) =
-                    rayon::join(|| sol.restitutions(), || sol.account_with(&impulses));
+                let (restitutions, account) = join_if(
+                    parallel,
+                    || sol.restitutions(),
+                    || sol.account_with(&impulses),
+                );
                 let constraints: Vec<ConstraintRow> = sol
                     .constraint_summaries_with(&impulses)
                     .into_iter()
@@ -370,9 +375,10 @@ impl Report {
                 (constraints, account)
             },
             || {
-                rayon::join(
-                    || segment_rows(sol),
-                    || rayon::join(end_rows, || body_rows(sol)),
+                join_if(
+                    parallel,
+                    || segment_rows(sol, parallel),
+                    || join_if(parallel, end_rows, || body_rows(sol)),
                 )
             },
         );
@@ -432,7 +438,7 @@ impl Report {
 
 /// One row per segment: its domains indexed once for the count and the
 /// maxima, the segments in parallel.
-fn segment_rows<T: Number>(sol: &Solution<T>) -> Vec<SegmentRow> {
+fn segment_rows<T: Number>(sol: &Solution<T>, parallel: bool) -> Vec<SegmentRow> {
     use rayon::prelude::*;
     let net = &sol.network;
     let layout = net.layout();
@@ -450,27 +456,29 @@ fn segment_rows<T: Number>(sol: &Solution<T>) -> Vec<SegmentRow> {
         }
     };
     let segments: Vec<(SegmentId, &crate::network::Segment)> = net.segments().collect();
-    segments
-        .par_iter()
-        .map(|&(id, s)| {
-            // One index of the segment's domains serves the count and
-            // the maxima.
-            let domains = sol.segment_domains(id);
-            let ex = domains.extremes();
-            let value = |e: &Option<Extreme<T>>| e.as_ref().map(|e| exact(&e.value));
-            let at = |e: &Option<Extreme<T>>| e.as_ref().map(|e| place(&e.domain));
-            SegmentRow {
-                name: s.name.clone(),
-                impedance: Exact::input(s.impedance()),
-                travel_time: Exact::input(s.travel_time()),
-                max_abs_strain: value(&ex.max_abs_strain),
-                max_abs_strain_at: at(&ex.max_abs_strain),
-                max_abs_velocity: value(&ex.max_abs_velocity),
-                max_abs_velocity_at: at(&ex.max_abs_velocity),
-                domains: domains.len(),
-            }
-        })
-        .collect()
+    let row = |&(id, s): &(SegmentId, &crate::network::Segment)| {
+        // One index of the segment's domains serves the count and
+        // the maxima.
+        let domains = sol.segment_domains(id);
+        let ex = domains.extremes();
+        let value = |e: &Option<Extreme<T>>| e.as_ref().map(|e| exact(&e.value));
+        let at = |e: &Option<Extreme<T>>| e.as_ref().map(|e| place(&e.domain));
+        SegmentRow {
+            name: s.name.clone(),
+            impedance: Exact::input(s.impedance()),
+            travel_time: Exact::input(s.travel_time()),
+            max_abs_strain: value(&ex.max_abs_strain),
+            max_abs_strain_at: at(&ex.max_abs_strain),
+            max_abs_velocity: value(&ex.max_abs_velocity),
+            max_abs_velocity_at: at(&ex.max_abs_velocity),
+            domains: domains.len(),
+        }
+    };
+    if parallel {
+        segments.par_iter().map(row).collect()
+    } else {
+        segments.iter().map(row).collect()
+    }
 }
 
 /// One row per body, at `until`.
@@ -496,4 +504,26 @@ fn body_rows<T: Number>(sol: &Solution<T>) -> Vec<BodyRow> {
             }
         })
         .collect()
+}
+
+/// Whether a report is worth reading on several threads: below a few
+/// thousand emissions the parts take less than starting the threads.
+fn worth_threads<T: Number>(sol: &Solution<T>) -> bool {
+    const EMISSIONS: usize = 4096;
+    sol.lines.iter().map(|l| l.emissions.len()).sum::<usize>() >= EMISSIONS
+}
+
+/// `rayon::join(a, b)`, or `a` then `b` on this thread.
+fn join_if<A, B, RA, RB>(parallel: bool, a: A, b: B) -> (RA, RB)
+where
+    A: FnOnce() -> RA + Send,
+    B: FnOnce() -> RB + Send,
+    RA: Send,
+    RB: Send,
+{
+    if parallel {
+        rayon::join(a, b)
+    } else {
+        (a(), b())
+    }
 }
