@@ -83,19 +83,28 @@ impl Scene {
     /// Reads, parses and validates a scene file. A scene without a `name`
     /// is named after its file (`tests/bar.toml` → `bar`).
     pub fn from_file(path: impl AsRef<std::path::Path>) -> Result<Scene, SceneError> {
-        let path = path.as_ref();
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
-            origin: origin.clone(),
-            source,
-        })?;
+        let (text, origin, stem) = read_scene_file(path.as_ref())?;
         let mut scene = Self::from_toml_str(&text, &origin)?;
         if scene.name.is_empty() {
-            scene.name = path
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default();
+            scene.name = stem;
         }
         Ok(scene)
     }
+}
+
+/// A scene (or template) file's text, its path as the origin of messages,
+/// and its stem (the name of a scene that gives none).
+pub(crate) fn read_scene_file(
+    path: &std::path::Path,
+) -> Result<(String, String, String), SceneError> {
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
+        origin: origin.clone(),
+        source,
+    })?;
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    Ok((text, origin, stem))
 }

@@ -223,18 +223,10 @@ impl Template {
         path: impl AsRef<std::path::Path>,
         overrides: &[String],
     ) -> Result<Template, SceneError> {
-        let path = path.as_ref();
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
-            origin: origin.clone(),
-            source,
-        })?;
+        let (text, origin, stem) = crate::scene::read_scene_file(path.as_ref())?;
         let mut t = Self::from_toml_str(&text, &origin, overrides)?;
         if t.name.is_empty() {
-            t.name = path
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_default();
+            t.name = stem;
         }
         Ok(t)
     }
