@@ -43,7 +43,10 @@
 //! - [`scene`]: scene files. [`scene::raw`] is the serde layer (every field
 //!   optional, unknown keys kept); validation turns it into a
 //!   [`scene::Scene`] or a list of problems, each naming its item and field.
-//!   The seed's Example 1 is embedded here.
+//!   A segment given in pieces of initial state becomes its pieces joined
+//!   by transparent welds (P-015); what the exact model cannot hold
+//!   (lumped masses, springs, tapers) is refused here (P-017). The seed's
+//!   Example 1 is embedded here.
 //! - [`engine`]: the event loop. Each segment is a pair of delay lines
 //!   ([`engine::line`]); nodes apply the scattering rules of
 //!   [`engine::junction`] (P-001; dashpot, absorbing and prescribed ends:
