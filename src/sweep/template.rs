@@ -89,9 +89,11 @@ pub struct Template {
     /// The parameters in declaration order (the `[sweep]` table's, then
     /// those added on the command line).
     pub parameters: Vec<Parameter>,
-    /// The segment names in scene order (for the columns of the rows).
+    /// The segments of the network a point loads into, in scene order (for
+    /// the columns of the rows; a segment given in pieces is its pieces).
     pub segments: Vec<String>,
-    /// The unilateral constraints (contacts and barriers) in scene order.
+    /// The unilateral constraints (contacts and barriers) of that network,
+    /// in scene order.
     pub constraints: Vec<String>,
     body: Table,
     fields: Vec<Field>,
@@ -187,34 +189,39 @@ impl Template {
                 problems: Problems(problems),
             });
         }
-        let word = |t: &Table, key: &str| t.get(key).and_then(Value::as_str).map(str::to_string);
-        let tables = |key: &str| -> Vec<Table> {
-            body.get(key)
-                .and_then(Value::as_array)
-                .map(|a| a.iter().filter_map(Value::as_table).cloned().collect())
-                .unwrap_or_default()
-        };
-        let segments = tables("segment")
-            .iter()
-            .enumerate()
-            .map(|(i, t)| word(t, "name").unwrap_or_else(|| format!("#{}", i + 1)))
-            .collect();
-        // The unilateral constraints of P-000 (Nodes): the node kinds whose
-        // collisions and separations the rows count.
-        let constraints = tables("node")
-            .iter()
-            .filter(|t| matches!(word(t, "kind").as_deref(), Some("contact" | "barrier")))
-            .filter_map(|t| word(t, "name"))
-            .collect();
-        Ok(Template {
+        let name = body
+            .get("name")
+            .and_then(Value::as_str)
+            .map(str::to_string)
+            .unwrap_or_default();
+        let mut template = Template {
             origin: origin.to_string(),
-            name: word(&body, "name").unwrap_or_default(),
+            name,
             parameters,
-            segments,
-            constraints,
+            segments: Vec::new(),
+            constraints: Vec::new(),
             body,
             fields,
-        })
+        };
+        // The columns are those of the network the loader builds — a
+        // segment given in pieces is solved as its pieces (P-015) — read off
+        // the first point that loads: points differ only in numbers, so
+        // every point that loads has the same segments and nodes. When none
+        // loads, every row says why and no column is filled.
+        if let Some(scene) =
+            (0..template.len()).find_map(|i| template.scene_at(&template.point(i)).ok())
+        {
+            let net = &scene.network;
+            template.segments = net.segments().map(|(_, s)| s.name.clone()).collect();
+            // The unilateral constraints of P-000 (Nodes): the nodes whose
+            // collisions and separations the rows count.
+            template.constraints = net
+                .nodes()
+                .filter(|(_, n)| n.kind.is_constraint())
+                .map(|(_, n)| n.name.clone())
+                .collect();
+        }
+        Ok(template)
     }
 
     /// Reads and parses a template file (named after its stem when the
@@ -584,6 +591,46 @@ mod tests {
         assert_eq!(t.point(3), [q("3/2"), q("1")]);
         assert_eq!(t.point(5), [q("3/2"), q("2")]);
         assert_eq!(t.segments, ["bar"]);
+        assert_eq!(t.constraints, ["wall"]);
+    }
+
+    /// A segment given in pieces is solved as its pieces `bar[1]`,
+    /// `bar[2]` (P-015): the columns are theirs, so every row's strain
+    /// maxima find their column. The first point (`h = 0`) does not load
+    /// (a piece of zero length): the columns come from the next.
+    #[test]
+    fn columns_are_those_of_the_solved_network() {
+        let t = Template::from_toml_str(
+            r#"
+            [sweep]
+            h = ["0", "1/2"]
+            [[segment]]
+            name = "bar"
+            length = "1"
+            area = "1"
+            [[segment.initial]]
+            from = "0"
+            to = "h"
+            velocity = "1"
+            [[segment.initial]]
+            from = "h"
+            to = "1"
+            [[node]]
+            name = "tail"
+            kind = "free"
+            ends = ["bar.left"]
+            [[node]]
+            name = "wall"
+            kind = "barrier"
+            gap = "1/4"
+            ends = ["bar.right"]
+            "#,
+            "pieces",
+            &[],
+        )
+        .unwrap();
+        assert!(t.scene_at(&t.point(0)).is_err());
+        assert_eq!(t.segments, ["bar[1]", "bar[2]"]);
         assert_eq!(t.constraints, ["wall"]);
     }
 
