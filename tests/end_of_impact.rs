@@ -38,21 +38,16 @@ fn verdict_of(run: &exactwave::engine::EndRun<BigRational>, node: NodeId) -> Ver
         .clone()
 }
 
-/// A bar (L = 1, v = 1, E = A = c = 1) on a rigid wall: in contact for
-/// exactly 2 L / c, then it leaves at v = -1, unstrained (B = 0). At t0 = 2
-/// its mean displacement is ∫_0^2 (1 - t) dt = 0 (momentum falls linearly
-/// from 1 to -1), so the rigid gap is 0 and opens at rate 1: the bound `t -
-/// 2` is positive for every t > 2; the certified time is the first
-/// multiple of 10^-6 after 2.
-#[test]
-fn a_bar_rebounding_off_a_barrier_ends_at_its_separation() {
-    let sc = scene(
+/// A bar (L = E = A = c = 1, free left end) at velocity `v` toward a rigid
+/// wall `gap` away from its right end.
+fn bar_toward_a_wall(v: &str, gap: &str) -> Scene {
+    scene(&format!(
         r#"
         [[segment]]
         name = "bar"
         length = "1"
         area = "1"
-        velocity = "1"
+        velocity = "{v}"
         [[node]]
         name = "tail"
         kind = "free"
@@ -61,8 +56,20 @@ fn a_bar_rebounding_off_a_barrier_ends_at_its_separation() {
         name = "wall"
         kind = "barrier"
         ends = ["bar.right"]
-        "#,
-    );
+        gap = "{gap}"
+        "#
+    ))
+}
+
+/// A bar (L = 1, v = 1, E = A = c = 1) on a rigid wall: in contact for
+/// exactly 2 L / c, then it leaves at v = -1, unstrained (B = 0). At t0 = 2
+/// its mean displacement is ∫_0^2 (1 - t) dt = 0 (momentum falls linearly
+/// from 1 to -1), so the rigid gap is 0 and opens at rate 1: the bound `t -
+/// 2` is positive for every t > 2; the certified time is the first
+/// multiple of 10^-6 after 2.
+#[test]
+fn a_bar_rebounding_off_a_barrier_ends_at_its_separation() {
+    let sc = bar_toward_a_wall("1", "0");
     let run = to_the_end(&sc);
     assert_eq!(run.outcome, EndOutcome::Proven);
     assert_eq!(run.end.last_transition, Some(q("2")));
@@ -89,24 +96,7 @@ fn a_bar_rebounding_off_a_barrier_ends_at_its_separation() {
 /// from the first multiple of 10^-6 after 50.
 #[test]
 fn a_slow_flight_toward_a_wall_is_waited_for() {
-    let sc = scene(
-        r#"
-        [[segment]]
-        name = "bar"
-        length = "1"
-        area = "1"
-        velocity = "1/96"
-        [[node]]
-        name = "tail"
-        kind = "free"
-        ends = ["bar.left"]
-        [[node]]
-        name = "wall"
-        kind = "barrier"
-        ends = ["bar.right"]
-        gap = "1/2"
-        "#,
-    );
+    let sc = bar_toward_a_wall("1/96", "1/2");
     let run = to_the_end(&sc);
     assert_eq!(run.outcome, EndOutcome::Proven, "{:?}", run.stopped);
     let times: Vec<BigRational> = run
