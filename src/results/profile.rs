@@ -45,12 +45,12 @@ impl<T: Number> Solution<T> {
         let (f_line, phi_line) = (self.f_line(s), self.phi_line(s));
         let (fr, pr) = (inner(f_line), inner(phi_line));
         // f left to right: the latest emission first. Just right of the cut
-        // of the emission at `e_j` the value is the one emitted before it.
+        // of the emission at `e_j` the value is the one emitted before it;
+        // at x = 0+ it is the last one emitted before t.
         let f_value_before = |j: usize| -> &T {
-            if j == fr.start {
-                f_line.at(&from)
-            } else {
-                &f_line.emissions[j - 1].1
+            match j {
+                0 => &f_line.initial,
+                j => &f_line.emissions[j - 1].1,
             }
         };
         let f_cuts = fr
@@ -66,10 +66,7 @@ impl<T: Number> Solution<T> {
             })
             .peekable();
         // The values at x = 0+: f emitted just before t, phi just after t - tau.
-        let mut f = match fr.end {
-            end if end > fr.start => &f_line.emissions[end - 1].1,
-            _ => f_line.at(&from),
-        };
+        let mut f = f_value_before(fr.end);
         let mut phi = phi_line.at(&from);
         let mut x_prev = T::zero();
         let mut out: Vec<ProfilePiece<T>> = Vec::with_capacity(fr.len() + pr.len() + 1);
