@@ -5,12 +5,12 @@ use std::path::PathBuf;
 
 use num_rational::BigRational;
 
-use exactwave::engine::SolveOptions;
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::{Number, parse_exact, to_decimal};
 use exactwave::render::figure::map::map_svg;
 use exactwave::scene::SceneError;
-use exactwave::sweep::map::{Axis, Boundary, Measure, boundaries, solve_map};
+use exactwave::sweep::PointStatus;
+use exactwave::sweep::map::{Axis, Boundary, MAP_MAX_EVENTS, Measure, boundaries, solve_map};
 use exactwave::sweep::output::DECIMALS;
 use exactwave::sweep::{SweepOptions, Template};
 
@@ -47,8 +47,10 @@ pub struct MapArgs {
     /// A horizon for every point; without one each point runs to its proven end.
     #[arg(long)]
     until: Option<String>,
-    /// The work budget of each point.
-    #[arg(long, default_value_t = SolveOptions::DEFAULT_MAX_EVENTS)]
+    /// The work budget of each point and bisection step, in events. A point that runs out
+    /// is drawn "not proven (budget)" and its boundaries are listed unresolved; raise it
+    /// to prove the slow points near regime boundaries.
+    #[arg(long, default_value_t = MAP_MAX_EVENTS)]
     max_events: u64,
     /// Threads (default: one per core).
     #[arg(long)]
@@ -152,6 +154,15 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     let bar = points_bar(x.values.len() * y.values.len());
     let map = pool.install(|| solve_map(&template, x, y, measure, &options, &|| bar.inc(1)));
     bar.finish_and_clear();
+    let unproven = map.count(PointStatus::NotProven);
+    if unproven > 0 {
+        eprintln!(
+            "note: {unproven} of {} points not proven within --max-events {} (grey in the \
+             map, unresolved in the boundaries); a larger budget proves them",
+            map.statuses.len(),
+            args.max_events
+        );
+    }
     let title = format!("{}: {}", template.name, measure.name());
     let svg = map_svg(&map, &title).map_err(|e| Failure::bad_input(anyhow::Error::from(e)))?;
     if let Some(path) = &args.boundaries {
@@ -206,9 +217,10 @@ fn boundaries_text(found: &[Boundary], json: bool) -> String {
         "b_decimal",
         "measure_a",
         "measure_b",
+        "resolved",
     ];
     let exact = |v: &Option<BigRational>| v.as_ref().map_or(String::new(), |v| v.exact_text());
-    let rows: Vec<[String; 9]> = found
+    let rows: Vec<[String; 10]> = found
         .iter()
         .map(|b| {
             [
@@ -221,6 +233,7 @@ fn boundaries_text(found: &[Boundary], json: bool) -> String {
                 to_decimal(&b.b, DECIMALS),
                 exact(&b.measure_a),
                 exact(&b.measure_b),
+                b.resolved.to_string(),
             ]
         })
         .collect();

@@ -28,6 +28,7 @@ fn a_boundary_known_in_closed_form_is_bracketed_exactly() {
     let map = solve_map(&t, x, y, Measure::Collisions, &options, &|| ());
     let expected = [0, 0, 0, 0, 1, 1, 1, 1].map(|n: i64| Some(BigRational::from_integer(n.into())));
     assert_eq!(map.values, expected);
+    assert_eq!(map.count(exactwave::sweep::PointStatus::Proven), 8);
     let found = boundaries(&t, &map, &q("1/64"), &options);
     assert_eq!(found.len(), 2, "{found:?}");
     for (b, g) in found.iter().zip(["1/1000", "1/100"]) {
@@ -38,6 +39,7 @@ fn a_boundary_known_in_closed_form_is_bracketed_exactly() {
             (b.measure_a.clone(), b.measure_b.clone()),
             (Some(q("0")), Some(q("1")))
         );
+        assert!(b.resolved);
     }
 }
 
@@ -85,9 +87,46 @@ fn the_map_command_writes_an_svg_and_the_boundaries() {
     let rows = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(
         rows,
-        "along,at,at_value,a,a_decimal,b,b_decimal,measure_a,measure_b\n\
-         v,g,1/1000,0,0.000000000,1/96,0.010416667,0,1\n\
-         v,g,1/100,0,0.000000000,1/96,0.010416667,0,1\n"
+        "along,at,at_value,a,a_decimal,b,b_decimal,measure_a,measure_b,resolved\n\
+         v,g,1/1000,0,0.000000000,1/96,0.010416667,0,1,true\n\
+         v,g,1/100,0,0.000000000,1/96,0.010416667,0,1,true\n"
+    );
+}
+
+/// With a budget of one event, a bar moving toward the wall (v = 1/3, 1)
+/// closes the gap (one event) and runs out at its next front arrival: not
+/// proven. A bar moving away (v = -1, -1/3) makes no event and is proven
+/// at once with 0 collisions. So the only pair across the change, (-1/3,
+/// 1/3) at each g, has one unknown end: listed unresolved, not bisected.
+/// Pairs of two unknown points, such as (1/3, 1), are not listed (the grey
+/// cells say all there is). The grey cells are counted in the legend and a
+/// note on stderr says how to prove them.
+#[test]
+fn points_beyond_the_budget_are_grey_and_their_boundaries_unresolved() {
+    let dir = std::env::temp_dir().join(format!("exactwave-map-budget-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (svg, csv) = (dir.join("m.svg"), dir.join("b.csv"));
+    let out = cargo_bin_cmd!("exactwave")
+        .args(["map", BAR, "--x", "v=-1:1:4", "--y", "g=1/1000:1/100:2"])
+        .args(["--color", "collisions", "--max-events", "1", "-o"])
+        .arg(&svg)
+        .arg("--boundaries")
+        .arg(&csv)
+        .assert()
+        .success();
+    let err = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+    assert!(
+        err.contains("note: 4 of 8 points not proven within --max-events 1"),
+        "{err}"
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("not proven (budget): 4"), "legend");
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(
+        rows,
+        "along,at,at_value,a,a_decimal,b,b_decimal,measure_a,measure_b,resolved\n\
+         v,g,1/1000,-1/3,-0.333333333,1/3,0.333333333,0,,false\n\
+         v,g,1/100,-1/3,-0.333333333,1/3,0.333333333,0,,false\n"
     );
 }
 

@@ -13,6 +13,15 @@ use super::row::{PointStatus, SweepRow};
 use super::run::{SweepOptions, solve_values};
 use super::template::Template;
 
+/// The default work budget of each point of a map (and of each
+/// bisection step): far more than a typical point of the seed's family
+/// needs (a median of a few hundred events), while a point near a regime
+/// boundary, whose certificate waits long (P-011), stops after seconds
+/// instead of running for many minutes and gigabytes. Such a point is
+/// drawn as "not proven" and its boundaries are listed unresolved; a
+/// larger budget proves it.
+pub const MAP_MAX_EVENTS: u64 = 200_000;
+
 /// What colours a map.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Measure {
@@ -109,12 +118,26 @@ pub struct RegimeMap {
     pub measure: Measure,
     /// `values[ix * ny + iy]`: the measure at `(x[ix], y[iy])`.
     pub values: Vec<Option<BigRational>>,
+    /// `statuses[ix * ny + iy]`: how that point's run ended (why a value
+    /// is missing: invalid geometry, not proven within the budget, or an
+    /// impact that never ends).
+    pub statuses: Vec<PointStatus>,
 }
 
 impl RegimeMap {
     /// The measure at `(ix, iy)`.
     pub fn at(&self, ix: usize, iy: usize) -> Option<&BigRational> {
         self.values[ix * self.y.values.len() + iy].as_ref()
+    }
+
+    /// How the run at `(ix, iy)` ended.
+    pub fn status(&self, ix: usize, iy: usize) -> PointStatus {
+        self.statuses[ix * self.y.values.len() + iy]
+    }
+
+    /// How many points ended with `status`.
+    pub fn count(&self, status: PointStatus) -> usize {
+        self.statuses.iter().filter(|s| **s == status).count()
     }
 }
 
@@ -135,6 +158,11 @@ pub struct Boundary {
     pub measure_a: Option<BigRational>,
     /// The measure at `b`.
     pub measure_b: Option<BigRational>,
+    /// Whether the interval is bisected to the width. `false` when a point
+    /// of the pair or of the bisection was not proven within the budget:
+    /// the change lies somewhere in `[a, b]`, which is then wider, and a
+    /// larger `--max-events` can narrow it.
+    pub resolved: bool,
 }
 
 /// Solves `template` over the plane of `x` × `y` (every other parameter
@@ -148,26 +176,27 @@ pub fn solve_map(
     done: &(dyn Fn() + Sync),
 ) -> RegimeMap {
     let ny = y.values.len();
-    let values = (0..x.values.len() * ny)
+    let (values, statuses) = (0..x.values.len() * ny)
         .into_par_iter()
         .map(|i| {
-            let v = measure.of(&at_point(
+            let row = at_point(
                 template,
                 &x,
                 &y,
                 &x.values[i / ny],
                 &y.values[i % ny],
                 options,
-            ));
+            );
             done();
-            v
+            (measure.of(&row), row.status)
         })
-        .collect();
+        .unzip();
     RegimeMap {
         x,
         y,
         measure,
         values,
+        statuses,
     }
 }
 
@@ -194,7 +223,10 @@ fn at_point(
 
 /// Every boundary of the map's integer measure: each pair of neighbouring
 /// grid points whose measures differ, bisected exactly until the interval
-/// is at most `width` wide (P-012).
+/// is at most `width` wide (P-012). A pair with one point not proven
+/// within the budget is listed unresolved (that point's regime is unknown,
+/// so a change may lie there), and so is a bisection that meets such a
+/// point.
 pub fn boundaries(
     template: &Template,
     map: &RegimeMap,
@@ -202,14 +234,23 @@ pub fn boundaries(
     options: &SweepOptions,
 ) -> Vec<Boundary> {
     let (nx, ny) = (map.x.values.len(), map.y.values.len());
+    let unknown = |ix: usize, iy: usize| map.status(ix, iy) == PointStatus::NotProven;
+    let differ = |(ix, iy): (usize, usize), (jx, jy): (usize, usize)| {
+        // Between two unknown points nothing more is known than the grey
+        // cells show: only the edge of an unknown region is listed.
+        match (unknown(ix, iy), unknown(jx, jy)) {
+            (false, false) => map.at(ix, iy) != map.at(jx, jy),
+            (a, b) => a != b,
+        }
+    };
     // (varies along x?, ix, iy) of the lower point of each differing pair.
     let mut pairs = Vec::new();
     for ix in 0..nx {
         for iy in 0..ny {
-            if ix + 1 < nx && map.at(ix, iy) != map.at(ix + 1, iy) {
+            if ix + 1 < nx && differ((ix, iy), (ix + 1, iy)) {
                 pairs.push((true, ix, iy));
             }
-            if iy + 1 < ny && map.at(ix, iy) != map.at(ix, iy + 1) {
+            if iy + 1 < ny && differ((ix, iy), (ix, iy + 1)) {
                 pairs.push((false, ix, iy));
             }
         }
@@ -224,25 +265,20 @@ pub fn boundaries(
                 } else {
                     at_point(template, &map.x, &map.y, xv, t, options)
                 };
-                map.measure.of(&row)
+                (row.status != PointStatus::NotProven).then(|| map.measure.of(&row))
             };
-            let (a, b, ma, mb) = if along_x {
-                (
-                    xv.clone(),
-                    map.x.values[ix + 1].clone(),
-                    map.at(ix, iy),
-                    map.at(ix + 1, iy),
-                )
+            let (jx, jy) = if along_x { (ix + 1, iy) } else { (ix, iy + 1) };
+            let (a, b) = if along_x {
+                (xv.clone(), map.x.values[jx].clone())
             } else {
-                (
-                    yv.clone(),
-                    map.y.values[iy + 1].clone(),
-                    map.at(ix, iy),
-                    map.at(ix, iy + 1),
-                )
+                (yv.clone(), map.y.values[jy].clone())
             };
-            let (a, b, measure_a, measure_b) =
-                bisect(a, b, ma.cloned(), mb.cloned(), width, measure_at);
+            let (ma, mb) = (map.at(ix, iy).cloned(), map.at(jx, jy).cloned());
+            let (a, b, measure_a, measure_b, resolved) = if unknown(ix, iy) || unknown(jx, jy) {
+                (a, b, ma, mb, false)
+            } else {
+                bisect(a, b, ma, mb, width, measure_at)
+            };
             let (along, fixed) = if along_x {
                 (&map.x, (&map.y.name, yv))
             } else {
@@ -255,6 +291,7 @@ pub fn boundaries(
                 b,
                 measure_a,
                 measure_b,
+                resolved,
             }
         })
         .collect()
@@ -263,25 +300,30 @@ pub fn boundaries(
 /// Halves `[a, b]` (measures `ma != mb`) until it is at most `width` wide,
 /// keeping a change of the measure inside: the midpoint replaces the end
 /// whose measure differs from its own (the `a` end when it equals `ma`).
+/// `measure_at` answers `None` where the measure is unknown (a run not
+/// proven within its budget): the bisection stops there, `[a, b]` still
+/// holds a change, and the last value is `false` (not resolved).
 pub fn bisect<M: PartialEq + Clone>(
     mut a: BigRational,
     mut b: BigRational,
     mut ma: M,
     mut mb: M,
     width: &BigRational,
-    measure_at: impl Fn(&BigRational) -> M,
-) -> (BigRational, BigRational, M, M) {
+    measure_at: impl Fn(&BigRational) -> Option<M>,
+) -> (BigRational, BigRational, M, M, bool) {
     let two = BigRational::from_integer(2.into());
     while (b.clone() - a.clone()) > *width {
         let mid = (a.clone() + b.clone()) / two.clone();
-        let m = measure_at(&mid);
+        let Some(m) = measure_at(&mid) else {
+            return (a, b, ma, mb, false);
+        };
         if m == ma {
             (a, ma) = (mid, m);
         } else {
             (b, mb) = (mid, m);
         }
     }
-    (a, b, ma, mb)
+    (a, b, ma, mb, true)
 }
 
 #[cfg(test)]
@@ -296,13 +338,26 @@ mod tests {
     #[test]
     fn bisection_keeps_the_change_inside_and_stops_at_the_width() {
         // A step at 1/3: [0, 1] -> intervals of width <= 1/16 around it.
-        let step = |t: &BigRational| *t >= q("1/3");
-        let (a, b, ma, mb) = bisect(q("0"), q("1"), false, true, &q("1/16"), step);
+        let step = |t: &BigRational| Some(*t >= q("1/3"));
+        let (a, b, ma, mb, resolved) = bisect(q("0"), q("1"), false, true, &q("1/16"), step);
+        assert!(resolved);
         assert!(b.clone() - a.clone() <= q("1/16"));
         assert!(a < q("1/3") && q("1/3") <= b, "[{a}, {b}]");
         assert_eq!((ma, mb), (false, true));
         // Halvings of [0, 1]: 1/2, 1/4, 3/8, 5/16: [5/16, 3/8].
         assert_eq!((a, b), (q("5/16"), q("3/8")));
+    }
+
+    #[test]
+    fn bisection_stops_unresolved_at_a_point_not_proven() {
+        // A step at 1/3, unknown on [1/4, 3/8): halvings 1/2 (true), 1/4
+        // (unknown): the interval stays [0, 1/2], not resolved.
+        let step = |t: &BigRational| {
+            (*t < q("1/4") || *t >= q("3/8") || *t == q("1/2")).then(|| *t >= q("1/3"))
+        };
+        let (a, b, ma, mb, resolved) = bisect(q("0"), q("1"), false, true, &q("1/16"), step);
+        assert!(!resolved);
+        assert_eq!((a, b, ma, mb), (q("0"), q("1/2"), false, true));
     }
 
     #[test]

@@ -1,17 +1,27 @@
 //! A regime map as an SVG heat map: one cell per grid point, coloured by
 //! the measure (a colour per value of an integer measure, a Viridis scale
 //! for a real one), with axes, labels and a legend. Points with no value
-//! (invalid geometry, end not proven) are grey.
+//! are greys, one per reason (invalid geometry, not proven within the
+//! budget, an impact that never ends), counted in the legend.
 
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
 
+use crate::sweep::PointStatus;
 use crate::sweep::map::RegimeMap;
 
 use super::{FigureError, f64_of};
 
-/// Grey for points with no value.
-const NO_VALUE: RGBColor = RGBColor(190, 190, 190);
+/// The grey and legend label of a point with no value, by how its run
+/// ended (a proven point with no value: a real measure it never reached).
+fn no_value(status: PointStatus) -> (RGBColor, &'static str) {
+    match status {
+        PointStatus::Invalid => (RGBColor(225, 225, 225), "invalid"),
+        PointStatus::NotProven => (RGBColor(150, 150, 150), "not proven (budget)"),
+        PointStatus::NeverEnds => (RGBColor(80, 80, 80), "never ends"),
+        PointStatus::Proven => (RGBColor(190, 190, 190), "no value"),
+    }
+}
 
 /// The map as SVG text; `title` heads it.
 pub fn map_svg(map: &RegimeMap, title: &str) -> Result<String, FigureError> {
@@ -46,9 +56,9 @@ pub fn map_svg(map: &RegimeMap, title: &str) -> Result<String, FigureError> {
         distinct.sort_unstable();
         distinct.dedup();
     }
-    let colour = |v: Option<f64>| -> RGBColor {
+    let colour = |v: Option<f64>, status: PointStatus| -> RGBColor {
         match v {
-            None => NO_VALUE,
+            None => no_value(status).0,
             Some(v) if map.measure.is_integer() => {
                 let k = distinct.iter().position(|d| *d == v as i64).unwrap_or(0);
                 let (r, g, b) = Palette99::pick(k).rgb();
@@ -82,7 +92,7 @@ pub fn map_svg(map: &RegimeMap, title: &str) -> Result<String, FigureError> {
             let (ix, iy) = (i / ny, i % ny);
             Rectangle::new(
                 [(ex[ix], ey[iy]), (ex[ix + 1], ey[iy + 1])],
-                colour(values[i]).filled(),
+                colour(values[i], map.statuses[i]).filled(),
             )
         }))?;
         // The legend: a swatch per value (integer), or the scale's ends
@@ -90,7 +100,7 @@ pub fn map_svg(map: &RegimeMap, title: &str) -> Result<String, FigureError> {
         let mut entries: Vec<(RGBColor, String)> = if map.measure.is_integer() {
             distinct
                 .iter()
-                .map(|d| (colour(Some(*d as f64)), d.to_string()))
+                .map(|d| (colour(Some(*d as f64), PointStatus::Proven), d.to_string()))
                 .collect()
         } else if known.is_empty() {
             Vec::new()
@@ -98,12 +108,23 @@ pub fn map_svg(map: &RegimeMap, title: &str) -> Result<String, FigureError> {
             (0..5)
                 .map(|k| {
                     let v = lo + (hi - lo) * k as f64 / 4.0;
-                    (colour(Some(v)), format!("{v:.4}"))
+                    (colour(Some(v), PointStatus::Proven), format!("{v:.4}"))
                 })
                 .collect()
         };
-        if values.iter().any(Option::is_none) {
-            entries.push((NO_VALUE, "no value".to_string()));
+        for status in [
+            PointStatus::Invalid,
+            PointStatus::NotProven,
+            PointStatus::NeverEnds,
+            PointStatus::Proven,
+        ] {
+            let n = (values.iter().zip(&map.statuses))
+                .filter(|(v, s)| v.is_none() && **s == status)
+                .count();
+            if n > 0 {
+                let (c, label) = no_value(status);
+                entries.push((c, format!("{label}: {n}")));
+            }
         }
         legend.draw(&Text::new(
             map.measure.name(),
@@ -140,10 +161,18 @@ mod tests {
             values: vec![
                 Some(q("0")),
                 Some(q("1")),
-                Some(q("1")),
+                None,
                 None,
                 Some(q("2")),
                 Some(q("0")),
+            ],
+            statuses: vec![
+                PointStatus::Proven,
+                PointStatus::Proven,
+                PointStatus::NotProven,
+                PointStatus::Invalid,
+                PointStatus::Proven,
+                PointStatus::Proven,
             ],
         };
         let svg = map_svg(&map, "test map").unwrap();
@@ -153,14 +182,16 @@ mod tests {
             "lambda",
             "l1",
             "repeated_collisions",
-            "no value",
+            "invalid: 1",
+            "not proven (budget): 1",
         ] {
             assert!(doc.contains(label), "{label}");
         }
-        // Six cells, the frame's rectangle and four legend swatches (0, 1,
-        // 2, no value) at least.
+        // Six cells, the frame's rectangle and five legend swatches (0, 1,
+        // 2, invalid, not proven) at least.
+        assert!(!doc.contains("never ends"));
         assert!(
-            doc.matches("<rect").count() >= 6 + 4,
+            doc.matches("<rect").count() >= 6 + 5,
             "{}",
             doc.matches("<rect").count()
         );
