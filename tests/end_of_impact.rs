@@ -309,10 +309,7 @@ fn example_1_impact_measures() {
     let sc = Scene::seed_example_1();
     let run = to_the_end(&sc);
     let t_ii = run.end.last_transition.clone();
-    let solve_to = |t: &BigRational| {
-        solve::<BigRational>(&sc.network, &sc.name, &SolveOptions::until(t.clone())).ok()
-    };
-    let m = ImpactMeasures::of(&run.solution, t_ii.as_ref(), solve_to);
+    let m = ImpactMeasures::of(&run.solution, t_ii.as_ref());
     assert_eq!(m.t_i, Some(q("4/5")));
     assert_eq!(m.t_ii, Some(q("17/4")));
     let eps_i: Vec<BigRational> = m.eps_i.unwrap().into_iter().map(Option::unwrap).collect();

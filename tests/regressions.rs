@@ -122,9 +122,11 @@ fn a_tiny_f64_domain_does_not_trip_the_area_assertion() {
     }
 }
 
-/// The impact measures read `eps_I` and `eps_II` off a prefix of the
-/// solution instead of solving again: a prefix must be exactly the solution
-/// a run to that time gives (causality), at event times too.
+/// The impact measures read `eps_I` and `eps_II` off the solution with the
+/// window's top at `T` instead of solving again: a prefix must be exactly
+/// the solution a run to that time gives (causality), at event times too,
+/// and the window read off the whole run (`segment_domains_to`) exactly
+/// the short run's domains.
 #[test]
 fn a_prefix_of_a_solution_is_the_solution_to_that_time() {
     use exactwave::engine::{SolveOptions, solve};
@@ -165,6 +167,15 @@ fn a_prefix_of_a_solution_is_the_solution_to_that_time() {
                 "{} at {t}",
                 scene.name
             );
+            // The window read off the long run is the short run's: its
+            // domain count and extremes, witnesses included.
+            let top = SmallRational::from_rational(&t);
+            for s in scene.network.segment_ids() {
+                let window = full.segment_domains_to(s, &top);
+                let here = format!("{} at {t}", scene.name);
+                assert_eq!(window.len(), short.segment_domains(s).len(), "{here}");
+                assert_eq!(window.extremes(), short.extremes(s), "{here}");
+            }
         }
     }
 }

@@ -173,12 +173,11 @@ pub struct RepeatedRow {
 impl MeasuresRow {
     /// The rows of a solution's impact measures.
     /// The measures of `sol`, whose end of impact is `end`: the strain
-    /// maxima up to `T_I` and `T_II` are read off prefixes of the solution
-    /// (no new solve).
+    /// maxima up to `T_I` and `T_II` are read off the solution's histories
+    /// (no new solve, no copy).
     pub fn read<T: Number>(sol: &Solution<T>, end: &EndOfImpact<T>) -> Self {
         let t_ii = end.proven.then(|| end.last_transition.clone()).flatten();
-        let up_to = |t: &T| Some(sol.up_to(t));
-        Self::of(sol, &ImpactMeasures::of(sol, t_ii.as_ref(), up_to))
+        Self::of(sol, &ImpactMeasures::of(sol, t_ii.as_ref()))
     }
 
     /// The rows of measures already computed.

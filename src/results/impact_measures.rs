@@ -2,10 +2,11 @@
 //! separation `T_I` and the largest strains up to it, the proven end
 //! `T_II` and the largest strains up to it, and the repeated collisions.
 //!
-//! The strain maxima are read off the output-sensitive domain extremes of
-//! a run whose horizon is `T_I` (or `T_II`): solving again to that time
-//! gives exactly the domains of `0 < t < T` (P-009). The caller solves
-//! (results never drive the engine).
+//! The strain maxima are read off the output-sensitive domain extremes
+//! (P-009) of the run's own histories with the window's top at `T_I` (or
+//! `T_II`): exactly the domains of the run stopped there, since nothing
+//! after `T` enters the window (`Solution::extremes_to`), with no new solve
+//! and no copy of the histories.
 
 use crate::network::NodeId;
 use crate::number::Number;
@@ -18,8 +19,7 @@ pub struct ImpactMeasures<T> {
     /// The first separation of any constraint.
     pub t_i: Option<T>,
     /// Per segment, the largest `|eps|` over domains of positive area in
-    /// `0 < t < T_I`; `None` without `T_I` or when that run ran out of
-    /// budget.
+    /// `0 < t < T_I`; `None` without `T_I`.
     pub eps_i: Option<Vec<Option<T>>>,
     /// The proven end of impact.
     pub t_ii: Option<T>,
@@ -33,14 +33,9 @@ pub struct ImpactMeasures<T> {
 }
 
 impl<T: Number> ImpactMeasures<T> {
-    /// The measures of `solution`, with `t_ii` the proven end (if any);
-    /// `solve_to(t)` solves the same scene to the horizon `t` (`None` when
-    /// that run fails), for the strain maxima up to `T_I` and `T_II`.
-    pub fn of(
-        solution: &Solution<T>,
-        t_ii: Option<&T>,
-        solve_to: impl Fn(&T) -> Option<Solution<T>>,
-    ) -> Self {
+    /// The measures of `solution`, with `t_ii` the proven end (if any,
+    /// at most the run's `until`).
+    pub fn of(solution: &Solution<T>, t_ii: Option<&T>) -> Self {
         let network = &solution.network;
         let t_i = solution
             .transitions
@@ -58,7 +53,7 @@ impl<T: Number> ImpactMeasures<T> {
                 (id, collisions.saturating_sub(1))
             })
             .collect();
-        let eps_up_to = |t: &T| solve_to(t).map(|clipped| max_strains(&clipped));
+        let eps_up_to = |t: &T| Some(max_strains(solution, t));
         ImpactMeasures {
             eps_i: t_i.as_ref().and_then(eps_up_to),
             eps_ii: t_ii.and_then(eps_up_to),
@@ -71,11 +66,16 @@ impl<T: Number> ImpactMeasures<T> {
 }
 
 /// Per segment, the largest `|eps|` over the domains of `0 < t < until`.
-fn max_strains<T: Number>(clipped: &Solution<T>) -> Vec<Option<T>> {
-    clipped
+fn max_strains<T: Number>(solution: &Solution<T>, until: &T) -> Vec<Option<T>> {
+    solution
         .network
         .segment_ids()
         // None only when the interval holds no domain (T = 0).
-        .map(|s| clipped.extremes(s).max_abs_strain.map(|e| e.value))
+        .map(|s| {
+            solution
+                .extremes_to(s, until)
+                .max_abs_strain
+                .map(|e| e.value)
+        })
         .collect()
 }

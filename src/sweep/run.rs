@@ -181,7 +181,7 @@ fn measures_of<T: Number>(
     t_ii: Option<&T>,
     certified_at: Option<BigRational>,
 ) -> PointMeasures {
-    let m = ImpactMeasures::of(sol, t_ii, |t| Some(sol.up_to(t)));
+    let m = ImpactMeasures::of(sol, t_ii);
     let net = &sol.network;
     let per_segment = |eps: Option<Vec<Option<T>>>| {
         eps.map(|v| {

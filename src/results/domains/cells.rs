@@ -103,6 +103,8 @@ pub struct SegmentDomains<'a, T> {
     /// `until - tau`: right-going pieces ending by then meet no domain
     /// clipped by `t = until`.
     last_full: T,
+    /// The window's top: the domains are those of `0 < t < until`.
+    pub(crate) until: T,
 }
 
 fn non_empty<'a, T: Number>(pieces: Vec<(T, T, &'a T)>) -> Vec<Piece<'a, T>> {
@@ -130,23 +132,32 @@ impl<T: Number> Solution<T> {
     /// The state domains of a segment with positive area in `0 < t <
     /// until`, indexed (see [`SegmentDomains`]).
     pub fn segment_domains(&self, s: SegmentId) -> SegmentDomains<'_, T> {
+        self.segment_domains_to(s, &self.until)
+    }
+
+    /// The state domains of a segment with positive area in `0 < t <
+    /// until` for an earlier `until` (at most the run's): exactly those of
+    /// the run stopped there ([`Solution::up_to`]), since nothing after
+    /// `until` enters the window, without copying the histories.
+    pub fn segment_domains_to(&self, s: SegmentId, until: &T) -> SegmentDomains<'_, T> {
         let tau = &self.constants(s).tau;
         let lo = T::zero().minus(tau);
-        let hi = self.until.clone();
+        let hi = until.clone();
         let mut index = SegmentDomains {
             solution: self,
             segment: s,
             f: Vec::new(),
             phi: Vec::new(),
             runs: Vec::new(),
-            last_full: self.until.minus(tau),
+            last_full: until.minus(tau),
+            until: until.clone(),
         };
-        if !self.until.is_positive() {
+        if !until.is_positive() {
             return index; // the strip has no area
         }
         index.f = non_empty(pieces(self.f_line(s), &lo, &hi));
         index.phi = non_empty(pieces(self.phi_line(s), &lo, &hi));
-        let top = T::from_integer(2).times(&self.until).minus(tau);
+        let top = T::from_integer(2).times(until).minus(tau);
         index.runs = index
             .f
             .iter()
@@ -248,7 +259,10 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
     pub fn for_each(&self, mut visit: impl FnMut(super::Domain<T>)) {
         for (i, &(from, to)) in self.runs.iter().enumerate() {
             for j in from..to {
-                visit(self.solution.domain_of(self.segment, &self.cell(i, j)));
+                visit(
+                    self.solution
+                        .domain_of(self.segment, &self.cell(i, j), &self.until),
+                );
             }
         }
     }

@@ -70,7 +70,7 @@ impl<T: Number> SegmentDomains<'_, T> {
                     let cell = self.cell(i, j);
                     Extreme {
                         value: value(cell.f, cell.phi),
-                        domain: self.solution.domain_of(self.segment, &cell),
+                        domain: self.solution.domain_of(self.segment, &cell, &self.until),
                     }
                 })
             };
@@ -160,5 +160,12 @@ impl<T: Number> Solution<T> {
     /// [`domains`](Self::domains) order that reaches each maximum).
     pub fn extremes(&self, s: SegmentId) -> SegmentExtremes<T> {
         self.segment_domains(s).extremes()
+    }
+
+    /// The extremes over the domains of `0 < t < until` for an earlier
+    /// `until` (at most the run's): those of the run stopped there, read
+    /// without copying the histories.
+    pub fn extremes_to(&self, s: SegmentId, until: &T) -> SegmentExtremes<T> {
+        self.segment_domains_to(s, until).extremes()
     }
 }

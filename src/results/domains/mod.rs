@@ -132,12 +132,13 @@ fn twice_area<T: Number>(poly: &[(T, T)]) -> T {
 }
 
 impl<T: Number> Solution<T> {
-    /// The polygon of a cell, clipped exactly to the strip, in `(x, t)`.
-    pub(crate) fn domain_of(&self, s: SegmentId, cell: &Cell<'_, T>) -> Domain<T> {
+    /// The polygon of a cell, clipped exactly to the strip `0 <= t <=
+    /// until`, in `(x, t)`.
+    pub(crate) fn domain_of(&self, s: SegmentId, cell: &Cell<'_, T>, until: &T) -> Domain<T> {
         let k = self.constants(s);
         let tau = &k.tau;
         let two = T::from_integer(2);
-        let top = two.times(&self.until).minus(tau);
+        let top = two.times(until).minus(tau);
         let ((a1, a2), (b1, b2)) = (cell.xi, cell.eta);
         let rect = vec![
             (a1.clone(), b1.clone()),

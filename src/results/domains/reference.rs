@@ -64,7 +64,9 @@ impl<T: Number> Solution<T> {
     /// reference the indexed listing is checked against.
     pub fn domains_by_enumeration(&self, s: SegmentId) -> Vec<Domain<T>> {
         let mut out = Vec::new();
-        self.for_each_cell_by_enumeration(s, |cell| out.push(self.domain_of(s, &cell)));
+        self.for_each_cell_by_enumeration(s, |cell| {
+            out.push(self.domain_of(s, &cell, &self.until))
+        });
         out
     }
 
@@ -84,7 +86,7 @@ impl<T: Number> Solution<T> {
             {
                 strain = Some(Extreme {
                     value: e,
-                    domain: self.domain_of(s, &cell),
+                    domain: self.domain_of(s, &cell, &self.until),
                 });
             }
             if velocity
@@ -93,7 +95,7 @@ impl<T: Number> Solution<T> {
             {
                 velocity = Some(Extreme {
                     value: v,
-                    domain: self.domain_of(s, &cell),
+                    domain: self.domain_of(s, &cell, &self.until),
                 });
             }
         });
