@@ -8,7 +8,7 @@ mod common;
 use common::{Spec, WILD, any_scene, on_scene, q};
 use exactwave::engine::{EndOutcome, SolveOptions, solve, solve_to_the_end};
 use exactwave::network::NodeId;
-use exactwave::number::BigRational;
+use exactwave::number::{BigRational, Number, SmallRational};
 use exactwave::results::{ImpactMeasures, Solution, TransitionKind, Verdict};
 use exactwave::scene::Scene;
 use proptest::prelude::*;
@@ -120,11 +120,15 @@ fn a_slow_flight_toward_a_wall_is_waited_for() {
 /// and unstrained (B = 0); the bar's left end stays at rest, at zero force,
 /// until the reflection from its free far end returns at 2 L2 = 4, where
 /// the contact opens. The bar carries P = 1, M = 2, V = 1/2, E = 1/2,
-/// E_int = 1/2 - 1/4 = 1/4, B^2 = 2 (1/4) (2/1) = 1. Mean displacements at
-/// 4: striker ∫_0^2 (1 - t/2) dt = 1, bar ∫_0^2 (t/2) dt / 2 + (1/2) 2 =
-/// 3/2, so the rigid gap is 1/2, opening at 1/2. The bound
-/// 1/2 + (t - 4)/2 - 1 is positive only for t > 5: the end (4) is proven
-/// only by a run that reaches past 5.
+/// E_int = 1/2 - 1/4 = 1/4. The bar's contact end is the end of a uniform
+/// rod: its compliance is L / (3 E A) = 2/3 (P-011-end-weights), so
+/// B^2 = 2 (1/4) (2/3) = 1/3 (the whole-body bound would be
+/// 2 (1/4) (2/1) = 1). Mean displacements at 4: striker ∫_0^2 (1 - t/2) dt
+/// = 1, bar ∫_0^2 (t/2) dt / 2 + (1/2) 2 = 3/2, so the rigid gap is 1/2,
+/// opening at 1/2. The bound 1/2 + (t - 4)/2 - sqrt(1/3) is positive only
+/// for t > 3 + 2/sqrt(3) = 4.15470053...: the end (4) is proven only by a
+/// run that reaches past it, from the next multiple of 10^-6, 4.154701
+/// (with the whole-body bound it was t > 5).
 #[test]
 fn two_bars_separating_slowly_the_certificate_waits() {
     let sc = scene(
@@ -161,19 +165,20 @@ fn two_bars_separating_slowly_the_certificate_waits() {
         (c.rigid_gap.clone(), c.opening_rate.clone()),
         (q("1/2"), q("1/2"))
     );
-    assert_eq!(c.vibration_squared, vec![q("0"), q("1")]);
+    assert_eq!(c.vibration_squared, vec![q("0"), q("1/3")]);
     assert_eq!(
         verdict_of(&run, contact),
         Verdict::OpenFrom {
-            from: q("5.000001")
+            from: q("4.154701")
         }
     );
-    assert!(run.solution.until >= q("5.000001"));
-    // A horizon of 4.5 is past the separation but not past 5: not proven.
+    assert!(run.solution.until >= q("4.154701"));
+    // A horizon of 4.1 is past the separation but not past 4.1547: not
+    // proven.
     let short =
-        solve_to_the_end::<BigRational>(&sc.network, &sc.name, Some(&q("4.5")), BUDGET, &());
+        solve_to_the_end::<BigRational>(&sc.network, &sc.name, Some(&q("4.1")), BUDGET, &());
     assert_eq!(short.outcome, EndOutcome::NotProven);
-    assert_eq!(short.solution.until, q("4.5"));
+    assert_eq!(short.solution.until, q("4.1"));
 }
 
 /// The seed's Example 1: the contact separates at 4/5 and the striker comes
@@ -229,37 +234,90 @@ fn a_body_resting_on_a_barrier_never_ends() {
 
 /// After a certified end (at `end`), no constraint collides in a run to
 /// `until`.
-fn no_collision_after(sol: &Solution<BigRational>, end: &BigRational) -> Result<(), String> {
+fn no_collision_after<T: Number>(sol: &Solution<T>, end: &T) -> Result<(), String> {
     match sol
         .transitions
         .iter()
-        .find(|t| t.kind == TransitionKind::Collision && &t.time > end)
+        .find(|t| t.kind == TransitionKind::Collision && t.time.total_cmp(end).is_gt())
     {
         Some(t) => Err(format!(
-            "collision of {} at {} after the certified end {end}",
+            "collision of {} at {} after the certified end {}",
             sol.network.node(t.node).name,
-            t.time
+            t.time.exact_text(),
+            end.exact_text()
         )),
         None => Ok(()),
     }
 }
 
-fn check_certified_end(spec: &Spec) -> Result<(), TestCaseError> {
+/// Each end's bound against the whole-body bound of P-000: never above it,
+/// and never a later certified time (P-011-end-weights). With no
+/// constraint closed, a constraint the whole-body bounds certify is
+/// certified by the end weights too.
+fn check_end_weights<T: Number>(
+    sc: &Scene,
+    cert: &exactwave::results::Certificate<T>,
+) -> Result<(), TestCaseError> {
+    let closed = cert
+        .constraints
+        .iter()
+        .any(|c| c.verdict == Verdict::Closed);
+    for c in &cert.constraints {
+        let whole: Vec<T> = sc
+            .network
+            .node(c.node)
+            .ends
+            .iter()
+            .map(|e| {
+                cert.bodies
+                    .iter()
+                    .find(|b| b.body.segments.contains(&e.segment))
+                    .expect("the end's body")
+                    .vibration_squared
+                    .clone()
+            })
+            .collect();
+        for (end, body) in c.vibration_squared.iter().zip(&whole) {
+            prop_assert!(end.total_cmp(body).is_le(), "end B^2 above the body's");
+        }
+        if let Verdict::OpenFrom { from: old } = c.verdict_with(&cert.at, &whole) {
+            match &c.verdict {
+                Verdict::OpenFrom { from } => prop_assert!(
+                    from.total_cmp(&old).is_le(),
+                    "certified from {} with the end weights, {} without",
+                    from.exact_text(),
+                    old.exact_text()
+                ),
+                v => prop_assert!(
+                    closed,
+                    "not certified ({v:?}) though the body bounds certify"
+                ),
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_certified_end<T: Number>(spec: &Spec) -> Result<(), TestCaseError> {
     let sc = spec.scene();
-    let run = solve_to_the_end::<BigRational>(&sc.network, &sc.name, None, 3_000, &());
+    let run = solve_to_the_end::<T>(&sc.network, &sc.name, None, 3_000, &());
+    if let Some(cert) = &run.end.certificate {
+        check_end_weights(&sc, cert)?;
+    }
     if run.outcome == EndOutcome::NotProven {
         return Ok(()); // nothing claimed
     }
-    let end = run.end.last_transition.clone().unwrap_or_else(|| q("0"));
+    let end = run.end.last_transition.clone().unwrap_or_else(T::zero);
     let certified = run
         .end
         .needs_until()
-        .unwrap_or_else(|| run.solution.until.clone());
+        .unwrap_or_else(|| run.solution.until.clone())
+        .to_rational();
     for k in ["2", "4"] {
         let until = &certified * q(k) + q("1");
         let options = SolveOptions::until(until).with_max_events(20_000);
         // A longer run that exceeds the budget checks what it solved.
-        let longer = match solve::<BigRational>(&sc.network, &sc.name, &options) {
+        let longer = match solve::<T>(&sc.network, &sc.name, &options) {
             Ok(s) => s,
             Err(e) => e
                 .into_partial()
@@ -267,7 +325,12 @@ fn check_certified_end(spec: &Spec) -> Result<(), TestCaseError> {
         };
         no_collision_after(&longer, &end).map_err(TestCaseError::fail)?;
         if run.outcome == EndOutcome::Never {
-            prop_assert!(longer.transitions.iter().all(|t| t.time <= end));
+            prop_assert!(
+                longer
+                    .transitions
+                    .iter()
+                    .all(|t| t.time.total_cmp(&end).is_le())
+            );
         }
     }
     Ok(())
@@ -290,11 +353,64 @@ proptest! {
 
     /// Whenever the certificate proves the end (or that it never comes),
     /// solving further, to 2x and 4x the certified time, shows no later
-    /// collision (P-011-certificate).
+    /// collision (P-011-certificate); each end's bound is at most the
+    /// whole body's and certifies no later (P-011-end-weights).
     #[test]
     fn a_certified_end_has_no_later_collision(spec in any_scene(&WILD)) {
-        on_scene(&spec, check_certified_end(&spec))?;
+        on_scene(&spec, check_certified_end::<BigRational>(&spec))?;
     }
+
+    /// The same on the machine-word exact backend.
+    #[test]
+    fn a_certified_end_has_no_later_collision_fast(spec in any_scene(&WILD)) {
+        on_scene(&spec, check_certified_end::<SmallRational>(&spec))?;
+    }
+}
+
+/// The seed's Example 1 at its end, 17/4: two free bodies, the striker
+/// rod1 (L = 1/5, A = 9) and the stepped rod rod2 + rod3 (λ = 3, l2 = l3 =
+/// 2/5; E = rho = 1). Each end's compliance by hand (P-011-end-weights):
+/// the striker's contact end L / (3 E A) = 1/135, a third of its 1/45; the
+/// stepped rod, M = 8/5: at the contact end (m = l3 / M = 1/4)
+/// l2 (1 + m + m²) / (3 λ) + l3 m² / 3 = 7/120 + 1/120 = 1/15, at the
+/// barrier end (n = λ l2 / M = 3/4) l3 (1 + n + n²) / 3 + l2 n² / (3 λ) =
+/// 37/120 + 1/40 = 1/3, against the whole body's l2 / λ + l3 = 8/15. So
+/// each end's B² is the body's times 1/3, 1/8 and 5/8.
+/// The certified times (60-digit decimal arithmetic, outside the crate):
+/// at the contact, the rigid gap 197977/573440 = 0.3452 already exceeds
+/// sqrt(1/5120) + sqrt(284733/13107200) = 0.1614, so it is open from 17/4
+/// (it was 5.500189 with the whole-body bounds); at the barrier,
+/// 17/4 + (sqrt(284733/2621440) - 15867/114688) / (1251/2048) =
+/// 4.5630472..., next multiple of 10^-6: 4.563048 (was 4.705977).
+#[test]
+fn example_1_certificate_uses_the_bound_of_each_end() {
+    let sc = Scene::seed_example_1();
+    let run = to_the_end(&sc);
+    assert_eq!(run.outcome, EndOutcome::Proven);
+    let cert = run.end.certificate.as_ref().unwrap();
+    assert_eq!(cert.at, q("17/4"));
+    let whole: Vec<BigRational> = cert
+        .bodies
+        .iter()
+        .map(|b| b.vibration_squared.clone())
+        .collect();
+    // The bodies' B² of the report before the end weights.
+    assert_eq!(whole, [q("3/5120"), q("284733/1638400")]);
+    let contact = &cert.constraints[0];
+    let barrier = &cert.constraints[1];
+    assert_eq!(
+        contact.vibration_squared,
+        [&whole[0] / q("3"), &whole[1] / q("8")]
+    );
+    assert_eq!(barrier.vibration_squared, [&whole[1] * q("5/8")]);
+    assert_eq!(contact.verdict, Verdict::OpenFrom { from: q("17/4") });
+    assert_eq!(
+        barrier.verdict,
+        Verdict::OpenFrom {
+            from: q("4.563048")
+        }
+    );
+    assert_eq!(run.end.needs_until(), Some(q("4.563048")));
 }
 
 /// The seed's Example 1 measures by hand. Striker Z = 9 on rod2 Z = 3: the

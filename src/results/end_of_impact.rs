@@ -14,6 +14,10 @@ use num_rational::BigRational;
 use crate::network::{End, Network, NodeId, NodeKind, Side};
 use crate::number::Number;
 
+mod compliance;
+
+use compliance::end_compliance;
+
 use super::account::gap_of;
 use super::bodies::ProfileSums;
 use super::{Body, Solution, TransitionKind, bodies};
@@ -52,10 +56,22 @@ pub struct ConstraintCertificate<T> {
     pub rigid_gap: T,
     /// `d(rigid gap)/dt` after `t0`.
     pub opening_rate: T,
-    /// `B^2` of the body at each end of the constraint.
+    /// `B^2 = 2 E_int K` at each end of the constraint, `K` that end's
+    /// compliance in its body (P-011-end-weights): the end stays within `B`
+    /// of its rigid motion.
     pub vibration_squared: Vec<T>,
     /// What the certificate says of it.
     pub verdict: Verdict<T>,
+}
+
+impl<T: Number> ConstraintCertificate<T> {
+    /// The verdict the same rigid gap and opening rate would get at `t0`
+    /// with other squared vibration bounds at the constraint's ends (the
+    /// whole-body bounds [`BodyBound::vibration_squared`], say): the same
+    /// exact test, ignoring whether a constraint is closed at `t0`.
+    pub fn verdict_with(&self, t0: &T, vibration_squared: &[T]) -> Verdict<T> {
+        verdict(t0, &self.rigid_gap, &self.opening_rate, vibration_squared)
+    }
 }
 
 /// The rigid motion and vibration bound of one body after `t0`.
@@ -67,8 +83,13 @@ pub struct BodyBound<T> {
     pub velocity: T,
     /// `E - P^2 / (2M)`, or `E` with a fixed end.
     pub internal_energy: T,
-    /// `B^2 = 2 E_int sum L / (E A)`.
+    /// `B^2 = 2 E_int sum L / (E A)` over the body: every section of it
+    /// stays within `B` of the rigid motion. The certificate uses the
+    /// sharper bound of each constraint end instead
+    /// ([`BodyBound::vibration_squared_at`], P-011-end-weights).
     pub vibration_squared: T,
+    /// The fixed end the rigid motion is anchored to (a fixed body).
+    fixed_end: Option<End>,
     /// The mass-weighted mean displacement from the unstrained
     /// configuration at `t0` (for a fixed body: that of its fixed end).
     anchor: T,
@@ -198,7 +219,7 @@ impl<T: Number> Solution<T> {
             let vibration_squared: Vec<T> = node
                 .ends
                 .iter()
-                .map(|e| body_of(e).vibration_squared.clone())
+                .map(|e| body_of(e).vibration_squared_at(&self.network, *e))
                 .collect();
             let verdict = if self.closed_after(id, t0) {
                 Verdict::Closed
@@ -276,21 +297,22 @@ impl<T: Number> Solution<T> {
                 &(&seg.length / (&seg.modulus * &seg.area)),
             ))
         });
-        let anchor = if body.fixed {
-            // The fixed end never moves from its initial position.
-            let fixed_end = self
-                .network
+        let fixed_end = body.fixed.then(|| {
+            self.network
                 .nodes()
                 .find(|(_, n)| {
                     n.kind == NodeKind::Fixed && body.segments.contains(&n.ends[0].segment)
                 })
                 .map(|(_, n)| n.ends[0])
-                .expect("a fixed body has a fixed end");
-            offset_at(&self.network, &offsets, fixed_end)
-        } else {
-            self.mean_displacement(&offsets, t0, &st.mass, &sums)
+                .expect("a fixed body has a fixed end")
+        });
+        let anchor = match fixed_end {
+            // The fixed end never moves from its initial position.
+            Some(f) => offset_at(&self.network, &offsets, f),
+            None => self.mean_displacement(&offsets, t0, &st.mass, &sums),
         };
         BodyBound {
+            fixed_end,
             vibration_squared: two.times(&internal_energy).times(&compliance),
             internal_energy,
             velocity,
@@ -335,6 +357,17 @@ impl<T: Number> Solution<T> {
 }
 
 impl<T: Number> BodyBound<T> {
+    /// `B^2 = 2 E_int K(end)` at one end of this body, `K(end)` its
+    /// compliance seen from that end (P-011-end-weights): the end's
+    /// displacement stays within `B` of its rigid motion. Never above
+    /// [`vibration_squared`](Self::vibration_squared).
+    pub fn vibration_squared_at(&self, network: &Network, end: End) -> T {
+        let k = end_compliance(network, &self.body, end, self.fixed_end);
+        T::from_integer(2)
+            .times(&self.internal_energy)
+            .times(&T::from_rational(&k))
+    }
+
     /// The displacement (from the scene's initial positions) of an end of
     /// this body under the body's rigid motion, at `t0`: the body's anchor
     /// less the end's offset of the unstrained configuration.

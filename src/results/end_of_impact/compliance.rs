@@ -1,0 +1,353 @@
+//! How far one end of a body can stray from the body's rigid motion per
+//! unit of strain energy: the end's compliance `K(x0) = ∫ w(r)² / (E A) dr`
+//! (P-011-end-weights), with `|U(x0) − ū|² ≤ 2 S K(x0)`.
+//!
+//! For a free body `w(r)` is the fraction of the body's mass beyond the
+//! section `r` as seen from `x0`; for a body with a fixed end, it is 1 on
+//! the path from `x0` to that fixed end and 0 elsewhere. A segment's mass
+//! per length is uniform, so `w` is linear along it and its piece of `K`
+//! is exact: `L (w_a² + w_a w_b + w_b²) / (3 E A)`.
+
+use std::collections::HashMap;
+
+use num_rational::BigRational;
+use num_traits::Zero;
+
+use crate::network::{End, Network, NodeId, NodeKind, SegmentId, Side};
+
+use super::super::Body;
+
+/// A vertex of a body's graph, whose edges are its segments: a weld, or a
+/// segment end that is not at a weld (a free or fixed end, or one end of
+/// a contact or barrier, which does not join the body to anything).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Vertex {
+    Weld(NodeId),
+    Open(End),
+}
+
+fn vertex(network: &Network, end: End) -> Vertex {
+    let id = network.node_at(end);
+    if network.node(id).kind == NodeKind::Weld {
+        Vertex::Weld(id)
+    } else {
+        Vertex::Open(end)
+    }
+}
+
+fn other(end: End) -> End {
+    End {
+        segment: end.segment,
+        side: match end.side {
+            Side::Left => Side::Right,
+            Side::Right => Side::Left,
+        },
+    }
+}
+
+/// `L / (E A)` of a segment.
+fn segment_compliance(network: &Network, s: SegmentId) -> BigRational {
+    let seg = network.segment(s);
+    &seg.length / (&seg.modulus * &seg.area)
+}
+
+/// A search of a body's graph from the vertex of one end: the vertices in
+/// the order found, each with the end (at that vertex) of the segment it
+/// was reached through. On a tree this is the tree rooted at the end; on a
+/// graph with a cycle, one spanning tree of it.
+struct Search {
+    order: Vec<(Vertex, Option<End>)>,
+    /// Whether the body's graph is a tree (no cycle of welded segments).
+    tree: bool,
+}
+
+impl Search {
+    fn from(network: &Network, body: &Body, root: End) -> Self {
+        let mut at: HashMap<Vertex, Vec<End>> = HashMap::new();
+        for &s in &body.segments {
+            for side in [Side::Left, Side::Right] {
+                let end = End { segment: s, side };
+                at.entry(vertex(network, end)).or_default().push(end);
+            }
+        }
+        // A connected graph is a tree iff it has one vertex more than edges.
+        let tree = at.len() == body.segments.len() + 1;
+        let start = vertex(network, root);
+        let mut seen: HashMap<Vertex, ()> = HashMap::from([(start, ())]);
+        let mut order = Vec::with_capacity(at.len());
+        let mut stack = vec![(start, None)];
+        while let Some((v, via)) = stack.pop() {
+            order.push((v, via));
+            for &e in &at[&v] {
+                let far = other(e);
+                let w = vertex(network, far);
+                if seen.insert(w, ()).is_none() {
+                    stack.push((w, Some(far)));
+                }
+            }
+        }
+        Search { order, tree }
+    }
+}
+
+/// `K` of the end `end` of `body` (P-011-end-weights). `fixed` is the
+/// fixed end the body's rigid motion is anchored to (`None` for a free
+/// body). A free body whose welded segments form a cycle falls back on
+/// `Σ L / (E A)` over the body, valid for any section.
+pub(crate) fn end_compliance(
+    network: &Network,
+    body: &Body,
+    end: End,
+    fixed: Option<End>,
+) -> BigRational {
+    let search = Search::from(network, body, end);
+    // The end (at the child) of each vertex's segment toward the root.
+    let parent: HashMap<Vertex, End> = search
+        .order
+        .iter()
+        .filter_map(|(v, via)| via.map(|e| (*v, e)))
+        .collect();
+    if let Some(f) = fixed {
+        // `U(x0) − U(f) = ± ∫ eps` along the path: weight 1 on it.
+        let root = vertex(network, end);
+        let mut v = vertex(network, f);
+        let mut k = BigRational::zero();
+        while v != root {
+            let e = parent[&v];
+            k += segment_compliance(network, e.segment);
+            v = vertex(network, other(e));
+        }
+        return k;
+    }
+    if !search.tree {
+        return body
+            .segments
+            .iter()
+            .map(|&s| segment_compliance(network, s))
+            .sum();
+    }
+    let mass_of = |s: SegmentId| {
+        let seg = network.segment(s);
+        seg.mass_per_length() * &seg.length
+    };
+    let total: BigRational = body.segments.iter().map(|&s| mass_of(s)).sum();
+    // Mass beyond each vertex (away from the root), children before parents.
+    let mut beyond: HashMap<Vertex, BigRational> = HashMap::new();
+    let mut k = BigRational::zero();
+    for (v, via) in search.order.iter().rev() {
+        let Some(e) = via else { continue };
+        let below = beyond.remove(v).unwrap_or_else(BigRational::zero);
+        let s = e.segment;
+        let w_far = &below / &total;
+        let through = below + mass_of(s);
+        let w_near = &through / &total;
+        k += segment_compliance(network, s)
+            * (&w_near * &w_near + &w_near * &w_far + &w_far * &w_far)
+            / BigRational::from_integer(3.into());
+        *beyond
+            .entry(vertex(network, other(*e)))
+            .or_insert_with(BigRational::zero) += through;
+    }
+    k
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::q;
+    use crate::results::bodies;
+    use crate::scene::Scene;
+
+    fn network(toml: &str) -> Network {
+        Scene::from_toml_str(toml, "test")
+            .expect("valid scene")
+            .network
+    }
+
+    fn end(net: &Network, spec: &str) -> End {
+        let (name, side) = spec.split_once('.').unwrap();
+        End {
+            segment: net.find_segment(name).unwrap(),
+            side: if side == "left" {
+                Side::Left
+            } else {
+                Side::Right
+            },
+        }
+    }
+
+    fn k_of(net: &Network, at: &str, fixed: Option<&str>) -> BigRational {
+        let e = end(net, at);
+        let body = bodies(net)
+            .into_iter()
+            .find(|b| b.segments.contains(&e.segment))
+            .unwrap();
+        end_compliance(net, &body, e, fixed.map(|f| end(net, f)))
+    }
+
+    /// One segment (L = 3, A = 2, E = 1): `w` falls from 1 to 0 along it,
+    /// `K = ∫_0^L (1 − x/L)² / (E A) dx = L / (3 E A) = 1/2`, at either end.
+    #[test]
+    fn a_uniform_rod_end_has_a_third_of_its_compliance() {
+        let net = network(
+            r#"
+            [[segment]]
+            name = "bar"
+            length = "3"
+            area = "2"
+            [[node]]
+            name = "a"
+            kind = "free"
+            ends = ["bar.left"]
+            [[node]]
+            name = "b"
+            kind = "barrier"
+            ends = ["bar.right"]
+            "#,
+        );
+        assert_eq!(k_of(&net, "bar.left", None), q("1/2"));
+        assert_eq!(k_of(&net, "bar.right", None), q("1/2"));
+    }
+
+    /// The seed's stepped rod (Example 1: rod2 A = λ = 3, L = l2 = 2/5;
+    /// rod3 A = 1, L = l3 = 2/5; E = rho = 1), M = λ l2 + l3 = 8/5.
+    /// At the contact end (rod2.left), with `m = l3 / M = 1/4`:
+    /// `K = l2 (1 + m + m²) / (3 λ) + l3 m² / 3 = (2/5)(21/16)/9 +
+    /// (2/5)(1/16)/3 = 7/120 + 1/120 = 1/15`.
+    /// At the barrier end (rod3.right), with `n = λ l2 / M = 3/4`:
+    /// `K = l3 (1 + n + n²) / 3 + l2 n² / (3 λ) = (2/5)(37/16)/3 +
+    /// (2/5)(9/16)/9 = 37/120 + 1/40 = 1/3`.
+    /// The whole-body compliance is `l2/λ + l3 = 8/15`.
+    #[test]
+    fn the_seed_stepped_rod_at_its_contact_and_barrier_ends() {
+        let net = Scene::seed_example_1().network;
+        assert_eq!(k_of(&net, "rod2.left", None), q("1/15"));
+        assert_eq!(k_of(&net, "rod3.right", None), q("1/3"));
+        // The striker alone: L = 1/5, A = 9: (1/5)/(3·9) = 1/135.
+        assert_eq!(k_of(&net, "rod1.right", None), q("1/135"));
+    }
+
+    /// Three pieces welded at one node (a star; all E = rho = 1):
+    /// a (L = 1, A = 1), b (L = 2, A = 1), c (L = 1, A = 2); masses 1, 2, 2,
+    /// M = 5. Seen from a.left: along a, w falls from 1 to 4/5 (b and c lie
+    /// beyond the weld); along b, from 2/5 to 0; along c, from 2/5 to 0.
+    /// K = (1 + 4/5 + 16/25)/3 + 2 (4/25)/3 + 1 (4/25)/(3·2)
+    ///   = 61/75 + 8/75 + 2/75 = 71/75.
+    /// Seen from c.right: along c, 1 to 3/5; b: 2/5 to 0; a: 1/5 to 0.
+    /// K = (1/2)(1 + 3/5 + 9/25)/3 + 2 (4/25)/3 + (1/25)/3
+    ///   = 49/150 + 16/150 + 2/150 = 67/150.
+    #[test]
+    fn a_three_piece_star_body() {
+        let net = network(
+            r#"
+            [[segment]]
+            name = "a"
+            length = "1"
+            area = "1"
+            [[segment]]
+            name = "b"
+            length = "2"
+            area = "1"
+            [[segment]]
+            name = "c"
+            length = "1"
+            area = "2"
+            [[node]]
+            name = "wall"
+            kind = "barrier"
+            ends = ["a.left"]
+            [[node]]
+            name = "star"
+            kind = "weld"
+            ends = ["a.right", "b.left", "c.left"]
+            [[node]]
+            name = "bf"
+            kind = "free"
+            ends = ["b.right"]
+            [[node]]
+            name = "cf"
+            kind = "barrier"
+            ends = ["c.right"]
+            "#,
+        );
+        assert_eq!(k_of(&net, "a.left", None), q("71/75"));
+        assert_eq!(k_of(&net, "c.right", None), q("67/150"));
+    }
+
+    /// A body with a fixed end: a (L = 1, A = 1) fixed at its left, welded
+    /// to b (L = 2, A = 1) and c (L = 1, A = 2) at one node. From c.right
+    /// the path to the fixed end runs through c and a only:
+    /// K = 1/2 + 1 = 3/2; b (2/1) is off the path.
+    #[test]
+    fn a_fixed_body_counts_the_path_to_its_fixed_end_only() {
+        let net = network(
+            r#"
+            [[segment]]
+            name = "a"
+            length = "1"
+            area = "1"
+            [[segment]]
+            name = "b"
+            length = "2"
+            area = "1"
+            [[segment]]
+            name = "c"
+            length = "1"
+            area = "2"
+            [[node]]
+            name = "ground"
+            kind = "fixed"
+            ends = ["a.left"]
+            [[node]]
+            name = "star"
+            kind = "weld"
+            ends = ["a.right", "b.left", "c.left"]
+            [[node]]
+            name = "bf"
+            kind = "free"
+            ends = ["b.right"]
+            [[node]]
+            name = "cf"
+            kind = "barrier"
+            ends = ["c.right"]
+            "#,
+        );
+        assert_eq!(k_of(&net, "c.right", Some("a.left")), q("3/2"));
+    }
+
+    /// b and c welded at both ends form a ring (a hangs off it): a section
+    /// of b or c does not cut the body in two, so the free body falls back
+    /// on Σ L / (E A) = 1 + 1/2 + 1.
+    #[test]
+    fn a_free_ring_falls_back_on_the_whole_body() {
+        let net = network(
+            r#"
+            [[segment]]
+            name = "a"
+            length = "1"
+            area = "1"
+            [[segment]]
+            name = "b"
+            length = "1"
+            area = "2"
+            [[segment]]
+            name = "c"
+            length = "1"
+            area = "1"
+            [[node]]
+            name = "w1"
+            kind = "weld"
+            ends = ["a.right", "b.left", "c.left"]
+            [[node]]
+            name = "w2"
+            kind = "weld"
+            ends = ["b.right", "c.right"]
+            [[node]]
+            name = "wall"
+            kind = "barrier"
+            ends = ["a.left"]
+            "#,
+        );
+        assert_eq!(k_of(&net, "a.left", None), q("5/2"));
+    }
+}
