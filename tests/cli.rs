@@ -272,7 +272,8 @@ fn bad_options_exit_with_status_2_and_name_the_option() {
 }
 
 /// `solve` with no horizon anywhere proves the end of impact (P-011): a
-/// free bar with no constraint has nothing to end, proven at t = 0.
+/// free bar with no constraint has nothing to end, proven with no end
+/// time (P-011-no-impact).
 #[test]
 fn solve_without_a_horizon_proves_the_end_of_impact() {
     let path = temp_scene(
@@ -282,7 +283,10 @@ fn solve_without_a_horizon_proves_the_end_of_impact() {
     let o = exactwave(&["solve", &path]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let out = String::from_utf8_lossy(&o.stdout).into_owned();
-    assert!(out.contains("End of impact: proven, at t = 0"), "{out}");
+    assert!(
+        out.contains("End of impact: proven — no constraint ever closed (no impact, no T_II)"),
+        "{out}"
+    );
 }
 
 /// Commands that need a horizon to draw or list up to (`domains`) still

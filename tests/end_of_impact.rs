@@ -9,8 +9,10 @@ use common::{Spec, WILD, any_scene, on_scene, q};
 use exactwave::engine::{EndOutcome, SolveOptions, solve, solve_to_the_end};
 use exactwave::network::NodeId;
 use exactwave::number::{BigRational, Number, SmallRational};
+use exactwave::render::Report;
 use exactwave::results::{ImpactMeasures, Solution, TransitionKind, Verdict};
 use exactwave::scene::Scene;
+use exactwave::sweep::{PointStatus, SweepOptions, Template, solve_point};
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 use proptest::test_runner::TestCaseError;
@@ -424,11 +426,10 @@ fn example_1_certificate_uses_the_bound_of_each_end() {
 fn example_1_impact_measures() {
     let sc = Scene::seed_example_1();
     let run = to_the_end(&sc);
-    let t_ii = run.end.last_transition.clone();
     let solve_to = |t: &BigRational| {
         solve::<BigRational>(&sc.network, &sc.name, &SolveOptions::until(t.clone())).ok()
     };
-    let m = ImpactMeasures::of(&run.solution, t_ii.as_ref(), solve_to);
+    let m = ImpactMeasures::of(&run.solution, &run.end, solve_to);
     assert_eq!(m.t_i, Some(q("4/5")));
     assert_eq!(m.t_ii, Some(q("17/4")));
     let eps_i: Vec<BigRational> = m.eps_i.unwrap().into_iter().map(Option::unwrap).collect();
@@ -436,4 +437,49 @@ fn example_1_impact_measures() {
     assert_eq!(m.eps_ii.unwrap()[2], Some(q("9/4")));
     let counts: Vec<usize> = m.repeated_collisions.iter().map(|(_, n)| *n).collect();
     assert_eq!((counts, m.repeated_collisions_total), (vec![1, 1], 2));
+}
+
+/// Regression: a proven end with no transition at all once gave `T_II = 0`
+/// in a sweep row and `T_II: null` in the `solve` report. A bar (L = E =
+/// A = c = 1) moving away at v = -1 from a wall 1/2 away never touches it:
+/// rigid gap 1/2, opening at 1, B = 0, certified open from t = 0 — proven,
+/// yet no impact happened, so there is no end of impact to report
+/// (P-011-no-impact): `T_II` is empty in both, and so is the report's end.
+#[test]
+fn no_impact_has_no_t_ii_in_the_report_nor_in_the_sweep() {
+    let sc = bar_toward_a_wall("-1", "1/2");
+    let run = to_the_end(&sc);
+    assert_eq!(run.outcome, EndOutcome::Proven);
+    assert!(run.solution.transitions.is_empty());
+    assert_eq!(run.end.t_ii(), None);
+    let report = Report::with_end(&run.solution, &[], &run.end, None);
+    assert!(report.end_of_impact.proven);
+    assert!(report.end_of_impact.end.is_none());
+    assert!(report.measures.as_ref().unwrap().t_ii.is_none());
+    let template = Template::from_toml_str(
+        r#"
+        [sweep]
+        v = ["-1"]
+        [[segment]]
+        name = "bar"
+        length = "1"
+        area = "1"
+        velocity = "v"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        ends = ["bar.right"]
+        gap = "1/2"
+        "#,
+        "test",
+        &[],
+    )
+    .unwrap();
+    let row = solve_point(&template, 0, &SweepOptions::default());
+    assert_eq!(row.status, PointStatus::Proven);
+    assert_eq!(row.measures.unwrap().t_ii, None);
 }

@@ -18,7 +18,8 @@ pub struct EndOfImpactRow {
     pub outcome: &'static str,
     /// Whether the end of impact is proven.
     pub proven: bool,
-    /// The end of impact (the last separation) when proven.
+    /// The end of impact (the last separation) when proven, as `T_II`:
+    /// `None` also when proven with no transition at all (no impact).
     pub end: Option<Exact>,
     /// When not proven: the time up to which the run looked.
     pub not_proven_by: Option<Exact>,
@@ -119,10 +120,8 @@ impl EndOfImpactRow {
         EndOfImpactRow {
             outcome,
             proven: end.proven,
-            // Nothing ever closed or opened: proven at once, at t = 0.
-            end: end
-                .proven
-                .then(|| Exact::of(&end.last_transition.clone().unwrap_or_else(T::zero))),
+            // The measures' `T_II`: none when nothing ever closed.
+            end: end.t_ii().as_ref().map(Exact::of),
             not_proven_by: (!end.proven).then(|| Exact::of(&sol.until)),
             reason,
             certified_at: end.certificate.as_ref().map(|c| Exact::of(&c.at)),
@@ -176,9 +175,8 @@ impl MeasuresRow {
     /// maxima up to `T_I` and `T_II` are read off prefixes of the solution
     /// (no new solve).
     pub fn read<T: Number>(sol: &Solution<T>, end: &EndOfImpact<T>) -> Self {
-        let t_ii = end.proven.then(|| end.last_transition.clone()).flatten();
         let up_to = |t: &T| Some(sol.up_to(t));
-        Self::of(sol, &ImpactMeasures::of(sol, t_ii.as_ref(), up_to))
+        Self::of(sol, &ImpactMeasures::of(sol, end, up_to))
     }
 
     /// The rows of measures already computed.

@@ -220,6 +220,11 @@ fn end_of_impact(out: &mut String, r: &Report, s: &Style, options: &TextOptions)
     let e = &r.end_of_impact;
     let _ = match (&e.end, &e.not_proven_by) {
         (Some(end), _) => writeln!(out, "End of impact: proven, at t = {}", s.num(end)),
+        // P-011-no-impact: proven, but no separation to date it.
+        _ if e.proven => writeln!(
+            out,
+            "End of impact: proven — no constraint ever closed (no impact, no T_II)"
+        ),
         _ if e.outcome == "never ends" => writeln!(
             out,
             "End of impact: never — a body rests against a constraint at zero velocity"

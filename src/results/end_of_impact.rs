@@ -166,6 +166,25 @@ impl<T: Number> EndOfImpact<T> {
         self.certificate.as_ref()?.needs_until()
     }
 
+    /// `T_II`, the end of impact of the seed's measures (P-000, "Impact
+    /// measures"): the last transition when the end is proven. `None` when
+    /// it is not proven, and when nothing ever closed or opened: there was
+    /// no impact, hence no last separation to end it (P-011-no-impact).
+    /// The report and the sweep rows both read it here.
+    ///
+    /// ```
+    /// use exactwave::engine::solve_to_the_end;
+    /// use exactwave::number::BigRational;
+    /// use exactwave::scene::Scene;
+    ///
+    /// let sc = Scene::seed_example_1();
+    /// let run = solve_to_the_end::<BigRational>(&sc.network, &sc.name, None, 100_000, &());
+    /// assert_eq!(run.end.t_ii(), Some(BigRational::new(17.into(), 4.into())));
+    /// ```
+    pub fn t_ii(&self) -> Option<T> {
+        self.last_transition.clone().filter(|_| self.proven)
+    }
+
     /// Whether a constraint rests at zero velocity: the end never comes.
     pub fn never(&self) -> bool {
         self.certificate.as_ref().is_some_and(|c| c.resting())

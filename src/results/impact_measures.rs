@@ -10,7 +10,7 @@
 use crate::network::NodeId;
 use crate::number::Number;
 
-use super::{Solution, TransitionKind};
+use super::{EndOfImpact, Solution, TransitionKind};
 
 /// The impact measures of one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,7 +21,7 @@ pub struct ImpactMeasures<T> {
     /// `0 < t < T_I`; `None` without `T_I` or when that run ran out of
     /// budget.
     pub eps_i: Option<Vec<Option<T>>>,
-    /// The proven end of impact.
+    /// The proven end of impact ([`EndOfImpact::t_ii`]).
     pub t_ii: Option<T>,
     /// The same maxima over `0 < t < T_II`.
     pub eps_ii: Option<Vec<Option<T>>>,
@@ -33,14 +33,16 @@ pub struct ImpactMeasures<T> {
 }
 
 impl<T: Number> ImpactMeasures<T> {
-    /// The measures of `solution`, with `t_ii` the proven end (if any);
-    /// `solve_to(t)` solves the same scene to the horizon `t` (`None` when
-    /// that run fails), for the strain maxima up to `T_I` and `T_II`.
+    /// The measures of `solution`, whose end of impact is `end` (`T_II`
+    /// is [`EndOfImpact::t_ii`]); `solve_to(t)` solves the same scene to
+    /// the horizon `t` (`None` when that run fails), for the strain maxima
+    /// up to `T_I` and `T_II`.
     pub fn of(
         solution: &Solution<T>,
-        t_ii: Option<&T>,
+        end: &EndOfImpact<T>,
         solve_to: impl Fn(&T) -> Option<Solution<T>>,
     ) -> Self {
+        let t_ii = end.t_ii();
         let network = &solution.network;
         let t_i = solution
             .transitions
@@ -61,8 +63,8 @@ impl<T: Number> ImpactMeasures<T> {
         let eps_up_to = |t: &T| solve_to(t).map(|clipped| max_strains(&clipped));
         ImpactMeasures {
             eps_i: t_i.as_ref().and_then(eps_up_to),
-            eps_ii: t_ii.and_then(eps_up_to),
-            t_ii: t_ii.cloned(),
+            eps_ii: t_ii.as_ref().and_then(eps_up_to),
+            t_ii,
             t_i,
             repeated_collisions_total: repeated_collisions.iter().map(|(_, n)| n).sum(),
             repeated_collisions,

@@ -12,7 +12,7 @@ use rayon::prelude::*;
 use crate::engine::{EndOutcome, SolveOptions, solve_to_the_end};
 use crate::network::NodeId;
 use crate::number::{Number, SmallRational};
-use crate::results::{ImpactMeasures, Solution, TransitionKind};
+use crate::results::{EndOfImpact, ImpactMeasures, Solution, TransitionKind};
 
 use super::row::{ConstraintCounts, PointMeasures, PointStatus, SweepRow};
 use super::template::Template;
@@ -88,12 +88,6 @@ pub fn solve_values(
         )),
         _ => None,
     };
-    let t_ii = (status == PointStatus::Proven).then(|| {
-        run.end
-            .last_transition
-            .clone()
-            .unwrap_or_else(SmallRational::zero)
-    });
     SweepRow {
         index,
         values,
@@ -101,7 +95,7 @@ pub fn solve_values(
         message,
         measures: Some(measures_of(
             &run.solution,
-            t_ii.as_ref(),
+            &run.end,
             run.end.certificate.as_ref().map(|c| c.at.to_rational()),
         )),
     }
@@ -178,10 +172,10 @@ pub fn solve_in_order(
 
 fn measures_of<T: Number>(
     sol: &Solution<T>,
-    t_ii: Option<&T>,
+    end: &EndOfImpact<T>,
     certified_at: Option<BigRational>,
 ) -> PointMeasures {
-    let m = ImpactMeasures::of(sol, t_ii, |t| Some(sol.up_to(t)));
+    let m = ImpactMeasures::of(sol, end, |t| Some(sol.up_to(t)));
     let net = &sol.network;
     let per_segment = |eps: Option<Vec<Option<T>>>| {
         eps.map(|v| {
