@@ -11,7 +11,7 @@
 use crate::network::NodeId;
 use crate::number::Number;
 
-use super::{Solution, TransitionKind};
+use super::{EndOfImpact, Solution, TransitionKind};
 
 /// The impact measures of one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,7 +21,7 @@ pub struct ImpactMeasures<T> {
     /// Per segment, the largest `|eps|` over domains of positive area in
     /// `0 < t < T_I`; `None` without `T_I`.
     pub eps_i: Option<Vec<Option<T>>>,
-    /// The proven end of impact.
+    /// The proven end of impact ([`EndOfImpact::t_ii`]).
     pub t_ii: Option<T>,
     /// The same maxima over `0 < t < T_II`.
     pub eps_ii: Option<Vec<Option<T>>>,
@@ -33,9 +33,10 @@ pub struct ImpactMeasures<T> {
 }
 
 impl<T: Number> ImpactMeasures<T> {
-    /// The measures of `solution`, with `t_ii` the proven end (if any,
-    /// at most the run's `until`).
-    pub fn of(solution: &Solution<T>, t_ii: Option<&T>) -> Self {
+    /// The measures of `solution`, whose end of impact is `end` (`T_II`
+    /// is [`EndOfImpact::t_ii`], at most the run's `until`).
+    pub fn of(solution: &Solution<T>, end: &EndOfImpact<T>) -> Self {
+        let t_ii = end.t_ii();
         let network = &solution.network;
         let t_i = solution
             .transitions
@@ -56,8 +57,8 @@ impl<T: Number> ImpactMeasures<T> {
         let eps_up_to = |t: &T| Some(max_strains(solution, t));
         ImpactMeasures {
             eps_i: t_i.as_ref().and_then(eps_up_to),
-            eps_ii: t_ii.and_then(eps_up_to),
-            t_ii: t_ii.cloned(),
+            eps_ii: t_ii.as_ref().and_then(eps_up_to),
+            t_ii,
             t_i,
             repeated_collisions_total: repeated_collisions.iter().map(|(_, n)| n).sum(),
             repeated_collisions,
