@@ -445,4 +445,57 @@ mod tests {
             Some(r[1].recession.clone() / r[1].approach.clone())
         );
     }
+
+    /// A bar (L = c = Z = 1, so M = 1) moving at v = 1 into a fixed right
+    /// end, its left end free. By hand: f = phi = 1/2 at t = 0; the fixed
+    /// end emits phi = -f = -1/2 from t = 0, which brings the bar to rest
+    /// behind the front (x > 1 - t), so P(1/2) = 1/2. No contact or barrier:
+    /// no kinks, the breakpoints are 0 and the horizon. A body with a fixed
+    /// end has no rigid motion (D = 0 at every breakpoint), though its
+    /// momentum is not zero (read off P/M it would give D(1/2) = (1 + 1/2)
+    /// / 2 * 1/2 = 3/8).
+    #[test]
+    fn rigid_motion_of_a_fixed_body_is_rest_up_to_the_horizon() {
+        use crate::engine::{SolveOptions, solve};
+        let text = r#"
+[[segment]]
+name = "bar"
+length = "1"
+area = "1"
+velocity = "1"
+[[node]]
+name = "end"
+kind = "free"
+ends = ["bar.left"]
+[[node]]
+name = "wall"
+kind = "fixed"
+ends = ["bar.right"]
+"#;
+        let scene = crate::scene::Scene::from_toml_str(text, "fixed bar").unwrap();
+        let sol =
+            solve::<BigRational>(&scene.network, "fixed", &SolveOptions::until(q("1/2"))).unwrap();
+        let b = bodies(&sol.network);
+        assert!(b[0].fixed);
+        assert_eq!(
+            sol.rigid_motion(&b[0]),
+            [(q("0"), q("0"), q("1")), (q("1/2"), q("0"), q("1/2"))]
+        );
+    }
+
+    /// The rigid motion's breakpoints run from 0 to the horizon, in
+    /// increasing time, each once, whether or not a kink falls on the
+    /// horizon.
+    #[test]
+    fn rigid_motion_ends_once_at_the_horizon() {
+        for until in ["6", "5", "17/4", "1/7"] {
+            let sol = fixtures::example_1(until);
+            for body in bodies(&sol.network) {
+                let m = sol.rigid_motion(&body);
+                assert_eq!(m.first().unwrap().0, q("0"), "until {until}");
+                assert_eq!(m.last().unwrap().0, q(until), "until {until}");
+                assert!(m.windows(2).all(|w| w[0].0 < w[1].0), "until {until}");
+            }
+        }
+    }
 }
