@@ -164,4 +164,19 @@ mod tests {
             assert_eq!(sum.total(), running, "after {k} terms");
         }
     }
+
+    /// The cost the doc promises: after `n` terms the sum holds one
+    /// partial per binary digit 1 of `n` (a partial of `2^k` terms per bit
+    /// `k`, largest first), so each push adds at most `log2 n` pairs and a
+    /// total adds `n.count_ones()` partials, never all `n` terms.
+    #[test]
+    fn a_pairwise_sum_keeps_one_partial_per_binary_digit() {
+        let mut sum = PairwiseSum::default();
+        for n in 1u32..=37 {
+            sum.push(q(&format!("1/{n}")));
+            let levels: Vec<u32> = sum.stack.iter().map(|(level, _)| *level).collect();
+            let bits: Vec<u32> = (0..32).rev().filter(|k| n & (1 << k) != 0).collect();
+            assert_eq!(levels, bits, "after {n} terms");
+        }
+    }
 }
