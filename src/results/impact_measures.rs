@@ -79,3 +79,31 @@ fn max_strains<T: Number>(clipped: &Solution<T>) -> Vec<Option<T>> {
         .map(|s| clipped.extremes(s).max_abs_strain.map(|e| e.value))
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::q;
+    use crate::results::fixtures;
+
+    /// Example 1's transitions (P-007): the contact collides at 0, separates
+    /// at 4/5, collides at 37/20 and separates at 14/5; the barrier collides
+    /// at 4/5, separates at 77/20, collides at 289/70, separates at 17/4.
+    /// At t = 2 the contact is closed after two collisions and one
+    /// separation: one repeated collision; the barrier has had one
+    /// collision: none. At t = 6 each has had two collisions: one each. The
+    /// first separation is the contact's at 4/5.
+    #[test]
+    fn repeated_collisions_count_collisions_not_separations() {
+        for (until, contact, barrier) in [("2", 1, 0), ("6", 1, 1)] {
+            let sol = fixtures::example_1(until);
+            let m = ImpactMeasures::of(&sol, None, |t| Some(sol.up_to(t)));
+            let c = sol.network.find_node("contact").unwrap();
+            let b = sol.network.find_node("barrier").unwrap();
+            assert_eq!(m.repeated_collisions, [(c, contact), (b, barrier)]);
+            assert_eq!(m.repeated_collisions_total, contact + barrier);
+            assert_eq!(m.t_i, Some(q("4/5")), "until {until}");
+            assert_eq!((m.t_ii, m.eps_ii), (None, None));
+        }
+    }
+}
