@@ -162,3 +162,67 @@ impl<T: Number> Solution<T> {
         self.segment_domains(s).extremes()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use num_rational::BigRational;
+
+    use crate::number::q;
+    use crate::results::{History, SegmentConstants, Solution, Stats};
+    use crate::scene::Scene;
+
+    /// A free bar (L = c = 1, tau = 1) to t = 3 whose right-going line
+    /// carries 0, then 1 from t = 1/2, then 1 + 10^-15 from t = 3/2, and
+    /// whose left-going line carries 0: every pair of pieces is a domain,
+    /// and |eps| = |v| = |f|. The largest is 1 + 10^-15, reached only by
+    /// the third piece, which the f64 approximations cannot tell from 1:
+    /// the shortcut may skip a piece only when its approximate key is below
+    /// the best by more than the rounding margin, never within it.
+    #[test]
+    fn a_near_tie_within_the_rounding_margin_is_decided_exactly() {
+        let text = r#"
+[[segment]]
+name = "bar"
+length = "1"
+area = "1"
+[[node]]
+name = "left"
+kind = "free"
+ends = ["bar.left"]
+[[node]]
+name = "right"
+kind = "free"
+ends = ["bar.right"]
+"#;
+        let network = Scene::from_toml_str(text, "near tie").unwrap().network;
+        let s = network.find_segment("bar").unwrap();
+        let top = q("1") + q("1/1000000000000000");
+        let sol: Solution<BigRational> = Solution {
+            scene: "near tie".into(),
+            until: q("3"),
+            constants: vec![SegmentConstants::of(network.segment(s))],
+            lines: vec![
+                History {
+                    initial: q("0"),
+                    emissions: vec![(q("1/2"), q("1")), (q("3/2"), top.clone())],
+                },
+                History {
+                    initial: q("0"),
+                    emissions: vec![],
+                },
+            ],
+            network,
+            transitions: vec![],
+            stats: Stats::default(),
+        };
+        let e = sol.extremes(s);
+        let strain = e.max_abs_strain.unwrap();
+        let velocity = e.max_abs_velocity.unwrap();
+        assert_eq!(
+            (strain.value.clone(), strain.domain.f_piece),
+            (top.clone(), 2)
+        );
+        assert_eq!((velocity.value.clone(), velocity.domain.f_piece), (top, 2));
+        assert_eq!(sol.extremes(s), sol.extremes_by_enumeration(s));
+    }
+}
