@@ -457,24 +457,8 @@ mod tests {
     #[test]
     fn rigid_motion_of_a_fixed_body_is_rest_up_to_the_horizon() {
         use crate::engine::{SolveOptions, solve};
-        let text = r#"
-[[segment]]
-name = "bar"
-length = "1"
-area = "1"
-velocity = "1"
-[[node]]
-name = "end"
-kind = "free"
-ends = ["bar.left"]
-[[node]]
-name = "wall"
-kind = "fixed"
-ends = ["bar.right"]
-"#;
-        let scene = crate::scene::Scene::from_toml_str(text, "fixed bar").unwrap();
-        let sol =
-            solve::<BigRational>(&scene.network, "fixed", &SolveOptions::until(q("1/2"))).unwrap();
+        let network = fixtures::bar("1", "free", "fixed");
+        let sol = solve::<BigRational>(&network, "fixed", &SolveOptions::until(q("1/2"))).unwrap();
         let b = bodies(&sol.network);
         assert!(b[0].fixed);
         assert_eq!(

@@ -1,6 +1,7 @@
 //! Test fixtures shared by the unit tests of the result modules.
 
 use crate::engine::{SolveOptions, solve};
+use crate::network::Network;
 use crate::number::{BigRational, q};
 use crate::scene::Scene;
 
@@ -10,4 +11,18 @@ use super::Solution;
 pub(crate) fn example_1(until: &str) -> Solution<BigRational> {
     let scene = Scene::seed_example_1();
     solve(&scene.network, "seed", &SolveOptions::until(q(until))).expect("fits the budget")
+}
+
+/// One bar `"bar"` (L = A = E = c = 1, so Z = rho A = tau = 1) with the
+/// given uniform velocity and end kinds (`"free"`, `"fixed"`, …), nodes
+/// `"left"` and `"right"`.
+pub(crate) fn bar(velocity: &str, left: &str, right: &str) -> Network {
+    let text = format!(
+        "[[segment]]\nname = \"bar\"\nlength = \"1\"\narea = \"1\"\nvelocity = \"{velocity}\"\n\
+         [[node]]\nname = \"left\"\nkind = \"{left}\"\nends = [\"bar.left\"]\n\
+         [[node]]\nname = \"right\"\nkind = \"{right}\"\nends = [\"bar.right\"]\n"
+    );
+    Scene::from_toml_str(&text, "bar")
+        .expect("a valid bar")
+        .network
 }

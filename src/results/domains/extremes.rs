@@ -168,8 +168,7 @@ mod tests {
     use num_rational::BigRational;
 
     use crate::number::q;
-    use crate::results::{History, SegmentConstants, Solution, Stats};
-    use crate::scene::Scene;
+    use crate::results::{History, SegmentConstants, Solution, Stats, fixtures};
 
     /// A free bar (L = c = 1, tau = 1) to t = 3 whose right-going line
     /// carries 0, then 1 from t = 1/2, then 1 + 10^-15 from t = 3/2, and
@@ -180,21 +179,7 @@ mod tests {
     /// the best by more than the rounding margin, never within it.
     #[test]
     fn a_near_tie_within_the_rounding_margin_is_decided_exactly() {
-        let text = r#"
-[[segment]]
-name = "bar"
-length = "1"
-area = "1"
-[[node]]
-name = "left"
-kind = "free"
-ends = ["bar.left"]
-[[node]]
-name = "right"
-kind = "free"
-ends = ["bar.right"]
-"#;
-        let network = Scene::from_toml_str(text, "near tie").unwrap().network;
+        let network = fixtures::bar("0", "free", "free");
         let s = network.find_segment("bar").unwrap();
         let top = q("1") + q("1/1000000000000000");
         let sol: Solution<BigRational> = Solution {
