@@ -98,7 +98,13 @@ mod tests {
     fn repeated_collisions_count_collisions_not_separations() {
         for (until, contact, barrier) in [("2", 1, 0), ("6", 1, 1)] {
             let sol = fixtures::example_1(until);
-            let m = ImpactMeasures::of(&sol, None, |t| Some(sol.up_to(t)));
+            // Not proven (as at t = 2, where the contact is closed): no T_II.
+            let end = EndOfImpact {
+                last_transition: sol.transitions.last().map(|t| t.time.clone()),
+                proven: false,
+                certificate: None,
+            };
+            let m = ImpactMeasures::of(&sol, &end);
             let c = sol.network.find_node("contact").unwrap();
             let b = sol.network.find_node("barrier").unwrap();
             assert_eq!(m.repeated_collisions, [(c, contact), (b, barrier)]);
