@@ -711,3 +711,32 @@ fn runaway_tiny_gap_completes_promptly() {
     let o = solve_to_file(&path);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+/// On a terminal, the text report's tables fit the terminal's width; with
+/// stdout piped they take the fixed 100 columns, even when a terminal of
+/// another width is at hand (`TextOptions::for_stdout`). util-linux
+/// `script` runs the binary on a pseudo-terminal set to 72 columns.
+#[cfg(target_os = "linux")]
+#[test]
+fn text_report_fits_the_terminal_on_a_terminal_and_100_columns_when_piped() {
+    let exe = env!("CARGO_BIN_EXE_exactwave");
+    let widest_table_line = |command: &str| {
+        let o = Command::new("script")
+            .args(["-qec", &format!("stty cols 72; {command}"), "/dev/null"])
+            .output()
+            .expect("util-linux script runs");
+        assert!(o.status.success(), "{}", stderr(&o));
+        stdout(&o)
+            .lines()
+            .filter(|l| l.starts_with(['┌', '│', '╞', '└']))
+            .map(|l| l.trim_end_matches('\r').chars().count())
+            .max()
+            .expect("the report has tables")
+    };
+    // stderr (the progress bar) is dropped: only the report is measured.
+    assert!(widest_table_line(&format!("'{exe}' 2>/dev/null")) <= 72);
+    assert_eq!(
+        widest_table_line(&format!("'{exe}' 2>/dev/null | cat")),
+        100
+    );
+}

@@ -624,4 +624,118 @@ mod tests {
         assert_eq!(TextOptions::width(10).width, TextOptions::MIN_WIDTH);
         assert_eq!(TextOptions::width(120).width, 120);
     }
+
+    fn report_of(toml: &str, until: &str) -> Report {
+        use crate::engine::SolveOptions;
+        let scene = crate::scene::Scene::from_toml_str(toml, "test").unwrap();
+        let until = parse_exact(until).unwrap();
+        let solution = scene
+            .solve::<BigRational>(&SolveOptions::until(until))
+            .unwrap();
+        Report::new(&solution, &[])
+    }
+
+    /// The line of a table whose first cell is `first`.
+    fn row<'a>(text: &'a str, first: &str) -> &'a str {
+        text.lines()
+            .find(|l| l.starts_with(&format!("│ {first} ")))
+            .unwrap_or_else(|| panic!("no row {first:?} in\n{text}"))
+    }
+
+    /// A bar resting against a wall (gap 0, no force) touches it for ever:
+    /// the report says the impact never ends, not that it is unproven.
+    #[test]
+    fn a_body_resting_on_a_barrier_is_reported_as_never_ending() {
+        let r = report_of(
+            r#"
+            [[segment]]
+            name = "bar"
+            length = "1"
+            area = "1"
+            [[node]]
+            name = "tail"
+            kind = "free"
+            ends = ["bar.left"]
+            [[node]]
+            name = "wall"
+            kind = "barrier"
+            ends = ["bar.right"]
+            "#,
+            "1",
+        );
+        let text = render(&r);
+        assert!(
+            text.contains(
+                "End of impact: never — a body rests against a constraint at zero velocity\n"
+            ),
+            "{text}"
+        );
+        assert!(!text.contains("not proven"), "{text}");
+    }
+
+    /// `render` is `render_with` at the documented default width.
+    #[test]
+    fn render_lays_out_at_the_default_width() {
+        let r = report_of(crate::scene::SEED_EXAMPLE_1, "6");
+        let text = render(&r);
+        assert_eq!(text, render_with(&r, &TextOptions::width(100)));
+        // The widest table of the seed's report needs more than 100
+        // columns, so it is wrapped to exactly 100.
+        let widest = text.lines().map(|l| l.chars().count()).max();
+        assert_eq!(widest, Some(100), "{text}");
+        assert!(text.contains("37/20 = 1.85"), "{text}");
+    }
+
+    /// A bar at v = 1 (Z = 1, free on its left) pressed into a dashpot of
+    /// C = Z on its right. By hand (P-014): f = phi = 1/2 at first; the
+    /// dashpot reflects (Z - C)/(Z + C) = 0 of the incoming 1/2, the free
+    /// end reflects that 0, so the end moves at v = 1/2 for 0 < t < 2 and
+    /// the bar is at rest from t = 2. Dissipated C v^2 × 2 = 1/2, all of the
+    /// initial 1/2; no work is done on the bar.
+    #[test]
+    fn energy_without_work_shows_what_the_dashpot_dissipated() {
+        let r = report_of(
+            r#"
+            [[segment]]
+            name = "bar"
+            length = "1"
+            area = "1"
+            velocity = "1"
+            [[node]]
+            name = "tail"
+            kind = "free"
+            ends = ["bar.left"]
+            [[node]]
+            name = "soil"
+            kind = "dashpot"
+            damping = "1"
+            ends = ["bar.right"]
+            "#,
+            "3",
+        );
+        let text = render(&r);
+        let energy = row(&text, "energy");
+        for cell in ["1/2 = 0.5", "work 0 − dissipated 1/2 = 0.5", "exact"] {
+            assert!(energy.contains(cell), "{cell:?} not in {energy}");
+        }
+    }
+
+    /// The pile driven at a prescribed velocity into a dashpot soil: work
+    /// done on it and energy dissipated, both nonzero; the balance
+    /// `final = initial + work − dissipated` holds exactly (P-002, P-006),
+    /// so the report says `exact` (a wrong sign of either term would say
+    /// VIOLATED).
+    #[test]
+    fn energy_balance_counts_work_and_dissipation() {
+        let toml = include_str!("../../examples/scenes/pile-hammer-blow.toml");
+        let r = report_of(toml, "12");
+        assert!(!r.energy.work.value.is_zero());
+        assert!(!r.energy.dissipated.value.is_zero());
+        let text = render(&r);
+        let energy = row(&text, "energy");
+        assert!(energy.contains("work "), "{energy}");
+        let balance = energy.rsplit('┆').next().unwrap();
+        assert_eq!(balance.trim_matches(['│', ' ']), "exact", "{energy}");
+        assert!(!text.contains("VIOLATED"), "{text}");
+    }
 }
