@@ -402,4 +402,85 @@ mod tests {
             "domain,f\nI0|a,-0.375\n\"I1, b\",\n"
         );
     }
+
+    /// LaTeX with decimals: numbers and points in math mode, and a rule
+    /// between groups of rows. By hand: -3/8 to two places is -0.38 (half
+    /// away from zero), 5 is 5.00, the point (1/2, 1/3) is (0.50, 0.33).
+    #[test]
+    fn latex_decimals_points_and_rules_between_groups() {
+        let mut out = Vec::new();
+        let columns = [Column::number("f"), Column::text("vertices")];
+        let mut w = TableWriter::begin(
+            &mut out,
+            TableFormat::Latex,
+            NumberStyle::Decimal(2),
+            "T",
+            &columns,
+        )
+        .unwrap();
+        w.row(&[
+            Cell::Number(e("-3/8")),
+            Cell::Points(vec![(e("1/2"), e("1/3"))]),
+        ])
+        .unwrap();
+        w.rule().unwrap();
+        w.row(&[Cell::Number(e("5")), Cell::Missing]).unwrap();
+        w.end().unwrap();
+        assert_eq!(
+            String::from_utf8(out).unwrap(),
+            "% T\n\\begin{tabular}{rl}\n\\toprule\nf & vertices \\\\\n\\midrule\n\
+             $-0.38$ & $(0.50, 0.33)$ \\\\\n\\midrule\n$5.00$ & --- \\\\\n\
+             \\bottomrule\n\\end{tabular}\n\n"
+        );
+    }
+
+    /// A rule is LaTeX's alone: Markdown gets no line for it.
+    #[test]
+    fn rules_write_nothing_outside_latex() {
+        let mut out = Vec::new();
+        let columns = [Column::number("f")];
+        let mut w = TableWriter::begin(
+            &mut out,
+            TableFormat::Markdown,
+            NumberStyle::Exact,
+            "T",
+            &columns,
+        )
+        .unwrap();
+        w.row(&[Cell::Number(e("1/2"))]).unwrap();
+        w.rule().unwrap();
+        w.row(&[Cell::Number(e("2"))]).unwrap();
+        w.end().unwrap();
+        assert_eq!(
+            String::from_utf8(out).unwrap(),
+            "**T**\n\n| f |\n|---:|\n| 1/2 |\n| 2 |\n\n"
+        );
+    }
+
+    /// Every character HTML reserves in text and attribute values, by hand.
+    #[test]
+    fn html_escape_replaces_each_reserved_character() {
+        assert_eq!(
+            html_escape(r#"a & b <c> "d" 'e'"#),
+            "a &amp; b &lt;c&gt; &quot;d&quot; 'e'"
+        );
+    }
+
+    /// The domain table's Greek headers in LaTeX, by hand.
+    #[test]
+    fn latex_escape_sets_phi_and_epsilon_in_math_mode() {
+        assert_eq!(
+            latex_escape("f, φ and ε"),
+            "f, $\\varphi$ and $\\varepsilon$"
+        );
+    }
+
+    /// LaTeX's text-mode specials that need a command, by hand.
+    #[test]
+    fn latex_escape_spells_backslash_tilde_and_caret() {
+        assert_eq!(
+            latex_escape(r"a\b~c^d"),
+            "a\\textbackslash{}b\\textasciitilde{}c\\textasciicircum{}d"
+        );
+    }
 }
