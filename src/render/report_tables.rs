@@ -219,3 +219,43 @@ fn write_one(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::SolveOptions;
+    use crate::number::BigRational;
+    use crate::scene::Scene;
+
+    fn events_and_account(format: TableFormat) -> String {
+        let scene = Scene::seed_example_1();
+        let options = SolveOptions::until(scene.until.clone().unwrap());
+        let solution = scene.solve::<BigRational>(&options).unwrap();
+        let mut out = Vec::new();
+        write_report_tables(
+            &Report::new(&solution, &[]),
+            &[ReportTable::Events, ReportTable::Account],
+            format,
+            NumberStyle::Exact,
+            &mut out,
+        )
+        .unwrap();
+        String::from_utf8(out).unwrap()
+    }
+
+    /// CSV has no titles, so two tables are told apart by one empty line;
+    /// a Markdown table ends with its own blank line and gets no other.
+    #[test]
+    fn csv_tables_are_separated_by_one_empty_line() {
+        let csv = events_and_account(TableFormat::Csv);
+        let blocks: Vec<&str> = csv.split("\n\n").collect();
+        assert_eq!(blocks.len(), 2, "{csv}");
+        assert!(blocks[0].starts_with("t,constraint,event\n"), "{csv}");
+        assert!(
+            blocks[1].starts_with("quantity,t = 0,t = until,from outside,dissipated\n"),
+            "{csv}"
+        );
+        let markdown = events_and_account(TableFormat::Markdown);
+        assert!(!markdown.contains("\n\n\n"), "{markdown}");
+    }
+}
