@@ -164,6 +164,44 @@ mod tests {
             .network
     }
 
+    /// Three pieces welded at one node: a (L = 1, A = 1), b (L = 2, A = 1),
+    /// c (L = 1, A = 2), all E = rho = 1; `a_left` (a barrier or a fixed
+    /// end) holds a.left, b.right is free and c.right meets a barrier.
+    fn star(a_left: &str) -> Network {
+        network(&format!(
+            r#"
+            [[segment]]
+            name = "a"
+            length = "1"
+            area = "1"
+            [[segment]]
+            name = "b"
+            length = "2"
+            area = "1"
+            [[segment]]
+            name = "c"
+            length = "1"
+            area = "2"
+            [[node]]
+            name = "a_left"
+            kind = "{a_left}"
+            ends = ["a.left"]
+            [[node]]
+            name = "star"
+            kind = "weld"
+            ends = ["a.right", "b.left", "c.left"]
+            [[node]]
+            name = "bf"
+            kind = "free"
+            ends = ["b.right"]
+            [[node]]
+            name = "cf"
+            kind = "barrier"
+            ends = ["c.right"]
+            "#
+        ))
+    }
+
     fn end(net: &Network, spec: &str) -> End {
         let (name, side) = spec.split_once('.').unwrap();
         End {
@@ -238,38 +276,7 @@ mod tests {
     ///   = 49/150 + 16/150 + 2/150 = 67/150.
     #[test]
     fn a_three_piece_star_body() {
-        let net = network(
-            r#"
-            [[segment]]
-            name = "a"
-            length = "1"
-            area = "1"
-            [[segment]]
-            name = "b"
-            length = "2"
-            area = "1"
-            [[segment]]
-            name = "c"
-            length = "1"
-            area = "2"
-            [[node]]
-            name = "wall"
-            kind = "barrier"
-            ends = ["a.left"]
-            [[node]]
-            name = "star"
-            kind = "weld"
-            ends = ["a.right", "b.left", "c.left"]
-            [[node]]
-            name = "bf"
-            kind = "free"
-            ends = ["b.right"]
-            [[node]]
-            name = "cf"
-            kind = "barrier"
-            ends = ["c.right"]
-            "#,
-        );
+        let net = star("barrier");
         assert_eq!(k_of(&net, "a.left", None), q("71/75"));
         assert_eq!(k_of(&net, "c.right", None), q("67/150"));
     }
@@ -280,38 +287,7 @@ mod tests {
     /// K = 1/2 + 1 = 3/2; b (2/1) is off the path.
     #[test]
     fn a_fixed_body_counts_the_path_to_its_fixed_end_only() {
-        let net = network(
-            r#"
-            [[segment]]
-            name = "a"
-            length = "1"
-            area = "1"
-            [[segment]]
-            name = "b"
-            length = "2"
-            area = "1"
-            [[segment]]
-            name = "c"
-            length = "1"
-            area = "2"
-            [[node]]
-            name = "ground"
-            kind = "fixed"
-            ends = ["a.left"]
-            [[node]]
-            name = "star"
-            kind = "weld"
-            ends = ["a.right", "b.left", "c.left"]
-            [[node]]
-            name = "bf"
-            kind = "free"
-            ends = ["b.right"]
-            [[node]]
-            name = "cf"
-            kind = "barrier"
-            ends = ["c.right"]
-            "#,
-        );
+        let net = star("fixed");
         assert_eq!(k_of(&net, "c.right", Some("a.left")), q("3/2"));
     }
 
