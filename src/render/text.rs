@@ -651,23 +651,10 @@ mod tests {
     /// the report says the impact never ends, not that it is unproven.
     #[test]
     fn a_body_resting_on_a_barrier_is_reported_as_never_ending() {
-        let r = report_of(
-            r#"
-            [[segment]]
-            name = "bar"
-            length = "1"
-            area = "1"
-            [[node]]
-            name = "tail"
-            kind = "free"
-            ends = ["bar.left"]
-            [[node]]
-            name = "wall"
-            kind = "barrier"
-            ends = ["bar.right"]
-            "#,
-            "1",
-        );
+        use crate::engine::{SolveOptions, solve};
+        let bar = crate::results::fixtures::bar("0", "free", "barrier");
+        let until = SolveOptions::until(parse_exact("1").unwrap());
+        let r = Report::new(&solve::<BigRational>(&bar, "bar", &until).unwrap(), &[]);
         let text = render(&r);
         assert!(
             text.contains(

@@ -16,7 +16,7 @@ use crate::number::Number;
 
 mod compliance;
 
-use compliance::end_compliance;
+use compliance::{body_compliance, end_compliance};
 
 use super::account::gap_of;
 use super::bodies::ProfileSums;
@@ -310,12 +310,7 @@ impl<T: Number> Solution<T> {
                 .divided_by(&two.times(&st.mass));
             (st.velocity.clone(), st.energy().minus(&rigid_kinetic))
         };
-        let compliance = body.segments.iter().fold(T::zero(), |acc, &s| {
-            let seg = self.network.segment(s);
-            acc.plus(&T::from_rational(
-                &(&seg.length / (&seg.modulus * &seg.area)),
-            ))
-        });
+        let compliance = T::from_rational(&body_compliance(&self.network, &body));
         let fixed_end = body.fixed.then(|| {
             self.network
                 .nodes()

@@ -54,10 +54,10 @@ impl<T: Number> ImpactMeasures<T> {
                 (id, collisions.saturating_sub(1))
             })
             .collect();
-        let eps_up_to = |t: &T| Some(max_strains(solution, t));
+        let eps_up_to = |t: &T| max_strains(solution, t);
         ImpactMeasures {
-            eps_i: t_i.as_ref().and_then(eps_up_to),
-            eps_ii: t_ii.as_ref().and_then(eps_up_to),
+            eps_i: t_i.as_ref().map(eps_up_to),
+            eps_ii: t_ii.as_ref().map(eps_up_to),
             t_ii,
             t_i,
             repeated_collisions_total: repeated_collisions.iter().map(|(_, n)| n).sum(),

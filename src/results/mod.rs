@@ -11,7 +11,7 @@ mod bodies;
 mod domains;
 mod end_of_impact;
 #[cfg(test)]
-mod fixtures;
+pub(crate) mod fixtures;
 mod gauge;
 mod history;
 mod impact_measures;

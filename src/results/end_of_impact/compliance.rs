@@ -8,7 +8,7 @@
 //! per length is uniform, so `w` is linear along it and its piece of `K`
 //! is exact: `L (w_a² + w_a w_b + w_b²) / (3 E A)`.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use num_rational::BigRational;
 use num_traits::Zero;
@@ -51,6 +51,15 @@ fn segment_compliance(network: &Network, s: SegmentId) -> BigRational {
     &seg.length / (&seg.modulus * &seg.area)
 }
 
+/// `Σ L / (E A)` over a body: the compliance of any of its sections
+/// against any other (the whole-body bound of P-011).
+pub(crate) fn body_compliance(network: &Network, body: &Body) -> BigRational {
+    body.segments
+        .iter()
+        .map(|&s| segment_compliance(network, s))
+        .sum()
+}
+
 /// A search of a body's graph from the vertex of one end: the vertices in
 /// the order found, each with the end (at that vertex) of the segment it
 /// was reached through. On a tree this is the tree rooted at the end; on a
@@ -73,7 +82,7 @@ impl Search {
         // A connected graph is a tree iff it has one vertex more than edges.
         let tree = at.len() == body.segments.len() + 1;
         let start = vertex(network, root);
-        let mut seen: HashMap<Vertex, ()> = HashMap::from([(start, ())]);
+        let mut seen: HashSet<Vertex> = HashSet::from([start]);
         let mut order = Vec::with_capacity(at.len());
         let mut stack = vec![(start, None)];
         while let Some((v, via)) = stack.pop() {
@@ -81,7 +90,7 @@ impl Search {
             for &e in &at[&v] {
                 let far = other(e);
                 let w = vertex(network, far);
-                if seen.insert(w, ()).is_none() {
+                if seen.insert(w) {
                     stack.push((w, Some(far)));
                 }
             }
@@ -120,11 +129,7 @@ pub(crate) fn end_compliance(
         return k;
     }
     if !search.tree {
-        return body
-            .segments
-            .iter()
-            .map(|&s| segment_compliance(network, s))
-            .sum();
+        return body_compliance(network, body);
     }
     let mass_of = |s: SegmentId| {
         let seg = network.segment(s);
