@@ -136,6 +136,10 @@ struct SolveArgs {
     /// With --format md|latex|csv: only this table.
     #[arg(long, value_enum)]
     table: Option<commands::TableArg>,
+    /// In the text report, print every exact value whole (by default one
+    /// over 60 characters is shown by its decimal and its sizes).
+    #[arg(long)]
+    all_digits: bool,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -368,7 +372,8 @@ fn solve_file(args: SolveArgs) -> Result<Output, Failure> {
         layout: match args.output {
             Some(_) => TextOptions::default(),
             None => TextOptions::for_stdout(),
-        },
+        }
+        .with_all_digits(args.all_digits),
         tables: commands::tables(args.table),
         style: args.style.style(),
     };

@@ -744,3 +744,18 @@ fn text_report_fits_the_terminal_on_a_terminal_and_100_columns_when_piped() {
         100
     );
 }
+
+/// `--all-digits` prints every exact value of the text report whole; by
+/// default the chain of three bodies at t = 12, whose event times run to
+/// hundreds of digits, shows those by their decimal and sizes.
+#[test]
+fn all_digits_prints_long_exact_values_whole() {
+    let chain = example("chain-of-three-bodies.toml");
+    let short = stdout(&exactwave(&["solve", &chain, "--until", "12"]));
+    assert!(short.contains(" digits]"), "{short}");
+    let o = exactwave(&["solve", &chain, "--until", "12", "--all-digits"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let whole = stdout(&o);
+    assert!(!whole.contains(" digits]"));
+    assert!(whole.len() > short.len());
+}

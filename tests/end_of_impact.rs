@@ -338,6 +338,22 @@ fn check_certified_end<T: Number>(spec: &Spec) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// The certificate read off the state at `until` is the one evaluated at
+/// the last transition itself (P-011-until), exactly.
+fn check_certificate_from_until<T: Number>(spec: &Spec) -> Result<(), TestCaseError> {
+    let sc = spec.scene();
+    // Run to the end: most runs then stop with a certificate.
+    let run = solve_to_the_end::<T>(&sc.network, &sc.name, None, 3_000, &());
+    let Some(cert) = &run.end.certificate else {
+        return Ok(()); // a constraint closed at the horizon, or a load
+    };
+    let t0 = run.end.last_transition.clone().unwrap_or_else(T::zero);
+    prop_assert!(run.solution.until.total_cmp(&t0).is_ge());
+    let at_t0 = run.solution.end_of_impact_certificate(&t0);
+    prop_assert_eq!(cert, &at_t0);
+    Ok(())
+}
+
 fn config() -> Config {
     let cases = std::env::var("PROPTEST_CASES")
         .ok()
@@ -366,6 +382,14 @@ proptest! {
     #[test]
     fn a_certified_end_has_no_later_collision_fast(spec in any_scene(&WILD)) {
         on_scene(&spec, check_certified_end::<SmallRational>(&spec))?;
+    }
+
+    /// The certificate of a run, read off the state at its horizon, is the
+    /// one evaluated at its last transition (P-011-until).
+    #[test]
+    fn the_certificate_from_the_horizon_is_the_one_at_the_last_transition(spec in any_scene(&WILD)) {
+        on_scene(&spec, check_certificate_from_until::<BigRational>(&spec))?;
+        on_scene(&spec, check_certificate_from_until::<SmallRational>(&spec))?;
     }
 }
 

@@ -6,7 +6,7 @@ use serde::{Serialize, Serializer};
 
 use crate::network::SegmentId;
 use crate::number::Number;
-use crate::results::{Domain, EndOfImpact, Extreme, Solution, bodies};
+use crate::results::{BodiesAt, Domain, EndOfImpact, Extreme, Impulses, Solution};
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
 
@@ -285,8 +285,8 @@ impl Report {
     /// Reads every figure off a solution (and the state at each probe),
     /// the end-of-impact certificate and the impact measures included.
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
-        Self::read(sol, probes, || {
-            let end = sol.end_of_impact();
+        Self::read(sol, probes, |at_until, impulses| {
+            let end = sol.end_of_impact_with(at_until, impulses);
             (
                 EndOfImpactRow::of_end(sol, &end, None),
                 MeasuresRow::read(sol, &end),
@@ -303,7 +303,7 @@ impl Report {
         end: &EndOfImpact<T>,
         budget: Option<&str>,
     ) -> Report {
-        Self::read(sol, probes, || {
+        Self::read(sol, probes, |_, _| {
             (
                 EndOfImpactRow::of_end(sol, end, budget),
                 MeasuresRow::read(sol, end),
@@ -312,11 +312,12 @@ impl Report {
     }
 
     /// The report, with `end_rows` giving the end-of-impact row and the
-    /// measures (run in parallel with the other parts).
+    /// measures from the bodies' states and the impulses at `until` (run in
+    /// parallel with the other parts).
     fn read<T: Number>(
         sol: &Solution<T>,
         probes: &[Probe],
-        end_rows: impl FnOnce() -> (EndOfImpactRow, MeasuresRow) + Send,
+        end_rows: impl FnOnce(&BodiesAt<T>, &Impulses<'_, T>) -> (EndOfImpactRow, MeasuresRow) + Send,
     ) -> Report {
         let net = &sol.network;
         let events = sol
@@ -330,58 +331,70 @@ impl Report {
             .collect();
         // The parts read independent things off the solution: they run in
         // parallel (rayon), and each part's result is the same whatever the
-        // scheduling, so the report is deterministic.
+        // scheduling, so the report is deterministic. One walk of every line
+        // history serves all the impulses and end displacements, one walk of
+        // every profile at `until` the bodies, the energy at `until` and the
+        // end-of-impact certificate.
         let parallel = worth_threads(sol);
-        let ((constraints, account), (segments, ((end_of_impact, measures), bodies))) = join_if(
+        let impulses = sol.impulses_at(&sol.until);
+        let (((restitutions, (summaries, external)), (at_until, ends)), segments) = join_if(
             parallel,
-            || {
-                // One walk of every line history serves all the impulses.
-                let impulses = sol.impulses_at(&sol.until);
-                let (restitutions, account) = join_if(
-                    parallel,
-                    || sol.restitutions(),
-                    || sol.account_with(&impulses),
-                );
-                let constraints: Vec<ConstraintRow> = sol
-                    .constraint_summaries_with(&impulses)
-                    .into_iter()
-                    .map(|c| {
-                        let node = net.node(c.node);
-                        let restitution = restitutions
-                            .iter()
-                            .find(|r| r.node == c.node)
-                            .map(|r| RestitutionRow {
-                                first_collision: exact(&r.from),
-                                last_separation: exact(&r.to),
-                                approach_speed: exact(&r.approach),
-                                separation_speed: exact(&r.recession),
-                                coefficient: r.coefficient.as_ref().map(exact),
-                                note: "rigid-body velocities (P/M; 0 with a fixed end), after the last separation up to until",
-                            });
-                        ConstraintRow {
-                            name: node.name.clone(),
-                            node_kind: node.kind.keyword(),
-                            collisions: c.collisions,
-                            separations: c.separations,
-                            repeated_collisions: c.collisions.saturating_sub(1),
-                            first_collision: c.first_collision.as_ref().map(exact),
-                            last_separation: c.last_separation.as_ref().map(exact),
-                            impulse: exact(&c.impulse),
-                            closed_at_until: c.closed_at_until,
-                            restitution,
-                        }
-                    })
-                    .collect();
-                (constraints, account)
-            },
             || {
                 join_if(
                     parallel,
-                    || segment_rows(sol, parallel),
-                    || join_if(parallel, end_rows, || body_rows(sol)),
+                    || {
+                        join_if(
+                            parallel,
+                            || sol.restitutions(),
+                            || {
+                                // The external impulse walks the lines
+                                // of the fixed ends too.
+                                let external = impulses.external();
+                                (sol.constraint_summaries_with(&impulses), external)
+                            },
+                        )
+                    },
+                    || {
+                        let at_until = sol.bodies_at(&sol.until);
+                        let ends = end_rows(&at_until, &impulses);
+                        (at_until, ends)
+                    },
                 )
             },
+            || segment_rows(sol, parallel),
         );
+        let (end_of_impact, measures) = ends;
+        let account = sol.account_from(external, at_until.energy_momentum());
+        let bodies = body_rows(sol, &at_until);
+        let constraints: Vec<ConstraintRow> = summaries
+            .into_iter()
+            .map(|c| {
+                let node = net.node(c.node);
+                let restitution = restitutions
+                    .iter()
+                    .find(|r| r.node == c.node)
+                    .map(|r| RestitutionRow {
+                        first_collision: exact(&r.from),
+                        last_separation: exact(&r.to),
+                        approach_speed: exact(&r.approach),
+                        separation_speed: exact(&r.recession),
+                        coefficient: r.coefficient.as_ref().map(exact),
+                        note: "rigid-body velocities (P/M; 0 with a fixed end), after the last separation up to until",
+                    });
+                ConstraintRow {
+                    name: node.name.clone(),
+                    node_kind: node.kind.keyword(),
+                    collisions: c.collisions,
+                    separations: c.separations,
+                    repeated_collisions: c.collisions.saturating_sub(1),
+                    first_collision: c.first_collision.as_ref().map(exact),
+                    last_separation: c.last_separation.as_ref().map(exact),
+                    impulse: exact(&c.impulse),
+                    closed_at_until: c.closed_at_until,
+                    restitution,
+                }
+            })
+            .collect();
         let probes = probes
             .iter()
             .map(|p| {
@@ -482,26 +495,25 @@ fn segment_rows<T: Number>(sol: &Solution<T>, parallel: bool) -> Vec<SegmentRow>
 }
 
 /// One row per body, at `until`.
-fn body_rows<T: Number>(sol: &Solution<T>) -> Vec<BodyRow> {
+fn body_rows<T: Number>(sol: &Solution<T>, at_until: &BodiesAt<T>) -> Vec<BodyRow> {
     let net = &sol.network;
-    bodies(net)
+    at_until
+        .bodies
         .iter()
-        .map(|b| {
-            let st = sol.body_state(b, &sol.until);
-            BodyRow {
-                name: b.name(net),
-                segments: b
-                    .segments
-                    .iter()
-                    .map(|s| net.segment(*s).name.clone())
-                    .collect(),
-                fixed: b.fixed,
-                mass: exact(&st.mass),
-                momentum: exact(&st.momentum),
-                velocity: exact(&st.velocity),
-                kinetic_energy: exact(&st.kinetic),
-                strain_energy: exact(&st.strain),
-            }
+        .zip(&at_until.states)
+        .map(|(b, st)| BodyRow {
+            name: b.name(net),
+            segments: b
+                .segments
+                .iter()
+                .map(|s| net.segment(*s).name.clone())
+                .collect(),
+            fixed: b.fixed,
+            mass: exact(&st.mass),
+            momentum: exact(&st.momentum),
+            velocity: exact(&st.velocity),
+            kinetic_energy: exact(&st.kinetic),
+            strain_energy: exact(&st.strain),
         })
         .collect()
 }

@@ -32,6 +32,11 @@ use super::report::{Exact, Place, Report, SegmentRow};
 pub struct TextOptions {
     /// The most columns a table may take; cells wrap to fit.
     pub width: u16,
+    /// Print every exact value whole. Otherwise an exact value longer than
+    /// [`Self::LONGEST_EXACT`] characters is shown by its decimal and the
+    /// sizes of its numerator and denominator: a report of a long run is
+    /// read, not scrolled through (the JSON report keeps every digit).
+    pub all_digits: bool,
 }
 
 impl TextOptions {
@@ -44,11 +49,21 @@ impl TextOptions {
     /// lines that wrap instead.
     pub const MIN_WIDTH: u16 = 60;
 
+    /// The longest exact value printed whole unless
+    /// [`all_digits`](Self::all_digits) is set.
+    pub const LONGEST_EXACT: usize = 60;
+
     /// Tables at most `width` columns wide (at least [`Self::MIN_WIDTH`]).
     pub fn width(width: u16) -> Self {
         TextOptions {
             width: width.max(Self::MIN_WIDTH),
+            all_digits: false,
         }
+    }
+
+    /// The same layout, with every exact value printed whole or not.
+    pub fn with_all_digits(self, all_digits: bool) -> Self {
+        TextOptions { all_digits, ..self }
     }
 
     /// The terminal's width when stdout is a terminal, else
@@ -142,20 +157,47 @@ fn significant(r: &BigRational) -> (String, bool) {
 /// header says that every figure is approximate.
 struct Style {
     exact: bool,
+    all_digits: bool,
+    /// Set once a value was shown by its decimal and sizes only.
+    abbreviated: std::cell::Cell<bool>,
 }
 
 impl Style {
     fn num(&self, e: &Exact) -> String {
         let (decimal, is_exact) = significant(&e.value);
+        let sign = if is_exact { "=" } else { "≈" };
         if !self.exact {
             decimal
+        } else if !self.all_digits && e.text.len() > TextOptions::LONGEST_EXACT {
+            self.abbreviated.set(true);
+            // The sizes from the exact text already written: no second
+            // conversion of a long number to decimal.
+            let text = e.text.trim_start_matches('-');
+            match text.split_once('/') {
+                Some((n, d)) => format!("{sign} {decimal} [{}/{} digits]", n.len(), d.len()),
+                None => format!("{sign} {decimal} [{} digits]", text.len()),
+            }
         } else if e.value.is_integer() {
             e.text.clone()
-        } else if is_exact {
-            format!("{} = {decimal}", e.text)
         } else {
-            format!("{} ≈ {decimal}", e.text)
+            format!("{} {sign} {decimal}", e.text)
         }
+    }
+
+    /// `= value` after a name, or the abbreviated value, which carries its
+    /// own `=` or `≈`.
+    fn is(&self, e: &Exact) -> String {
+        let n = self.num(e);
+        if n.starts_with("= ") || n.starts_with("≈ ") {
+            n
+        } else {
+            format!("= {n}")
+        }
+    }
+
+    /// [`is`](Self::is), `= —` when there is no value.
+    fn is_opt(&self, e: &Option<Exact>) -> String {
+        e.as_ref().map_or_else(|| "= —".to_string(), |e| self.is(e))
     }
 
     fn opt(&self, e: &Option<Exact>) -> String {
@@ -219,7 +261,7 @@ fn section(
 fn end_of_impact(out: &mut String, r: &Report, s: &Style, options: &TextOptions) {
     let e = &r.end_of_impact;
     let _ = match (&e.end, &e.not_proven_by) {
-        (Some(end), _) => writeln!(out, "End of impact: proven, at t = {}", s.num(end)),
+        (Some(end), _) => writeln!(out, "End of impact: proven, at t {}", s.is(end)),
         // P-011-no-impact: proven, but no separation to date it.
         _ if e.proven => writeln!(
             out,
@@ -229,7 +271,7 @@ fn end_of_impact(out: &mut String, r: &Report, s: &Style, options: &TextOptions)
             out,
             "End of impact: never — a body rests against a constraint at zero velocity"
         ),
-        (None, Some(by)) => writeln!(out, "End of impact: not proven by t = {}", s.num(by)),
+        (None, Some(by)) => writeln!(out, "End of impact: not proven by t {}", s.is(by)),
         (None, None) => writeln!(out, "End of impact: not proven"),
     };
     if let Some(why) = &e.reason {
@@ -251,7 +293,7 @@ fn end_of_impact(out: &mut String, r: &Report, s: &Style, options: &TextOptions)
         })
         .collect();
     let title = match &e.certified_at {
-        Some(t) => format!("Certificate at t = {} (P-011)", s.num(t)),
+        Some(t) => format!("Certificate at t {} (P-011)", s.is(t)),
         None => "Certificate (P-011)".to_string(),
     };
     section(
@@ -271,9 +313,9 @@ fn end_of_impact(out: &mut String, r: &Report, s: &Style, options: &TextOptions)
     let Some(m) = &r.measures else { return };
     let _ = writeln!(
         out,
-        "Impact measures: T_I = {}, T_II = {}, repeated collisions {}",
-        s.opt(&m.t_i),
-        s.opt(&m.t_ii),
+        "Impact measures: T_I {}, T_II {}, repeated collisions {}",
+        s.is_opt(&m.t_i),
+        s.is_opt(&m.t_ii),
         m.repeated_collisions_total
     );
     let strain = |v: &Option<Vec<crate::render::SegmentStrain>>, i: usize| {
@@ -314,16 +356,20 @@ pub fn render(r: &Report) -> String {
 
 /// Renders the whole report with the given layout.
 pub fn render_with(r: &Report, options: &TextOptions) -> String {
-    let s = Style { exact: r.exact };
+    let s = Style {
+        exact: r.exact,
+        all_digits: options.all_digits,
+        abbreviated: std::cell::Cell::new(false),
+    };
     let mut out = String::new();
     // Short lines: every line of the report fits TextOptions::MIN_WIDTH
     // except table cells' own words and the scene's name.
     if r.exact {
         let _ = writeln!(
             out,
-            "exactwave — {} — solved exactly up to t = {}",
+            "exactwave — {} — solved exactly up to t {}",
             r.scene,
-            s.num(&r.until)
+            s.is(&r.until)
         );
         let _ = writeln!(
             out,
@@ -333,9 +379,9 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
     } else {
         let _ = writeln!(
             out,
-            "exactwave — {} — solved approximately up to t = {}",
+            "exactwave — {} — solved approximately up to t {}",
             r.scene,
-            s.num(&r.until)
+            s.is(&r.until)
         );
         let _ = writeln!(
             out,
@@ -346,6 +392,8 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
     if let Some(why) = &r.stopped {
         let _ = writeln!(out, "INCOMPLETE: {why}.");
     }
+    // Where the note on long values goes, once the tables are written.
+    let note_at = out.len();
     let _ = writeln!(out);
 
     let rows = r
@@ -580,6 +628,16 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
         &["counter", "count", "meaning"],
         rows,
     );
+    if s.abbreviated.get() {
+        out.insert_str(
+            note_at,
+            &format!(
+                "values over {} characters: their decimal [digits of numerator/denominator];\n\
+                 --all-digits prints them whole, and the JSON report has every digit\n",
+                TextOptions::LONGEST_EXACT
+            ),
+        );
+    }
     out
 }
 
@@ -729,5 +787,76 @@ mod tests {
         let balance = energy.rsplit('┆').next().unwrap();
         assert_eq!(balance.trim_matches(['│', ' ']), "exact", "{energy}");
         assert!(!text.contains("VIOLATED"), "{text}");
+    }
+
+    fn style(all_digits: bool) -> Style {
+        Style {
+            exact: true,
+            all_digits,
+            abbreviated: std::cell::Cell::new(false),
+        }
+    }
+
+    /// An exact value over 60 characters shows its decimal and the digits
+    /// of its numerator and denominator, unless every digit is asked for;
+    /// one of 60 characters is printed whole. By hand: `1/3^130`, 3^130 has
+    /// 63 digits and `1/3^130 = 9.42403491...e-63`; `10^61 + 1` has 62
+    /// digits and rounds to `1e61`; `1/10^57` is 60 characters.
+    #[test]
+    fn long_exact_values_are_abbreviated_unless_all_digits() {
+        let third = Exact::input(BigRational::new(1.into(), BigInt::from(3).pow(130)));
+        let s = style(false);
+        assert_eq!(s.num(&third), "≈ 9.42403e-63 [1/63 digits]");
+        assert!(s.abbreviated.get());
+        assert_eq!(s.is(&third), "≈ 9.42403e-63 [1/63 digits]");
+        let big = Exact::input(BigRational::from_integer(BigInt::from(10).pow(61) + 1));
+        assert_eq!(s.num(&big), "≈ 1e61 [62 digits]");
+        let s = style(false);
+        let short = Exact::input(BigRational::new(1.into(), BigInt::from(10).pow(57)));
+        assert_eq!(short.text.len(), 60);
+        assert_eq!(s.num(&short), format!("{} = 1e-57", short.text));
+        assert_eq!(s.is(&short), format!("= {} = 1e-57", short.text));
+        assert!(!s.abbreviated.get());
+        let all = style(true);
+        let whole = all.num(&third);
+        assert!(
+            whole.starts_with("1/") && whole.ends_with(" ≈ 9.42403e-63"),
+            "{whole}"
+        );
+        assert!(!all.abbreviated.get());
+    }
+
+    /// The note on abbreviated values heads a report that has some, and
+    /// only such a report: the chain of three bodies at t = 12 has event
+    /// times of hundreds of digits, the seed's Example 1 none over 60
+    /// characters.
+    #[test]
+    fn the_note_on_long_values_heads_a_report_that_has_them() {
+        use crate::engine::SolveOptions;
+        use crate::scene::Scene;
+        let note = "values over 60 characters";
+        let chain = Scene::from_toml_str(
+            include_str!("../../examples/scenes/chain-of-three-bodies.toml"),
+            "chain",
+        )
+        .expect("the benchmark scene");
+        let sol = chain
+            .solve::<BigRational>(&SolveOptions::until(BigRational::from_integer(12.into())))
+            .expect("within the budget");
+        let report = Report::new(&sol, &[]);
+        let short = render_with(&report, &TextOptions::default());
+        assert_eq!(
+            short.lines().nth(2).map(|l| l.starts_with(note)),
+            Some(true)
+        );
+        assert!(short.contains(" digits]"));
+        let whole = render_with(&report, &TextOptions::default().with_all_digits(true));
+        assert!(!whole.contains(note) && !whole.contains(" digits]"));
+        assert!(whole.len() > short.len());
+        let seed = Scene::seed_example_1();
+        let sol = seed
+            .solve::<BigRational>(&SolveOptions::until(BigRational::from_integer(6.into())))
+            .expect("within the budget");
+        assert!(!render(&Report::new(&sol, &[])).contains(note));
     }
 }

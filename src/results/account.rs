@@ -244,11 +244,19 @@ impl<T: Number> Solution<T> {
     /// [`account`](Self::account), with the impulses over `[0, until]`
     /// already walked.
     pub fn account_with(&self, impulses: &Impulses<'_, T>) -> Account<T> {
+        self.account_from(impulses.external(), self.energy_momentum_at(&self.until))
+    }
+
+    /// [`account_with`](Self::account_with), with the external impulse
+    /// ([`Impulses::external`]) and the energy and momentum at `until`
+    /// already read (off the bodies' profiles, say:
+    /// [`BodiesAt::energy_momentum`](super::BodiesAt::energy_momentum)).
+    pub fn account_from(&self, external_impulse: T, at_until: EnergyMomentum<T>) -> Account<T> {
         let exchange = self.exchange_at(&self.until);
         Account {
             initial: self.energy_momentum_at(&T::zero()),
-            at_until: self.energy_momentum_at(&self.until),
-            external_impulse: impulses.external(),
+            at_until,
+            external_impulse,
             work: exchange.work,
             dissipated: exchange.dissipated,
         }
@@ -312,14 +320,21 @@ fn end_impulse<T: Number>(sol: &Solution<T>, lines: &[LineIntegrals<T>], end: En
     let [f, phi] = lines else {
         unreachable!("a segment has two lines")
     };
-    // ∫_0^t of a line, and ∫_{-tau}^{t - tau} of it.
-    let over_run = |l: &LineIntegrals<T>| l.to_t.minus(&l.to_zero);
-    let delayed = |l: &LineIntegrals<T>| l.to_t_less_tau.clone();
     let net = match end.side {
         Side::Right => over_run(phi).minus(&delayed(f)),
         Side::Left => delayed(phi).minus(&over_run(f)),
     };
     sol.constants(end.segment).impedance.times(&net)
+}
+
+/// `∫_0^t` of a line's value.
+fn over_run<T: Number>(l: &LineIntegrals<T>) -> T {
+    l.to_t.minus(&l.to_zero)
+}
+
+/// `∫_{-tau}^{t - tau}` of a line's value: what reached the far end by `t`.
+fn delayed<T: Number>(l: &LineIntegrals<T>) -> T {
+    l.to_t_less_tau.clone()
 }
 
 /// Every impulse over `[0, t]`, read off at most one walk of each line
@@ -334,16 +349,38 @@ pub struct Impulses<'a, T> {
 }
 
 impl<T: Number> Impulses<'_, T> {
-    /// `∫_0^t N ds` at a segment end (tension > 0).
-    pub fn end(&self, end: End) -> T {
-        let (sol, s) = (self.solution, end.segment);
-        let lines = self.segments[s.index()].get_or_init(|| {
+    /// The instant `t` the impulses are taken up to.
+    pub(crate) fn t(&self) -> &T {
+        &self.t
+    }
+
+    /// A segment's two line integrals, walked on first use.
+    fn lines(&self, s: SegmentId) -> &[LineIntegrals<T>; 2] {
+        let sol = self.solution;
+        self.segments[s.index()].get_or_init(|| {
             [
                 LineIntegrals::of(sol, sol.f_line(s), s, &self.t),
                 LineIntegrals::of(sol, sol.phi_line(s), s, &self.t),
             ]
-        });
-        end_impulse(sol, lines, end)
+        })
+    }
+
+    /// `∫_0^t N ds` at a segment end (tension > 0).
+    pub fn end(&self, end: End) -> T {
+        end_impulse(self.solution, self.lines(end.segment), end)
+    }
+
+    /// The displacement `u(end, t) - u(end, 0)` of a segment end, from the
+    /// same walk as its impulse (P-011-until): `∫_0^t v ds` with `v = f +
+    /// phi` there, so the sum of the two line integrals where the impulse
+    /// is their difference. Equal to
+    /// [`end_state`](Solution::end_state)`(end, t).displacement`.
+    pub fn end_displacement(&self, end: End) -> T {
+        let [f, phi] = self.lines(end.segment);
+        match end.side {
+            Side::Right => over_run(phi).plus(&delayed(f)),
+            Side::Left => delayed(phi).plus(&over_run(f)),
+        }
     }
 
     /// Momentum a node gave the rods: `+∫N` through a right end, `−∫N`
@@ -377,5 +414,40 @@ impl<T: Number> Impulses<'_, T> {
             .nodes()
             .filter(|(_, n)| n.kind.is_external())
             .fold(T::zero(), |acc, (id, _)| acc.plus(&self.node(id)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::network::{End, Side};
+    use crate::number::{BigRational, q};
+    use crate::results::fixtures;
+
+    /// Every end's displacement from the impulses' walk of its lines is the
+    /// one `end_state` integrates (P-011-until), at instants before and
+    /// after waves reach the ends; the striker's free left end moves at
+    /// `v0 = 1` until the impact's wave reaches it at `L / c = 1/5`, so by
+    /// hand `u = 1/10` at `t = 1/10`.
+    #[test]
+    fn end_displacements_from_the_impulse_walk_are_the_end_states() {
+        for t in ["1/10", "3/10", "37/20", "6"] {
+            let sol = fixtures::example_1(t);
+            let impulses = sol.impulses_at(&sol.until);
+            for s in sol.network.segment_ids() {
+                for side in [Side::Left, Side::Right] {
+                    let end = End { segment: s, side };
+                    let u: BigRational = impulses.end_displacement(end);
+                    assert_eq!(u, sol.end_state(end, &sol.until).displacement, "t = {t}");
+                }
+            }
+            if t == "1/10" {
+                let striker = sol.network.find_segment("rod1").expect("rod1");
+                let left = End {
+                    segment: striker,
+                    side: Side::Left,
+                };
+                assert_eq!(impulses.end_displacement(left), q("1/10"));
+            }
+        }
     }
 }

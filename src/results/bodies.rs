@@ -13,6 +13,7 @@ use petgraph::unionfind::UnionFind;
 use crate::network::{Network, NodeId, NodeKind, SegmentId, Side};
 use crate::number::Number;
 
+use super::account::EnergyMomentum;
 use super::history::PairwiseSum;
 use super::{Solution, TransitionKind};
 
@@ -105,6 +106,41 @@ pub(crate) struct ProfileSums<T> {
     pub(crate) rise: T,
 }
 
+/// Every body's state at one instant ([`Solution::bodies_at`]), read off
+/// one walk of each segment's profile, with the displacement sums of the
+/// bodies without a fixed end: the body rows, the energy account at
+/// `until` and the end-of-impact certificate all read this one walk
+/// (P-011-until).
+#[derive(Debug, Clone)]
+pub struct BodiesAt<T> {
+    /// The instant.
+    pub t: T,
+    /// The bodies, in the order of [`bodies`].
+    pub bodies: Vec<Body>,
+    /// Each body's state just after `t`.
+    pub states: Vec<BodyState<T>>,
+    /// Each body's profile sums.
+    pub(crate) sums: Vec<Vec<ProfileSums<T>>>,
+}
+
+impl<T: Number> BodiesAt<T> {
+    /// Energy and momentum in all the rods: the bodies' sums. Equal to
+    /// [`Solution::energy_momentum_at`], which reads the line windows
+    /// instead.
+    pub fn energy_momentum(&self) -> EnergyMomentum<T> {
+        self.states.iter().fold(
+            EnergyMomentum {
+                energy: T::zero(),
+                momentum: T::zero(),
+            },
+            |acc, st| EnergyMomentum {
+                energy: acc.energy.plus(&st.energy()),
+                momentum: acc.momentum.plus(&st.momentum),
+            },
+        )
+    }
+}
+
 /// The coefficient of restitution of a constraint whose bodies are apart
 /// at `until` after at least one separation.
 #[derive(Debug, Clone, PartialEq)]
@@ -143,9 +179,8 @@ impl<T: Number> Solution<T> {
                 let mut v2 = PairwiseSum::default();
                 let mut d2 = PairwiseSum::default();
                 let mut u = PairwiseSum::default();
-                // `c (u(x) - u(0))` at the piece's left end.
-                let mut rise = T::zero();
                 let half = T::one().divided_by(&T::from_integer(2));
+                let length = &self.constants(s).length;
                 for p in self.profile_at(s, t) {
                     let dx = p.x_to.minus(&p.x_from);
                     let v = p.f.plus(&p.phi);
@@ -155,9 +190,13 @@ impl<T: Number> Solution<T> {
                     v2.push(v_dx.times(&v));
                     d2.push(d_dx.times(&d));
                     if displacement {
-                        // Linear over the piece: its mean is at the midpoint.
-                        u.push(dx.times(&rise.plus(&d_dx.times(&half))));
-                        rise = rise.plus(&d_dx);
+                        // `∫_0^L c (u(x) - u(0)) dx = ∫_0^L d(y) (L - y) dy`
+                        // (by parts): one term per piece, `L - y` linear
+                        // over it, so its mean is at the midpoint. No
+                        // running sum of the pieces' strains, whose
+                        // denominators would grow with every piece.
+                        let mid = p.x_from.plus(&p.x_to).times(&half);
+                        u.push(d_dx.times(&length.minus(&mid)));
                     }
                     v1.push(v_dx);
                 }
@@ -191,6 +230,27 @@ impl<T: Number> Solution<T> {
             momentum,
             kinetic: kinetic.times(&half),
             strain: strain.times(&half),
+        }
+    }
+
+    /// Every body's state at `t`, each from one walk of its segments'
+    /// profiles (P-011-until).
+    pub fn bodies_at(&self, t: &T) -> BodiesAt<T> {
+        let bodies = bodies(&self.network);
+        let sums: Vec<Vec<ProfileSums<T>>> = bodies
+            .iter()
+            .map(|b| self.body_sums(b, t, !b.fixed))
+            .collect();
+        let states = bodies
+            .iter()
+            .zip(&sums)
+            .map(|(b, s)| self.body_state_of(b, s))
+            .collect();
+        BodiesAt {
+            t: t.clone(),
+            bodies,
+            states,
+            sums,
         }
     }
 
@@ -349,7 +409,8 @@ mod tests {
     }
 
     /// Body energies add up to the account's energy at every transition
-    /// time and momenta to the account's momentum; at t = 0 the striker
+    /// time and momenta to the account's momentum, body by body and from
+    /// one walk of all of them ([`BodiesAt`]); at t = 0 the striker
     /// (M = 9/5, v = 1) has P = 9/5 and kinetic energy 9/10, no strain.
     #[test]
     fn body_states_add_up_to_the_account() {
@@ -370,6 +431,9 @@ mod tests {
                 e += st.energy();
                 p += st.momentum;
             }
+            // One walk of every body at `t` gives the same sums.
+            let at = sol.bodies_at(t);
+            assert_eq!(at.energy_momentum(), em, "t = {t}");
             assert_eq!((e, p), (em.energy, em.momentum), "t = {t}");
         }
     }

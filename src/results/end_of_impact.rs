@@ -18,9 +18,9 @@ mod compliance;
 
 use compliance::{body_compliance, end_compliance};
 
-use super::account::gap_of;
-use super::bodies::ProfileSums;
-use super::{Body, Solution, TransitionKind, bodies};
+use super::account::{Impulses, gap_of};
+use super::bodies::{BodiesAt, BodyState, ProfileSums};
+use super::{Body, Solution, TransitionKind};
 
 /// Why a constraint is or is not certified open for good.
 #[derive(Debug, Clone, PartialEq)]
@@ -207,9 +207,28 @@ impl<T: Number> Solution<T> {
     /// every constraint stays open, which is what the certificate proves
     /// by contradiction once the run has reached [`Certificate::needs_until`].
     pub fn end_of_impact_certificate(&self, t0: &T) -> Certificate<T> {
-        let bounds: Vec<BodyBound<T>> = bodies(&self.network)
-            .into_iter()
-            .map(|b| self.body_bound(b, t0))
+        self.certificate_from(t0, &self.bodies_at(t0), |e| {
+            self.end_state(e, t0).displacement
+        })
+    }
+
+    /// The certificate at `t0` from the bodies' states at `at.t >= t0` and
+    /// the displacements `u` of the segments' left ends there. With `at.t >
+    /// t0` this holds only when nothing changes a body's energy and
+    /// momentum in `(t0, at.t]` (every constraint open, no load): then each
+    /// free body's mean displacement at `t0` is the one at `at.t` less `V
+    /// (at.t - t0)` (P-011-until).
+    fn certificate_from(
+        &self,
+        t0: &T,
+        at: &BodiesAt<T>,
+        displacement: impl Fn(End) -> T,
+    ) -> Certificate<T> {
+        let bounds: Vec<BodyBound<T>> = at
+            .bodies
+            .iter()
+            .zip(at.states.iter().zip(&at.sums))
+            .map(|(b, (st, sums))| self.body_bound(b, st, sums, t0, &at.t, &displacement))
             .collect();
         let body_of = |e: &End| {
             bounds
@@ -267,23 +286,31 @@ impl<T: Number> Solution<T> {
     /// the last transition, proven when every constraint is certified open
     /// from a time the run reached (P-011-certificate).
     pub fn end_of_impact(&self) -> EndOfImpact<T> {
+        self.end_without_certificate().unwrap_or_else(|| {
+            self.end_of_impact_with(&self.bodies_at(&self.until), &self.impulses_at(&self.until))
+        })
+    }
+
+    /// [`end_of_impact`](Self::end_of_impact) from the bodies' states and
+    /// the impulse walk at `until`, which the report reads too: the
+    /// certificate at the last transition `t0` is read off the state at
+    /// `until`, since nothing changes a body's energy and momentum after
+    /// `t0` (P-011-until).
+    pub fn end_of_impact_with(
+        &self,
+        at_until: &BodiesAt<T>,
+        impulses: &Impulses<'_, T>,
+    ) -> EndOfImpact<T> {
+        assert!(
+            at_until.t.coincides(&self.until) && impulses.t().coincides(&self.until),
+            "the state and the impulses are those at until"
+        );
+        if let Some(end) = self.end_without_certificate() {
+            return end;
+        }
         let last_transition = self.transitions.last().map(|t| t.time.clone());
         let t0 = last_transition.clone().unwrap_or_else(T::zero);
-        let closed = self
-            .network
-            .nodes()
-            .any(|(id, n)| n.kind.is_constraint() && self.closed_after(id, &self.until));
-        // A dashpot or a prescribed load changes a body's momentum and
-        // energy while every constraint is open, so the certificate's free
-        // bodies do not exist: not proven (P-014, P-016).
-        if closed || self.network.nodes().any(|(_, n)| n.kind.is_load()) {
-            return EndOfImpact {
-                last_transition,
-                proven: false,
-                certificate: None,
-            };
-        }
-        let certificate = self.end_of_impact_certificate(&t0);
+        let certificate = self.certificate_from(&t0, at_until, |e| impulses.end_displacement(e));
         let proven = certificate
             .needs_until()
             .is_some_and(|t| t.total_cmp(&self.until).is_le());
@@ -294,12 +321,36 @@ impl<T: Number> Solution<T> {
         }
     }
 
-    /// A body's rigid motion and vibration bound after `t0`.
-    fn body_bound(&self, body: Body, t0: &T) -> BodyBound<T> {
-        // One walk of the profiles serves the state and the mean displacement.
-        let sums = self.body_sums(&body, t0, !body.fixed);
-        let st = self.body_state_of(&body, &sums);
-        let offsets = initial_offsets::<T>(&self.network, &body);
+    /// The end of impact when no certificate exists: a constraint closed at
+    /// `until`, or a dashpot or a prescribed load, which changes a body's
+    /// momentum and energy while every constraint is open, so the
+    /// certificate's free bodies do not exist (P-014, P-016). `None` when
+    /// the certificate is to be evaluated.
+    fn end_without_certificate(&self) -> Option<EndOfImpact<T>> {
+        let closed = self
+            .network
+            .nodes()
+            .any(|(id, n)| n.kind.is_constraint() && self.closed_after(id, &self.until));
+        (closed || self.network.nodes().any(|(_, n)| n.kind.is_load())).then(|| EndOfImpact {
+            last_transition: self.transitions.last().map(|t| t.time.clone()),
+            proven: false,
+            certificate: None,
+        })
+    }
+
+    /// A body's rigid motion and vibration bound after `t0`, from its state
+    /// and profile sums at `at >= t0` and the displacements of its
+    /// segments' left ends there.
+    fn body_bound(
+        &self,
+        body: &Body,
+        st: &BodyState<T>,
+        sums: &[ProfileSums<T>],
+        t0: &T,
+        at: &T,
+        displacement: &impl Fn(End) -> T,
+    ) -> BodyBound<T> {
+        let offsets = initial_offsets::<T>(&self.network, body);
         let two = T::from_integer(2);
         let (velocity, internal_energy) = if body.fixed {
             (T::zero(), st.energy())
@@ -310,7 +361,7 @@ impl<T: Number> Solution<T> {
                 .divided_by(&two.times(&st.mass));
             (st.velocity.clone(), st.energy().minus(&rigid_kinetic))
         };
-        let compliance = T::from_rational(&body_compliance(&self.network, &body));
+        let compliance = T::from_rational(&body_compliance(&self.network, body));
         let fixed_end = body.fixed.then(|| {
             self.network
                 .nodes()
@@ -323,7 +374,9 @@ impl<T: Number> Solution<T> {
         let anchor = match fixed_end {
             // The fixed end never moves from its initial position.
             Some(f) => offset_at(&self.network, &offsets, f),
-            None => self.mean_displacement(&offsets, t0, &st.mass, &sums),
+            // The rigid motion at `t0`, drifted back from `at`.
+            None => mean_displacement(self, &offsets, &st.mass, sums, displacement)
+                .minus(&velocity.times(&at.minus(t0))),
         };
         BodyBound {
             fixed_end,
@@ -332,42 +385,43 @@ impl<T: Number> Solution<T> {
             velocity,
             anchor,
             initial_offset_left: offsets,
-            body,
+            body: body.clone(),
         }
     }
+}
 
-    /// `(1/M) sum rho A ∫ (u + w) dx` at `t0`: the mean displacement from
-    /// the unstrained configuration (`w` the initial offsets). Along a
-    /// piece of constant state the displacement `u + w` is linear with
-    /// slope `eps`, so each piece integrates exactly by its midpoint.
-    fn mean_displacement(
-        &self,
-        offsets: &[Option<T>],
-        t0: &T,
-        mass: &T,
-        sums: &[ProfileSums<T>],
-    ) -> T {
-        let mut total = T::zero();
-        for sum in sums {
-            let s = sum.segment;
-            let k = self.constants(s);
-            let left = End {
-                segment: s,
-                side: Side::Left,
-            };
-            // `∫_0^L (u + w) dx = (u(0) + w) L + (1/c) ∫ c (u(x) - u(0)) dx`.
-            let u0 = self.end_state(left, t0).displacement.plus(
-                offsets[s.index()]
-                    .as_ref()
-                    .expect("offset of a body segment"),
-            );
-            let integral = u0
-                .times(&k.length)
-                .plus(&sum.rise.divided_by(&k.wave_speed));
-            total = total.plus(&k.mass_per_length.times(&integral));
-        }
-        total.divided_by(mass)
+/// `(1/M) sum rho A ∫ (u + w) dx` at the instant of `sums`: the mean
+/// displacement from the unstrained configuration (`w` the initial
+/// offsets, `displacement` that of each segment's left end at the instant).
+/// Along a piece of constant state the displacement `u + w` is linear
+/// with slope `eps`, so each piece integrates exactly by its midpoint.
+fn mean_displacement<T: Number>(
+    sol: &Solution<T>,
+    offsets: &[Option<T>],
+    mass: &T,
+    sums: &[ProfileSums<T>],
+    displacement: &impl Fn(End) -> T,
+) -> T {
+    let mut total = T::zero();
+    for sum in sums {
+        let s = sum.segment;
+        let k = sol.constants(s);
+        let left = End {
+            segment: s,
+            side: Side::Left,
+        };
+        // `∫_0^L (u + w) dx = (u(0) + w) L + (1/c) ∫ c (u(x) - u(0)) dx`.
+        let u0 = displacement(left).plus(
+            offsets[s.index()]
+                .as_ref()
+                .expect("offset of a body segment"),
+        );
+        let integral = u0
+            .times(&k.length)
+            .plus(&sum.rise.divided_by(&k.wave_speed));
+        total = total.plus(&k.mass_per_length.times(&integral));
     }
+    total.divided_by(mass)
 }
 
 impl<T: Number> BodyBound<T> {

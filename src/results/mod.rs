@@ -21,7 +21,7 @@ mod profile;
 mod summary;
 
 pub use account::{Account, EnergyMomentum, Exchange, Impulses};
-pub use bodies::{Body, BodyState, Restitution, bodies};
+pub use bodies::{BodiesAt, Body, BodyState, Restitution, bodies};
 pub use domains::{Domain, Extreme, SegmentDomains, SegmentExtremes};
 pub use end_of_impact::{BodyBound, Certificate, ConstraintCertificate, EndOfImpact, Verdict};
 pub use gauge::{Quantity, Step};
