@@ -410,14 +410,15 @@ pub fn segment(name: &str, length: &str, area: &str, velocity: &str, strain: &st
 /// node ids differ) can be compared.
 pub type NamedTransition = (BigRational, String, TransitionKind);
 
-/// Every transition of a solution, sorted by time, then name, then kind.
-pub fn named_transitions(sol: &Solution<BigRational>) -> Vec<NamedTransition> {
+/// Every transition of a solution, sorted by time, then name, then kind
+/// (times as exact rationals, whatever the backend).
+pub fn named_transitions<T: exactwave::number::Number>(sol: &Solution<T>) -> Vec<NamedTransition> {
     let mut out: Vec<NamedTransition> = sol
         .transitions
         .iter()
         .map(|t| {
             (
-                t.time.clone(),
+                exactwave::number::Number::to_rational(&t.time),
                 sol.network.node(t.node).name.clone(),
                 t.kind,
             )

@@ -174,8 +174,40 @@ impl<T: Number> Solution<T> {
 mod tests {
     use num_rational::BigRational;
 
-    use crate::number::q;
+    use crate::network::SegmentId;
+    use crate::number::{Number, SmallRational, q};
     use crate::results::{History, SegmentConstants, Solution, Stats, fixtures};
+
+    /// A hand-made solution on the free bar of [`fixtures::bar`] (L = c = 1,
+    /// tau = 1) to `until`, whose right-going and left-going lines carry `f`
+    /// and `phi` (exact values, converted to `T`). Not a solution of the
+    /// bar's end rules: the extremes read only the two histories.
+    fn bar_carrying<T: Number>(
+        until: &str,
+        f: History<BigRational>,
+        phi: History<BigRational>,
+    ) -> (Solution<T>, SegmentId) {
+        let network = fixtures::bar("0", "free", "free");
+        let s = network.find_segment("bar").unwrap();
+        let line = |h: History<BigRational>| History {
+            initial: T::from_rational(&h.initial),
+            emissions: h
+                .emissions
+                .iter()
+                .map(|(t, v)| (T::from_rational(t), T::from_rational(v)))
+                .collect(),
+        };
+        let sol = Solution {
+            scene: "hand-made".into(),
+            until: T::from_rational(&q(until)),
+            constants: vec![SegmentConstants::of(network.segment(s))],
+            lines: vec![line(f), line(phi)],
+            network,
+            transitions: vec![],
+            stats: Stats::default(),
+        };
+        (sol, s)
+    }
 
     /// A free bar (L = c = 1, tau = 1) to t = 3 whose right-going line
     /// carries 0, then 1 from t = 1/2, then 1 + 10^-15 from t = 3/2, and
@@ -186,27 +218,18 @@ mod tests {
     /// the best by more than the rounding margin, never within it.
     #[test]
     fn a_near_tie_within_the_rounding_margin_is_decided_exactly() {
-        let network = fixtures::bar("0", "free", "free");
-        let s = network.find_segment("bar").unwrap();
         let top = q("1") + q("1/1000000000000000");
-        let sol: Solution<BigRational> = Solution {
-            scene: "near tie".into(),
-            until: q("3"),
-            constants: vec![SegmentConstants::of(network.segment(s))],
-            lines: vec![
-                History {
-                    initial: q("0"),
-                    emissions: vec![(q("1/2"), q("1")), (q("3/2"), top.clone())],
-                },
-                History {
-                    initial: q("0"),
-                    emissions: vec![],
-                },
-            ],
-            network,
-            transitions: vec![],
-            stats: Stats::default(),
-        };
+        let (sol, s) = bar_carrying::<BigRational>(
+            "3",
+            History {
+                initial: q("0"),
+                emissions: vec![(q("1/2"), q("1")), (q("3/2"), top.clone())],
+            },
+            History {
+                initial: q("0"),
+                emissions: vec![],
+            },
+        );
         let e = sol.extremes(s);
         let strain = e.max_abs_strain.unwrap();
         let velocity = e.max_abs_velocity.unwrap();
@@ -216,5 +239,82 @@ mod tests {
         );
         assert_eq!((velocity.value.clone(), velocity.domain.f_piece), (top, 2));
         assert_eq!(sol.extremes(s), sol.extremes_by_enumeration(s));
+    }
+
+    /// The rounding margin of the shortcut is relative to the magnitude of
+    /// the values (`1e-12 × scale`), not absolute and not shrinking with
+    /// it. Near `A = 10^6` the spacing of `f64` is `u = 2^-33`. By hand, on
+    /// the bar of [`bar_carrying`] to t = 4 (emission times `xi` of `f`,
+    /// `eta` of `phi`, both in `[-1, 4]`; two pieces form a domain when
+    /// `eta - xi` meets `(-1, 1)`, P-009):
+    ///
+    /// - `f`: 0 on `xi < 2`, then `-u/4` (exact in `f64`);
+    /// - `phi`: `A + 9u/16` on `eta < 1/2` (rounds up to `A + u`), then
+    ///   `A + 7u/16` (rounds down to `A`).
+    ///
+    /// The first `f` piece meets both `phi` pieces; the second (`xi >= 2`)
+    /// only the second (`eta - xi < 1/2 - 2`). `|eps| = |phi - f|` (c = 1):
+    /// `A + 9u/16` at (f 0, phi 0), `A + 7u/16` at (0, 1), `A + 11u/16` at
+    /// (1, 1): the largest is `A + 11u/16`, at (1, 1). Its approximate key
+    /// is `fl(A + u/4) = A`, below the best so far (`fl(A + 9u/16) = A + u`)
+    /// by `u ≈ 1.2e-10`: within the margin `1e-12 × (A + u) ≈ 1e-6`, so it
+    /// is decided exactly. A margin of `1e-12 / scale ≈ 1e-18` would skip
+    /// it and report `A + 9u/16` at (0, 0). `|v| = |f + phi|`: `A + 9u/16`
+    /// at (0, 0), `A + 7u/16` at (0, 1), `A + 3u/16` at (1, 1): the largest
+    /// at (0, 0).
+    #[test]
+    fn the_rounding_margin_grows_with_the_magnitude_of_the_keys() {
+        fn check<T: Number>() {
+            let a = q("1000000");
+            let u = q("1/8589934592"); // 2^-33
+            let sixteenth = |k: &str| a.clone() + q(k) * u.clone() / q("16");
+            let (high, low, f1) = (sixteenth("9"), sixteenth("7"), -(u.clone() / q("4")));
+            let (sol, s) = bar_carrying::<T>(
+                "4",
+                History {
+                    initial: q("0"),
+                    emissions: vec![(q("2"), f1.clone())],
+                },
+                History {
+                    initial: high.clone(),
+                    emissions: vec![(q("1/2"), low.clone())],
+                },
+            );
+            // The premises: how the values round.
+            let (a_x, u_x) = (1e6, 2f64.powi(-33));
+            assert_eq!(T::from_rational(&high).to_f64(), a_x + u_x, "{}", T::NAME);
+            assert_eq!(T::from_rational(&low).to_f64(), a_x, "{}", T::NAME);
+            assert_eq!(T::from_rational(&f1).to_f64(), -u_x / 4.0, "{}", T::NAME);
+            assert_eq!(a_x - (-u_x / 4.0), a_x);
+
+            let e = sol.extremes(s);
+            let strain = e.max_abs_strain.unwrap();
+            let top = T::from_rational(&sixteenth("11"));
+            assert_eq!(
+                (strain.value, strain.domain.f_piece, strain.domain.phi_piece),
+                (top, 1, 1),
+                "{}",
+                T::NAME
+            );
+            let velocity = e.max_abs_velocity.unwrap();
+            assert_eq!(
+                (
+                    velocity.value,
+                    velocity.domain.f_piece,
+                    velocity.domain.phi_piece
+                ),
+                (T::from_rational(&high), 0, 0),
+                "{}",
+                T::NAME
+            );
+            assert_eq!(
+                sol.extremes(s),
+                sol.extremes_by_enumeration(s),
+                "{}",
+                T::NAME
+            );
+        }
+        check::<BigRational>();
+        check::<SmallRational>();
     }
 }
