@@ -4,7 +4,7 @@
 use num_rational::BigRational;
 use serde::{Serialize, Serializer};
 
-use crate::network::SegmentId;
+use crate::network::{End, SegmentId, Side};
 use crate::number::Number;
 use crate::results::{BodiesAt, Domain, EndOfImpact, Extreme, Impulses, Solution};
 
@@ -337,32 +337,43 @@ impl Report {
         // end-of-impact certificate.
         let parallel = worth_threads(sol);
         let impulses = sol.impulses_at(&sol.until);
-        let (((restitutions, (summaries, external)), (at_until, ends)), segments) = join_if(
+        // The lines whose integrals some part reads: those of every end at
+        // a constraint or held from outside (the impulses), and of every
+        // segment when the certificate reads their end displacements.
+        let lines: Vec<SegmentId> = if sol.needs_certificate() {
+            net.segment_ids().collect()
+        } else {
+            net.segment_ids()
+                .filter(|&s| {
+                    [Side::Left, Side::Right].into_iter().any(|side| {
+                        let kind = &net.node(net.node_at(End { segment: s, side })).kind;
+                        kind.is_constraint() || kind.is_external()
+                    })
+                })
+                .collect()
+        };
+        // The long walks first, all at once: the domains of each segment,
+        // the lines, each segment's profile at `until`, the restitutions.
+        let ((segments, at_until), ((), restitutions)) = join_if(
             parallel,
             || {
                 join_if(
                     parallel,
-                    || {
-                        join_if(
-                            parallel,
-                            || sol.restitutions(),
-                            || {
-                                // The external impulse walks the lines
-                                // of the fixed ends too.
-                                let external = impulses.external();
-                                (sol.constraint_summaries_with(&impulses), external)
-                            },
-                        )
-                    },
-                    || {
-                        let at_until = sol.bodies_at(&sol.until);
-                        let ends = end_rows(&at_until, &impulses);
-                        (at_until, ends)
-                    },
+                    || segment_rows(sol, parallel),
+                    || sol.bodies_at_with(&sol.until, parallel),
                 )
             },
-            || segment_rows(sol, parallel),
+            || {
+                join_if(
+                    parallel,
+                    || impulses.walk(&lines, parallel),
+                    || sol.restitutions(),
+                )
+            },
         );
+        let ends = end_rows(&at_until, &impulses);
+        let summaries = sol.constraint_summaries_with(&impulses);
+        let external = impulses.external();
         let (end_of_impact, measures) = ends;
         let account = sol.account_from(external, at_until.energy_momentum());
         let bodies = body_rows(sol, &at_until);

@@ -354,6 +354,21 @@ impl<T: Number> Impulses<'_, T> {
         &self.t
     }
 
+    /// Walks the lines of these segments now, in parallel when asked (each
+    /// segment's walk is independent), so that later reads find them done.
+    pub fn walk(&self, segments: &[SegmentId], parallel: bool) {
+        use rayon::prelude::*;
+        if parallel {
+            segments.par_iter().for_each(|&s| {
+                self.lines(s);
+            });
+        } else {
+            for &s in segments {
+                self.lines(s);
+            }
+        }
+    }
+
     /// A segment's two line integrals, walked on first use.
     fn lines(&self, s: SegmentId) -> &[LineIntegrals<T>; 2] {
         let sol = self.solution;

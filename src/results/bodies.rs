@@ -174,41 +174,45 @@ impl<T: Number> Solution<T> {
     pub(crate) fn body_sums(&self, body: &Body, t: &T, displacement: bool) -> Vec<ProfileSums<T>> {
         body.segments
             .iter()
-            .map(|&s| {
-                let mut v1 = PairwiseSum::default();
-                let mut v2 = PairwiseSum::default();
-                let mut d2 = PairwiseSum::default();
-                let mut u = PairwiseSum::default();
-                let half = T::one().divided_by(&T::from_integer(2));
-                let length = &self.constants(s).length;
-                for p in self.profile_at(s, t) {
-                    let dx = p.x_to.minus(&p.x_from);
-                    let v = p.f.plus(&p.phi);
-                    let d = p.phi.minus(&p.f);
-                    let v_dx = v.times(&dx);
-                    let d_dx = d.times(&dx);
-                    v2.push(v_dx.times(&v));
-                    d2.push(d_dx.times(&d));
-                    if displacement {
-                        // `∫_0^L c (u(x) - u(0)) dx = ∫_0^L d(y) (L - y) dy`
-                        // (by parts): one term per piece, `L - y` linear
-                        // over it, so its mean is at the midpoint. No
-                        // running sum of the pieces' strains, whose
-                        // denominators would grow with every piece.
-                        let mid = p.x_from.plus(&p.x_to).times(&half);
-                        u.push(d_dx.times(&length.minus(&mid)));
-                    }
-                    v1.push(v_dx);
-                }
-                ProfileSums {
-                    segment: s,
-                    v: v1.total(),
-                    v_squared: v2.total(),
-                    d_squared: d2.total(),
-                    rise: u.total(),
-                }
-            })
+            .map(|&s| self.segment_sums(s, t, displacement))
             .collect()
+    }
+
+    /// One walk of a segment's profile at `t`: the sums of
+    /// [`body_sums`](Self::body_sums).
+    fn segment_sums(&self, s: SegmentId, t: &T, displacement: bool) -> ProfileSums<T> {
+        let mut v1 = PairwiseSum::default();
+        let mut v2 = PairwiseSum::default();
+        let mut d2 = PairwiseSum::default();
+        let mut u = PairwiseSum::default();
+        let half = T::one().divided_by(&T::from_integer(2));
+        let length = &self.constants(s).length;
+        for p in self.profile_at(s, t) {
+            let dx = p.x_to.minus(&p.x_from);
+            let v = p.f.plus(&p.phi);
+            let d = p.phi.minus(&p.f);
+            let v_dx = v.times(&dx);
+            let d_dx = d.times(&dx);
+            v2.push(v_dx.times(&v));
+            d2.push(d_dx.times(&d));
+            if displacement {
+                // `∫_0^L c (u(x) - u(0)) dx = ∫_0^L d(y) (L - y) dy`
+                // (by parts): one term per piece, `L - y` linear
+                // over it, so its mean is at the midpoint. No
+                // running sum of the pieces' strains, whose
+                // denominators would grow with every piece.
+                let mid = p.x_from.plus(&p.x_to).times(&half);
+                u.push(d_dx.times(&length.minus(&mid)));
+            }
+            v1.push(v_dx);
+        }
+        ProfileSums {
+            segment: s,
+            v: v1.total(),
+            v_squared: v2.total(),
+            d_squared: d2.total(),
+            rise: u.total(),
+        }
     }
 
     /// A body's state from its [`body_sums`](Self::body_sums).
@@ -236,10 +240,27 @@ impl<T: Number> Solution<T> {
     /// Every body's state at `t`, each from one walk of its segments'
     /// profiles (P-011-until).
     pub fn bodies_at(&self, t: &T) -> BodiesAt<T> {
+        self.bodies_at_with(t, false)
+    }
+
+    /// [`bodies_at`](Self::bodies_at), the segments' walks in parallel when
+    /// asked: each is independent, and the sums are the same.
+    pub fn bodies_at_with(&self, t: &T, parallel: bool) -> BodiesAt<T> {
+        use rayon::prelude::*;
         let bodies = bodies(&self.network);
+        let pieces: Vec<(&Body, SegmentId)> = bodies
+            .iter()
+            .flat_map(|b| b.segments.iter().map(move |&s| (b, s)))
+            .collect();
+        let walk = |&(b, s): &(&Body, SegmentId)| self.segment_sums(s, t, !b.fixed);
+        let mut flat: std::vec::IntoIter<ProfileSums<T>> = if parallel {
+            pieces.par_iter().map(walk).collect::<Vec<_>>().into_iter()
+        } else {
+            pieces.iter().map(walk).collect::<Vec<_>>().into_iter()
+        };
         let sums: Vec<Vec<ProfileSums<T>>> = bodies
             .iter()
-            .map(|b| self.body_sums(b, t, !b.fixed))
+            .map(|b| flat.by_ref().take(b.segments.len()).collect())
             .collect();
         let states = bodies
             .iter()

@@ -11,12 +11,12 @@ use std::cmp::Ordering;
 
 use num_rational::BigRational;
 
-use crate::network::{End, Network, NodeId, NodeKind, Side};
+use crate::network::{End, Network, NodeId, NodeKind, SegmentId, Side};
 use crate::number::Number;
 
 mod compliance;
 
-use compliance::{body_compliance, end_compliance};
+use compliance::{Weights, body_compliance, end_compliance, scene_weights};
 
 use super::account::{Impulses, gap_of};
 use super::bodies::{BodiesAt, BodyState, ProfileSums};
@@ -224,11 +224,20 @@ impl<T: Number> Solution<T> {
         at: &BodiesAt<T>,
         displacement: impl Fn(End) -> T,
     ) -> Certificate<T> {
+        // `K` in the run's own numbers, from its segment constants (`E A =
+        // Z c`): the scene's rationals are slower to compute with.
+        let weights = |s: SegmentId| {
+            let k = self.constants(s);
+            (
+                k.length.divided_by(&k.impedance.times(&k.wave_speed)),
+                k.mass_per_length.times(&k.length),
+            )
+        };
         let bounds: Vec<BodyBound<T>> = at
             .bodies
             .iter()
             .zip(at.states.iter().zip(&at.sums))
-            .map(|(b, (st, sums))| self.body_bound(b, st, sums, t0, &at.t, &displacement))
+            .map(|(b, (st, sums))| self.body_bound(b, st, sums, t0, &at.t, &displacement, &weights))
             .collect();
         let body_of = |e: &End| {
             bounds
@@ -257,7 +266,7 @@ impl<T: Number> Solution<T> {
             let vibration_squared: Vec<T> = node
                 .ends
                 .iter()
-                .map(|e| body_of(e).vibration_squared_at(&self.network, *e))
+                .map(|e| body_of(e).vibration_squared_with(&self.network, *e, &weights))
                 .collect();
             let verdict = if self.closed_after(id, t0) {
                 Verdict::Closed
@@ -321,6 +330,13 @@ impl<T: Number> Solution<T> {
         }
     }
 
+    /// Whether [`end_of_impact`](Self::end_of_impact) evaluates the
+    /// certificate (every constraint open at `until`, no load), which reads
+    /// the displacement of every body segment's left end.
+    pub(crate) fn needs_certificate(&self) -> bool {
+        self.end_without_certificate().is_none()
+    }
+
     /// The end of impact when no certificate exists: a constraint closed at
     /// `until`, or a dashpot or a prescribed load, which changes a body's
     /// momentum and energy while every constraint is open, so the
@@ -349,6 +365,7 @@ impl<T: Number> Solution<T> {
         t0: &T,
         at: &T,
         displacement: &impl Fn(End) -> T,
+        weights: Weights<'_, T>,
     ) -> BodyBound<T> {
         let offsets = initial_offsets::<T>(&self.network, body);
         let two = T::from_integer(2);
@@ -361,7 +378,7 @@ impl<T: Number> Solution<T> {
                 .divided_by(&two.times(&st.mass));
             (st.velocity.clone(), st.energy().minus(&rigid_kinetic))
         };
-        let compliance = T::from_rational(&body_compliance(&self.network, body));
+        let compliance = body_compliance(body, weights);
         let fixed_end = body.fixed.then(|| {
             self.network
                 .nodes()
@@ -430,10 +447,19 @@ impl<T: Number> BodyBound<T> {
     /// displacement stays within `B` of its rigid motion. Never above
     /// [`vibration_squared`](Self::vibration_squared).
     pub fn vibration_squared_at(&self, network: &Network, end: End) -> T {
-        let k = end_compliance(network, &self.body, end, self.fixed_end);
-        T::from_integer(2)
-            .times(&self.internal_energy)
-            .times(&T::from_rational(&k))
+        let scene = scene_weights(network);
+        let weights = |s: SegmentId| {
+            let (k, m) = scene(s);
+            (T::from_rational(&k), T::from_rational(&m))
+        };
+        self.vibration_squared_with(network, end, &weights)
+    }
+
+    /// [`vibration_squared_at`](Self::vibration_squared_at) with the
+    /// segments' `L / (E A)` and masses given.
+    fn vibration_squared_with(&self, network: &Network, end: End, weights: Weights<'_, T>) -> T {
+        let k = end_compliance(network, &self.body, end, self.fixed_end, weights);
+        T::from_integer(2).times(&self.internal_energy).times(&k)
     }
 
     /// The displacement (from the scene's initial positions) of an end of

@@ -158,10 +158,17 @@ impl<T: Number> Solution<T> {
         index.f = non_empty(pieces(self.f_line(s), &lo, &hi));
         index.phi = non_empty(pieces(self.phi_line(s), &lo, &hi));
         let top = T::from_integer(2).times(until).minus(tau);
+        // Each run's bounds (A) and (B) grow with the right-going piece:
+        // the search for the next starts from the last (galloping).
+        let mut hint = (0, 0);
         index.runs = index
             .f
             .iter()
-            .map(|p| index.run(p, tau, &lo, &top))
+            .map(|p| {
+                let (run, bounds) = index.run(p, tau, &lo, &top, hint);
+                hint = bounds;
+                run
+            })
             .collect();
         index
     }
@@ -179,7 +186,16 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
     /// hold on one run; the corner conditions at `t = 0` and `t = until`
     /// move that run's ends against the others, so each end is found by
     /// its own search rather than by a sliding window.
-    fn run(&self, f: &Piece<'a, T>, tau: &T, lo: &T, top: &T) -> (usize, usize) {
+    /// The run `[from, to)` of one right-going piece, and its bounds (A)
+    /// and (B) alone, the `hint` of the next piece's searches.
+    fn run(
+        &self,
+        f: &Piece<'a, T>,
+        tau: &T,
+        lo: &T,
+        top: &T,
+        hint: (usize, usize),
+    ) -> ((usize, usize), (usize, usize)) {
         let (a1, a2) = (&f.start, &f.end);
         let phi = &self.phi;
         if !T::EXACT {
@@ -187,11 +203,16 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
             // so an inexact backend finds exactly the domains it lists.
             let low = a1.minus(tau);
             let high = a2.plus(tau);
+            let (a, b) = (
+                partition_point_near(phi, hint.0, |p| !before(&low, &p.end)),
+                partition_point_near(phi, hint.1, |p| before(&p.start, &high)),
+            );
             return (
-                phi.partition_point(|p| !before(&low, &p.end))
-                    .max(phi.partition_point(|p| !before(lo, &a2.plus(&p.end)))),
-                phi.partition_point(|p| before(&p.start, &high))
-                    .min(phi.partition_point(|p| before(&a1.plus(&p.start), top))),
+                (
+                    a.max(phi.partition_point(|p| !before(lo, &a2.plus(&p.end)))),
+                    b.min(phi.partition_point(|p| before(&a1.plus(&p.start), top))),
+                ),
+                (a, b),
             );
         }
         // Exact: each bound is a sum known first by its approximation and
@@ -201,12 +222,14 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         let mut low = Lazy::new(f.start_approx - tau_x, &[f.start_approx, tau_x], || {
             a1.minus(tau)
         });
-        let mut from = phi.partition_point(|p| low.cmp(&p.end, p.end_approx).is_le());
+        let mut from = partition_point_near(phi, hint.0, |p| low.cmp(&p.end, p.end_approx).is_le());
         // (B) eta_start < xi_end + tau
         let mut high = Lazy::new(f.end_approx + tau_x, &[f.end_approx, tau_x], || {
             a2.plus(tau)
         });
-        let mut to = phi.partition_point(|p| high.cmp(&p.start, p.start_approx).is_lt());
+        let mut to =
+            partition_point_near(phi, hint.1, |p| high.cmp(&p.start, p.start_approx).is_lt());
+        let bounds = (from, to);
         // (C) xi_end + eta_end > -tau: implied by (A) unless the piece
         // starts before t = 0 (a1 + a2 >= 0 otherwise).
         if a1.is_negative() {
@@ -219,7 +242,7 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
             let corner = top.minus(a1);
             to = to.min(phi.partition_point(|p| p.start.total_cmp(&corner).is_lt()));
         }
-        (from, to)
+        ((from, to), bounds)
     }
 
     /// The segment these domains belong to.
@@ -263,6 +286,82 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
                     self.solution
                         .domain_of(self.segment, &self.cell(i, j), &self.until),
                 );
+            }
+        }
+    }
+}
+
+/// `items.partition_point(pred)`, searched from `hint` outwards: steps of
+/// 1, 2, 4, … to the side where the answer lies, then a binary search
+/// between the last two probes. `O(log d)` calls of `pred` for an answer
+/// `d` away from the hint, and the same answer as `partition_point` (`pred`
+/// true on a prefix of `items`, false after it) wherever the hint is.
+fn partition_point_near<P>(items: &[P], hint: usize, mut pred: impl FnMut(&P) -> bool) -> usize {
+    let n = items.len();
+    let hint = hint.min(n);
+    let (lo, hi) = if hint < n && pred(&items[hint]) {
+        // The answer is after `hint`.
+        let mut lo = hint + 1;
+        let mut step = 1;
+        loop {
+            let probe = hint + step;
+            if probe >= n {
+                break (lo, n);
+            }
+            if !pred(&items[probe]) {
+                break (lo, probe);
+            }
+            lo = probe + 1;
+            step *= 2;
+        }
+    } else {
+        // The answer is at or before `hint`.
+        let mut hi = hint;
+        let mut step = 1;
+        loop {
+            if step > hint {
+                break (0, hi);
+            }
+            let probe = hint - step;
+            if pred(&items[probe]) {
+                break (probe + 1, hi);
+            }
+            hi = probe;
+            step *= 2;
+        }
+    };
+    lo + items[lo..hi].partition_point(pred)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::partition_point_near;
+
+    /// From every hint, on sequences whose answer is anywhere (start, end,
+    /// inside, empty), the search finds what `partition_point` finds.
+    #[test]
+    fn a_search_from_a_hint_is_partition_point() {
+        for n in 0..40usize {
+            let items: Vec<usize> = (0..n).collect();
+            for cut in 0..=n {
+                for hint in 0..=n + 2 {
+                    let mut calls = 0;
+                    let got = partition_point_near(&items, hint, |&i| {
+                        calls += 1;
+                        i < cut
+                    });
+                    assert_eq!(
+                        got,
+                        items.partition_point(|&i| i < cut),
+                        "n {n} cut {cut} hint {hint}"
+                    );
+                    // Galloping: about 2 log2 of the distance, never a scan.
+                    let d = cut.abs_diff(hint.min(n)) + 1;
+                    assert!(
+                        calls <= 2 * (d.ilog2() as usize + 2),
+                        "n {n} cut {cut} hint {hint}: {calls} calls"
+                    );
+                }
             }
         }
     }

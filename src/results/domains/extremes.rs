@@ -39,12 +39,18 @@ pub struct SegmentExtremes<T> {
 impl<T: Number> SegmentDomains<'_, T> {
     /// The extremes over these domains: the first domain in listing order
     /// reaching each maximum, as [`Solution::extremes_by_enumeration`]
-    /// finds it, in `O(n log n)` comparisons.
+    /// finds it, in `O(n log m)` comparisons (`m` the longest run).
     pub fn extremes(&self) -> SegmentExtremes<T> {
         let values: Vec<&T> = self.phi.iter().map(|p| p.value).collect();
         let approx: Vec<f64> = values.iter().map(|v| v.to_f64()).collect();
-        let max = RangeArg::new(&values, &approx, Which::Max);
-        let min = RangeArg::new(&values, &approx, Which::Min);
+        let longest = self
+            .runs
+            .iter()
+            .map(|&(from, to)| to.saturating_sub(from))
+            .max()
+            .unwrap_or(0);
+        let max = RangeArg::new(&values, &approx, Which::Max, longest);
+        let min = RangeArg::new(&values, &approx, Which::Min, longest);
         let c = &self.solution.constants(self.segment).wave_speed;
         // Exact: `|phi - f|` orders the domains as `|phi - f| / c` does, so
         // the division waits for the winner. Rounded: divide as the

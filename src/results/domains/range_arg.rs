@@ -1,8 +1,9 @@
 //! Range arg-max and arg-min over a fixed sequence (a sparse table).
 //!
-//! Built once in `O(n log n)` comparisons, each query is answered with one
-//! comparison: the extremes of a segment ask one query per right-going piece
-//! instead of visiting every state domain (P-009).
+//! Built once in `O(n log m)` comparisons for queries of ranges up to `m`
+//! long, each query is answered with one comparison: the extremes of a
+//! segment ask one query per right-going piece instead of visiting every
+//! state domain (P-009).
 
 use std::cmp::Ordering;
 
@@ -27,9 +28,18 @@ pub(crate) struct RangeArg<'a, T> {
 
 impl<'a, T: Number> RangeArg<'a, T> {
     /// `approx[i]` is `values[i].to_f64()`, shared by the tables of one
-    /// sequence so that most comparisons are float comparisons.
-    pub(crate) fn new(values: &'a [&'a T], approx: &'a [f64], extreme: Extreme) -> Self {
+    /// sequence so that most comparisons are float comparisons. Queries
+    /// are of ranges at most `longest` long: the levels stop there (a
+    /// right-going piece usually meets a few left-going ones, so most of
+    /// the `log n` levels would never be read).
+    pub(crate) fn new(
+        values: &'a [&'a T],
+        approx: &'a [f64],
+        extreme: Extreme,
+        longest: usize,
+    ) -> Self {
         let n = values.len();
+        let longest = longest.min(n);
         let mut table = RangeArg {
             values,
             approx,
@@ -37,7 +47,7 @@ impl<'a, T: Number> RangeArg<'a, T> {
             levels: vec![(0..n as u32).collect()],
         };
         let mut width = 1;
-        while 2 * width <= n {
+        while 2 * width <= longest {
             let prev = table.levels.last().expect("level 0 exists");
             let next: Vec<u32> = (0..=n - 2 * width)
                 .map(|i| table.better(prev[i], prev[i + width]))
@@ -68,6 +78,10 @@ impl<'a, T: Number> RangeArg<'a, T> {
     pub(crate) fn query(&self, l: usize, r: usize) -> usize {
         debug_assert!(l < r && r <= self.values.len());
         let k = (r - l).ilog2() as usize;
+        debug_assert!(
+            k < self.levels.len(),
+            "a range longer than the table's longest"
+        );
         let level = &self.levels[k];
         let (a, b) = (level[l], level[r - (1 << k)]);
         // `a`'s block starts first: on a tie its index is the first one.
@@ -86,7 +100,8 @@ mod tests {
 
     use crate::number::q;
 
-    /// Every range of a sequence with repeated values, against a scan.
+    /// Every range of a sequence with repeated values, against a scan, with
+    /// tables for all ranges and for ranges up to 5 and 3 long only.
     #[test]
     fn queries_agree_with_a_scan_and_take_the_first_index() {
         let texts = [
@@ -95,10 +110,15 @@ mod tests {
         let owned: Vec<BigRational> = texts.iter().map(|t| q(t)).collect();
         let values: Vec<&BigRational> = owned.iter().collect();
         let approx: Vec<f64> = owned.iter().map(|v| v.to_f64()).collect();
-        for extreme in [Extreme::Max, Extreme::Min] {
-            let table = RangeArg::new(&values, &approx, extreme);
+        for (extreme, longest) in [
+            (Extreme::Max, 11),
+            (Extreme::Min, 11),
+            (Extreme::Max, 5),
+            (Extreme::Min, 3),
+        ] {
+            let table = RangeArg::new(&values, &approx, extreme, longest);
             for l in 0..values.len() {
-                for r in l + 1..=values.len() {
+                for r in (l + 1..=values.len()).filter(|r| r - l <= longest) {
                     let mut best = l;
                     for i in l + 1..r {
                         let better = match extreme {

@@ -11,9 +11,9 @@
 use std::collections::{HashMap, HashSet};
 
 use num_rational::BigRational;
-use num_traits::Zero;
 
 use crate::network::{End, Network, NodeId, NodeKind, SegmentId, Side};
+use crate::number::Number;
 
 use super::super::Body;
 
@@ -45,19 +45,29 @@ fn other(end: End) -> End {
     }
 }
 
-/// `L / (E A)` of a segment.
-fn segment_compliance(network: &Network, s: SegmentId) -> BigRational {
-    let seg = network.segment(s);
-    &seg.length / (&seg.modulus * &seg.area)
+/// `L / (E A)` and the mass `rho A L` of a segment: all that `K` reads of
+/// it, in the numbers `K` is computed in.
+pub(crate) type Weights<'a, T> = &'a dyn Fn(SegmentId) -> (T, T);
+
+/// [`Weights`] read off the scene's exact input values.
+pub(crate) fn scene_weights(
+    network: &Network,
+) -> impl Fn(SegmentId) -> (BigRational, BigRational) + '_ {
+    |s| {
+        let seg = network.segment(s);
+        (
+            &seg.length / (&seg.modulus * &seg.area),
+            seg.mass_per_length() * &seg.length,
+        )
+    }
 }
 
 /// `Σ L / (E A)` over a body: the compliance of any of its sections
 /// against any other (the whole-body bound of P-011).
-pub(crate) fn body_compliance(network: &Network, body: &Body) -> BigRational {
+pub(crate) fn body_compliance<T: Number>(body: &Body, weights: Weights<'_, T>) -> T {
     body.segments
         .iter()
-        .map(|&s| segment_compliance(network, s))
-        .sum()
+        .fold(T::zero(), |k, &s| k.plus(&weights(s).0))
 }
 
 /// A search of a body's graph from the vertex of one end: the vertices in
@@ -103,12 +113,13 @@ impl Search {
 /// fixed end the body's rigid motion is anchored to (`None` for a free
 /// body). A free body whose welded segments form a cycle falls back on
 /// `Σ L / (E A)` over the body, valid for any section.
-pub(crate) fn end_compliance(
+pub(crate) fn end_compliance<T: Number>(
     network: &Network,
     body: &Body,
     end: End,
     fixed: Option<End>,
-) -> BigRational {
+    weights: Weights<'_, T>,
+) -> T {
     let search = Search::from(network, body, end);
     // The end (at the child) of each vertex's segment toward the root.
     let parent: HashMap<Vertex, End> = search
@@ -120,38 +131,41 @@ pub(crate) fn end_compliance(
         // `U(x0) − U(f) = ± ∫ eps` along the path: weight 1 on it.
         let root = vertex(network, end);
         let mut v = vertex(network, f);
-        let mut k = BigRational::zero();
+        let mut k = T::zero();
         while v != root {
             let e = parent[&v];
-            k += segment_compliance(network, e.segment);
+            k = k.plus(&weights(e.segment).0);
             v = vertex(network, other(e));
         }
         return k;
     }
     if !search.tree {
-        return body_compliance(network, body);
+        return body_compliance(body, weights);
     }
-    let mass_of = |s: SegmentId| {
-        let seg = network.segment(s);
-        seg.mass_per_length() * &seg.length
-    };
-    let total: BigRational = body.segments.iter().map(|&s| mass_of(s)).sum();
+    let total = body
+        .segments
+        .iter()
+        .fold(T::zero(), |m, &s| m.plus(&weights(s).1));
+    let three = T::from_integer(3);
     // Mass beyond each vertex (away from the root), children before parents.
-    let mut beyond: HashMap<Vertex, BigRational> = HashMap::new();
-    let mut k = BigRational::zero();
+    let mut beyond: HashMap<Vertex, T> = HashMap::new();
+    let mut k = T::zero();
     for (v, via) in search.order.iter().rev() {
         let Some(e) = via else { continue };
-        let below = beyond.remove(v).unwrap_or_else(BigRational::zero);
-        let s = e.segment;
-        let w_far = &below / &total;
-        let through = below + mass_of(s);
-        let w_near = &through / &total;
-        k += segment_compliance(network, s)
-            * (&w_near * &w_near + &w_near * &w_far + &w_far * &w_far)
-            / BigRational::from_integer(3.into());
-        *beyond
+        let below = beyond.remove(v).unwrap_or_else(T::zero);
+        let (compliance, mass) = weights(e.segment);
+        let w_far = below.divided_by(&total);
+        let through = below.plus(&mass);
+        let w_near = through.divided_by(&total);
+        let square_mean = w_near
+            .times(&w_near)
+            .plus(&w_near.times(&w_far))
+            .plus(&w_far.times(&w_far));
+        k = k.plus(&compliance.times(&square_mean).divided_by(&three));
+        let far = beyond
             .entry(vertex(network, other(*e)))
-            .or_insert_with(BigRational::zero) += through;
+            .or_insert_with(T::zero);
+        *far = far.plus(&through);
     }
     k
 }
@@ -225,7 +239,13 @@ mod tests {
             .into_iter()
             .find(|b| b.segments.contains(&e.segment))
             .unwrap();
-        end_compliance(net, &body, e, fixed.map(|f| end(net, f)))
+        end_compliance(
+            net,
+            &body,
+            e,
+            fixed.map(|f| end(net, f)),
+            &scene_weights(net),
+        )
     }
 
     /// One segment (L = 3, A = 2, E = 1): `w` falls from 1 to 0 along it,
