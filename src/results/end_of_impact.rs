@@ -19,7 +19,7 @@ mod compliance;
 use compliance::{Weights, body_compliance, end_compliance, scene_weights};
 
 use super::account::{Impulses, gap_of};
-use super::bodies::{BodiesAt, BodyState, ProfileSums};
+use super::bodies::{BodiesAt, ProfileSums};
 use super::{Body, Solution, TransitionKind};
 
 /// Why a constraint is or is not certified open for good.
@@ -233,11 +233,8 @@ impl<T: Number> Solution<T> {
                 k.mass_per_length.times(&k.length),
             )
         };
-        let bounds: Vec<BodyBound<T>> = at
-            .bodies
-            .iter()
-            .zip(at.states.iter().zip(&at.sums))
-            .map(|(b, (st, sums))| self.body_bound(b, st, sums, t0, &at.t, &displacement, &weights))
+        let bounds: Vec<BodyBound<T>> = (0..at.bodies.len())
+            .map(|i| self.body_bound(at, i, t0, &displacement, &weights))
             .collect();
         let body_of = |e: &End| {
             bounds
@@ -354,19 +351,23 @@ impl<T: Number> Solution<T> {
         })
     }
 
-    /// A body's rigid motion and vibration bound after `t0`, from its state
-    /// and profile sums at `at >= t0` and the displacements of its
-    /// segments' left ends there.
+    /// The rigid motion and vibration bound after `t0` of body `i`, from
+    /// its state and profile sums at `bodies.t >= t0` and the displacements
+    /// of its segments' left ends there.
     fn body_bound(
         &self,
-        body: &Body,
-        st: &BodyState<T>,
-        sums: &[ProfileSums<T>],
+        bodies: &BodiesAt<T>,
+        i: usize,
         t0: &T,
-        at: &T,
         displacement: &impl Fn(End) -> T,
         weights: Weights<'_, T>,
     ) -> BodyBound<T> {
+        let (body, st, sums, at) = (
+            &bodies.bodies[i],
+            &bodies.states[i],
+            &bodies.sums[i],
+            &bodies.t,
+        );
         let offsets = initial_offsets::<T>(&self.network, body);
         let two = T::from_integer(2);
         let (velocity, internal_energy) = if body.fixed {
