@@ -340,7 +340,8 @@ impl Report {
         // The lines whose integrals some part reads: those of every end at
         // a constraint or held from outside (the impulses), and of every
         // segment when the certificate reads their end displacements.
-        let lines: Vec<SegmentId> = if sol.needs_certificate() {
+        let certificate = sol.needs_certificate();
+        let lines: Vec<SegmentId> = if certificate {
             net.segment_ids().collect()
         } else {
             net.segment_ids()
@@ -360,7 +361,7 @@ impl Report {
                 join_if(
                     parallel,
                     || segment_rows(sol, parallel),
-                    || sol.bodies_at_with(&sol.until, parallel),
+                    || sol.bodies_at_with(&sol.until, parallel, certificate),
                 )
             },
             || {

@@ -66,25 +66,36 @@ impl<T: Number> Solution<T> {
         )
     }
 
+    /// The momentum alone of [`segment_energy_momentum_at`](Self::segment_energy_momentum_at):
+    /// one sum per line window, no squares.
+    pub fn segment_momentum_at(&self, s: SegmentId, t: &T) -> T {
+        let k = self.constants(s);
+        let from = t.minus(&k.tau);
+        let lin = [self.f_line(s), self.phi_line(s)]
+            .iter()
+            .fold(T::zero(), |acc, line| {
+                acc.plus(&line.integrals_to(&from, &[t]).swap_remove(0))
+            });
+        k.mass_per_length.times(&k.wave_speed).times(&lin)
+    }
+
     /// Energy and momentum in one segment at time `t`, from the window
     /// `[t - tau, t]` of its two lines.
     pub fn segment_energy_momentum_at(&self, s: SegmentId, t: &T) -> EnergyMomentum<T> {
         let k = self.constants(s);
         let from = t.minus(&k.tau);
-        let weight = k.mass_per_length.times(&k.wave_speed);
-        let mut sq = T::zero();
-        let mut lin = T::zero();
-        for line in [self.f_line(s), self.phi_line(s)] {
-            let sq_line = line
-                .integrals_of(&from, &[t], |v| v.times(v))
-                .swap_remove(0);
-            let lin_line = line.integrals_to(&from, &[t]).swap_remove(0);
-            sq = sq.plus(&sq_line);
-            lin = lin.plus(&lin_line);
-        }
+        let sq = [self.f_line(s), self.phi_line(s)]
+            .iter()
+            .fold(T::zero(), |acc, line| {
+                acc.plus(
+                    &line
+                        .integrals_of(&from, &[t], |v| v.times(v))
+                        .swap_remove(0),
+                )
+            });
         EnergyMomentum {
-            energy: weight.times(&sq),
-            momentum: weight.times(&lin),
+            energy: k.mass_per_length.times(&k.wave_speed).times(&sq),
+            momentum: self.segment_momentum_at(s, t),
         }
     }
 

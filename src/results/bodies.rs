@@ -121,6 +121,8 @@ pub struct BodiesAt<T> {
     pub states: Vec<BodyState<T>>,
     /// Each body's profile sums.
     pub(crate) sums: Vec<Vec<ProfileSums<T>>>,
+    /// Whether the sums hold the displacement sums of the free bodies.
+    pub(crate) displacement: bool,
 }
 
 impl<T: Number> BodiesAt<T> {
@@ -181,37 +183,56 @@ impl<T: Number> Solution<T> {
     /// One walk of a segment's profile at `t`: the sums of
     /// [`body_sums`](Self::body_sums).
     fn segment_sums(&self, s: SegmentId, t: &T, displacement: bool) -> ProfileSums<T> {
+        // Summed by parts over the breakpoints `x_k` of the profile (`x_0 =
+        // 0`, `x_n = L`): `Σ g_k (x_{k+1} - x_k) = g_last L - Σ x_k Δg_k`,
+        // one product of a (long) place with a (short) jump per breakpoint
+        // and quantity, no widths. The displacement sum is `∫_0^L d(y) (L -
+        // y) dy = ∫ d dG` with `G(y) = y (L - y/2)`, likewise `d_last G(L) -
+        // Σ G(x_k) Δd_k` (P-011-until). Each sum is pairwise.
         let mut v1 = PairwiseSum::default();
         let mut v2 = PairwiseSum::default();
         let mut d2 = PairwiseSum::default();
         let mut u = PairwiseSum::default();
         let half = T::one().divided_by(&T::from_integer(2));
         let length = &self.constants(s).length;
+        let jump = |sum: &mut PairwiseSum<T>, x: &T, now: &T, before: &T| {
+            let delta = now.minus(before);
+            if !delta.is_zero() {
+                sum.push(x.times(&delta));
+            }
+        };
+        let mut last: Option<[T; 4]> = None;
         for p in self.profile_at(s, t) {
-            let dx = p.x_to.minus(&p.x_from);
             let v = p.f.plus(&p.phi);
             let d = p.phi.minus(&p.f);
-            let v_dx = v.times(&dx);
-            let d_dx = d.times(&dx);
-            v2.push(v_dx.times(&v));
-            d2.push(d_dx.times(&d));
-            if displacement {
-                // `∫_0^L c (u(x) - u(0)) dx = ∫_0^L d(y) (L - y) dy`
-                // (by parts): one term per piece, `L - y` linear
-                // over it, so its mean is at the midpoint. No
-                // running sum of the pieces' strains, whose
-                // denominators would grow with every piece.
-                let mid = p.x_from.plus(&p.x_to).times(&half);
-                u.push(d_dx.times(&length.minus(&mid)));
+            let here = [v.times(&v), d.times(&d), v, d];
+            if let Some([v_sq, d_sq, v, d]) = &last {
+                let x = &p.x_from;
+                jump(&mut v1, x, &here[2], v);
+                jump(&mut v2, x, &here[0], v_sq);
+                jump(&mut d2, x, &here[1], d_sq);
+                if displacement {
+                    let g = x.times(&length.minus(&x.times(&half)));
+                    jump(&mut u, &g, &here[3], d);
+                }
             }
-            v1.push(v_dx);
+            last = Some(here);
         }
+        let [v_sq, d_sq, v, d] = last.expect("a segment's profile has a piece");
+        let at_end = |g: &T, sum: PairwiseSum<T>| g.times(length).minus(&sum.total());
         ProfileSums {
             segment: s,
-            v: v1.total(),
-            v_squared: v2.total(),
-            d_squared: d2.total(),
-            rise: u.total(),
+            v: at_end(&v, v1),
+            v_squared: at_end(&v_sq, v2),
+            d_squared: at_end(&d_sq, d2),
+            rise: if displacement {
+                // `G(L) = L^2 / 2`.
+                d.times(&length.times(&half))
+                    .times(length)
+                    .minus(&u.total())
+            } else {
+                T::zero()
+            },
         }
     }
 
@@ -240,19 +261,20 @@ impl<T: Number> Solution<T> {
     /// Every body's state at `t`, each from one walk of its segments'
     /// profiles (P-011-until).
     pub fn bodies_at(&self, t: &T) -> BodiesAt<T> {
-        self.bodies_at_with(t, false)
+        self.bodies_at_with(t, false, true)
     }
 
     /// [`bodies_at`](Self::bodies_at), the segments' walks in parallel when
-    /// asked: each is independent, and the sums are the same.
-    pub fn bodies_at_with(&self, t: &T, parallel: bool) -> BodiesAt<T> {
+    /// asked (each is independent, and the sums are the same), and the
+    /// displacement sums only when asked (the certificate reads them).
+    pub fn bodies_at_with(&self, t: &T, parallel: bool, displacement: bool) -> BodiesAt<T> {
         use rayon::prelude::*;
         let bodies = bodies(&self.network);
         let pieces: Vec<(&Body, SegmentId)> = bodies
             .iter()
             .flat_map(|b| b.segments.iter().map(move |&s| (b, s)))
             .collect();
-        let walk = |&(b, s): &(&Body, SegmentId)| self.segment_sums(s, t, !b.fixed);
+        let walk = |&(b, s): &(&Body, SegmentId)| self.segment_sums(s, t, displacement && !b.fixed);
         let mut flat: std::vec::IntoIter<ProfileSums<T>> = if parallel {
             pieces.par_iter().map(walk).collect::<Vec<_>>().into_iter()
         } else {
@@ -272,6 +294,7 @@ impl<T: Number> Solution<T> {
             bodies,
             states,
             sums,
+            displacement,
         }
     }
 
@@ -289,7 +312,7 @@ impl<T: Number> Solution<T> {
                 let k = self.constants(s);
                 (
                     m.plus(&k.mass_per_length.times(&k.length)),
-                    p.plus(&self.segment_energy_momentum_at(s, t).momentum),
+                    p.plus(&self.segment_momentum_at(s, t)),
                 )
             });
         momentum.divided_by(&mass)
@@ -564,6 +587,40 @@ mod tests {
                 assert_eq!(m.first().unwrap().0, q("0"), "until {until}");
                 assert_eq!(m.last().unwrap().0, q(until), "until {until}");
                 assert!(m.windows(2).all(|w| w[0].0 < w[1].0), "until {until}");
+            }
+        }
+    }
+
+    /// A segment's profile sums against the fields themselves, at instants
+    /// with fronts inside the segments: `Σ v dx`, `Σ v² dx` and `Σ d² dx`
+    /// piece by piece, and the displacement sum `c ∫_0^L (u(x) - u(0)) dx`
+    /// from `state_at`'s displacement at the pieces' ends (`u` is linear on
+    /// a piece, so the trapezoid rule is exact there; P-011-until).
+    #[test]
+    fn profile_sums_are_the_integrals_of_the_fields() {
+        let sol = example_1();
+        for t in ["0", "1/7", "37/20", "3", "6"] {
+            let t = q(t);
+            for s in sol.network.segment_ids() {
+                let sums = sol.segment_sums(s, &t, true);
+                let (mut v, mut v2, mut d2, mut u) = (q("0"), q("0"), q("0"), q("0"));
+                let u0 = sol.state_at(s, &q("0"), &t).displacement;
+                for p in sol.profile_at(s, &t) {
+                    let dx = &p.x_to - &p.x_from;
+                    let (vel, diff) = (&p.f + &p.phi, &p.phi - &p.f);
+                    v += &vel * &dx;
+                    v2 += &vel * &vel * &dx;
+                    d2 += &diff * &diff * &dx;
+                    let a = sol.state_at(s, &p.x_from, &t).displacement - &u0;
+                    let b = sol.state_at(s, &p.x_to, &t).displacement - &u0;
+                    u += (a + b) / q("2") * &dx;
+                }
+                let c = &sol.constants(s).wave_speed;
+                assert_eq!(
+                    (sums.v, sums.v_squared, sums.d_squared, sums.rise),
+                    (v, v2, d2, c * u),
+                    "t = {t}"
+                );
             }
         }
     }

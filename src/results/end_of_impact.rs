@@ -224,6 +224,10 @@ impl<T: Number> Solution<T> {
         at: &BodiesAt<T>,
         displacement: impl Fn(End) -> T,
     ) -> Certificate<T> {
+        assert!(
+            at.displacement,
+            "the certificate reads the displacement sums"
+        );
         // `K` in the run's own numbers, from its segment constants (`E A =
         // Z c`): the scene's rationals are slower to compute with.
         let weights = |s: SegmentId| {
