@@ -344,13 +344,17 @@ fn check_certificate_from_until<T: Number>(spec: &Spec) -> Result<(), TestCaseEr
     let sc = spec.scene();
     // Run to the end: most runs then stop with a certificate.
     let run = solve_to_the_end::<T>(&sc.network, &sc.name, None, 3_000, &());
-    let Some(cert) = &run.end.certificate else {
+    let sol = &run.solution;
+    let from_until =
+        sol.end_of_impact_with(&sol.bodies_at(&sol.until), &sol.impulses_at(&sol.until));
+    // Whichever side the run's own end was read at, it is the same.
+    prop_assert_eq!(&from_until, &run.end);
+    let Some(cert) = &from_until.certificate else {
         return Ok(()); // a constraint closed at the horizon, or a load
     };
     let t0 = run.end.last_transition.clone().unwrap_or_else(T::zero);
-    prop_assert!(run.solution.until.total_cmp(&t0).is_ge());
-    let at_t0 = run.solution.end_of_impact_certificate(&t0);
-    prop_assert_eq!(cert, &at_t0);
+    prop_assert!(sol.until.total_cmp(&t0).is_ge());
+    prop_assert_eq!(cert, &sol.end_of_impact_certificate(&t0));
     Ok(())
 }
 

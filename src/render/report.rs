@@ -6,7 +6,7 @@ use serde::{Serialize, Serializer};
 
 use crate::network::{End, SegmentId, Side};
 use crate::number::Number;
-use crate::results::{BodiesAt, Domain, EndOfImpact, Extreme, Impulses, Solution};
+use crate::results::{BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, Impulses, Solution};
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
 
@@ -286,7 +286,11 @@ impl Report {
     /// the end-of-impact certificate and the impact measures included.
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
         Self::read(sol, probes, |at_until, impulses| {
-            let end = sol.end_of_impact_with(at_until, impulses);
+            let end = if sol.certificate_read() == CertificateRead::AtUntil {
+                sol.end_of_impact_with(at_until, impulses)
+            } else {
+                sol.end_of_impact()
+            };
             (
                 EndOfImpactRow::of_end(sol, &end, None),
                 MeasuresRow::read(sol, &end),
@@ -340,7 +344,9 @@ impl Report {
         // The lines whose integrals some part reads: those of every end at
         // a constraint or held from outside (the impulses), and of every
         // segment when the certificate reads their end displacements.
-        let certificate = sol.needs_certificate();
+        // Only a certificate read at `until` needs the displacement sums
+        // and every segment's lines (P-011-until).
+        let certificate = sol.certificate_read() == CertificateRead::AtUntil;
         let lines: Vec<SegmentId> = if certificate {
             net.segment_ids().collect()
         } else {

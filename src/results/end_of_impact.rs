@@ -46,6 +46,18 @@ pub enum Verdict<T> {
     Resting,
 }
 
+/// Where the end of impact reads the state its certificate needs
+/// ([`Solution::certificate_read`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CertificateRead {
+    /// No certificate: a constraint is closed at `until`, or a load acts.
+    None,
+    /// At the last transition itself.
+    AtLastTransition,
+    /// At `until` (P-011-until).
+    AtUntil,
+}
+
 /// The certificate of one constraint at the evaluation instant `t0`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConstraintCertificate<T> {
@@ -295,10 +307,66 @@ impl<T: Number> Solution<T> {
     /// The end of impact as far as this run shows it: the certificate at
     /// the last transition, proven when every constraint is certified open
     /// from a time the run reached (P-011-certificate).
+    ///
+    /// The certificate's state is read at whichever of the last transition
+    /// and `until` is the shorter walk ([`Solution::certificate_read`]):
+    /// both give the same certificate (P-011-until).
     pub fn end_of_impact(&self) -> EndOfImpact<T> {
-        self.end_without_certificate().unwrap_or_else(|| {
-            self.end_of_impact_with(&self.bodies_at(&self.until), &self.impulses_at(&self.until))
-        })
+        match self.certificate_read() {
+            CertificateRead::None => self
+                .end_without_certificate()
+                .expect("no certificate to evaluate"),
+            CertificateRead::AtLastTransition => {
+                let t0 = self.last_transition_or_start();
+                self.end_with(self.end_of_impact_certificate(&t0))
+            }
+            CertificateRead::AtUntil => self
+                .end_of_impact_with(&self.bodies_at(&self.until), &self.impulses_at(&self.until)),
+        }
+    }
+
+    /// Where [`end_of_impact`](Self::end_of_impact) reads the certificate's
+    /// state: at the last transition `t0` while fewer than half of all
+    /// emissions came by then (the walks to `t0` are then the shorter:
+    /// the profiles at `t0` hold fewer fronts, and the end displacements
+    /// integrate the histories up to `t0` only), else at `until`, where the
+    /// report walks the profiles and the lines anyway (P-011-until).
+    pub fn certificate_read(&self) -> CertificateRead {
+        if !self.needs_certificate() {
+            return CertificateRead::None;
+        }
+        let t0 = self.last_transition_or_start();
+        let (by_t0, all) = self.lines.iter().fold((0, 0), |(b, a), line| {
+            let e = &line.emissions;
+            (
+                b + e.partition_point(|(t, _)| t.total_cmp(&t0).is_le()),
+                a + e.len(),
+            )
+        });
+        if 2 * by_t0 >= all {
+            CertificateRead::AtUntil
+        } else {
+            CertificateRead::AtLastTransition
+        }
+    }
+
+    /// The last transition, or `t = 0` when nothing ever closed or opened.
+    fn last_transition_or_start(&self) -> T {
+        self.transitions
+            .last()
+            .map_or_else(T::zero, |t| t.time.clone())
+    }
+
+    /// The end of impact the certificate at the last transition gives.
+    fn end_with(&self, certificate: Certificate<T>) -> EndOfImpact<T> {
+        let proven = certificate
+            .needs_until()
+            .is_some_and(|t| t.total_cmp(&self.until).is_le());
+        EndOfImpact {
+            last_transition: self.transitions.last().map(|t| t.time.clone()),
+            proven,
+            certificate: Some(certificate),
+        }
     }
 
     /// [`end_of_impact`](Self::end_of_impact) from the bodies' states and
@@ -318,17 +386,8 @@ impl<T: Number> Solution<T> {
         if let Some(end) = self.end_without_certificate() {
             return end;
         }
-        let last_transition = self.transitions.last().map(|t| t.time.clone());
-        let t0 = last_transition.clone().unwrap_or_else(T::zero);
-        let certificate = self.certificate_from(&t0, at_until, |e| impulses.end_displacement(e));
-        let proven = certificate
-            .needs_until()
-            .is_some_and(|t| t.total_cmp(&self.until).is_le());
-        EndOfImpact {
-            last_transition,
-            proven,
-            certificate: Some(certificate),
-        }
+        let t0 = self.last_transition_or_start();
+        self.end_with(self.certificate_from(&t0, at_until, |e| impulses.end_displacement(e)))
     }
 
     /// Whether [`end_of_impact`](Self::end_of_impact) evaluates the

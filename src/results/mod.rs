@@ -23,7 +23,9 @@ mod summary;
 pub use account::{Account, EnergyMomentum, Exchange, Impulses};
 pub use bodies::{BodiesAt, Body, BodyState, Restitution, bodies};
 pub use domains::{Domain, Extreme, SegmentDomains, SegmentExtremes};
-pub use end_of_impact::{BodyBound, Certificate, ConstraintCertificate, EndOfImpact, Verdict};
+pub use end_of_impact::{
+    BodyBound, Certificate, CertificateRead, ConstraintCertificate, EndOfImpact, Verdict,
+};
 pub use gauge::{Quantity, Step};
 pub use history::History;
 pub use impact_measures::ImpactMeasures;
