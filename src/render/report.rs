@@ -4,7 +4,7 @@
 use num_rational::BigRational;
 use serde::{Serialize, Serializer};
 
-use crate::network::{End, SegmentId, Side};
+use crate::network::SegmentId;
 use crate::number::Number;
 use crate::results::{BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, Impulses, Solution};
 
@@ -350,14 +350,24 @@ impl Report {
         let lines: Vec<SegmentId> = if certificate {
             net.segment_ids().collect()
         } else {
-            net.segment_ids()
-                .filter(|&s| {
-                    [Side::Left, Side::Right].into_iter().any(|side| {
-                        let kind = &net.node(net.node_at(End { segment: s, side })).kind;
-                        kind.is_constraint() || kind.is_external()
-                    })
+            // A constraint's impulse is read at its first end; the external
+            // impulse at every end held from outside.
+            let mut read: Vec<SegmentId> = net
+                .nodes()
+                .flat_map(|(_, n)| {
+                    let ends = if n.kind.is_external() {
+                        &n.ends[..]
+                    } else if n.kind.is_constraint() {
+                        &n.ends[..1]
+                    } else {
+                        &[]
+                    };
+                    ends.iter().map(|e| e.segment)
                 })
-                .collect()
+                .collect();
+            read.sort();
+            read.dedup();
+            read
         };
         // The long walks first, all at once: the domains of each segment,
         // the lines, each segment's profile at `until`, the restitutions.

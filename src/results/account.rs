@@ -103,11 +103,9 @@ impl<T: Number> Solution<T> {
     /// (phi(s) - f(s - tau))`, at a left end `N = Z (phi(s - tau) - f(s))`.
     pub fn end_impulse(&self, end: End, t: &T) -> T {
         let s = end.segment;
-        let lines = [
-            LineIntegrals::of(self, self.f_line(s), s, t),
-            LineIntegrals::of(self, self.phi_line(s), s, t),
-        ];
-        end_impulse(self, &lines, end)
+        let f = LineIntegrals::of(self, self.f_line(s), s, t);
+        let phi = LineIntegrals::of(self, self.phi_line(s), s, t);
+        end_impulse(self, &f, &phi, end)
     }
 
     /// Momentum a node gives the rods over `[0, t]`: `+∫N` through a right
@@ -234,7 +232,7 @@ impl<T: Number> Solution<T> {
             solution: self,
             t: t.clone(),
             segments: (0..self.network.segment_count())
-                .map(|_| OnceLock::new())
+                .map(|_| [OnceLock::new(), OnceLock::new()])
                 .collect(),
         }
     }
@@ -327,10 +325,12 @@ fn three<T>(v: Vec<T>) -> [T; 3] {
 
 /// `∫_0^t N ds` at one end, from the integrals of its segment's two lines
 /// (`lines[0]` right-going, `lines[1]` left-going).
-fn end_impulse<T: Number>(sol: &Solution<T>, lines: &[LineIntegrals<T>], end: End) -> T {
-    let [f, phi] = lines else {
-        unreachable!("a segment has two lines")
-    };
+fn end_impulse<T: Number>(
+    sol: &Solution<T>,
+    f: &LineIntegrals<T>,
+    phi: &LineIntegrals<T>,
+    end: End,
+) -> T {
     let net = match end.side {
         Side::Right => over_run(phi).minus(&delayed(f)),
         Side::Left => delayed(phi).minus(&over_run(f)),
@@ -354,9 +354,9 @@ fn delayed<T: Number>(l: &LineIntegrals<T>) -> T {
 pub struct Impulses<'a, T> {
     solution: &'a Solution<T>,
     t: T,
-    /// Per segment, the integrals of its right- and left-going lines, once
-    /// walked.
-    segments: Vec<OnceLock<[LineIntegrals<T>; 2]>>,
+    /// Per segment, the integrals of its right- and left-going lines, each
+    /// once walked.
+    segments: Vec<[OnceLock<LineIntegrals<T>>; 2]>,
 }
 
 impl<T: Number> Impulses<'_, T> {
@@ -365,35 +365,42 @@ impl<T: Number> Impulses<'_, T> {
         &self.t
     }
 
-    /// Walks the lines of these segments now, in parallel when asked (each
-    /// segment's walk is independent), so that later reads find them done.
+    /// Walks both lines of these segments now, in parallel when asked
+    /// (each line's walk is independent), so that later reads find them
+    /// done.
     pub fn walk(&self, segments: &[SegmentId], parallel: bool) {
         use rayon::prelude::*;
+        let lines: Vec<(SegmentId, usize)> =
+            segments.iter().flat_map(|&s| [(s, 0), (s, 1)]).collect();
         if parallel {
-            segments.par_iter().for_each(|&s| {
-                self.lines(s);
+            lines.par_iter().for_each(|&(s, k)| {
+                self.line(s, k);
             });
         } else {
-            for &s in segments {
-                self.lines(s);
+            for &(s, k) in &lines {
+                self.line(s, k);
             }
         }
     }
 
-    /// A segment's two line integrals, walked on first use.
-    fn lines(&self, s: SegmentId) -> &[LineIntegrals<T>; 2] {
+    /// The integrals of a segment's right-going (`k = 0`) or left-going
+    /// (`k = 1`) line, walked on first use.
+    fn line(&self, s: SegmentId, k: usize) -> &LineIntegrals<T> {
         let sol = self.solution;
-        self.segments[s.index()].get_or_init(|| {
-            [
-                LineIntegrals::of(sol, sol.f_line(s), s, &self.t),
-                LineIntegrals::of(sol, sol.phi_line(s), s, &self.t),
-            ]
+        self.segments[s.index()][k].get_or_init(|| {
+            let line = if k == 0 {
+                sol.f_line(s)
+            } else {
+                sol.phi_line(s)
+            };
+            LineIntegrals::of(sol, line, s, &self.t)
         })
     }
 
     /// `∫_0^t N ds` at a segment end (tension > 0).
     pub fn end(&self, end: End) -> T {
-        end_impulse(self.solution, self.lines(end.segment), end)
+        let s = end.segment;
+        end_impulse(self.solution, self.line(s, 0), self.line(s, 1), end)
     }
 
     /// The displacement `u(end, t) - u(end, 0)` of a segment end, from the
@@ -402,7 +409,7 @@ impl<T: Number> Impulses<'_, T> {
     /// is their difference. Equal to
     /// [`end_state`](Solution::end_state)`(end, t).displacement`.
     pub fn end_displacement(&self, end: End) -> T {
-        let [f, phi] = self.lines(end.segment);
+        let (f, phi) = (self.line(end.segment, 0), self.line(end.segment, 1));
         match end.side {
             Side::Right => over_run(phi).plus(&delayed(f)),
             Side::Left => delayed(phi).plus(&over_run(f)),
