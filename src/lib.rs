@@ -113,10 +113,12 @@
 //! - Results are derived from the line histories alone; the energy and
 //!   momentum accounts recompute from those histories rather than trusting
 //!   the engine's bookkeeping (P-002, P-006).
-//! - Rendering reads only results. A report's independent parts (segment
-//!   rows, accounts, end of impact, bodies) are read in parallel with rayon;
-//!   each part is a pure function of the solution, so the report is the
-//!   same whatever the scheduling.
+//! - Rendering reads only results. A report's long walks (each segment's
+//!   domains, each line's integrals for the impulses and end displacements,
+//!   each segment's profile at `until` for the bodies, the energy at
+//!   `until` and, when read there, the end-of-impact certificate,
+//!   P-011-until) run in parallel with rayon; each is a pure function of
+//!   the solution, so the report is the same whatever the scheduling.
 //! - Exact backends agree bit for bit: `SmallRational` and `BigRational`
 //!   give identical histories (checked by proptests on the arithmetic and
 //!   by the speed report on every benchmark scene).

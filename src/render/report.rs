@@ -546,10 +546,13 @@ fn body_rows<T: Number>(sol: &Solution<T>, at_until: &BodiesAt<T>) -> Vec<BodyRo
         .collect()
 }
 
-/// Whether a report is worth reading on several threads: below a few
-/// thousand emissions the parts take less than starting the threads.
+/// Whether a report is worth reading on several threads: below about a
+/// thousand emissions the parts take less than starting the threads (the
+/// seed's Example 1 to t = 6, 0.2 ms of results); from there on, a run
+/// whose numbers have hundreds of bits (the chain of three bodies to t =
+/// 12, 1,030 arrivals) already takes milliseconds.
 fn worth_threads<T: Number>(sol: &Solution<T>) -> bool {
-    const EMISSIONS: usize = 4096;
+    const EMISSIONS: usize = 1024;
     sol.lines.iter().map(|l| l.emissions.len()).sum::<usize>() >= EMISSIONS
 }
 
