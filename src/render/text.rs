@@ -120,10 +120,19 @@ fn significant(r: &BigRational) -> (String, bool) {
     while a >= pow10(e + 1) {
         e += 1;
     }
-    let scaled = &a * pow10(i64::from(DIGITS) - 1 - e);
-    let (q, rem) = scaled.numer().div_rem(scaled.denom());
+    // `a 10^k` as a numerator over a denominator, not reduced: the
+    // quotient and remainder need no gcd, which on numbers of thousands of
+    // digits would cost more than all the rest.
+    let k = i64::from(DIGITS) - 1 - e;
+    let ten_k = BigInt::from(10).pow(k.unsigned_abs() as u32);
+    let (num, den) = if k >= 0 {
+        (a.numer() * ten_k, a.denom().clone())
+    } else {
+        (a.numer().clone(), a.denom() * ten_k)
+    };
+    let (q, rem) = num.div_rem(&den);
     let exact = rem.is_zero();
-    let mut m = if rem * 2 >= *scaled.denom() { q + 1 } else { q };
+    let mut m = if rem * 2 >= den { q + 1 } else { q };
     if m >= BigInt::from(10).pow(DIGITS) {
         // Rounding carried into a new digit (999999.5 → 1000000).
         m /= 10;
