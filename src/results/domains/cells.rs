@@ -267,3 +267,80 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use num_rational::BigRational;
+
+    use crate::engine::SolveOptions;
+    use crate::number::q;
+    use crate::scene::{SEED_EXAMPLE_1, Scene};
+
+    /// The seed's Example 1 with every length and time scaled by `k`: the
+    /// waves do not depend on the scale (`c = 1` throughout), so its
+    /// domains are the unscaled seed's with every vertex scaled by `k`,
+    /// and the index must list exactly those, as the enumeration does. At
+    /// `k = 10^-320` every time is a subnormal `f64` of a few significant
+    /// digits, and at `k = 10^6 / 3` the times are about `10^6` with
+    /// rounding errors of about `10^-10`: in both the index's float
+    /// shortcut must give way to exact comparisons (P-009), or a tie
+    /// between a piece's end and a band's bound (`eta_end = xi_start -
+    /// tau`) is decided by rounding.
+    #[test]
+    fn scaled_seed_domains_are_the_seed_domains_scaled() {
+        let seed = Scene::seed_example_1();
+        for (k, short, long) in [
+            ("1e-320", "2e-321", "4e-321"),
+            ("1000000/3", "200000/3", "400000/3"),
+        ] {
+            let scaled = Scene::from_toml_str(
+                &SEED_EXAMPLE_1
+                    .replace("length = \"0.2\"", &format!("length = \"{short}\""))
+                    .replace("length = \"0.4\"", &format!("length = \"{long}\"")),
+                "scaled",
+            )
+            .unwrap();
+            let k = q(k);
+            for until in ["4/5", "37/20", "6"] {
+                let sol = seed
+                    .solve::<BigRational>(&SolveOptions::until(q(until)))
+                    .unwrap();
+                let small = scaled
+                    .solve::<BigRational>(&SolveOptions::until(q(until) * &k))
+                    .unwrap();
+                for s in seed.network.segment_ids() {
+                    let mut want = sol.domains(s);
+                    for d in &mut want {
+                        for (x, t) in &mut d.vertices {
+                            *x *= &k;
+                            *t *= &k;
+                        }
+                    }
+                    assert!(!want.is_empty());
+                    assert_eq!(
+                        small.domains_by_enumeration(s),
+                        want,
+                        "k {k}, until {until}"
+                    );
+                    assert_eq!(small.domains(s), want, "k {k}, until {until}");
+                }
+            }
+        }
+    }
+
+    /// A strip of no height has no domain (`until = 0`); any positive
+    /// horizon gives rod1 at least the domain at its start.
+    #[test]
+    fn no_domain_without_a_horizon() {
+        let seed = Scene::seed_example_1();
+        let rod1 = seed.network.find_segment("rod1").unwrap();
+        let at = |until: &str| {
+            seed.solve::<BigRational>(&SolveOptions::until(q(until)))
+                .unwrap()
+        };
+        let none = at("0");
+        assert!(none.segment_domains(rod1).is_empty());
+        let some = at("1/10");
+        assert!(!some.segment_domains(rod1).is_empty());
+    }
+}

@@ -260,4 +260,34 @@ mod tests {
         let point = clip(&square, 1, 1, &q("0"));
         assert!(point.len() < 3 || twice_area(&point) == q("0"));
     }
+
+    /// A polygon touching the line at one vertex keeps that vertex alone:
+    /// the square `[0, 1]^2` against `xi + eta <= 0` has only `(0, 0)` on
+    /// the kept side, and no edge crosses the line (both crossings would
+    /// start at that vertex, of level 0).
+    #[test]
+    fn clipping_to_a_single_vertex_keeps_that_vertex() {
+        let square = vec![
+            (q("0"), q("0")),
+            (q("1"), q("0")),
+            (q("1"), q("1")),
+            (q("0"), q("1")),
+        ];
+        assert_eq!(clip(&square, 1, 1, &q("0")), vec![(q("0"), q("0"))]);
+    }
+
+    /// With `f64` an intersection within half a unit in the last place of a
+    /// vertex rounds onto it. Clipping the square `[2^26, 2^26 + 1]^2` by
+    /// `eta - xi <= 2e-9` (a level beyond the backend's tolerance of
+    /// `1e-9`) crosses the top edge `2e-9` left of `(2^26 + 1, 2^26 + 1)`
+    /// and the left edge `2e-9` above `(2^26, 2^26)`, both within half an
+    /// ulp of `2^26` (`2^-27 ≈ 7.5e-9`): each crossing rounds onto its
+    /// edge's end, and the polygon is the triangle below the diagonal with
+    /// each vertex once, the last not repeating the first.
+    #[test]
+    fn a_crossing_rounded_onto_the_first_vertex_is_not_repeated() {
+        let (a, b) = (2f64.powi(26), 2f64.powi(26) + 1.0);
+        let square = vec![(a, a), (b, a), (b, b), (a, b)];
+        assert_eq!(clip(&square, -1, 1, &2e-9), vec![(a, a), (b, a), (b, b)]);
+    }
 }
