@@ -218,3 +218,84 @@ pub fn write_domains_table<T: Number>(
     }
     w.end()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::SolveOptions;
+    use crate::number::{BigRational, q};
+    use crate::scene::Scene;
+
+    fn seed(until: &str) -> (Solution<BigRational>, Vec<SegmentId>) {
+        let scene = Scene::seed_example_1();
+        let sol = scene
+            .solve::<BigRational>(&SolveOptions::until(q(until)))
+            .unwrap();
+        let segments = scene.network.segment_ids().collect();
+        (sol, segments)
+    }
+
+    /// In LaTeX one `\midrule` closes the header and one separates each
+    /// pair of consecutive segments, none before the first segment's rows:
+    /// with the seed's three rods, 1 + 2 rules, one directly before the
+    /// first row of each rod.
+    #[test]
+    fn latex_rules_separate_the_segments() {
+        let (sol, segments) = seed("1/2");
+        let mut out = Vec::new();
+        write_domains_table(
+            &sol,
+            &segments,
+            TableFormat::Latex,
+            NumberStyle::Exact,
+            &mut out,
+            &mut |_| {},
+        )
+        .unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        let rules = lines.iter().filter(|l| **l == "\\midrule").count();
+        assert_eq!(rules, 3, "{text}");
+        for rod in ["rod1", "rod2", "rod3"] {
+            let first = lines
+                .iter()
+                .position(|l| l.starts_with(&format!("{rod} & ")))
+                .unwrap();
+            assert_eq!(lines[first - 1], "\\midrule", "{rod}: {text}");
+        }
+    }
+
+    /// Progress is told once per row written, counting from 1: the counts
+    /// are `1..=n` for the `n` rows found in the output (the JSON listing's
+    /// domain objects, the CSV table's lines after its header).
+    #[test]
+    fn progress_counts_each_row_written_once() {
+        let (sol, segments) = seed("37/20");
+        let mut told = Vec::new();
+        let mut out = Vec::new();
+        write_domains_json(&sol, &segments, &mut out, &mut |n| told.push(n)).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let rows: usize = v["segments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["domains"].as_array().unwrap().len())
+            .sum();
+        assert!(rows > segments.len());
+        assert_eq!(told, (1..=rows as u64).collect::<Vec<_>>());
+
+        let mut told = Vec::new();
+        let mut out = Vec::new();
+        write_domains_table(
+            &sol,
+            &segments,
+            TableFormat::Csv,
+            NumberStyle::Exact,
+            &mut out,
+            &mut |n| told.push(n),
+        )
+        .unwrap();
+        let lines = String::from_utf8(out).unwrap().lines().count();
+        assert_eq!(told, (1..lines as u64).collect::<Vec<_>>());
+    }
+}

@@ -692,4 +692,32 @@ mod tests {
         assert!(scene_problems(&format!("until = \"0\"\n{BAR}")).is_empty());
         assert!(scene_problems(&format!("until = \"1\"\n{BAR}")).is_empty());
     }
+
+    /// Each piece of a piecewise initial state keeps its own velocity and
+    /// strain, and its segment's area: `bar` of length 1 and area 2 given
+    /// as `[0, 1/4]` at rest and `[1/4, 1]` with `v = 1/2`, `eps = -1/10`
+    /// becomes `bar[1]` (length 1/4, v = 0, eps = 0) and `bar[2]` (length
+    /// 3/4, v = 1/2, eps = -1/10), both of area 2.
+    #[test]
+    fn each_piece_keeps_its_own_velocity_and_strain() {
+        let text = "[[segment]]\nname = \"bar\"\nlength = \"1\"\narea = \"2\"\n\
+            [[segment.initial]]\nfrom = \"0\"\nto = \"1/4\"\n\
+            [[segment.initial]]\nfrom = \"1/4\"\nto = \"1\"\nvelocity = \"1/2\"\nstrain = \"-1/10\"\n\
+            [[node]]\nname = \"a\"\nkind = \"free\"\nends = [\"bar.left\"]\n\
+            [[node]]\nname = \"b\"\nkind = \"free\"\nends = [\"bar.right\"]\n";
+        let net = crate::scene::Scene::from_toml_str(text, "test")
+            .unwrap()
+            .network;
+        let q = crate::number::q;
+        let piece = |name: &str| net.segment(net.find_segment(name).unwrap()).clone();
+        let (p1, p2) = (piece("bar[1]"), piece("bar[2]"));
+        assert_eq!(
+            (p1.length, p1.velocity, p1.strain, p1.area),
+            (q("1/4"), q("0"), q("0"), q("2"))
+        );
+        assert_eq!(
+            (p2.length, p2.velocity, p2.strain, p2.area),
+            (q("3/4"), q("1/2"), q("-1/10"), q("2"))
+        );
+    }
 }
