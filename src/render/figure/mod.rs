@@ -156,4 +156,83 @@ mod tests {
         let c = clip_to_window(&tri, 1.0, 1.5);
         assert_eq!(c, vec![(1.0, 1.0), (1.5, 1.5), (0.0, 1.5), (0.0, 1.0)]);
     }
+
+    /// Half-way to saturation each channel is half-way from white: at
+    /// `value / max = 1/2`, red `(178, 24, 43)` mixes to `(255 + c) / 2`
+    /// rounded half away from zero: `(216.5, 139.5, 149)` → `(217, 140,
+    /// 149)`; at `-1/2` blue `(33, 102, 172)` gives `(144, 178.5, 213.5)` →
+    /// `(144, 179, 214)`. A maximum of 0 (a picture at rest) is white.
+    #[test]
+    fn diverging_scale_mixes_linearly_and_is_white_without_a_range() {
+        assert_eq!(diverging(1.0, 2.0), RGBColor(217, 140, 149));
+        assert_eq!(diverging(-1.0, 2.0), RGBColor(144, 179, 214));
+        assert_eq!(diverging(1.0, 0.0), RGBColor(255, 255, 255));
+        assert_eq!(diverging(0.0, 0.0), RGBColor(255, 255, 255));
+    }
+
+    fn placement_of(text: &str) -> Placement {
+        Placement::of(
+            &crate::scene::Scene::from_toml_str(text, "test")
+                .unwrap()
+                .network,
+        )
+    }
+
+    /// A line of bodies is placed by its own layout: the seed's rods of
+    /// lengths 0.2, 0.4, 0.4 start at 0, 0.2 and 0.6 and end at 1.
+    #[test]
+    fn a_line_of_bodies_is_placed_end_to_end() {
+        let p = placement_of(crate::scene::SEED_EXAMPLE_1);
+        assert!(p.is_line);
+        assert_eq!(p.offsets, [0.0, 0.2, 0.6]);
+        assert_eq!(p.width, 1.0);
+        assert_eq!(p.axis_label(), "x along the line of bodies");
+    }
+
+    /// A branched network is placed side by side: rods of lengths 1, 1 and
+    /// 1/2 (total 5/2) with gaps of 4 % of that, 1/10: offsets 0, 11/10,
+    /// 22/10, and the width ends at the last rod's end, 27/10.
+    #[test]
+    fn a_branched_network_is_placed_side_by_side() {
+        let p = placement_of(
+            r#"
+            [[segment]]
+            name = "a"
+            length = "1"
+            area = "1"
+            [[segment]]
+            name = "b"
+            length = "1"
+            area = "1"
+            [[segment]]
+            name = "c"
+            length = "1/2"
+            area = "1"
+            [[node]]
+            name = "y"
+            kind = "weld"
+            ends = ["a.right", "b.left", "c.left"]
+            [[node]]
+            name = "fa"
+            kind = "free"
+            ends = ["a.left"]
+            [[node]]
+            name = "fb"
+            kind = "free"
+            ends = ["b.right"]
+            [[node]]
+            name = "fc"
+            kind = "free"
+            ends = ["c.right"]
+            "#,
+        );
+        assert!(!p.is_line);
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        assert_eq!(p.offsets.len(), 3);
+        for (got, want) in p.offsets.iter().zip([0.0, 1.1, 2.2]) {
+            assert!(close(*got, want), "{:?}", p.offsets);
+        }
+        assert!(close(p.width, 2.7), "{}", p.width);
+        assert!(p.axis_label().starts_with("x: segments side by side"));
+    }
 }
