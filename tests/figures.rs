@@ -253,6 +253,14 @@ fn html_report_is_self_contained_with_every_part() {
             .all(|n| n.attribute("src").is_none() && n.attribute("href").is_none())
     );
     assert!(page.contains("<td>37/20</td><td>1.850000</td>"));
+    // One gap-and-force figure per constraint, none for the free end or
+    // the weld (the seed has two of each, so the count alone cannot tell).
+    for node in ["contact", "barrier"] {
+        assert!(page.contains(&format!("Gap and force at {node} (exact breakpoints).")));
+    }
+    for node in ["striker_tail", "step"] {
+        assert!(!page.contains(&format!("Gap and force at {node} ")));
+    }
 }
 
 /// With `displacements` and `rigid` the diagram adds, per segment end, the

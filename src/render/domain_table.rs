@@ -222,16 +222,12 @@ pub fn write_domains_table<T: Number>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::SolveOptions;
-    use crate::number::{BigRational, q};
-    use crate::scene::Scene;
+    use crate::number::BigRational;
+    use crate::results::fixtures::example_1;
 
     fn seed(until: &str) -> (Solution<BigRational>, Vec<SegmentId>) {
-        let scene = Scene::seed_example_1();
-        let sol = scene
-            .solve::<BigRational>(&SolveOptions::until(q(until)))
-            .unwrap();
-        let segments = scene.network.segment_ids().collect();
+        let sol = example_1(until);
+        let segments = sol.network.segment_ids().collect();
         (sol, segments)
     }
 

@@ -274,6 +274,7 @@ mod tests {
 
     use crate::engine::SolveOptions;
     use crate::number::q;
+    use crate::results::fixtures::example_1;
     use crate::scene::{SEED_EXAMPLE_1, Scene};
 
     /// The seed's Example 1 with every length and time scaled by `k`: the
@@ -288,7 +289,6 @@ mod tests {
     /// tau`) is decided by rounding.
     #[test]
     fn scaled_seed_domains_are_the_seed_domains_scaled() {
-        let seed = Scene::seed_example_1();
         for (k, short, long) in [
             ("1e-320", "2e-321", "4e-321"),
             ("1000000/3", "200000/3", "400000/3"),
@@ -302,13 +302,11 @@ mod tests {
             .unwrap();
             let k = q(k);
             for until in ["4/5", "37/20", "6"] {
-                let sol = seed
-                    .solve::<BigRational>(&SolveOptions::until(q(until)))
-                    .unwrap();
+                let sol = example_1(until);
                 let small = scaled
                     .solve::<BigRational>(&SolveOptions::until(q(until) * &k))
                     .unwrap();
-                for s in seed.network.segment_ids() {
+                for s in sol.network.segment_ids() {
                     let mut want = sol.domains(s);
                     for d in &mut want {
                         for (x, t) in &mut d.vertices {
@@ -332,15 +330,10 @@ mod tests {
     /// horizon gives rod1 at least the domain at its start.
     #[test]
     fn no_domain_without_a_horizon() {
-        let seed = Scene::seed_example_1();
-        let rod1 = seed.network.find_segment("rod1").unwrap();
-        let at = |until: &str| {
-            seed.solve::<BigRational>(&SolveOptions::until(q(until)))
-                .unwrap()
-        };
-        let none = at("0");
+        let none = example_1("0");
+        let rod1 = none.network.find_segment("rod1").unwrap();
         assert!(none.segment_domains(rod1).is_empty());
-        let some = at("1/10");
+        let some = example_1("1/10");
         assert!(!some.segment_domains(rod1).is_empty());
     }
 }
