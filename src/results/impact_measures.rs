@@ -72,12 +72,7 @@ fn max_strains<T: Number>(solution: &Solution<T>, until: &T) -> Vec<Option<T>> {
         .network
         .segment_ids()
         // None only when the interval holds no domain (T = 0).
-        .map(|s| {
-            solution
-                .extremes_to(s, until)
-                .max_abs_strain
-                .map(|e| e.value)
-        })
+        .map(|s| solution.segment_domains_to(s, until).max_abs_strain())
         .collect()
 }
 

@@ -16,6 +16,10 @@ use super::super::{Solution, strain_of, velocity_of};
 use super::range_arg::{Extreme as Which, RangeArg};
 use super::{Domain, SegmentDomains};
 
+/// A domain that reaches an extreme, as `(right-going piece, left-going
+/// piece)` of the index.
+type Winner = (usize, usize);
+
 /// Where an extreme value is reached: the value and one domain reaching it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Extreme<T> {
@@ -41,6 +45,38 @@ impl<T: Number> SegmentDomains<'_, T> {
     /// reaching each maximum, as [`Solution::extremes_by_enumeration`]
     /// finds it, in `O(n log m)` comparisons (`m` the longest run).
     pub fn extremes(&self) -> SegmentExtremes<T> {
+        let (strain, velocity) = self.winners(true);
+        let c = &self.solution.constants(self.segment).wave_speed;
+        let extreme = |winner: Option<(usize, usize)>, value: &dyn Fn(&T, &T) -> T| {
+            winner.map(|(i, j)| {
+                let cell = self.cell(i, j);
+                Extreme {
+                    value: value(cell.f, cell.phi),
+                    domain: self.solution.domain_of(self.segment, &cell, &self.until),
+                }
+            })
+        };
+        SegmentExtremes {
+            segment: self.segment,
+            max_abs_strain: extreme(strain, &|f, phi| strain_of(f, phi, c).abs()),
+            max_abs_velocity: extreme(velocity, &|f, phi| velocity_of(f, phi).abs()),
+        }
+    }
+
+    /// The largest `|strain|` alone, the value of
+    /// [`extremes`](Self::extremes)`().max_abs_strain`: no velocity search
+    /// and no domain polygon (what the impact measures read).
+    pub fn max_abs_strain(&self) -> Option<T> {
+        let c = &self.solution.constants(self.segment).wave_speed;
+        self.winners(false).0.map(|(i, j)| {
+            let cell = self.cell(i, j);
+            strain_of(cell.f, cell.phi, c).abs()
+        })
+    }
+
+    /// The winning cells of the largest `|strain|` and, when asked, of the
+    /// largest `|velocity|`.
+    fn winners(&self, velocity: bool) -> (Option<Winner>, Option<Winner>) {
         let values: Vec<&T> = self.phi.iter().map(|p| p.value).collect();
         let approx: Vec<f64> = values.iter().map(|v| v.to_f64()).collect();
         let longest = self
@@ -70,23 +106,13 @@ impl<T: Number> SegmentDomains<'_, T> {
             max: &max,
             min: &min,
         };
-        let extreme =
-            |key: &dyn Fn(&T, &T) -> T, key_x: fn(f64, f64) -> f64, value: &dyn Fn(&T, &T) -> T| {
-                self.best(&tables, key, key_x).map(|(i, j)| {
-                    let cell = self.cell(i, j);
-                    Extreme {
-                        value: value(cell.f, cell.phi),
-                        domain: self.solution.domain_of(self.segment, &cell, &self.until),
-                    }
-                })
-            };
-        SegmentExtremes {
-            segment: self.segment,
-            max_abs_strain: extreme(&strain_key, |f, phi| (phi - f).abs(), &|f, phi| {
-                strain_of(f, phi, c).abs()
-            }),
-            max_abs_velocity: extreme(&velocity_key, |f, phi| (f + phi).abs(), &velocity_key),
-        }
+        let strain = self.best(&tables, &strain_key, |f, phi| (phi - f).abs());
+        let velocity = if velocity {
+            self.best(&tables, &velocity_key, |f, phi| (f + phi).abs())
+        } else {
+            None
+        };
+        (strain, velocity)
     }
 
     /// The first domain `(i, j)` in listing order with the largest `key`.
@@ -322,5 +348,32 @@ mod tests {
         }
         check::<BigRational>();
         check::<SmallRational>();
+    }
+
+    /// The strain maximum alone is the value of the full extremes, and of
+    /// the enumeration, on every segment of Example 1 at horizons before,
+    /// at and after its transitions (exact and machine-word exact).
+    #[test]
+    fn the_strain_maximum_alone_is_that_of_the_extremes() {
+        for until in ["1/10", "4/5", "37/20", "17/4", "6"] {
+            let sol = fixtures::example_1(until);
+            for s in sol.network.segment_ids() {
+                let domains = sol.segment_domains(s);
+                let alone = domains.max_abs_strain();
+                assert_eq!(
+                    alone,
+                    domains.extremes().max_abs_strain.map(|e| e.value),
+                    "{until}"
+                );
+                let by_enumeration = sol
+                    .extremes_by_enumeration(s)
+                    .max_abs_strain
+                    .map(|e| e.value);
+                assert_eq!(alone, by_enumeration, "{until}");
+                // Every segment has domains once `until > 0` (rod3's strain
+                // is still 0 at 1/10).
+                assert!(alone.is_some(), "{until}");
+            }
+        }
     }
 }
