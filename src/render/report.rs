@@ -285,9 +285,10 @@ impl Report {
     /// Reads every figure off a solution (and the state at each probe),
     /// the end-of-impact certificate and the impact measures included.
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
-        Self::read(sol, probes, |at_until, impulses| {
-            let end = if sol.certificate_read() == CertificateRead::AtUntil {
-                sol.end_of_impact_with(at_until, impulses)
+        let at_until = sol.certificate_read() == CertificateRead::AtUntil;
+        Self::read(sol, probes, at_until, |bodies, impulses| {
+            let end = if at_until {
+                sol.end_of_impact_with(bodies, impulses)
             } else {
                 sol.end_of_impact()
             };
@@ -307,7 +308,8 @@ impl Report {
         end: &EndOfImpact<T>,
         budget: Option<&str>,
     ) -> Report {
-        Self::read(sol, probes, |_, _| {
+        // The certificate is already read: no walk at `until` for it.
+        Self::read(sol, probes, false, |_, _| {
             (
                 EndOfImpactRow::of_end(sol, end, budget),
                 MeasuresRow::read(sol, end),
@@ -317,10 +319,13 @@ impl Report {
 
     /// The report, with `end_rows` giving the end-of-impact row and the
     /// measures from the bodies' states and the impulses at `until` (run in
-    /// parallel with the other parts).
+    /// parallel with the other parts); `certificate` says whether it reads
+    /// the certificate there, which needs the displacement sums and every
+    /// segment's lines (P-011-until).
     fn read<T: Number>(
         sol: &Solution<T>,
         probes: &[Probe],
+        certificate: bool,
         end_rows: impl FnOnce(&BodiesAt<T>, &Impulses<'_, T>) -> (EndOfImpactRow, MeasuresRow) + Send,
     ) -> Report {
         let net = &sol.network;
@@ -341,12 +346,9 @@ impl Report {
         // end-of-impact certificate.
         let parallel = worth_threads(sol);
         let impulses = sol.impulses_at(&sol.until);
-        // The lines whose integrals some part reads: those of every end at
-        // a constraint or held from outside (the impulses), and of every
-        // segment when the certificate reads their end displacements.
-        // Only a certificate read at `until` needs the displacement sums
-        // and every segment's lines (P-011-until).
-        let certificate = sol.certificate_read() == CertificateRead::AtUntil;
+        // The lines whose integrals some part reads: every segment's when
+        // the certificate reads their end displacements, else those the
+        // impulses read.
         let lines: Vec<SegmentId> = if certificate {
             net.segment_ids().collect()
         } else {
