@@ -340,36 +340,19 @@ impl Report {
             .collect();
         // The parts read independent things off the solution: they run in
         // parallel (rayon), and each part's result is the same whatever the
-        // scheduling, so the report is deterministic. One walk of every line
-        // history serves all the impulses and end displacements, one walk of
-        // every profile at `until` the bodies, the energy at `until` and the
-        // end-of-impact certificate.
+        // scheduling, so the report is deterministic. One walk of each line
+        // serves every impulse (and the end displacements), one walk of each
+        // profile at `until` the bodies, the energy at `until` and, read
+        // there, the end-of-impact certificate.
         let parallel = worth_threads(sol);
         let impulses = sol.impulses_at(&sol.until);
         // The lines whose integrals some part reads: every segment's when
         // the certificate reads their end displacements, else those the
-        // impulses read.
+        // impulse summaries and the account read.
         let lines: Vec<SegmentId> = if certificate {
             net.segment_ids().collect()
         } else {
-            // A constraint's impulse is read at its first end; the external
-            // impulse at every end held from outside.
-            let mut read: Vec<SegmentId> = net
-                .nodes()
-                .flat_map(|(_, n)| {
-                    let ends = if n.kind.is_external() {
-                        &n.ends[..]
-                    } else if n.kind.is_constraint() {
-                        &n.ends[..1]
-                    } else {
-                        &[]
-                    };
-                    ends.iter().map(|e| e.segment)
-                })
-                .collect();
-            read.sort();
-            read.dedup();
-            read
+            impulses.segments_read()
         };
         // The long walks first, all at once: the domains of each segment,
         // the lines, each segment's profile at `until`, the restitutions.
@@ -390,10 +373,9 @@ impl Report {
                 )
             },
         );
-        let ends = end_rows(&at_until, &impulses);
+        let (end_of_impact, measures) = end_rows(&at_until, &impulses);
         let summaries = sol.constraint_summaries_with(&impulses);
         let external = impulses.external();
-        let (end_of_impact, measures) = ends;
         let account = sol.account_from(external, at_until.energy_momentum());
         let bodies = body_rows(sol, &at_until);
         let constraints: Vec<ConstraintRow> = summaries

@@ -323,8 +323,8 @@ fn three<T>(v: Vec<T>) -> [T; 3] {
         .unwrap_or_else(|_| unreachable!("three checkpoints"))
 }
 
-/// `∫_0^t N ds` at one end, from the integrals of its segment's two lines
-/// (`lines[0]` right-going, `lines[1]` left-going).
+/// `∫_0^t N ds` at one end, from the integrals of its segment's
+/// right-going line `f` and left-going line `phi`.
 fn end_impulse<T: Number>(
     sol: &Solution<T>,
     f: &LineIntegrals<T>,
@@ -363,6 +363,30 @@ impl<T: Number> Impulses<'_, T> {
     /// The instant `t` the impulses are taken up to.
     pub(crate) fn t(&self) -> &T {
         &self.t
+    }
+
+    /// The segments whose lines [`transmitted`](Self::transmitted) and
+    /// [`external`](Self::external) read: a constraint's first end, and
+    /// every end held from outside. In network order, each once.
+    pub fn segments_read(&self) -> Vec<SegmentId> {
+        let mut read: Vec<SegmentId> = self
+            .solution
+            .network
+            .nodes()
+            .flat_map(|(_, n)| {
+                let ends = if n.kind.is_external() {
+                    &n.ends[..]
+                } else if n.kind.is_constraint() {
+                    &n.ends[..1]
+                } else {
+                    &[]
+                };
+                ends.iter().map(|e| e.segment)
+            })
+            .collect();
+        read.sort();
+        read.dedup();
+        read
     }
 
     /// Walks both lines of these segments now, in parallel when asked

@@ -312,16 +312,14 @@ impl<T: Number> Solution<T> {
     /// and `until` is the shorter walk ([`Solution::certificate_read`]):
     /// both give the same certificate (P-011-until).
     pub fn end_of_impact(&self) -> EndOfImpact<T> {
-        match self.certificate_read() {
-            CertificateRead::None => self
-                .end_without_certificate()
-                .expect("no certificate to evaluate"),
-            CertificateRead::AtLastTransition => {
-                let t0 = self.last_transition_or_start();
-                self.end_with(self.end_of_impact_certificate(&t0))
-            }
-            CertificateRead::AtUntil => self
-                .end_of_impact_with(&self.bodies_at(&self.until), &self.impulses_at(&self.until)),
+        if let Some(end) = self.end_without_certificate() {
+            return end;
+        }
+        if self.reads_at_until() {
+            self.end_of_impact_with(&self.bodies_at(&self.until), &self.impulses_at(&self.until))
+        } else {
+            let t0 = self.last_transition_or_start();
+            self.end_with(self.end_of_impact_certificate(&t0))
         }
     }
 
@@ -333,8 +331,17 @@ impl<T: Number> Solution<T> {
     /// report walks the profiles and the lines anyway (P-011-until).
     pub fn certificate_read(&self) -> CertificateRead {
         if !self.needs_certificate() {
-            return CertificateRead::None;
+            CertificateRead::None
+        } else if self.reads_at_until() {
+            CertificateRead::AtUntil
+        } else {
+            CertificateRead::AtLastTransition
         }
+    }
+
+    /// Whether at least half of all emissions came by the last transition:
+    /// the certificate is then read at `until`.
+    fn reads_at_until(&self) -> bool {
         let t0 = self.last_transition_or_start();
         let (by_t0, all) = self.lines.iter().fold((0, 0), |(b, a), line| {
             let e = &line.emissions;
@@ -343,11 +350,7 @@ impl<T: Number> Solution<T> {
                 a + e.len(),
             )
         });
-        if 2 * by_t0 >= all {
-            CertificateRead::AtUntil
-        } else {
-            CertificateRead::AtLastTransition
-        }
+        2 * by_t0 >= all
     }
 
     /// The last transition, or `t = 0` when nothing ever closed or opened.
