@@ -107,6 +107,7 @@ struct RawF64(f64);
 impl Number for RawF64 {
     const NAME: &'static str = "f64-raw";
     const EXACT: bool = false;
+    type Sum = exactwave::number::PairwiseSum<Self>;
     fn zero() -> Self {
         RawF64(0.0)
     }

@@ -140,6 +140,7 @@ fn scientific(r: &BigRational) -> String {
 impl Number for f64 {
     const NAME: &'static str = "f64";
     const EXACT: bool = false;
+    type Sum = super::PairwiseSum<Self>;
 
     fn zero() -> Self {
         0.0

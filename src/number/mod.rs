@@ -11,11 +11,15 @@ mod float;
 mod parse;
 mod rational;
 mod small;
+mod small_sum;
+mod sum;
 
 pub use decimal::to_decimal;
 pub use float::{F64_RANGE_LOG2, F64_TOLERANCE, Unrepresentable};
 pub use parse::{ParseNumberError, parse_exact};
 pub use small::SmallRational;
+pub use small_sum::CommonDenominatorSum;
+pub use sum::{Accumulator, PairwiseSum};
 
 use std::cmp::Ordering;
 use std::fmt::Debug;
@@ -39,6 +43,10 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
     const NAME: &'static str;
     /// Whether `==` and `total_cmp` are exact (no rounding anywhere).
     const EXACT: bool;
+    /// How this backend adds long sums (the results layer's sums over
+    /// histories and profiles): any [`Accumulator`] whose total is the
+    /// running sum's, exactly for exact backends.
+    type Sum: Accumulator<Self>;
 
     /// The number 0.
     fn zero() -> Self;
@@ -104,6 +112,11 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
     /// compression).
     fn is_negative(&self) -> bool {
         self.sign() == Ordering::Less
+    }
+    /// `self · self`; backends may skip the cross-reduction of a general
+    /// product (the square of a reduced fraction is reduced).
+    fn squared(&self) -> Self {
+        self.times(self)
     }
     /// `|self|`.
     fn abs(&self) -> Self {

@@ -11,6 +11,7 @@ use super::Number;
 impl Number for BigRational {
     const NAME: &'static str = "exact";
     const EXACT: bool = true;
+    type Sum = super::PairwiseSum<Self>;
 
     fn zero() -> Self {
         <BigRational as Zero>::zero()

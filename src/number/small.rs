@@ -101,7 +101,7 @@ impl SmallRational {
     }
 
     /// From a reduced big rational, demoting when it fits.
-    fn from_rbig(r: RBig) -> Self {
+    pub(super) fn from_rbig(r: RBig) -> Self {
         if let (Ok(n), Ok(d)) = (i64::try_from(r.numerator()), i64::try_from(r.denominator()))
             && n != i64::MIN
         {
@@ -171,6 +171,7 @@ impl SmallRational {
 impl Number for SmallRational {
     const NAME: &'static str = "fast";
     const EXACT: bool = true;
+    type Sum = super::CommonDenominatorSum;
 
     fn zero() -> Self {
         SmallRational::Small { n: 0, d: 1 }
@@ -227,7 +228,10 @@ impl Number for SmallRational {
             SmallRational::Small { n, d } if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => {
                 *n as f64 / *d as f64
             }
-            SmallRational::Big(r) => r.to_f64().value(),
+            // dashu's fast conversion: at most one unit in the last place
+            // off (the trait allows a few), at a fraction of the cost of the
+            // correctly rounded one on long values.
+            SmallRational::Big(r) => r.to_f64_fast(),
             other => other.to_rbig().to_f64().value(),
         }
     }
@@ -257,6 +261,16 @@ impl Number for SmallRational {
                 Self::mul_small(a, b, c, d)
             }
             _ => self.big_op(rhs, |a, b| a * b),
+        }
+    }
+    fn squared(&self) -> Self {
+        match self {
+            // `|n|, d < 2^63`: both squares fit `i128`, and `gcd(n², d²) = 1`.
+            &SmallRational::Small { n, d } => Self::from_reduced_wide(
+                i128::from(n) * i128::from(n),
+                i128::from(d) * i128::from(d),
+            ),
+            SmallRational::Big(r) => Self::from_rbig(r.sqr()),
         }
     }
     #[inline]
@@ -310,6 +324,23 @@ mod tests {
     use crate::number::q;
     fn s(x: &str) -> SmallRational {
         SmallRational::from_rational(&q(x))
+    }
+
+    /// The approximation the trait promises: the reference's correctly
+    /// rounded `f64` when both parts are exact in `f64` (one IEEE
+    /// division), and within a few units in the last place of it otherwise:
+    /// dashu's fast conversion truncates the numerator to 106 bits and the
+    /// denominator to 53 before one division, a relative error below
+    /// `2^-52 + 2^-53` before the final rounding, so below `2^-50` in all
+    /// (every reader allows `1e-12` relative).
+    fn approximates(x: &SmallRational, r: &BigRational) -> bool {
+        let (a, b) = (x.to_f64(), Number::to_f64(r));
+        match x {
+            SmallRational::Small { n, d } if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => {
+                a.to_bits() == b.to_bits()
+            }
+            _ => a == b || (a - b).abs() <= b.abs() * 2f64.powi(-50),
+        }
     }
 
     /// The canonical-tier invariant: small exactly when the value fits.
@@ -526,7 +557,7 @@ mod tests {
                 prop_assert_eq!(f.total_cmp(&fast[b]), r.total_cmp(&reference[b]));
                 prop_assert_eq!(f.sign(), r.sign());
                 prop_assert_eq!(f == fast[b], r == reference[b]);
-                prop_assert_eq!(f.to_f64().to_bits(), Number::to_f64(&r).to_bits());
+                prop_assert!(approximates(&f, &r), "{} ≈ {}", f.to_f64(), Number::to_f64(&r));
                 reference[dst] = r;
                 fast[dst] = f;
             }
@@ -573,7 +604,7 @@ mod tests {
                 }
                 prop_assert_eq!(fx.total_cmp(&fy), x.cmp(y));
                 prop_assert_eq!(Number::total_cmp(x, y), x.cmp(y));
-                prop_assert_eq!(fx.to_f64().to_bits(), Number::to_f64(x).to_bits());
+                prop_assert!(approximates(&fx, x), "{} ≈ {}", fx.to_f64(), Number::to_f64(x));
             }
         }
     }

@@ -89,7 +89,7 @@ impl<T: Number> Solution<T> {
             .fold(T::zero(), |acc, line| {
                 acc.plus(
                     &line
-                        .integrals_of(&from, &[t], |v| v.times(v))
+                        .integrals_of(&from, &[t], |v| v.squared())
                         .swap_remove(0),
                 )
             });

@@ -11,10 +11,9 @@
 use petgraph::unionfind::UnionFind;
 
 use crate::network::{Network, NodeId, NodeKind, SegmentId, Side};
-use crate::number::Number;
+use crate::number::{Accumulator, Number};
 
 use super::account::EnergyMomentum;
-use super::history::PairwiseSum;
 use super::{Solution, TransitionKind};
 
 /// A body: segments joined by welds, in scene order.
@@ -172,7 +171,8 @@ impl<T: Number> Solution<T> {
     /// One walk of each of a body's segment profiles at `t`: the sums its
     /// state (and, with `displacement`, its mean displacement) is read from.
     /// The segment's constants multiply each sum once, not each piece, and
-    /// the sums are pairwise (the places of fronts bring new denominators).
+    /// the sums are the backend's long sums ([`Number::Sum`]: the places of
+    /// fronts bring new denominators).
     pub(crate) fn body_sums(&self, body: &Body, t: &T, displacement: bool) -> Vec<ProfileSums<T>> {
         body.segments
             .iter()
@@ -188,14 +188,14 @@ impl<T: Number> Solution<T> {
         // one product of a (long) place with a (short) jump per breakpoint
         // and quantity, no widths. The displacement sum is `∫_0^L d(y) (L -
         // y) dy = ∫ d dG` with `G(y) = y (L - y/2)`, likewise `d_last G(L) -
-        // Σ G(x_k) Δd_k` (P-011-until). Each sum is pairwise.
-        let mut v1 = PairwiseSum::default();
-        let mut v2 = PairwiseSum::default();
-        let mut d2 = PairwiseSum::default();
-        let mut u = PairwiseSum::default();
+        // Σ G(x_k) Δd_k` (P-011-until). Each sum is a [`Number::Sum`].
+        let mut v1 = T::Sum::default();
+        let mut v2 = T::Sum::default();
+        let mut d2 = T::Sum::default();
+        let mut u = T::Sum::default();
         let half = T::one().divided_by(&T::from_integer(2));
         let length = &self.constants(s).length;
-        let jump = |sum: &mut PairwiseSum<T>, x: &T, now: &T, before: &T| {
+        let jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T| {
             let delta = now.minus(before);
             if !delta.is_zero() {
                 sum.push(x.times(&delta));
@@ -205,7 +205,7 @@ impl<T: Number> Solution<T> {
         for p in self.profile_at(s, t) {
             let v = p.f.plus(&p.phi);
             let d = p.phi.minus(&p.f);
-            let here = [v.times(&v), d.times(&d), v, d];
+            let here = [v.squared(), d.squared(), v, d];
             if let Some([v_sq, d_sq, v, d]) = &last {
                 let x = &p.x_from;
                 jump(&mut v1, x, &here[2], v);
@@ -219,7 +219,7 @@ impl<T: Number> Solution<T> {
             last = Some(here);
         }
         let [v_sq, d_sq, v, d] = last.expect("a segment's profile has a piece");
-        let at_end = |g: &T, sum: PairwiseSum<T>| g.times(length).minus(&sum.total());
+        let at_end = |g: &T, sum: T::Sum| g.times(length).minus(&sum.total());
         ProfileSums {
             segment: s,
             v: at_end(&v, v1),

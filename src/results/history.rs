@@ -1,6 +1,11 @@
 //! The history of one delay line: everything it carried.
 
-use crate::number::Number;
+use crate::number::{Accumulator, Number};
+
+/// One constant piece of a history, as
+/// [`History::pieces_over`] gives it: `(start, end, value)`, a bound `None`
+/// where it is the window's own.
+pub type PieceBounds<'a, T> = (Option<&'a T>, Option<&'a T>, &'a T);
 
 /// Everything one line carried: the uniform initial value (the line's
 /// contents at `t = 0`, i.e. what was "emitted" during `[-tau, 0)`) and each
@@ -28,24 +33,29 @@ impl<T: Number> History<T> {
         }
     }
 
-    /// Calls `visit(start, end, value)` for each constant piece of the
-    /// history over `[a, b]` (`a <= b`), in time order: the value at `a` up
-    /// to the first emission after `a`, and so on up to `b`.
-    pub fn for_each_piece<'a>(&'a self, a: &T, b: &T, mut visit: impl FnMut(&T, &T, &'a T)) {
-        let mut from = a.clone();
-        let mut value = self.at(a);
+    /// Each constant piece of the history over `[a, b]` (`a <= b`), in time
+    /// order, as `(start, end, value)`: the value at `a` up to the first
+    /// emission after `a`, and so on up to `b`. A bound is `None` where it
+    /// is `a` (the first start) or `b` (the last end), else the emission
+    /// time itself, borrowed: no time is copied.
+    pub fn pieces_over<'a>(
+        &'a self,
+        a: &T,
+        b: &T,
+    ) -> impl ExactSizeIterator<Item = PieceBounds<'a, T>> + use<'a, T> {
+        // The emissions strictly inside `(a, b)`, found by two searches.
         let start = self
             .emissions
             .partition_point(|(t, _)| t.total_cmp(a).is_le());
-        for (t, v) in &self.emissions[start..] {
-            if t.total_cmp(b).is_ge() {
-                break;
-            }
-            visit(&from, t, value);
-            from = t.clone();
-            value = v;
-        }
-        visit(&from, b, value);
+        let inside = &self.emissions[start..];
+        let inside = &inside[..inside.partition_point(|(t, _)| t.total_cmp(b).is_lt())];
+        let first = self.at(a);
+        (0..inside.len() + 1).map(move |k| {
+            let start = k.checked_sub(1).map(|j| &inside[j].0);
+            let end = inside.get(k).map(|(t, _)| t);
+            let value = k.checked_sub(1).map_or(first, |j| &inside[j].1);
+            (start, end, value)
+        })
     }
 
     /// `∫_from^c value(s) ds` for each checkpoint `c` (in increasing order,
@@ -60,23 +70,27 @@ impl<T: Number> History<T> {
         // Summed by parts: over pieces `[s_k, s_{k+1})` of value `v_k`,
         // `∫_from^c = v(c) c - v(from) from - Σ s_k (v_k - v_{k-1})` over the
         // emissions in `(from, c]`: one product and one sum per emission,
-        // and no difference of two (large) times. The sum is pairwise:
-        // event times bring new denominators, and adding each term to a
-        // grown total would make every addition as costly as the total.
+        // and no difference of two (large) times. The sum is the backend's
+        // long sum (`Number::Sum`): event times bring new denominators, and
+        // adding each term to a grown reduced total would make every
+        // addition as costly as the total.
         let mut out = Vec::with_capacity(checkpoints.len());
-        let mut jumps = PairwiseSum::default(); // Σ s_k (v_k - v_{k-1})
+        let mut jumps = T::Sum::default(); // Σ s_k (v_k - v_{k-1})
         let mut value = g(self.at(from));
         let start = value.times(from);
-        let first = self
+        let mut next = self
             .emissions
             .partition_point(|(t, _)| t.total_cmp(from).is_le());
-        let mut emissions = self.emissions[first..].iter().peekable();
         for c in checkpoints {
-            while let Some((s, v)) = emissions.next_if(|(s, _)| s.total_cmp(c).is_le()) {
+            // The emissions up to `c`, found by one search: no comparison
+            // of each (long) time with `c`.
+            let to = next + self.emissions[next..].partition_point(|(s, _)| s.total_cmp(c).is_le());
+            for (s, v) in &self.emissions[next..to] {
                 let v = g(v);
                 jumps.push(s.times(&v.minus(&value)));
                 value = v;
             }
+            next = to;
             out.push(value.times(c).minus(&start).minus(&jumps.total()));
         }
         out
@@ -85,44 +99,6 @@ impl<T: Number> History<T> {
     /// `∫_a^b g(value(s)) ds` for `a <= b`, summing over the constant pieces.
     pub fn integrate(&self, a: &T, b: &T, g: impl Fn(&T) -> T) -> T {
         self.integrals_of(a, &[b], g).swap_remove(0)
-    }
-}
-
-/// An exact sum built as a balanced tree of additions: terms of similar
-/// size are added first, so a long sum of terms whose denominators differ
-/// costs about a sorting pass of additions, not one addition of the whole
-/// total per term. Exact arithmetic is associative: the value is that of the
-/// plain running sum.
-#[derive(Debug, Clone)]
-pub(crate) struct PairwiseSum<T> {
-    /// Partial sums of `2^level` terms each, levels decreasing.
-    stack: Vec<(u32, T)>,
-}
-
-impl<T> Default for PairwiseSum<T> {
-    fn default() -> Self {
-        PairwiseSum { stack: Vec::new() }
-    }
-}
-
-impl<T: Number> PairwiseSum<T> {
-    pub(crate) fn push(&mut self, term: T) {
-        let mut item = (0, term);
-        while let Some((level, _)) = self.stack.last()
-            && *level == item.0
-        {
-            let (level, top) = self.stack.pop().expect("just seen");
-            item = (level + 1, top.plus(&item.1));
-        }
-        self.stack.push(item);
-    }
-
-    /// The sum of every term so far.
-    pub(crate) fn total(&self) -> T {
-        self.stack
-            .iter()
-            .rev()
-            .fold(T::zero(), |acc, (_, v)| acc.plus(v))
     }
 }
 
@@ -151,32 +127,5 @@ mod tests {
             h.integrals_to(&a, &[&a, &b, &c, &d]),
             [q("0"), q("1"), q("7/4"), q("2")]
         );
-    }
-
-    #[test]
-    fn a_pairwise_sum_is_the_running_sum() {
-        let mut sum = PairwiseSum::default();
-        let mut running = q("0");
-        for k in 1..=37 {
-            let term = q(&format!("{}/{}", k * k - 20, 2 * k + 1));
-            running += &term;
-            sum.push(term);
-            assert_eq!(sum.total(), running, "after {k} terms");
-        }
-    }
-
-    /// The cost the doc promises: after `n` terms the sum holds one
-    /// partial per binary digit 1 of `n` (a partial of `2^k` terms per bit
-    /// `k`, largest first), so each push adds at most `log2 n` pairs and a
-    /// total adds `n.count_ones()` partials, never all `n` terms.
-    #[test]
-    fn a_pairwise_sum_keeps_one_partial_per_binary_digit() {
-        let mut sum = PairwiseSum::default();
-        for n in 1u32..=37 {
-            sum.push(q(&format!("1/{n}")));
-            let levels: Vec<u32> = sum.stack.iter().map(|(level, _)| *level).collect();
-            let bits: Vec<u32> = (0..32).rev().filter(|k| n & (1 << k) != 0).collect();
-            assert_eq!(levels, bits, "after {n} terms");
-        }
     }
 }

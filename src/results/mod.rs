@@ -27,7 +27,7 @@ pub use end_of_impact::{
     BodyBound, Certificate, CertificateRead, ConstraintCertificate, EndOfImpact, Verdict,
 };
 pub use gauge::{Quantity, Step};
-pub use history::History;
+pub use history::{History, PieceBounds};
 pub use impact_measures::ImpactMeasures;
 pub use ordered::domain_label;
 pub use probe::SectionState;

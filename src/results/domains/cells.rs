@@ -2,20 +2,21 @@
 //! domains: for every right-going piece, one contiguous run of left-going
 //! pieces, found by binary search (P-009).
 
+use std::borrow::Cow;
 use std::cmp::Ordering;
 
 use crate::network::SegmentId;
-use crate::number::Number;
+use crate::number::{Number, order_by_approx};
 
 use super::super::{History, Solution};
 
 /// A non-empty constant piece of one line's history within the strip's
 /// range of emission times `[-tau, until]`.
-pub(crate) struct Piece<'a, T> {
+pub(crate) struct Piece<'a, T: Clone> {
     /// 0 for the initial value, `i` after the `i`-th emission.
     pub(crate) index: usize,
-    pub(crate) start: T,
-    pub(crate) end: T,
+    pub(crate) start: Cow<'a, T>,
+    pub(crate) end: Cow<'a, T>,
     pub(crate) value: &'a T,
     /// `start` and `end` as floats, for cheap comparisons.
     start_approx: f64,
@@ -52,8 +53,8 @@ struct Lazy<T, F> {
 
 impl<T: Number, F: Fn() -> T> Lazy<T, F> {
     /// `approx` is the bound computed in `f64` from `terms` (each a
-    /// correctly rounded conversion): its error is a few units in the last
-    /// place of the largest term.
+    /// conversion [`Number::to_f64`], a unit or so in the last place off):
+    /// its error is a few units in the last place of the largest term.
     fn new(approx: f64, terms: &[f64], exact: F) -> Self {
         let scale = terms.iter().fold(approx.abs(), |m, t| m.max(t.abs()));
         Lazy {
@@ -78,19 +79,23 @@ impl<T: Number, F: Fn() -> T> Lazy<T, F> {
 /// The constant pieces of a history over `[lo, hi]`, with the index
 /// [`super::Domain::f_piece`] counts them by (piece `i` follows the `i`-th
 /// emission when `lo` is before every emission).
-pub(crate) fn pieces<'a, T: Number>(h: &'a History<T>, lo: &T, hi: &T) -> Vec<(T, T, &'a T)> {
-    let mut out = Vec::with_capacity(h.emissions.len() + 1);
-    h.for_each_piece(lo, hi, |a, b, value| {
-        out.push((a.clone(), b.clone(), value))
-    });
-    out
+pub(crate) fn pieces<'a, T: Number>(
+    h: &'a History<T>,
+    lo: &T,
+    hi: &T,
+) -> Vec<(Cow<'a, T>, Cow<'a, T>, &'a T)> {
+    let bound =
+        |b: Option<&'a T>, window: &T| b.map_or_else(|| Cow::Owned(window.clone()), Cow::Borrowed);
+    h.pieces_over(lo, hi)
+        .map(|(a, b, value)| (bound(a, lo), bound(b, hi), value))
+        .collect()
 }
 
 /// The state domains of one segment, indexed but not built: for each
 /// right-going piece, the run of left-going pieces it forms a domain with.
 /// Counting them, listing them and finding the extremes over them all start
 /// from this index, which takes `O((n_f + n_phi) log n_phi)` work.
-pub struct SegmentDomains<'a, T> {
+pub struct SegmentDomains<'a, T: Clone> {
     pub(crate) solution: &'a Solution<T>,
     pub(crate) segment: SegmentId,
     /// Non-empty right-going pieces.
@@ -107,13 +112,19 @@ pub struct SegmentDomains<'a, T> {
     pub(crate) until: T,
 }
 
-fn non_empty<'a, T: Number>(pieces: Vec<(T, T, &'a T)>) -> Vec<Piece<'a, T>> {
+fn non_empty<'a, T: Number>(pieces: Vec<(Cow<'a, T>, Cow<'a, T>, &'a T)>) -> Vec<Piece<'a, T>> {
     let mut out = Vec::with_capacity(pieces.len());
     // Consecutive pieces share their boundary: one conversion each.
     let mut start_approx = pieces.first().map_or(0.0, |p| p.0.to_f64());
     for (index, (start, end, value)) in pieces.into_iter().enumerate() {
         let end_approx = end.to_f64();
-        if before(&start, &end) {
+        // Exact: decided by the approximations unless too close to call.
+        let has_length = if T::EXACT {
+            order_by_approx::<T>(&start, start_approx, &end, end_approx).is_lt()
+        } else {
+            before::<T>(&start, &end)
+        };
+        if has_length {
             out.push(Piece {
                 index,
                 start_approx,
@@ -204,13 +215,13 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
             let low = a1.minus(tau);
             let high = a2.plus(tau);
             let (a, b) = (
-                partition_point_near(phi, hint.0, |p| !before(&low, &p.end)),
-                partition_point_near(phi, hint.1, |p| before(&p.start, &high)),
+                partition_point_near(phi, hint.0, |p| !before::<T>(&low, &p.end)),
+                partition_point_near(phi, hint.1, |p| before::<T>(&p.start, &high)),
             );
             return (
                 (
-                    a.max(phi.partition_point(|p| !before(lo, &a2.plus(&p.end)))),
-                    b.min(phi.partition_point(|p| before(&a1.plus(&p.start), top))),
+                    a.max(phi.partition_point(|p| !before::<T>(lo, &a2.plus(&p.end)))),
+                    b.min(phi.partition_point(|p| before::<T>(&a1.plus(&p.start), top))),
                 ),
                 (a, b),
             );
@@ -234,13 +245,19 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         // starts before t = 0 (a1 + a2 >= 0 otherwise).
         if a1.is_negative() {
             let corner = lo.minus(a2);
-            from = from.max(phi.partition_point(|p| p.end.total_cmp(&corner).is_le()));
+            let corner_x = corner.to_f64();
+            from = from.max(phi.partition_point(|p| {
+                order_by_approx::<T>(&p.end, p.end_approx, &corner, corner_x).is_le()
+            }));
         }
         // (D) xi_start + eta_start < 2 until - tau: implied by (B) unless
         // the piece ends after until - tau (a2 <= until - tau otherwise).
         if a2.total_cmp(&self.last_full).is_gt() {
             let corner = top.minus(a1);
-            to = to.min(phi.partition_point(|p| p.start.total_cmp(&corner).is_lt()));
+            let corner_x = corner.to_f64();
+            to = to.min(phi.partition_point(|p| {
+                order_by_approx::<T>(&p.start, p.start_approx, &corner, corner_x).is_lt()
+            }));
         }
         ((from, to), bounds)
     }

@@ -29,22 +29,22 @@ impl<T: Number> Solution<T> {
         let top = T::from_integer(2).times(&self.until).minus(tau);
         let mut first = 0;
         for (i, (a1, a2, f)) in f_pieces.iter().enumerate() {
-            if !before(a1, a2) {
+            if !before::<T>(a1, a2) {
                 continue;
             }
             let low = a1.minus(tau);
-            while first < phi_pieces.len() && !before(&low, &phi_pieces[first].1) {
+            while first < phi_pieces.len() && !before::<T>(&low, &phi_pieces[first].1) {
                 first += 1;
             }
             let high = a2.plus(tau);
             for (j, (b1, b2, phi)) in phi_pieces.iter().enumerate().skip(first) {
-                if !before(b1, &high) {
+                if !before::<T>(b1, &high) {
                     break;
                 }
-                if !before(b1, b2)
-                    || !before(&low, b2)
-                    || !before(&a1.plus(b1), &top)
-                    || !before(&lo, &a2.plus(b2))
+                if !before::<T>(b1, b2)
+                    || !before::<T>(&low, b2)
+                    || !before::<T>(&a1.plus(b1), &top)
+                    || !before::<T>(&lo, &a2.plus(b2))
                 {
                     continue;
                 }

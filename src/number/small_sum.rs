@@ -1,0 +1,282 @@
+//! The fast backend's long sums: every term over one common denominator.
+//!
+//! The terms the results layer sums (a time or a place times a jump) have
+//! few distinct denominators — tens among thousands of terms on the
+//! benchmark scenes — but adding them as reduced fractions pays a gcd of
+//! the (long) partial sums at every step. Over a common denominator `D` (the
+//! lcm of the denominators seen so far) a term `n / d` adds `n · (D / d)` to
+//! one integer numerator: a multiplication and an addition, and a gcd only
+//! when a new denominator makes `D` grow. The multiplier `D / d` of each
+//! denominator is kept while `D` stays. The one reduction is at
+//! [`total`](Accumulator::total) (P-003-sums).
+//!
+//! Terms and sums that fit machine words are added in words (`D` a `u64`,
+//! the numerator an `i128`, every step checked); at the first overflow the
+//! word part moves to the big part, which takes every later term.
+
+use std::collections::HashMap;
+
+use foldhash::fast::FixedState;
+
+use dashu_base::{DivRem, Gcd};
+use dashu_int::{IBig, UBig};
+use dashu_ratio::RBig;
+
+use super::{Accumulator, Number, SmallRational};
+
+/// The sum of [`SmallRational`] terms over one common denominator.
+///
+/// ```
+/// use exactwave::number::{Accumulator, CommonDenominatorSum, Number, SmallRational};
+/// let mut sum = CommonDenominatorSum::default();
+/// for k in 1..=4 {
+///     sum.push(SmallRational::one().divided_by(&SmallRational::from_integer(k)));
+/// }
+/// assert_eq!(sum.total().exact_text(), "25/12");
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct CommonDenominatorSum {
+    /// `numerator / denominator` in words, until it overflows.
+    words: Option<Words>,
+    /// Everything else.
+    big: Option<Big>,
+}
+
+/// The word part: `numerator / denominator`, not reduced.
+#[derive(Debug, Clone, Copy)]
+struct Words {
+    numerator: i128,
+    denominator: u64,
+}
+
+impl Words {
+    /// `self + n / d` (`d > 0`), or `None` on overflow (self unchanged).
+    fn plus(self, n: i64, d: u64) -> Option<Words> {
+        let (numerator, denominator) = if self.denominator.is_multiple_of(d) {
+            (self.numerator, self.denominator)
+        } else {
+            let grow = d / self.denominator.gcd(d);
+            (
+                self.numerator.checked_mul(i128::from(grow))?,
+                self.denominator.checked_mul(grow)?,
+            )
+        };
+        let term = i128::from(n).checked_mul(i128::from(denominator / d))?;
+        Some(Words {
+            numerator: numerator.checked_add(term)?,
+            denominator,
+        })
+    }
+}
+
+/// The big part: `numerator / denominator`, not reduced, and the multiplier
+/// `denominator / d` of each denominator `d` seen (the last one apart:
+/// consecutive terms often share theirs).
+#[derive(Debug, Clone)]
+struct Big {
+    numerator: IBig,
+    denominator: UBig,
+    last: Option<(UBig, UBig)>,
+    multipliers: HashMap<UBig, UBig, FixedState>,
+}
+
+impl Big {
+    fn new() -> Self {
+        Big {
+            numerator: IBig::ZERO,
+            denominator: UBig::ONE,
+            last: None,
+            multipliers: HashMap::with_capacity_and_hasher(32, FixedState::default()),
+        }
+    }
+
+    /// Adds `n / d` (`d > 0`).
+    fn push(&mut self, n: &IBig, d: &UBig) {
+        if let Some((last, m)) = &self.last
+            && last == d
+        {
+            self.numerator += n * m;
+            return;
+        }
+        let multiplier = match self.multipliers.get(d) {
+            Some(m) => m.clone(),
+            None => {
+                let m = self.multiplier_of(d);
+                self.multipliers.insert(d.clone(), m.clone());
+                m
+            }
+        };
+        self.numerator += n * &multiplier;
+        if let Some((last, m)) = self.last.replace((d.clone(), multiplier)) {
+            self.multipliers.insert(last, m);
+        }
+    }
+
+    /// `D / d`, after `D` grows to `lcm(D, d)` if `d` does not divide it.
+    fn multiplier_of(&mut self, d: &UBig) -> UBig {
+        let (q, r) = (&self.denominator).div_rem(d);
+        if r.is_zero() {
+            return q;
+        }
+        // `D` grows by `grow = d / gcd(D, d)`. The kept multipliers are
+        // dropped, not grown: a denominator seen again costs one division,
+        // while growing them all costs one product each at every growth.
+        let g = (&self.denominator).gcd(d);
+        let grow = d / &g;
+        self.numerator *= &grow;
+        self.denominator *= &grow;
+        self.multipliers.clear();
+        self.last = None;
+        &self.denominator / d
+    }
+
+    fn total(&self) -> RBig {
+        RBig::from_parts(self.numerator.clone(), self.denominator.clone())
+    }
+}
+
+impl Accumulator<SmallRational> for CommonDenominatorSum {
+    fn push(&mut self, term: SmallRational) {
+        match &term {
+            SmallRational::Small { n, d } if self.big.is_none() => {
+                let words = self.words.unwrap_or(Words {
+                    numerator: 0,
+                    denominator: 1,
+                });
+                if let Some(sum) = words.plus(*n, *d as u64) {
+                    self.words = Some(sum);
+                    return;
+                }
+                self.big_part()
+                    .push(&IBig::from(*n), &UBig::from(*d as u64));
+            }
+            SmallRational::Small { n, d } => {
+                self.big_part()
+                    .push(&IBig::from(*n), &UBig::from(*d as u64));
+            }
+            SmallRational::Big(r) => self.big_part().push(r.numerator(), r.denominator()),
+        }
+    }
+
+    fn total(&self) -> SmallRational {
+        let words = self.words.map_or_else(SmallRational::zero, |w| {
+            SmallRational::from_rbig(RBig::from_parts(
+                IBig::from(w.numerator),
+                UBig::from(w.denominator),
+            ))
+        });
+        match &self.big {
+            None => words,
+            Some(big) => words.plus(&SmallRational::from_rbig(big.total())),
+        }
+    }
+}
+
+impl CommonDenominatorSum {
+    /// The big part, taking over the word part on first use.
+    fn big_part(&mut self) -> &mut Big {
+        if self.big.is_none() {
+            let mut big = Big::new();
+            if let Some(w) = self.words.take() {
+                big.numerator = IBig::from(w.numerator);
+                big.denominator = UBig::from(w.denominator);
+            }
+            self.big = Some(big);
+        }
+        self.big.as_mut().expect("just set")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    use crate::number::{BigRational, PairwiseSum, q};
+
+    fn s(x: &str) -> SmallRational {
+        SmallRational::from_rational(&q(x))
+    }
+
+    /// The sum is the running sum of the reference backend, term by term,
+    /// through every way the sum can go: words only, a word denominator
+    /// that grows, a word numerator that overflows into the big part, big
+    /// terms with repeated and new denominators, and small terms after the
+    /// big part took over.
+    #[test]
+    fn a_common_denominator_sum_is_the_running_sum() {
+        let big_den = "340282366920938463463374607431768211507"; // a prime > 2^128
+        let mut terms: Vec<String> = (1..=12)
+            .map(|k| format!("{}/{}", k * k - 20, 2 * k + 1))
+            .collect();
+        terms.extend([
+            format!("{}/3", i64::MAX),
+            format!("{}/3", i64::MAX - 1),
+            format!("-{}/7", i64::MAX),
+            format!("1/{big_den}"),
+            format!("5/{big_den}"),
+            format!("7/{big_den}000"),
+            "1/2".into(),
+            format!("-3/{big_den}"),
+            "-11/13".into(),
+        ]);
+        let mut sum = CommonDenominatorSum::default();
+        let mut reference = PairwiseSum::<BigRational>::default();
+        let mut running = q("0");
+        for term in &terms {
+            running += q(term);
+            sum.push(s(term));
+            reference.push(q(term));
+            assert_eq!(sum.total().to_rational(), running, "after {term}");
+            assert_eq!(reference.total(), running, "after {term}");
+        }
+        assert!(sum.big.is_some(), "the big part was reached");
+    }
+
+    proptest::proptest! {
+        /// Random terms over a small pool of denominators, small and big
+        /// (word numerators times powers of a prime beyond 2^64, and one
+        /// beyond 2^128): the total is the reference's, at every step
+        /// (P-003-sums).
+        #[test]
+        fn random_terms_sum_to_the_running_sum(
+            terms in proptest::collection::vec((-1_000_000i64..1_000_000, 0usize..6, 0u32..3, proptest::bool::ANY), 1..60)
+        ) {
+            let pool = ["1", "3", "10", "18446744073709551629", "7", "340282366920938463463374607431768211507"];
+            let mut sum = CommonDenominatorSum::default();
+            let mut running = q("0");
+            for (n, d, power, huge) in terms {
+                let mut numerator = num_bigint::BigInt::from(n);
+                if huge {
+                    numerator *= num_bigint::BigInt::from(u64::MAX) * num_bigint::BigInt::from(n);
+                }
+                let denominator = q(pool[d]).numer().pow(power + 1);
+                let term = BigRational::new(numerator, denominator);
+                running += &term;
+                sum.push(SmallRational::from_rational(&term));
+                proptest::prop_assert_eq!(sum.total().to_rational(), running.clone());
+            }
+        }
+    }
+
+    /// Words add exactly while they fit and give way before they overflow.
+    #[test]
+    fn words_grow_their_denominator_and_refuse_overflow() {
+        let w = Words {
+            numerator: 1,
+            denominator: 6,
+        };
+        // 1/6 + 1/4 = 2/12 + 3/12.
+        let w = w.plus(1, 4).expect("fits");
+        assert_eq!((w.numerator, w.denominator), (5, 12));
+        // 5/12 + 1/3 (3 divides 12): 5/12 + 4/12.
+        let w = w.plus(1, 3).expect("fits");
+        assert_eq!((w.numerator, w.denominator), (9, 12));
+        // A denominator whose lcm with 12 passes u64::MAX.
+        assert!(w.plus(1, u64::MAX / 2).is_none());
+        let full = Words {
+            numerator: i128::MAX - 1,
+            denominator: 1,
+        };
+        assert!(full.plus(2, 1).is_none());
+    }
+}
