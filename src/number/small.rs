@@ -129,6 +129,12 @@ impl SmallRational {
     /// The order when either operand is big.
     #[inline(never)]
     fn big_cmp(&self, other: &Self) -> Ordering {
+        // Ties are common (a front reaches the far end exactly `tau` after
+        // it left; simultaneous events): equal reduced fractions have equal
+        // parts, found without the cross-multiplication.
+        if self == other {
+            return Ordering::Equal;
+        }
         self.to_rbig().as_ref().cmp(other.to_rbig().as_ref())
     }
 

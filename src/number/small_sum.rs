@@ -7,8 +7,11 @@
 //! lcm of the denominators seen so far) a term `n / d` adds `n · (D / d)` to
 //! one integer numerator: a multiplication and an addition, and a gcd only
 //! when a new denominator makes `D` grow. The multiplier `D / d` of each
-//! denominator is kept while `D` stays. The one reduction is at
-//! [`total`](Accumulator::total) (P-003-sums).
+//! denominator is kept while `D` stays. Terms of one denominator are first
+//! added as integers (pending, by denominator) and join `N / D` only when a
+//! total is read, so `D` grows once per denominator and total, not once per
+//! term. The one reduction is at [`total`](Accumulator::total)
+//! (P-003-sums).
 //!
 //! Terms and sums that fit machine words are added in words (`D` a `u64`,
 //! the numerator an `i128`, every step checked); at the first overflow the
@@ -38,6 +41,9 @@ use super::{Accumulator, Number, SmallRational};
 pub struct CommonDenominatorSum {
     /// `numerator / denominator` in words, until it overflows.
     words: Option<Words>,
+    /// Big terms not yet in `big`, by the denominator `d` of their long
+    /// factor: `N / (d E)`, `E` a word.
+    pending: HashMap<UBig, Pending, FixedState>,
     /// Everything else.
     big: Option<Big>,
 }
@@ -67,6 +73,14 @@ impl Words {
             denominator,
         })
     }
+}
+
+/// The pending terms of one long denominator `d`: `numerator / (d
+/// small_denominator)`, not reduced.
+#[derive(Debug, Clone)]
+struct Pending {
+    numerator: IBig,
+    small_denominator: u64,
 }
 
 /// The big part: `numerator / denominator`, not reduced, and the multiplier
@@ -147,18 +161,37 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                     self.words = Some(sum);
                     return;
                 }
-                self.big_part()
-                    .push(&IBig::from(*n), &UBig::from(*d as u64));
+                self.big_part();
+                self.pend(&IBig::from(*n), &UBig::from(*d as u64), 1);
             }
-            SmallRational::Small { n, d } => {
-                self.big_part()
-                    .push(&IBig::from(*n), &UBig::from(*d as u64));
-            }
-            SmallRational::Big(r) => self.big_part().push(r.numerator(), r.denominator()),
+            SmallRational::Small { n, d } => self.pend(&IBig::from(*n), &UBig::from(*d as u64), 1),
+            SmallRational::Big(r) => self.pend(r.numerator(), r.denominator(), 1),
         }
     }
 
-    fn total(&self) -> SmallRational {
+    fn push_product(&mut self, a: &SmallRational, b: &SmallRational) {
+        // A long factor times a word fraction goes in unreduced, pending
+        // under the long factor's denominator: no cross-gcds, and as many
+        // keys as the long factors have denominators.
+        match (a, b) {
+            (SmallRational::Big(long), &SmallRational::Small { n, d })
+            | (&SmallRational::Small { n, d }, SmallRational::Big(long)) => {
+                self.big_part();
+                self.pend(&(long.numerator() * n), long.denominator(), d as u64);
+            }
+            _ => self.push(a.times(b)),
+        }
+    }
+
+    fn total(&mut self) -> SmallRational {
+        if !self.pending.is_empty() {
+            let mut pending = std::mem::take(&mut self.pending);
+            let big = self.big_part();
+            for (d, p) in pending.drain() {
+                big.push(&p.numerator, &(d * p.small_denominator));
+            }
+            self.pending = pending; // keeps its allocation
+        }
         let words = self.words.map_or_else(SmallRational::zero, |w| {
             SmallRational::from_rbig(RBig::from_parts(
                 IBig::from(w.numerator),
@@ -173,6 +206,41 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
 }
 
 impl CommonDenominatorSum {
+    /// Adds `n / (d e)` to the pending terms of denominator `d`.
+    fn pend(&mut self, n: &IBig, d: &UBig, e: u64) {
+        let Some(p) = self.pending.get_mut(d) else {
+            let p = Pending {
+                numerator: n.clone(),
+                small_denominator: e,
+            };
+            self.pending.insert(d.clone(), p);
+            return;
+        };
+        let grow = e / p.small_denominator.gcd(e);
+        if let Some(small) = p.small_denominator.checked_mul(grow) {
+            if grow > 1 {
+                p.numerator *= grow;
+                p.small_denominator = small;
+            }
+            p.numerator += n * (small / e);
+        } else {
+            // The word denominator would overflow: what is pending under
+            // `d` joins the big part, and `n / (d e)` starts afresh.
+            let done = std::mem::replace(
+                p,
+                Pending {
+                    numerator: n.clone(),
+                    small_denominator: e,
+                },
+            );
+            let big = self
+                .big
+                .as_mut()
+                .expect("pending terms come with the big part");
+            big.push(&done.numerator, &(d * done.small_denominator));
+        }
+    }
+
     /// The big part, taking over the word part on first use.
     fn big_part(&mut self) -> &mut Big {
         if self.big.is_none() {
@@ -232,7 +300,77 @@ mod tests {
         assert!(sum.big.is_some(), "the big part was reached");
     }
 
+    /// Products pushed whole, pending under the long factor's denominator
+    /// with word denominators that grow (`3`, `4`, then primes whose lcm
+    /// passes `u64::MAX`, which sends the pending terms to the big part),
+    /// in either order of the factors, and products without a long factor
+    /// or with two: the total is the reference's running sum, read only at
+    /// the end and once midway.
+    #[test]
+    fn products_pending_under_the_long_denominator_are_the_running_sum() {
+        let long_den = "340282366920938463463374607431768211507"; // a prime > 2^128
+        let pairs: Vec<(String, String)> = [
+            ("7", "1/3"),
+            ("-5", "2/4"),
+            ("11", "1/2305843009213693951"), // 2^61 - 1, prime
+            ("13", "5/2147483647"),          // 2^31 - 1, prime: the lcm overflows
+            ("17", "-1/3"),
+            ("2", "9/2305843009213693951"),
+        ]
+        .iter()
+        .map(|(n, short)| (format!("{n}/{long_den}"), short.to_string()))
+        .chain([
+            ("1/6".to_string(), "5/7".to_string()),
+            (format!("3/{long_den}"), format!("1/{long_den}7")),
+        ])
+        .collect();
+        let mut sum = CommonDenominatorSum::default();
+        let mut running = q("0");
+        for (k, (long, short)) in pairs.iter().enumerate() {
+            running += q(long) * q(short);
+            if k % 2 == 0 {
+                sum.push_product(&s(long), &s(short));
+            } else {
+                sum.push_product(&s(short), &s(long));
+            }
+            if k == 3 {
+                assert_eq!(sum.total().to_rational(), running, "midway");
+            }
+        }
+        assert_eq!(sum.total().to_rational(), running);
+    }
+
     proptest::proptest! {
+        /// Random products of a long factor (a big numerator over one of two
+        /// big denominators) and a word fraction, and some plain terms, with
+        /// totals read at random points: always the running sum
+        /// (P-003-sums).
+        #[test]
+        fn random_products_sum_to_the_running_sum(
+            terms in proptest::collection::vec(
+                (-1_000_000i64..1_000_000, proptest::bool::ANY, -1000i64..1000, 0usize..5, proptest::bool::ANY),
+                1..60,
+            )
+        ) {
+            let longs = ["18446744073709551629", "340282366920938463463374607431768211507"];
+            let shorts = ["1", "3", "4", "2305843009213693951", "2147483647"];
+            let mut sum = CommonDenominatorSum::default();
+            let mut running = q("0");
+            for (n, which, m, e, read) in terms {
+                let long = BigRational::new(
+                    num_bigint::BigInt::from(n) * num_bigint::BigInt::from(u64::MAX),
+                    q(longs[usize::from(which)]).numer().clone(),
+                );
+                let short = BigRational::new(m.into(), q(shorts[e]).numer().clone());
+                running += &long * &short;
+                sum.push_product(&SmallRational::from_rational(&long), &SmallRational::from_rational(&short));
+                if read {
+                    proptest::prop_assert_eq!(sum.total().to_rational(), running.clone());
+                }
+            }
+            proptest::prop_assert_eq!(sum.total().to_rational(), running);
+        }
+
         /// Random terms over a small pool of denominators, small and big
         /// (word numerators times powers of a prime beyond 2^64, and one
         /// beyond 2^128): the total is the reference's, at every step

@@ -19,8 +19,16 @@ use super::Number;
 pub trait Accumulator<T>: Default + Clone + Debug + Send {
     /// Adds one term.
     fn push(&mut self, term: T);
-    /// The sum of every term so far (zero before the first).
-    fn total(&self) -> T;
+    /// Adds the product `a · b`; an accumulator may add it unreduced.
+    fn push_product(&mut self, a: &T, b: &T)
+    where
+        T: Number,
+    {
+        self.push(a.times(b));
+    }
+    /// The sum of every term so far (zero before the first). It may fold
+    /// what it holds into a cheaper form, hence `&mut`.
+    fn total(&mut self) -> T;
 }
 
 /// An exact sum built as a balanced tree of additions: terms of similar
@@ -60,7 +68,7 @@ impl<T: Number> Accumulator<T> for PairwiseSum<T> {
         self.stack.push(item);
     }
 
-    fn total(&self) -> T {
+    fn total(&mut self) -> T {
         self.stack
             .iter()
             .rev()

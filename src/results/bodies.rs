@@ -198,7 +198,7 @@ impl<T: Number> Solution<T> {
         let jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T| {
             let delta = now.minus(before);
             if !delta.is_zero() {
-                sum.push(x.times(&delta));
+                sum.push_product(x, &delta);
             }
         };
         let mut last: Option<[T; 4]> = None;
@@ -219,7 +219,7 @@ impl<T: Number> Solution<T> {
             last = Some(here);
         }
         let [v_sq, d_sq, v, d] = last.expect("a segment's profile has a piece");
-        let at_end = |g: &T, sum: T::Sum| g.times(length).minus(&sum.total());
+        let at_end = |g: &T, mut sum: T::Sum| g.times(length).minus(&sum.total());
         ProfileSums {
             segment: s,
             v: at_end(&v, v1),
