@@ -54,6 +54,10 @@ impl Network {
     /// ```
     pub fn unrepresentable<T: Number>(&self) -> Vec<Problem> {
         let mut problems = Vec::new();
+        if T::EXACT {
+            // An exact backend takes every rational: nothing to derive.
+            return problems;
+        }
         for (_, s) in self.segments() {
             let item = Item::Segment(shown_name(&s.name));
             let values = [

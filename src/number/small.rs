@@ -609,6 +609,9 @@ mod tests {
                     prop_assert!(canonical(&f));
                 }
                 prop_assert_eq!(fx.total_cmp(&fy), x.cmp(y));
+                // A square skips the cross-reduction: still the canonical product.
+                prop_assert_eq!(fx.squared().to_rational(), x * x);
+                prop_assert!(canonical(&fx.squared()));
                 prop_assert_eq!(Number::total_cmp(x, y), x.cmp(y));
                 prop_assert!(approximates(&fx, x), "{} ≈ {}", fx.to_f64(), Number::to_f64(x));
             }

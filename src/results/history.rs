@@ -106,7 +106,7 @@ impl<T: Number> History<T> {
 mod tests {
     use super::*;
 
-    use crate::number::q;
+    use crate::number::{BigRational, q};
 
     #[test]
     fn history_is_right_continuous_and_integrates_pieces() {
@@ -127,5 +127,44 @@ mod tests {
             h.integrals_to(&a, &[&a, &b, &c, &d]),
             [q("0"), q("1"), q("7/4"), q("2")]
         );
+    }
+
+    /// The pieces over a window: the window's own bounds as `None`, the
+    /// emissions strictly inside as borrowed times, emissions at or before
+    /// `a` and at or after `b` left out.
+    #[test]
+    fn pieces_over_a_window_borrow_the_emission_times() {
+        let h = History {
+            initial: q("1"),
+            emissions: vec![(q("0"), q("3")), (q("1/2"), q("-1")), (q("2"), q("5"))],
+        };
+        let shown =
+            |a: &str, b: &str| -> Vec<(Option<BigRational>, Option<BigRational>, BigRational)> {
+                h.pieces_over(&q(a), &q(b))
+                    .map(|(s, e, v)| (s.cloned(), e.cloned(), v.clone()))
+                    .collect()
+            };
+        // [-1, 1]: the initial value to 0, 3 to 1/2, -1 to the end.
+        assert_eq!(
+            shown("-1", "1"),
+            [
+                (None, Some(q("0")), q("1")),
+                (Some(q("0")), Some(q("1/2")), q("3")),
+                (Some(q("1/2")), None, q("-1")),
+            ]
+        );
+        // [0, 2]: an emission at `a` sets the first value, one at `b` is out.
+        assert_eq!(
+            shown("0", "2"),
+            [
+                (None, Some(q("1/2")), q("3")),
+                (Some(q("1/2")), None, q("-1"))
+            ]
+        );
+        // Inside one piece: one piece, both bounds the window's.
+        assert_eq!(shown("3/4", "1"), [(None, None, q("-1"))]);
+        // The borrowed bound is the emission's own time, not a copy.
+        let (_, end, _) = h.pieces_over(&q("-1"), &q("1")).next().unwrap();
+        assert!(std::ptr::eq(end.unwrap(), &h.emissions[0].0));
     }
 }
