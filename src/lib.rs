@@ -32,8 +32,11 @@
 //!   (exact in machine words, promoted to dashu's big rationals only when
 //!   a result does not fit; the CLI's default) and `f64` (with a documented
 //!   tolerance). The two exact backends share no arithmetic, so their
-//!   bit-for-bit agreement is a real cross-check. Also exact parsing of `"37/20"` / `"0.2"` and exact
-//!   decimal rendering.
+//!   bit-for-bit agreement is a real cross-check. Each backend names how it
+//!   adds the results layer's long sums ([`number::Accumulator`]): pairwise
+//!   for `BigRational` and `f64`, over one common denominator for
+//!   `SmallRational` (P-003-sums). Also exact parsing of `"37/20"` /
+//!   `"0.2"` and exact decimal rendering.
 //! - [`network`]: the rod network. Segments are the edges and nodes
 //!   (junctions and constraints) the vertices of a petgraph graph, behind
 //!   the typed ids [`network::SegmentId`] and [`network::NodeId`];
