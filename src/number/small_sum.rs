@@ -176,7 +176,6 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
         match (a, b) {
             (SmallRational::Big(long), &SmallRational::Small { n, d })
             | (&SmallRational::Small { n, d }, SmallRational::Big(long)) => {
-                self.big_part();
                 self.pend(&(long.numerator() * n), long.denominator(), d as u64);
             }
             _ => self.push(a.times(b)),
@@ -233,11 +232,8 @@ impl CommonDenominatorSum {
                     small_denominator: e,
                 },
             );
-            let big = self
-                .big
-                .as_mut()
-                .expect("pending terms come with the big part");
-            big.push(&done.numerator, &(d * done.small_denominator));
+            self.big_part()
+                .push(&done.numerator, &(d * done.small_denominator));
         }
     }
 
