@@ -196,4 +196,240 @@ mod tests {
             doc.matches("<rect").count()
         );
     }
+
+    /// The parts of a map's SVG the tests below read.
+    struct Drawn {
+        /// Each cell's `(left, right, top, bottom)` pixels and fill, in
+        /// drawing order (left of the legend, the background excluded).
+        cells: Vec<((f64, f64, f64, f64), String)>,
+        /// The legend's swatches: `(x, y, width, height)` and fill.
+        swatches: Vec<((f64, f64, f64, f64), String)>,
+        /// The legend's texts after its heading, with their `(x, y)`.
+        labels: Vec<(String, (f64, f64))>,
+        /// The pixel of a value on each axis, read off its tick labels.
+        px: Box<dyn Fn(f64) -> f64>,
+        py: Box<dyn Fn(f64) -> f64>,
+    }
+
+    fn drawn(svg: &str) -> Drawn {
+        let doc = roxmltree::Document::parse(svg).expect("well-formed SVG");
+        let num =
+            |n: &roxmltree::Node, a: &str| -> f64 { n.attribute(a).unwrap().parse().unwrap() };
+        let mut cells = Vec::new();
+        let mut swatches = Vec::new();
+        for r in doc.descendants().filter(|n| n.has_tag_name("rect")) {
+            let (x, y, w, h) = (
+                num(&r, "x"),
+                num(&r, "y"),
+                num(&r, "width"),
+                num(&r, "height"),
+            );
+            let fill = r.attribute("fill").unwrap().to_string();
+            if w == 900.0 {
+                continue;
+            }
+            if x < 720.0 {
+                cells.push(((x, x + w, y, y + h), fill));
+            } else {
+                swatches.push(((x, y, w, h), fill));
+            }
+        }
+        let texts: Vec<(String, f64, f64, String)> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .map(|n| {
+                let text = n.text().unwrap_or("").trim().to_string();
+                let anchor = n.attribute("text-anchor").unwrap_or("").to_string();
+                (text, num(&n, "x"), num(&n, "y"), anchor)
+            })
+            .collect();
+        let labels = texts
+            .iter()
+            .filter(|t| t.1 >= 720.0)
+            .skip(1)
+            .map(|t| (t.0.clone(), (t.1, t.2)))
+            .collect();
+        // Tick labels: numbers under the x axis (centred) or left of the
+        // y axis (right-aligned), each written at its tick's pixel.
+        let ticks = |anchor: &str, pixel: fn(&(String, f64, f64, String)) -> f64| {
+            let pairs: Vec<(f64, f64)> = texts
+                .iter()
+                .filter(|t| t.1 < 720.0 && t.3 == anchor)
+                .filter_map(|t| Some((t.0.parse::<f64>().ok()?, pixel(t))))
+                .collect();
+            assert!(pairs.len() >= 2, "{anchor} ticks: {pairs:?}");
+            let ((v0, p0), (v1, p1)) = (pairs[0], pairs[pairs.len() - 1]);
+            move |v: f64| p0 + (v - v0) * (p1 - p0) / (v1 - v0)
+        };
+        Drawn {
+            cells,
+            swatches,
+            labels,
+            px: Box::new(ticks("middle", |t| t.1)),
+            py: Box::new(ticks("end", |t| t.2)),
+        }
+    }
+
+    fn hex((r, g, b): (u8, u8, u8)) -> String {
+        format!("#{r:02X}{g:02X}{b:02X}")
+    }
+
+    fn viridis(h: f64) -> String {
+        let c = ViridisRGB::get_color(h);
+        hex((c.0, c.1, c.2))
+    }
+
+    /// Within the rounding of two pixel positions (the rectangle's and the
+    /// tick's), each to a whole pixel.
+    fn near(got: f64, want: f64) -> bool {
+        (got - want).abs() <= 1.5
+    }
+
+    /// An uneven x axis (0, 1, 3) and y axis (0, 1/2): each cell spans
+    /// half-way to its neighbours, the outer ones as far out as inside. By
+    /// hand the x edges are -1/2, 1/2, 2, 4 and the y edges -1/4, 1/4, 3/4;
+    /// the pixels of those values are read off the axes' tick labels.
+    /// Values are stored x slowest (`ix * 2 + iy`): 5, 7 in the first
+    /// column, (none: invalid), 9 in the second, 7, (none: not proven) in
+    /// the third. An integer measure takes one palette colour per distinct
+    /// value in increasing order: plotters' `Palette99` begins (230, 25,
+    /// 75), (60, 180, 75), (255, 225, 25), so 5, 7, 9 are `#E6194B`,
+    /// `#3CB44B`, `#FFE119`; the greys are `no_value`'s. The legend: a
+    /// swatch per value then one per reason with its count, each 18 × 16
+    /// at (10, 70 + 24 k) of the legend area (which starts at x = 720),
+    /// its text at (36, 72 + 24 k).
+    #[test]
+    fn cells_span_half_way_to_their_neighbours_and_take_their_values_colour() {
+        let q = |s: &str| parse_exact(s).unwrap();
+        let axis = |name: &str, v: &[&str]| Axis {
+            name: name.to_string(),
+            values: v.iter().map(|s| q(s)).collect(),
+        };
+        let map = RegimeMap {
+            x: axis("a", &["0", "1", "3"]),
+            y: axis("b", &["0", "1/2"]),
+            measure: Measure::Collisions,
+            values: vec![
+                Some(q("5")),
+                Some(q("7")),
+                None,
+                Some(q("9")),
+                Some(q("7")),
+                None,
+            ],
+            statuses: vec![
+                PointStatus::Proven,
+                PointStatus::Proven,
+                PointStatus::Invalid,
+                PointStatus::Proven,
+                PointStatus::Proven,
+                PointStatus::NotProven,
+            ],
+        };
+        let d = drawn(&map_svg(&map, "uneven").unwrap());
+        let (ex, ey) = ([-0.5, 0.5, 2.0, 4.0], [-0.25, 0.25, 0.75]);
+        let fills = [
+            "#E6194B", "#3CB44B", "#E1E1E1", "#FFE119", "#3CB44B", "#969696",
+        ];
+        assert_eq!(d.cells.len(), 6, "{:?}", d.cells);
+        for (i, ((l, r, top, bottom), fill)) in d.cells.iter().enumerate() {
+            let (ix, iy) = (i / 2, i % 2);
+            let want = (
+                (d.px)(ex[ix]),
+                (d.px)(ex[ix + 1]),
+                (d.py)(ey[iy + 1]),
+                (d.py)(ey[iy]),
+            );
+            assert!(
+                near(*l, want.0) && near(*r, want.1) && near(*top, want.2) && near(*bottom, want.3),
+                "cell {i}: {:?} against {want:?}",
+                (l, r, top, bottom)
+            );
+            assert_eq!(fill, fills[i], "cell {i}");
+        }
+        let labels: Vec<&str> = d.labels.iter().map(|l| l.0.as_str()).collect();
+        assert_eq!(
+            labels,
+            ["5", "7", "9", "invalid: 1", "not proven (budget): 1"]
+        );
+        let swatch_fills = ["#E6194B", "#3CB44B", "#FFE119", "#E1E1E1", "#969696"];
+        assert_eq!(d.swatches.len(), 5);
+        for (k, (((x, y, w, h), fill), (_, at))) in d.swatches.iter().zip(&d.labels).enumerate() {
+            let y0 = 70.0 + 24.0 * k as f64;
+            assert_eq!((*x, *y, *w, *h), (730.0, y0, 18.0, 16.0), "swatch {k}");
+            assert_eq!(fill, swatch_fills[k], "swatch {k}");
+            assert_eq!(*at, (756.0, y0 + 2.0), "label {k}");
+        }
+    }
+
+    /// A real measure takes the Viridis scale from its least value (0) to
+    /// its greatest (1): the values 2, 3, 6 sit at 0, 1/4 and 1 of it. The
+    /// legend shows the scale at 0, 1/4, …, 1, that is 2, 3, 4, 5, 6, then
+    /// the points with no value by reason: a proven point that never
+    /// reached the measure, one that never ends.
+    #[test]
+    fn a_real_measure_is_coloured_along_its_range() {
+        let q = |s: &str| parse_exact(s).unwrap();
+        let map = RegimeMap {
+            x: Axis::evenly("a", &q("0"), &q("1"), 5),
+            y: Axis::evenly("b", &q("0"), &q("1"), 1),
+            measure: Measure::TII,
+            values: vec![Some(q("3")), None, Some(q("6")), None, Some(q("2"))],
+            statuses: vec![
+                PointStatus::Proven,
+                PointStatus::NeverEnds,
+                PointStatus::Proven,
+                PointStatus::Proven,
+                PointStatus::Proven,
+            ],
+        };
+        let d = drawn(&map_svg(&map, "real").unwrap());
+        let fills: Vec<&str> = d.cells.iter().map(|c| c.1.as_str()).collect();
+        let (v0, v14, v1) = (viridis(0.0), viridis(0.25), viridis(1.0));
+        assert_eq!(fills, [&v14, "#505050", &v1, "#BEBEBE", &v0]);
+        let labels: Vec<&str> = d.labels.iter().map(|l| l.0.as_str()).collect();
+        assert_eq!(
+            labels,
+            [
+                "2.0000",
+                "3.0000",
+                "4.0000",
+                "5.0000",
+                "6.0000",
+                "never ends: 1",
+                "no value: 1"
+            ]
+        );
+        let swatches: Vec<String> = d.swatches.iter().map(|s| s.1.clone()).collect();
+        let scale: Vec<String> = (0..5).map(|k| viridis(k as f64 / 4.0)).collect();
+        assert_eq!(swatches[..5], scale[..]);
+        assert_eq!(swatches[5..], ["#505050", "#BEBEBE"]);
+    }
+
+    /// One point on each axis: its cell spans 1/2 either side of it (the
+    /// width of an axis with no neighbour to go half-way to), so the
+    /// single cell fills the plot from the tick at `x - 1/2` to `x + 1/2`.
+    /// A real measure with a single value has no range: the middle of the
+    /// scale.
+    #[test]
+    fn a_single_point_fills_the_plot_with_the_middle_of_the_scale() {
+        let q = |s: &str| parse_exact(s).unwrap();
+        let map = RegimeMap {
+            x: Axis::evenly("a", &q("2"), &q("2"), 1),
+            y: Axis::evenly("b", &q("1/2"), &q("1/2"), 1),
+            measure: Measure::MaxEpsII,
+            values: vec![Some(q("1/3"))],
+            statuses: vec![PointStatus::Proven],
+        };
+        let d = drawn(&map_svg(&map, "one").unwrap());
+        assert_eq!(d.cells.len(), 1);
+        let ((l, r, top, bottom), fill) = &d.cells[0];
+        let want = ((d.px)(1.5), (d.px)(2.5), (d.py)(1.0), (d.py)(0.0));
+        assert!(
+            near(*l, want.0) && near(*r, want.1) && near(*top, want.2) && near(*bottom, want.3),
+            "{:?} against {want:?}",
+            (l, r, top, bottom)
+        );
+        assert_eq!(*fill, viridis(0.5));
+    }
 }
