@@ -206,7 +206,8 @@ mod tests {
         swatches: Vec<((f64, f64, f64, f64), String)>,
         /// The legend's texts after its heading, with their `(x, y)`.
         labels: Vec<(String, (f64, f64))>,
-        /// The pixel of a value on each axis, read off its tick labels.
+        /// The pixel of a value on each axis, read off its tick labels
+        /// (`plot`'s test helper `chart`).
         px: Box<dyn Fn(f64) -> f64>,
         py: Box<dyn Fn(f64) -> f64>,
     }
@@ -234,13 +235,12 @@ mod tests {
                 swatches.push(((x, y, w, h), fill));
             }
         }
-        let texts: Vec<(String, f64, f64, String)> = doc
+        let texts: Vec<(String, f64, f64)> = doc
             .descendants()
             .filter(|n| n.has_tag_name("text"))
             .map(|n| {
                 let text = n.text().unwrap_or("").trim().to_string();
-                let anchor = n.attribute("text-anchor").unwrap_or("").to_string();
-                (text, num(&n, "x"), num(&n, "y"), anchor)
+                (text, num(&n, "x"), num(&n, "y"))
             })
             .collect();
         let labels = texts
@@ -249,24 +249,13 @@ mod tests {
             .skip(1)
             .map(|t| (t.0.clone(), (t.1, t.2)))
             .collect();
-        // Tick labels: numbers under the x axis (centred) or left of the
-        // y axis (right-aligned), each written at its tick's pixel.
-        let ticks = |anchor: &str, pixel: fn(&(String, f64, f64, String)) -> f64| {
-            let pairs: Vec<(f64, f64)> = texts
-                .iter()
-                .filter(|t| t.1 < 720.0 && t.3 == anchor)
-                .filter_map(|t| Some((t.0.parse::<f64>().ok()?, pixel(t))))
-                .collect();
-            assert!(pairs.len() >= 2, "{anchor} ticks: {pairs:?}");
-            let ((v0, p0), (v1, p1)) = (pairs[0], pairs[pairs.len() - 1]);
-            move |v: f64| p0 + (v - v0) * (p1 - p0) / (v1 - v0)
-        };
+        let (x, y, _, _) = crate::render::figure::plot::tests::chart(svg, 720.0);
         Drawn {
             cells,
             swatches,
             labels,
-            px: Box::new(ticks("middle", |t| t.1)),
-            py: Box::new(ticks("end", |t| t.2)),
+            px: Box::new(move |v| x.pixel(v)),
+            py: Box::new(move |v| y.pixel(v)),
         }
     }
 

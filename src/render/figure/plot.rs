@@ -352,7 +352,7 @@ pub fn energy_panel<T: Number>(sol: &Solution<T>) -> Panel {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     #[test]
@@ -377,5 +377,445 @@ mod tests {
                 vec![(2.5, 0.0), (3.0, 0.0)]
             ]
         );
+    }
+
+    /// A linear map between an axis's values and pixels, read off its tick
+    /// labels (shared by the figure tests of this module's siblings).
+    #[derive(Debug, Clone, Copy)]
+    pub(in crate::render::figure) struct Scale {
+        v0: f64,
+        p0: f64,
+        /// Value units per pixel (negative on a y axis, pixels grow down).
+        per_px: f64,
+    }
+
+    impl Scale {
+        pub(in crate::render::figure) fn pixel(&self, v: f64) -> f64 {
+            self.p0 + (v - self.v0) / self.per_px
+        }
+
+        pub(in crate::render::figure) fn value(&self, p: f64) -> f64 {
+            self.v0 + (p - self.p0) * self.per_px
+        }
+
+        /// Whether `got` is the value `want` to within 1.5 pixels (two
+        /// positions each rounded to a whole pixel).
+        pub(in crate::render::figure) fn near(&self, got: f64, want: f64) -> bool {
+            (got - want).abs() <= 1.5 * self.per_px.abs()
+        }
+    }
+
+    /// An SVG's chart left of x = `right` pixels: its x and y scales, and
+    /// the ends of its axis lines (`(left, right)` and `(bottom, top)`, in
+    /// pixels). Tick labels are the texts that are numbers, centred under
+    /// the x axis or right-aligned left of the y axis, each written at its
+    /// tick's pixel; every tick must lie on the line through the first and
+    /// the last, up to the rounding of the labels (a label that lost its
+    /// sign does not). The scales are exact to a pixel only where the first
+    /// and last labels are exact. The axis lines are the long, black,
+    /// opaque two-point lines.
+    pub(in crate::render::figure) fn chart(
+        svg: &str,
+        right: f64,
+    ) -> (Scale, Scale, (f64, f64), (f64, f64)) {
+        let doc = roxmltree::Document::parse(svg).expect("well-formed SVG");
+        let num =
+            |n: &roxmltree::Node, a: &str| -> f64 { n.attribute(a).unwrap().parse().unwrap() };
+        let left_of = |n: &roxmltree::Node| n.attribute("x").is_none_or(|_| num(n, "x") < right);
+        let ticks = |anchor: &str, coordinate: &str| -> Vec<(String, f64)> {
+            doc.descendants()
+                .filter(|n| n.has_tag_name("text") && n.attribute("text-anchor") == Some(anchor))
+                .filter(left_of)
+                .filter_map(|n| {
+                    let text = n.text()?.trim().to_string();
+                    text.parse::<f64>().ok()?;
+                    Some((text, num(&n, coordinate)))
+                })
+                .collect()
+        };
+        let scale = |t: &[(String, f64)]| {
+            assert!(t.len() >= 2, "ticks {t:?}");
+            let v = |s: &str| s.parse::<f64>().unwrap();
+            let (first, last) = (&t[0], &t[t.len() - 1]);
+            let s = Scale {
+                v0: v(&first.0),
+                p0: first.1,
+                per_px: (v(&last.0) - v(&first.0)) / (last.1 - first.1),
+            };
+            for (label, p) in t {
+                // A label is its tick's value rounded to its decimals.
+                let decimals = label.split_once('.').map_or(0, |(_, d)| d.len());
+                let rounding = 0.5 * 10f64.powi(-(decimals as i32)) / s.per_px.abs();
+                let off = s.pixel(v(label)) - p;
+                assert!(
+                    off.abs() <= 1.5 + 2.0 * rounding,
+                    "tick {label} at {p} is {off} pixels off: {t:?}"
+                );
+            }
+            s
+        };
+        let (mut x_axis, mut y_axis) = (None, None);
+        for n in doc.descendants().filter(|n| {
+            n.has_tag_name("polyline")
+                && n.attribute("stroke") == Some("#000000")
+                && n.attribute("opacity") == Some("1")
+        }) {
+            let p: Vec<(f64, f64)> = n
+                .attribute("points")
+                .unwrap()
+                .split_whitespace()
+                .map(|p| {
+                    let (x, y) = p.split_once(',').unwrap();
+                    (x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect();
+            if let [a, b] = p[..]
+                && a.0 < right
+                && b.0 < right
+            {
+                if a.1 == b.1 && (b.0 - a.0).abs() > 50.0 {
+                    x_axis = Some((a.0.min(b.0), a.0.max(b.0)));
+                }
+                if a.0 == b.0 && (b.1 - a.1).abs() > 50.0 {
+                    y_axis = Some((a.1.max(b.1), a.1.min(b.1)));
+                }
+            }
+        }
+        (
+            scale(&ticks("middle", "x")),
+            scale(&ticks("end", "y")),
+            x_axis.expect("an x axis line"),
+            y_axis.expect("a y axis line"),
+        )
+    }
+
+    /// What a one-panel plot shows: its axes' ranges (the values at the
+    /// ends of the axis lines), its y tick labels, and the SVG.
+    struct Drawn {
+        x: Scale,
+        y: Scale,
+        x_range: (f64, f64),
+        y_range: (f64, f64),
+        y_labels: Vec<String>,
+        /// The axis lines' ends in pixels, `(left, right)`, `(bottom, top)`.
+        axis_pixels: ((f64, f64), (f64, f64)),
+        svg: String,
+    }
+
+    impl Drawn {
+        /// The polylines of width 2 in `colour` (the curves' runs and the
+        /// legend's sample).
+        fn curves(&self, colour: &str) -> usize {
+            let doc = roxmltree::Document::parse(&self.svg).unwrap();
+            doc.descendants()
+                .filter(|n| {
+                    n.has_tag_name("polyline")
+                        && n.attribute("stroke") == Some(colour)
+                        && n.attribute("stroke-width") == Some("2")
+                })
+                .count()
+        }
+
+        /// Whether the axes span `x` and `y`, to within 1.5 pixels.
+        fn spans(&self, x: (f64, f64), y: (f64, f64)) -> bool {
+            self.x.near(self.x_range.0, x.0)
+                && self.x.near(self.x_range.1, x.1)
+                && self.y.near(self.y_range.0, y.0)
+                && self.y.near(self.y_range.1, y.1)
+        }
+    }
+
+    fn drawn(panel: Panel) -> Drawn {
+        let svg = panels_svg(&[panel], (900, 520)).unwrap();
+        let (x, y, xa, ya) = chart(&svg, 900.0);
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let y_labels = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("text") && n.attribute("text-anchor") == Some("end"))
+            .filter_map(|n| Some(n.text()?.trim().to_string()))
+            .filter(|t| t.parse::<f64>().is_ok())
+            .collect();
+        Drawn {
+            x,
+            y,
+            x_range: (x.value(xa.0), x.value(xa.1)),
+            y_range: (y.value(ya.0), y.value(ya.1)),
+            y_labels,
+            axis_pixels: (xa, ya),
+            svg,
+        }
+    }
+
+    fn panel(series: Vec<Series>) -> Panel {
+        Panel {
+            title: "test".into(),
+            x_desc: "x".into(),
+            y_desc: "y".into(),
+            series,
+        }
+    }
+
+    /// Two curves, x from 1 to 3 and y from -10 to 20 (span 30): the y axis
+    /// goes 6 % of the span below, to -10 - 1.8 = -11.8, and above by the
+    /// legend's room, 12 % plus 8 % per curve: 20 + 0.28 × 30 = 28.4. A
+    /// span of 30 (tens) gets labels with no decimals (one digit below the
+    /// span's order, 10^0). The first curve is drawn in the first colour
+    /// (33, 102, 172), the second in the second (178, 24, 43).
+    #[test]
+    fn a_panel_spans_its_curves_with_room_below_and_for_the_legend() {
+        let d = drawn(panel(vec![
+            Series {
+                name: "a".into(),
+                curve: Curve::Lines(vec![(1.0, -10.0), (3.0, 20.0)]),
+            },
+            Series {
+                name: "b".into(),
+                curve: Curve::Steps {
+                    points: vec![(1.0, 10.0)],
+                    end: 2.0,
+                },
+            },
+        ]));
+        assert!(
+            d.spans((1.0, 3.0), (-11.8, 28.4)),
+            "{:?} {:?}",
+            d.x_range,
+            d.y_range
+        );
+        assert!(
+            d.y_labels.iter().all(|l| !l.contains('.')),
+            "{:?}",
+            d.y_labels
+        );
+        assert!(
+            d.y_labels.iter().any(|l| l.starts_with('-')),
+            "{:?}",
+            d.y_labels
+        );
+        // Each curve and its legend sample, in its colour.
+        assert_eq!(d.curves("#2166AC"), 2);
+        assert_eq!(d.curves("#B2182B"), 2);
+    }
+
+    /// Nothing to draw: the unit square, and the legend's room for no
+    /// curve (12 % of a span of 1) above: x 0 to 1, y -0.06 to 1.12.
+    #[test]
+    fn an_empty_panel_shows_the_unit_square() {
+        let d = drawn(panel(vec![]));
+        assert!(
+            d.spans((0.0, 1.0), (-0.06, 1.12)),
+            "{:?} {:?}",
+            d.x_range,
+            d.y_range
+        );
+    }
+
+    /// A single point (5, 3): the x axis cannot be of width 0 and goes one
+    /// unit on, 5 to 6; y goes from 0 (zero is always in view) to 3, with
+    /// 6 % of 3 below and 20 % (one curve) above: -0.18 to 3.6.
+    #[test]
+    fn a_single_point_gets_a_unit_wide_axis_and_keeps_its_height() {
+        let d = drawn(panel(vec![Series {
+            name: "p".into(),
+            curve: Curve::Lines(vec![(5.0, 3.0)]),
+        }]));
+        assert!(
+            d.spans((5.0, 6.0), (-0.18, 3.6)),
+            "{:?} {:?}",
+            d.x_range,
+            d.y_range
+        );
+    }
+
+    /// A curve at 0 throughout has no height: the y axis takes a span of 1,
+    /// from -0.06 to 0.2 (one curve), so the curve lies 0.06 / 0.26 of the
+    /// way up the axis. (The tick labels, rounded to one decimal at a step
+    /// of 0.05, cannot place it to a pixel: the curve's own height does.)
+    #[test]
+    fn a_flat_curve_at_zero_gets_a_unit_span() {
+        let d = drawn(panel(vec![Series {
+            name: "z".into(),
+            curve: Curve::Lines(vec![(0.0, 0.0), (2.0, 0.0)]),
+        }]));
+        let doc = roxmltree::Document::parse(&d.svg).unwrap();
+        let curve = doc
+            .descendants()
+            .find(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#2166AC"))
+            .unwrap();
+        let p = curve.attribute("points").unwrap();
+        let y: f64 = p
+            .split_whitespace()
+            .next()
+            .unwrap()
+            .split_once(',')
+            .unwrap()
+            .1
+            .parse()
+            .unwrap();
+        let (bottom, top) = d.axis_pixels.1;
+        let up = (bottom - y) / (bottom - top);
+        assert!(
+            (up - 0.06 / 0.26).abs() <= 2.0 / (bottom - top),
+            "the curve {up} of the way up"
+        );
+    }
+
+    /// plotters sums its tick steps in floats, so the tick at 0 of an axis
+    /// from -0.484 to 1.28 (data from -0.4 to 1) comes out as a tiny
+    /// negative number, printed "-0.0" by the format alone: it is labelled
+    /// "0.0", and the negative ticks keep their sign.
+    #[test]
+    fn a_tick_at_zero_is_never_negative_zero() {
+        let d = drawn(panel(vec![Series {
+            name: "s".into(),
+            curve: Curve::Lines(vec![(0.0, -0.4), (1.0, 1.0)]),
+        }]));
+        assert!(d.y_labels.iter().any(|l| l == "0.0"), "{:?}", d.y_labels);
+        assert!(d.y_labels.iter().any(|l| l == "-0.2"), "{:?}", d.y_labels);
+        assert!(!d.y_labels.iter().any(|l| l == "-0.0"), "{:?}", d.y_labels);
+    }
+
+    pub(in crate::render::figure) fn q(s: &str) -> crate::number::BigRational {
+        crate::number::parse_exact(s).unwrap()
+    }
+
+    pub(in crate::render::figure) fn solved(
+        text: &str,
+        until: &str,
+    ) -> Solution<crate::number::BigRational> {
+        let scene = crate::scene::Scene::from_toml_str(text, "test").unwrap();
+        crate::engine::solve(
+            &scene.network,
+            "test",
+            &crate::engine::SolveOptions::until(q(until)),
+        )
+        .unwrap()
+    }
+
+    /// A bar (L = E = c = 1, A = 2, so impedance E A / c = 2 and mass 2)
+    /// at velocity 1, half a unit from a wall.
+    pub(in crate::render::figure) const BAR_TO_WALL: &str = r#"
+        [[segment]]
+        name = "bar"
+        length = "1"
+        area = "2"
+        velocity = "1"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        ends = ["bar.right"]
+        gap = "1/2"
+    "#;
+
+    /// The bar of `BAR_TO_WALL` until t = 3, by hand: it hits the wall at
+    /// t = 1/2; the compression front (the bar at rest behind it) reaches
+    /// the free tail at 3/2 and comes back as an unloading front that
+    /// leaves the bar at velocity -1; it reaches the wall at 5/2, where the
+    /// bar leaves. So the tail moves at 1 until 3/2, then at -1: its
+    /// displacement goes through (0, 0), (3/2, 3/2), (3, 0), a line
+    /// through its kinks, not steps. The gap, 1/2 - t, closes at 1/2,
+    /// stays 0 to 5/2, then opens at 1: (0, 1/2), (1/2, 0), (5/2, 0),
+    /// (3, 1/2).
+    #[test]
+    fn a_displacement_is_drawn_through_its_kinks_and_a_gap_through_its_changes() {
+        let sol = solved(BAR_TO_WALL, "3");
+        let bar = sol.network.find_segment("bar").unwrap();
+        let p = history_panel(&sol, bar, &q("0"), Quantity::Displacement);
+        assert_eq!(p.y_desc, "displacement u");
+        match &p.series[0].curve {
+            Curve::Lines(points) => {
+                assert_eq!(points, &[(0.0, 0.0), (1.5, 1.5), (3.0, 0.0)]);
+            }
+            other => panic!("displacement drawn as {other:?}"),
+        }
+        let strain = history_panel(&sol, bar, &q("0"), Quantity::Strain);
+        assert_eq!(strain.y_desc, "strain ε (compression < 0)");
+        assert!(matches!(strain.series[0].curve, Curve::Steps { .. }));
+        let wall = sol.network.find_node("wall").unwrap();
+        match &gap_panel(&sol, wall).series[0].curve {
+            Curve::Lines(points) => {
+                assert_eq!(points, &[(0.0, 0.5), (0.5, 0.0), (2.5, 0.0), (3.0, 0.5)]);
+            }
+            other => panic!("gap drawn as {other:?}"),
+        }
+    }
+
+    /// One body: its energy alone, no total; the wall is elastic, so it
+    /// keeps its 1/2 m v^2 = 1 throughout, drawn through the changes at
+    /// the wall (1/2 and 5/2) and ending once at the horizon, 3.
+    #[test]
+    fn one_body_has_one_energy_curve_ending_at_the_horizon() {
+        let sol = solved(BAR_TO_WALL, "3");
+        let p = energy_panel(&sol);
+        assert_eq!(p.series.len(), 1);
+        match &p.series[0].curve {
+            Curve::Lines(points) => {
+                assert_eq!(points, &[(0.0, 1.0), (0.5, 1.0), (2.5, 1.0), (3.0, 1.0)]);
+            }
+            other => panic!("energy drawn as {other:?}"),
+        }
+    }
+
+    /// Two bars on one line, 1 apart: `a` (length 1, velocity 1) from 0 to
+    /// 1, `b` (length 2, at rest) from 2 to 4. At t = 1/2 the gap has not
+    /// closed (1 - 1/2 > 0): the velocity is 1 on [0, 1] and 0 on [2, 4],
+    /// the strain 0 on both.
+    #[test]
+    fn a_profile_places_each_segment_at_its_offset() {
+        let sol = solved(
+            r#"
+            [[segment]]
+            name = "a"
+            length = "1"
+            area = "1"
+            velocity = "1"
+            [[segment]]
+            name = "b"
+            length = "2"
+            area = "1"
+            [[node]]
+            name = "fa"
+            kind = "free"
+            ends = ["a.left"]
+            [[node]]
+            name = "c"
+            kind = "contact"
+            ends = ["a.right", "b.left"]
+            gap = "1"
+            [[node]]
+            name = "fb"
+            kind = "free"
+            ends = ["b.right"]
+            "#,
+            "1",
+        );
+        let panels = profile_panels(&sol, &q("1/2"));
+        let pieces = |k: usize| match &panels[k].series[0].curve {
+            Curve::Pieces(p) => p.clone(),
+            other => panic!("profile drawn as {other:?}"),
+        };
+        assert_eq!(pieces(0), [(0.0, 1.0, 1.0), (2.0, 4.0, 0.0)]);
+        assert_eq!(pieces(1), [(0.0, 1.0, 0.0), (2.0, 4.0, 0.0)]);
+    }
+
+    /// Pieces meet where their exact ends coincide, which their rounded
+    /// positions may miss by a rounding: near 10^6 a difference of 10^-7
+    /// is within the margin (10^-12 of the position) and the pieces join
+    /// in one run; a difference of 10^-5 is not.
+    #[test]
+    fn pieces_touching_up_to_rounding_at_large_positions_join() {
+        let a = 1.0e6;
+        let c = Curve::Pieces(vec![
+            (0.0, a, 1.0),
+            (a + 1e-7, 2.0e6, 2.0),
+            (2.0e6 + 1e-5, 3.0e6, 0.0),
+        ]);
+        let runs = c.runs();
+        assert_eq!(runs.len(), 2, "{runs:?}");
+        assert_eq!(runs[0].len(), 4);
     }
 }
