@@ -458,3 +458,485 @@ where
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    use crate::engine::{SolveOptions, solve};
+    use crate::number::parse_exact;
+    use crate::render::figure::plot::tests::{Scale, chart};
+
+    fn q(s: &str) -> BigRational {
+        parse_exact(s).unwrap()
+    }
+
+    fn example_1(until: &str) -> Solution<BigRational> {
+        let scene = crate::scene::Scene::seed_example_1();
+        solve(&scene.network, "seed", &SolveOptions::until(q(until))).unwrap()
+    }
+
+    /// The main chart's area ends 190 pixels before the right edge (the
+    /// colour bar and legend are there).
+    fn main_chart(svg: &str, opts: &LatticeOptions) -> (Scale, Scale, (f64, f64), (f64, f64)) {
+        chart(svg, f64::from(opts.size.0 - 190))
+    }
+
+    fn points(n: &roxmltree::Node) -> Vec<(f64, f64)> {
+        n.attribute("points")
+            .unwrap()
+            .split_whitespace()
+            .map(|p| {
+                let (x, y) = p.split_once(',').unwrap();
+                (x.parse().unwrap(), y.parse().unwrap())
+            })
+            .collect()
+    }
+
+    /// The seed's line is 1 long: the x axis goes 2 % of that beyond each
+    /// end, -0.02 to 1.02. A window asked to end after the horizon (10 >
+    /// 6) ends at the horizon: t from 0 to 6.
+    #[test]
+    fn the_axes_span_the_line_with_a_margin_and_the_window_stops_at_the_horizon() {
+        let sol = example_1("6");
+        let opts = LatticeOptions::default().window(Some(q("0")), Some(q("10")));
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let (x, t, xa, ta) = main_chart(&svg, &opts);
+        let (x_range, t_range) = (
+            (x.value(xa.0), x.value(xa.1)),
+            (t.value(ta.0), t.value(ta.1)),
+        );
+        assert!(
+            x.near(x_range.0, -0.02) && x.near(x_range.1, 1.02),
+            "{x_range:?}"
+        );
+        assert!(
+            t.near(t_range.0, 0.0) && t.near(t_range.1, 6.0),
+            "{t_range:?}"
+        );
+    }
+
+    /// A window of one instant, t = 1, still shows the domains alive then
+    /// (a sliver 1e-9 high): those whose time span holds 1, ending after it.
+    #[test]
+    fn a_window_of_one_instant_draws_the_domains_alive_then() {
+        let sol = example_1("6");
+        let opts = LatticeOptions::default().window(Some(q("1")), Some(q("1")));
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let alive: usize = sol
+            .network
+            .segment_ids()
+            .map(|s| {
+                sol.domains(s)
+                    .iter()
+                    .filter(|d| {
+                        let (lo, hi) = d.time_span();
+                        lo <= q("1") && hi > q("1")
+                    })
+                    .count()
+            })
+            .sum();
+        assert!(alive > 0);
+        let drawn = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("polygon"))
+            .count();
+        assert_eq!(drawn, alive);
+    }
+
+    /// Fronts are drawn at opacity 0.45 up to 400 domains, and fade as
+    /// `0.45 × sqrt(400 / n)` beyond (down to 0.06).
+    #[test]
+    fn fronts_fade_as_they_crowd() {
+        let sol = example_1("10");
+        let n: usize = sol.network.segment_ids().map(|s| sol.domain_count(s)).sum();
+        assert!(n > 400, "{n} domains");
+        let want = 0.45 * (400.0 / n as f64).sqrt();
+        let svg = lattice_svg(&sol, &LatticeOptions::default()).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let fronts: Vec<f64> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#141414"))
+            .map(|n| n.attribute("opacity").unwrap().parse().unwrap())
+            .collect();
+        // One outline per domain, and the legend's sample (at 0.45).
+        assert_eq!(fronts.len(), n + 1);
+        for o in &fronts[..n] {
+            assert!((o - want).abs() < 1e-9, "opacity {o}, want {want}");
+        }
+    }
+
+    /// Each domain lies within its segment (rod1 on [0, 0.2], rod2 on
+    /// [0.2, 0.6], rod3 on [0.6, 1] of the line), the domains together
+    /// cover the line from 0 to 1, and each label sits inside its domain
+    /// (at the mean of its vertices).
+    #[test]
+    fn domains_lie_within_their_segments_and_labels_within_their_domains() {
+        let sol = example_1("2");
+        let opts = LatticeOptions::default().with_labels();
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let (x, _, _, _) = main_chart(&svg, &opts);
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let spans = [(0.0, 0.2), (0.2, 0.6), (0.6, 1.0)].map(|(a, b)| (x.pixel(a), x.pixel(b)));
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut last_box = None;
+        let mut labels = 0;
+        for n in doc.descendants() {
+            if n.has_tag_name("polygon") {
+                let p = points(&n);
+                let xs = p.iter().map(|p| p.0);
+                let (a, b) = (
+                    xs.clone().fold(f64::INFINITY, f64::min),
+                    xs.fold(f64::NEG_INFINITY, f64::max),
+                );
+                let ts = p.iter().map(|p| p.1);
+                let (c, d) = (
+                    ts.clone().fold(f64::INFINITY, f64::min),
+                    ts.fold(f64::NEG_INFINITY, f64::max),
+                );
+                assert!(
+                    spans.iter().any(|s| a >= s.0 - 1.5 && b <= s.1 + 1.5),
+                    "domain from {a} to {b} px, segments {spans:?}"
+                );
+                (lo, hi) = (lo.min(a), hi.max(b));
+                last_box = Some((a, b, c, d));
+            }
+            if n.has_tag_name("text") && n.text().is_some_and(|t| t.trim().starts_with('I')) {
+                let (a, b, c, d) = last_box.expect("a label after its domain");
+                let (lx, ly): (f64, f64) = (
+                    n.attribute("x").unwrap().parse().unwrap(),
+                    n.attribute("y").unwrap().parse().unwrap(),
+                );
+                assert!(
+                    lx >= a - 1.0 && lx <= b + 1.0 && ly >= c - 1.0 && ly <= d + 1.0,
+                    "label {:?} at ({lx}, {ly}) outside {:?}",
+                    n.text(),
+                    (a, b, c, d)
+                );
+                labels += 1;
+            }
+        }
+        assert!(labels > 0);
+        assert!(
+            (lo - spans[0].0).abs() <= 1.5 && (hi - spans[2].1).abs() <= 1.5,
+            "{lo} {hi}"
+        );
+    }
+
+    /// The segment ends of the seed's line, 0, 0.2, 0.6 and 1, each one
+    /// line from the bottom to the top; the names at the segments' middles,
+    /// 0.1, 0.4 and 0.8.
+    #[test]
+    fn segment_ends_and_names_are_drawn_at_their_places() {
+        let sol = example_1("2");
+        let opts = LatticeOptions::default();
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let (x, _, _, _) = main_chart(&svg, &opts);
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let mut ends: Vec<f64> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#5A5A5A"))
+            .map(|n| points(&n))
+            .filter(|p| p.len() == 2 && p[0].0 == p[1].0 && (p[0].1 - p[1].1).abs() > 50.0)
+            .map(|p| p[0].0)
+            .collect();
+        // rod2's right end, 0.2 + 0.4 in floats, is 0.6000000000000001 and
+        // rod3's left end 0.6: both are drawn, on the same pixel.
+        ends.dedup();
+        assert_eq!(ends.len(), 4, "{ends:?}");
+        for (got, want) in ends.iter().zip([0.0, 0.2, 0.6, 1.0]) {
+            assert!(
+                (got - x.pixel(want)).abs() <= 1.5,
+                "end at {got}, want {want}"
+            );
+        }
+        for (name, mid) in [("rod1", 0.1), ("rod2", 0.4), ("rod3", 0.8)] {
+            let text = doc
+                .descendants()
+                .find(|n| n.has_tag_name("text") && n.text().map(str::trim) == Some(name))
+                .unwrap_or_else(|| panic!("no name {name}"));
+            let at: f64 = text.attribute("x").unwrap().parse().unwrap();
+            assert!((at - x.pixel(mid)).abs() <= 1.5, "{name} at {at}");
+        }
+    }
+
+    /// A window from one transition to another shows the markers of both
+    /// (and of those between): one per end of the constraint, plus the
+    /// legend's sample of each kind.
+    #[test]
+    fn markers_at_the_window_edges_are_drawn() {
+        let sol = example_1("6");
+        let times: Vec<BigRational> = sol.transitions.iter().map(|t| t.time.clone()).collect();
+        assert!(times.len() >= 4, "{times:?}");
+        let (a, b) = (times[1].clone(), times[times.len() - 2].clone());
+        assert!(a > q("0") && b < q("6"));
+        let opts = LatticeOptions::default().window(Some(a.clone()), Some(b.clone()));
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let expected = |kind: TransitionKind| -> usize {
+            sol.transitions
+                .iter()
+                .filter(|t| t.kind == kind && t.time >= a && t.time <= b)
+                .map(|t| sol.network.node(t.node).ends.len())
+                .sum::<usize>()
+                + 1
+        };
+        let squares = doc
+            .descendants()
+            .filter(|n| {
+                n.has_tag_name("rect")
+                    && n.attribute("width") == Some("10")
+                    && n.attribute("fill") == Some("#000000")
+            })
+            .count();
+        let circles = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("circle") && n.attribute("stroke") == Some("#000000"))
+            .count();
+        assert_eq!(squares, expected(TransitionKind::Collision));
+        assert_eq!(circles, expected(TransitionKind::Separation));
+    }
+
+    #[test]
+    fn with_size_sets_the_pixels() {
+        let sol = example_1("1");
+        let svg = lattice_svg(&sol, &LatticeOptions::default().with_size(640, 480)).unwrap();
+        assert!(
+            svg.contains(r#"<svg width="640" height="480""#),
+            "{}",
+            &svg[..80]
+        );
+    }
+
+    use crate::render::figure::plot::tests::{BAR_TO_WALL, solved};
+
+    /// The paths of the two ends of the bar of `plot`'s `BAR_TO_WALL` (A =
+    /// 2, so mass 2; velocity 1; the wall 1/2 away) up to t = 2, by hand:
+    /// the tail (x = 0) moves at 1 until the compression front reaches it
+    /// at 3/2, then at -1: (0, 0), (3/2, 3/2), (1, 2). The head (x = 1)
+    /// moves at 1 until it meets the wall at 1/2 and rests there: (1, 0),
+    /// (3/2, 1/2), (3/2, 2). Within the window from 1 to 2 the paths start
+    /// at t = 1, at 1 and 3/2, and keep only the kinks inside the window.
+    #[test]
+    fn end_paths_go_through_the_ends_exact_kinks() {
+        let sol = solved(BAR_TO_WALL, "2");
+        let place = Placement::of(&sol.network);
+        let paths = end_paths(&sol, &place, &q("0"), &q("2"));
+        assert_eq!(
+            paths,
+            [
+                vec![(0.0, 0.0), (1.5, 1.5), (1.0, 2.0)],
+                vec![(1.0, 0.0), (1.5, 0.5), (1.5, 2.0)]
+            ]
+        );
+        let window = end_paths(&sol, &place, &q("1"), &q("2"));
+        assert_eq!(
+            window,
+            [
+                vec![(1.0, 1.0), (1.5, 1.5), (1.0, 2.0)],
+                vec![(1.5, 1.0), (1.5, 2.0)]
+            ]
+        );
+    }
+
+    /// The rigid motion of that bar to t = 3, by hand: momentum 2 (mass 2,
+    /// velocity 1) until the wall at 1/2, then the wall's force -2 (the
+    /// impedance 2 times the velocity 1) until the bar leaves at 5/2 with
+    /// momentum -2. So D = t to 1/2; D = 1/2 + u - u^2/2 (u = t - 1/2) to
+    /// 5/2, where it is 1/2 again; then D = 1/2 - (t - 5/2), 0 at 3. Each
+    /// piece is drawn through 8 points evenly spaced in t (the last piece
+    /// ends with the horizon); the head's path is the tail's moved by the
+    /// bar's length, 1. Within the window 1 to 2 only the points in it.
+    #[test]
+    fn rigid_paths_follow_the_bodys_momentum() {
+        let sol = solved(BAR_TO_WALL, "3");
+        let place = Placement::of(&sol.network);
+        let d = |t: f64| {
+            if t <= 0.5 {
+                t
+            } else if t <= 2.5 {
+                let u = t - 0.5;
+                0.5 + u - u * u / 2.0
+            } else {
+                0.5 - (t - 2.5)
+            }
+        };
+        let mut times: Vec<f64> = Vec::new();
+        for (a, b) in [(0.0, 0.5), (0.5, 2.5), (2.5, 3.0)] {
+            times.extend((0..8).map(|k| a + (b - a) * k as f64 / 8.0));
+        }
+        times.push(3.0);
+        let close = |got: &[(f64, f64)], shift: f64, times: &[f64]| {
+            got.len() == times.len()
+                && got.iter().zip(times).all(|(&(x, t), &want_t)| {
+                    (t - want_t).abs() < 1e-12 && (x - (shift + d(want_t))).abs() < 1e-12
+                })
+        };
+        let paths = rigid_paths(&sol, &place, 0.0, 3.0);
+        assert_eq!(paths.len(), 2);
+        assert!(close(&paths[0], 0.0, &times), "{:?}", paths[0]);
+        assert!(close(&paths[1], 1.0, &times), "{:?}", paths[1]);
+        let inside: Vec<f64> = times
+            .iter()
+            .copied()
+            .filter(|t| (1.0..=2.0).contains(t))
+            .collect();
+        assert_eq!(inside, [1.0, 1.25, 1.5, 1.75, 2.0]);
+        let window = rigid_paths(&sol, &place, 1.0, 2.0);
+        assert!(close(&window[0], 0.0, &inside), "{:?}", window[0]);
+    }
+
+    /// The seed's collisions and separations are at its contact (rod1's
+    /// right end and rod2's left, both at 0.2 on the line) and its barrier
+    /// (rod3's right end, at 1): a marker at each end, none elsewhere.
+    #[test]
+    fn markers_are_drawn_at_the_constraints_ends() {
+        let sol = example_1("6");
+        let opts = LatticeOptions::default();
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let (x, _, _, _) = main_chart(&svg, &opts);
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let num =
+            |n: &roxmltree::Node, a: &str| -> f64 { n.attribute(a).unwrap().parse().unwrap() };
+        let mut at: Vec<f64> = doc
+            .descendants()
+            .filter(|n| {
+                n.has_tag_name("rect")
+                    && n.attribute("width") == Some("10")
+                    && n.attribute("fill") == Some("#000000")
+                    && num(n, "x") < 810.0
+            })
+            .map(|n| x.value(num(&n, "x") + 5.0))
+            .collect();
+        at.extend(
+            doc.descendants()
+                .filter(|n| n.has_tag_name("circle") && n.attribute("stroke") == Some("#000000"))
+                .filter(|n| num(n, "cx") < 810.0)
+                .map(|n| x.value(num(&n, "cx"))),
+        );
+        for place in [0.2, 1.0] {
+            assert!(
+                at.iter().any(|a| x.near(*a, place)),
+                "no marker at {place}: {at:?}"
+            );
+        }
+        assert!(
+            at.iter().all(|a| x.near(*a, 0.2) || x.near(*a, 1.0)),
+            "{at:?}"
+        );
+    }
+
+    /// The colour bar's tick labels (on its right, past x = 810).
+    fn bar_labels(svg: &str) -> Vec<f64> {
+        let doc = roxmltree::Document::parse(svg).unwrap();
+        doc.descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .filter(|n| n.attribute("x").unwrap().parse::<f64>().unwrap() > 810.0)
+            .filter_map(|n| n.text()?.trim().parse().ok())
+            .collect()
+    }
+
+    /// The colour bar runs from -max to max |strain|: the bar at velocity
+    /// 1/2 into the wall is compressed to -1/2 (its velocity over c = 1),
+    /// so its ticks lie within ±0.5 and reach ±0.4 at least. A scene at
+    /// rest has no strain: the bar takes ±1. Its 120 bands go up from
+    /// -max in equal steps, each coloured by the scale at its middle,
+    /// `(2i + 1)/120 - 1` of max.
+    #[test]
+    fn the_colour_bar_spans_the_largest_strain_in_equal_bands() {
+        let slow = BAR_TO_WALL.replace(r#"velocity = "1""#, r#"velocity = "1/2""#);
+        let sol = solved(&slow, "3");
+        let svg = lattice_svg(&sol, &LatticeOptions::default()).unwrap();
+        let labels = bar_labels(&svg);
+        let (lo, hi) = labels
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(l, h), v| (l.min(*v), h.max(*v)));
+        assert!(
+            (-0.5..=-0.4).contains(&lo) && (0.4..=0.5).contains(&hi),
+            "{labels:?}"
+        );
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let num =
+            |n: &roxmltree::Node, a: &str| -> f64 { n.attribute(a).unwrap().parse().unwrap() };
+        let bands: Vec<(f64, f64, String)> = doc
+            .descendants()
+            .filter(|n| {
+                n.has_tag_name("rect")
+                    && num(n, "x") >= 810.0
+                    && num(n, "width") >= 15.0
+                    && num(n, "height") <= 10.0
+            })
+            .map(|n| {
+                (
+                    num(&n, "y"),
+                    num(&n, "height"),
+                    n.attribute("fill").unwrap().to_string(),
+                )
+            })
+            .collect();
+        assert_eq!(bands.len(), 120);
+        let step = (bands[0].0 + bands[0].1 - bands[119].0) / 120.0;
+        for (i, (y, h, fill)) in bands.iter().enumerate() {
+            // Band i spans [y, y + h], from the bottom up.
+            let bottom = bands[0].0 + bands[0].1 - step * i as f64;
+            assert!(
+                (y + h - bottom).abs() <= 1.0 && (h - step).abs() <= 1.0,
+                "band {i}: {y} {h}"
+            );
+            let c = diverging((2 * i + 1) as f64 / 120.0 - 1.0, 1.0);
+            assert_eq!(
+                *fill,
+                format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2),
+                "band {i}"
+            );
+        }
+        let rest = BAR_TO_WALL.replace(r#"velocity = "1""#, r#"velocity = "0""#);
+        let labels =
+            bar_labels(&lattice_svg(&solved(&rest, "1"), &LatticeOptions::default()).unwrap());
+        let hi = labels.iter().fold(f64::MIN, |h, v| h.max(*v));
+        assert!(hi > 0.5 && hi <= 1.0, "{labels:?}");
+    }
+
+    /// The legend area is the last 150 pixels of the right 190 (from x =
+    /// 810, y = 610 of 1000 × 760): row i at y = 12 + 24 i in it, its text
+    /// 16 pixels right of the markers' x = 14 and 7 above the row; the
+    /// collision sample a 10 × 10 square centred on row 2.
+    #[test]
+    fn the_legend_rows_are_24_pixels_apart() {
+        let sol = example_1("1");
+        let svg = lattice_svg(&sol, &LatticeOptions::default().with_paths(true)).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let words = [
+            "front",
+            "segment end",
+            "collision",
+            "separation",
+            "end path x + u(t)",
+            "rigid motion x + D(t)",
+        ];
+        for (i, word) in words.iter().enumerate() {
+            let n = doc
+                .descendants()
+                .find(|n| n.has_tag_name("text") && n.text().map(str::trim) == Some(word))
+                .unwrap_or_else(|| panic!("no {word}"));
+            let at = (n.attribute("x").unwrap(), n.attribute("y").unwrap());
+            let want = (810 + 14 + 16, 610 + 12 + 24 * i as i32 - 7);
+            assert_eq!(
+                at,
+                (want.0.to_string().as_str(), want.1.to_string().as_str()),
+                "{word}"
+            );
+        }
+        let sample = doc
+            .descendants()
+            .filter(|n| {
+                n.has_tag_name("rect")
+                    && n.attribute("fill") == Some("#000000")
+                    && n.attribute("x") == Some("819")
+            })
+            .map(|n| ["y", "width", "height"].map(|a| n.attribute(a).unwrap().to_string()))
+            .collect::<Vec<_>>();
+        assert_eq!(sample, [["665".to_string(), "10".into(), "10".into()]]);
+    }
+}
