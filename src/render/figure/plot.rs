@@ -744,6 +744,25 @@ pub(super) mod tests {
         }
     }
 
+    /// The seed's two bodies (the striker rod1, and rod2 welded to rod3)
+    /// each have a curve, and their total a third.
+    #[test]
+    fn two_bodies_have_a_curve_each_and_a_total() {
+        let scene = crate::scene::Scene::seed_example_1();
+        let sol: Solution<crate::number::BigRational> = crate::engine::solve(
+            &scene.network,
+            "seed",
+            &crate::engine::SolveOptions::until(q("1")),
+        )
+        .unwrap();
+        let names: Vec<String> = energy_panel(&sol)
+            .series
+            .into_iter()
+            .map(|s| s.name)
+            .collect();
+        assert_eq!(names, ["rod1", "rod2+rod3", "total"]);
+    }
+
     /// One body: its energy alone, no total; the wall is elastic, so it
     /// keeps its 1/2 m v^2 = 1 throughout, drawn through the changes at
     /// the wall (1/2 and 5/2) and ending once at the horizon, 3.
@@ -791,7 +810,7 @@ pub(super) mod tests {
             kind = "free"
             ends = ["b.right"]
             "#,
-            "1",
+            "2",
         );
         let panels = profile_panels(&sol, &q("1/2"));
         let pieces = |k: usize| match &panels[k].series[0].curve {
@@ -800,6 +819,33 @@ pub(super) mod tests {
         };
         assert_eq!(pieces(0), [(0.0, 1.0, 1.0), (2.0, 4.0, 0.0)]);
         assert_eq!(pieces(1), [(0.0, 1.0, 0.0), (2.0, 4.0, 0.0)]);
+        // The gap closes at t = 1; the impedances are equal, so both sides
+        // take velocity 1/2 and strain -1/2 behind fronts that leave the
+        // contact at c = 1. At t = 3/2 they are half-way into `a` (at 1/2)
+        // and into `b` (at 2 + 1/2 on the line).
+        let panels = profile_panels(&sol, &q("3/2"));
+        let pieces = |k: usize| match &panels[k].series[0].curve {
+            Curve::Pieces(p) => p.clone(),
+            other => panic!("profile drawn as {other:?}"),
+        };
+        assert_eq!(
+            pieces(0),
+            [
+                (0.0, 0.5, 1.0),
+                (0.5, 1.0, 0.5),
+                (2.0, 2.5, 0.5),
+                (2.5, 4.0, 0.0)
+            ]
+        );
+        assert_eq!(
+            pieces(1),
+            [
+                (0.0, 0.5, 0.0),
+                (0.5, 1.0, -0.5),
+                (2.0, 2.5, -0.5),
+                (2.5, 4.0, 0.0)
+            ]
+        );
     }
 
     /// Pieces meet where their exact ends coincide, which their rounded
