@@ -687,6 +687,7 @@ mod tests {
             .filter(|n| {
                 n.has_tag_name("rect")
                     && n.attribute("width") == Some("10")
+                    && n.attribute("height") == Some("10")
                     && n.attribute("fill") == Some("#000000")
             })
             .count();
@@ -785,6 +786,31 @@ mod tests {
         assert_eq!(inside, [1.0, 1.25, 1.5, 1.75, 2.0]);
         let window = rigid_paths(&sol, &place, 1.0, 2.0);
         assert!(close(&window[0], 0.0, &inside), "{:?}", window[0]);
+        // A bar half as long (mass 1, the same impedance 2) rests on the
+        // wall for 2 L / c = 1, from 1/2 to 3/2: momentum 1 - 2 u, so D =
+        // 1/2 + u - u^2 (u = t - 1/2), back to 1/2 at 3/2; its 8 points are
+        // 1/8 apart.
+        let short = solved(
+            &BAR_TO_WALL.replace(r#"length = "1""#, r#"length = "1/2""#),
+            "3/2",
+        );
+        let paths = rigid_paths(&short, &Placement::of(&short.network), 0.0, 1.5);
+        let want: Vec<(f64, f64)> = (0..8)
+            .map(|k| k as f64 / 16.0)
+            .map(|t| (t, t))
+            .chain((0..8).map(|k| {
+                let u = k as f64 / 8.0;
+                (0.5 + u - u * u, 0.5 + u)
+            }))
+            .chain([(0.5, 1.5)])
+            .collect();
+        assert_eq!(paths[0].len(), want.len());
+        for (got, want) in paths[0].iter().zip(&want) {
+            assert!(
+                (got.0 - want.0).abs() < 1e-12 && (got.1 - want.1).abs() < 1e-12,
+                "{got:?} against {want:?}"
+            );
+        }
     }
 
     /// The seed's collisions and separations are at its contact (rod1's
@@ -827,14 +853,22 @@ mod tests {
         );
     }
 
-    /// The colour bar's tick labels (on its right, past x = 810).
-    fn bar_labels(svg: &str) -> Vec<f64> {
+    /// The colour bar's tick labels (on its right, past x = 810), with the
+    /// pixel row each is written at.
+    fn bar_ticks(svg: &str) -> Vec<(f64, f64)> {
         let doc = roxmltree::Document::parse(svg).unwrap();
         doc.descendants()
             .filter(|n| n.has_tag_name("text"))
             .filter(|n| n.attribute("x").unwrap().parse::<f64>().unwrap() > 810.0)
-            .filter_map(|n| n.text()?.trim().parse().ok())
+            .filter_map(|n| {
+                let v = n.text()?.trim().parse().ok()?;
+                Some((v, n.attribute("y")?.parse().ok()?))
+            })
             .collect()
+    }
+
+    fn bar_labels(svg: &str) -> Vec<f64> {
+        bar_ticks(svg).into_iter().map(|t| t.0).collect()
     }
 
     /// The colour bar runs from -max to max |strain|: the bar at velocity
@@ -876,13 +910,19 @@ mod tests {
             })
             .collect();
         assert_eq!(bands.len(), 120);
-        let step = (bands[0].0 + bands[0].1 - bands[119].0) / 120.0;
+        // The pixel row of a strain, through the bar's first and last ticks.
+        let ticks = bar_ticks(&svg);
+        let ((v0, p0), (v1, p1)) = (ticks[0], ticks[ticks.len() - 1]);
+        let row = |v: f64| p0 + (v - v0) * (p1 - p0) / (v1 - v0);
         for (i, (y, h, fill)) in bands.iter().enumerate() {
-            // Band i spans [y, y + h], from the bottom up.
-            let bottom = bands[0].0 + bands[0].1 - step * i as f64;
+            // Band i spans [y, y + h]: from -1/2 + i/120 up to the next.
+            let (from, to) = (
+                row(-0.5 + i as f64 / 120.0),
+                row(-0.5 + (i + 1) as f64 / 120.0),
+            );
             assert!(
-                (y + h - bottom).abs() <= 1.0 && (h - step).abs() <= 1.0,
-                "band {i}: {y} {h}"
+                (y + h - from).abs() <= 1.5 && (y - to).abs() <= 1.5,
+                "band {i}: {y} {h}, want {to} to {from}"
             );
             let c = diverging((2 * i + 1) as f64 / 120.0 - 1.0, 1.0);
             assert_eq!(
@@ -938,5 +978,47 @@ mod tests {
             .map(|n| ["y", "width", "height"].map(|a| n.attribute(a).unwrap().to_string()))
             .collect::<Vec<_>>();
         assert_eq!(sample, [["665".to_string(), "10".into(), "10".into()]]);
+    }
+
+    /// The x axis takes in the end paths: the bar of `BAR_TO_WALL` to t =
+    /// 4 has its tail at -1 at the end (moving at -1 from 3/2, when it was
+    /// at 3/2) and its head at most at 3/2 (resting on the wall from 1/2 to
+    /// 5/2): from -1 to 3/2, 5/2 wide, and 2 % of that, 0.05, beyond each.
+    #[test]
+    fn the_x_axis_takes_in_the_end_paths_with_a_margin() {
+        let sol = solved(BAR_TO_WALL, "4");
+        let opts = LatticeOptions::default().with_paths(false);
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let (x, _, xa, _) = main_chart(&svg, &opts);
+        let range = (x.value(xa.0), x.value(xa.1));
+        assert!(x.near(range.0, -1.05) && x.near(range.1, 1.55), "{range:?}");
+    }
+
+    /// A window from 1 to 2 shows the domains that meet it inside: a domain
+    /// that ends at 1 or begins at 2 only touches it and is not drawn.
+    #[test]
+    fn a_window_draws_the_domains_that_meet_its_inside() {
+        let sol = example_1("6");
+        let opts = LatticeOptions::default().window(Some(q("1")), Some(q("2")));
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let spans: Vec<(BigRational, BigRational)> = sol
+            .network
+            .segment_ids()
+            .flat_map(|s| sol.domains(s).into_iter().map(|d| d.time_span()))
+            .collect();
+        let meeting = spans
+            .iter()
+            .filter(|(lo, hi)| *hi > q("1") && *lo < q("2"))
+            .count();
+        assert!(
+            spans.iter().any(|(lo, _)| *lo == q("2")),
+            "no domain begins at 2"
+        );
+        let drawn = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("polygon"))
+            .count();
+        assert_eq!(drawn, meeting);
     }
 }
