@@ -508,3 +508,109 @@ fn no_impact_has_no_t_ii_in_the_report_nor_in_the_sweep() {
     assert_eq!(row.status, PointStatus::Proven);
     assert_eq!(row.measures.unwrap().t_ii, None);
 }
+
+/// The two bars of `two_bars_separating_slowly_the_certificate_waits`
+/// (striker L = 1 at v = 1 on a bar L = 2, E = A = c = 1).
+fn two_bars() -> Scene {
+    scene(
+        r#"
+        [[segment]]
+        name = "striker"
+        length = "1"
+        area = "1"
+        velocity = "1"
+        [[segment]]
+        name = "bar"
+        length = "2"
+        area = "1"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["striker.left"]
+        [[node]]
+        name = "contact"
+        kind = "contact"
+        ends = ["striker.right", "bar.left"]
+        [[node]]
+        name = "end"
+        kind = "free"
+        ends = ["bar.right"]
+        "#,
+    )
+}
+
+/// P-011-run: the first horizon is twice the sum of the travel times. The
+/// bar moving away from its wall (tau = 1) is certified open from t = 0 at
+/// once, so its run ends at the first horizon, 2; the two bars (tau = 1 +
+/// 2) are certified from 4.154701, before their first horizon 6, so theirs
+/// ends at 6.
+#[test]
+fn a_run_to_the_end_starts_at_twice_the_travel_times() {
+    let away = to_the_end(&bar_toward_a_wall("-1", "1/2"));
+    assert_eq!(away.outcome, EndOutcome::Proven);
+    assert_eq!(away.solution.until, q("2"));
+    let bars = to_the_end(&two_bars());
+    assert_eq!(bars.outcome, EndOutcome::Proven);
+    assert_eq!(bars.solution.until, q("6"));
+}
+
+/// P-011-run: past the first horizon, a run goes on to exactly the time
+/// the certificate asks for when every constraint is certified from beyond
+/// the horizon, and to twice the horizon otherwise. The rebounding bar
+/// (tau = 1): at its first horizon 2 it has just separated and is
+/// certified from 2.000001, so the run ends at 2.000001. The slow flight
+/// of `a_slow_flight_toward_a_wall_is_waited_for` (tau = 1) touches the
+/// wall at 48 and leaves it at 50: at 2, 4, ..., 32 the bar is still in
+/// flight toward the wall (approaching, no certificate), so the run
+/// doubles from 2 to 64, the first horizon past 50.000001.
+#[test]
+fn a_run_to_the_end_goes_on_to_the_certified_time_or_doubles() {
+    let rebound = to_the_end(&bar_toward_a_wall("1", "0"));
+    assert_eq!(rebound.outcome, EndOutcome::Proven);
+    assert_eq!(rebound.solution.until, q("2.000001"));
+    let slow = to_the_end(&bar_toward_a_wall("1/96", "1/2"));
+    assert_eq!(slow.outcome, EndOutcome::Proven);
+    assert_eq!(slow.solution.until, q("64"));
+}
+
+/// P-011-run: a given horizon ends the run only once the run reaches it,
+/// and then with no message (no budget stop, no "no event"). The two bars
+/// to 4.1 (certified only from 4.154701): not proven at 4.1, no message.
+/// The rebounding bar with a horizon of 10 goes on past its first horizon
+/// 2, where the end is not yet proven, to the certified 2.000001.
+#[test]
+fn a_given_horizon_ends_the_run_only_once_reached() {
+    let sc = two_bars();
+    let short =
+        solve_to_the_end::<BigRational>(&sc.network, &sc.name, Some(&q("4.1")), BUDGET, &());
+    assert_eq!(short.outcome, EndOutcome::NotProven);
+    assert_eq!(short.solution.until, q("4.1"));
+    assert_eq!(short.stopped, None);
+    let sc = bar_toward_a_wall("1", "0");
+    let run = solve_to_the_end::<BigRational>(&sc.network, &sc.name, Some(&q("10")), BUDGET, &());
+    assert_eq!(run.outcome, EndOutcome::Proven);
+    assert_eq!(run.solution.until, q("2.000001"));
+    assert_eq!(run.stopped, None);
+}
+
+/// Each outcome's name is the one the report prints for it (its
+/// `outcome` field, which the text report reads): the rebounding bar is
+/// proven, the bar resting on its wall never ends, the two bars to 4.1 are
+/// not proven.
+#[test]
+fn an_outcome_is_named_as_the_report_names_it() {
+    let two = two_bars();
+    let runs = [
+        (to_the_end(&bar_toward_a_wall("1", "0")), "proven"),
+        (to_the_end(&bar_toward_a_wall("0", "0")), "never ends"),
+        (
+            solve_to_the_end::<BigRational>(&two.network, &two.name, Some(&q("4.1")), BUDGET, &()),
+            "not proven",
+        ),
+    ];
+    for (run, name) in runs {
+        assert_eq!(run.outcome.as_str(), name);
+        let report = Report::with_end(&run.solution, &[], &run.end, run.stopped.as_deref());
+        assert_eq!(report.end_of_impact.outcome, name);
+    }
+}
