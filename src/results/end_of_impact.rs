@@ -729,4 +729,210 @@ mod tests {
             Verdict::<BigRational>::OpenFrom { from: q("3") }
         );
     }
+
+    /// With no opening rate, a gap that does not exceed the bounds is
+    /// resting only when nothing vibrates at either end: a body touching a
+    /// wall with internal energy left (rigid gap 0, B^2 = 1) may knock on
+    /// it again, so it is stalled, not resting (P-011-resting).
+    #[test]
+    fn a_touching_body_that_vibrates_is_stalled_not_resting() {
+        let zero = q("0");
+        assert_eq!(
+            verdict(&zero, &zero, &zero, &[q("1")]),
+            Verdict::<BigRational>::Stalled
+        );
+        assert_eq!(
+            verdict(&zero, &zero, &zero, &[q("0"), q("1")]),
+            Verdict::<BigRational>::Stalled
+        );
+        assert_eq!(
+            verdict(&zero, &zero, &zero, &[q("0"), q("0")]),
+            Verdict::<BigRational>::Resting
+        );
+    }
+
+    /// The empty sum of roots is 0: any positive gap exceeds it, 0 does not.
+    #[test]
+    fn a_positive_gap_exceeds_the_empty_sum() {
+        assert!(exceeds(&q("1/1000"), &[]));
+        assert!(!exceeds(&q("0"), &[]));
+    }
+
+    /// Squares beyond the range of `f64` (whose float guess is 0 or
+    /// infinite) still get a rational bound above the root, from the guess
+    /// `1 + a`: for `a = 10^-400`, `(1 + a + a / (1 + a)) / 2` is just above
+    /// 1/2; for `a = 10^400`, just above `a / 2`.
+    #[test]
+    fn sqrt_upper_holds_beyond_the_range_of_floats() {
+        use num_bigint::BigInt;
+        let tiny = BigRational::new(1.into(), BigInt::from(10).pow(400));
+        let huge = BigRational::from_integer(BigInt::from(10).pow(400));
+        for a in [tiny, huge] {
+            let r: BigRational = sqrt_upper(&a);
+            assert!(&r * &r >= a);
+            assert!(r <= &a / q("2") + q("1"));
+        }
+    }
+
+    fn solved(toml: &str, until: &str) -> Solution<BigRational> {
+        use crate::engine::SolveOptions;
+        crate::scene::Scene::from_toml_str(toml, "test")
+            .expect("valid scene")
+            .solve::<BigRational>(&SolveOptions::until(q(until)))
+            .expect("within the budget")
+    }
+
+    /// Striker L = 1 at v = 1 on a bar L = 2 at rest (E = A = c = 1): in
+    /// contact from 0 to 4, then the bar rings for ever (its internal energy
+    /// is 1/4, `tests/end_of_impact.rs`), the striker at rest.
+    const TWO_BARS: &str = r#"
+        [[segment]]
+        name = "striker"
+        length = "1"
+        area = "1"
+        velocity = "1"
+        [[segment]]
+        name = "bar"
+        length = "2"
+        area = "1"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["striker.left"]
+        [[node]]
+        name = "contact"
+        kind = "contact"
+        ends = ["striker.right", "bar.left"]
+        [[node]]
+        name = "end"
+        kind = "free"
+        ends = ["bar.right"]
+        "#;
+
+    /// Where the certificate is read (P-011-until). Up to 1 the contact is
+    /// closed: no certificate. Up to 4, the separation, every emission came
+    /// by the last transition: read at `until`. Up to 100: by 4 at most 20
+    /// emissions (every travel time is an integer, so every instant up to 4
+    /// is one of 0, 1, ..., 4, and each of the four lines emits at most
+    /// once an instant), and after 4 at least 48 (the ringing bar holds a
+    /// front, and each of its 48 crossings of the bar, tau = 2, ends in an
+    /// emission at the end it reaches): read at the last transition. A
+    /// dashpot end: no certificate.
+    #[test]
+    fn the_certificate_is_read_where_the_walk_is_shorter() {
+        let at = |until: &str| solved(TWO_BARS, until).certificate_read();
+        assert_eq!(at("1"), CertificateRead::None);
+        assert_eq!(at("4"), CertificateRead::AtUntil);
+        assert_eq!(at("100"), CertificateRead::AtLastTransition);
+        let damped = solved(
+            r#"
+            [[segment]]
+            name = "bar"
+            length = "1"
+            area = "1"
+            velocity = "1"
+            [[node]]
+            name = "left"
+            kind = "free"
+            ends = ["bar.left"]
+            [[node]]
+            name = "right"
+            kind = "dashpot"
+            damping = "3"
+            ends = ["bar.right"]
+            "#,
+            "1",
+        );
+        assert_eq!(damped.certificate_read(), CertificateRead::None);
+    }
+
+    /// A bar (L = E = A = rho = c = 1) fixed at its left end, moving at
+    /// v = 1, its right end 2 from a wall; the wall is listed before the
+    /// fixed end. At t0 = 0: E = 1/2, a fixed body has V = 0 and E_int =
+    /// E; the wall end's compliance is the path to the fixed end, L / (E A)
+    /// = 1 (P-011-end-weights), so B^2 = 2 (1/2) 1 = 1 (the end swings
+    /// between u = -1 and 1, exactly B). The rigid motion is the fixed
+    /// end's: rigid gap 2, opening rate 0; 2 > B: open from 0.
+    #[test]
+    fn a_fixed_body_is_anchored_at_its_fixed_end_whatever_the_node_order() {
+        let sol = solved(
+            r#"
+            [[segment]]
+            name = "bar"
+            length = "1"
+            area = "1"
+            velocity = "1"
+            [[node]]
+            name = "wall"
+            kind = "barrier"
+            ends = ["bar.right"]
+            gap = "2"
+            [[node]]
+            name = "root"
+            kind = "fixed"
+            ends = ["bar.left"]
+            "#,
+            "1/2",
+        );
+        let end = sol.end_of_impact();
+        let cert = end.certificate.as_ref().expect("every constraint open");
+        let wall = &cert.constraints[0];
+        assert_eq!(
+            (&wall.rigid_gap, &wall.opening_rate, &wall.vibration_squared),
+            (&q("2"), &q("0"), &vec![q("1")])
+        );
+        assert_eq!(wall.verdict, Verdict::OpenFrom { from: q("0") });
+        assert_eq!(cert.bodies[0].velocity, q("0"));
+        assert_eq!(cert.bodies[0].internal_energy, q("1/2"));
+    }
+
+    /// A free bar at rest of two welded halves (L = 1/2 each, E = A = rho =
+    /// 1), both stretched by eps0 = 1/10, its right end 1 from a wall
+    /// (P-011-initial-strain). The unstrained configuration is `w(x) = eps0
+    /// x` from the initial positions (w = 1/20 at the weld, 1/10 at the
+    /// right end); the mean of `u + w` at t0 = 0 (u = 0) is eps0 L / 2 =
+    /// 1/20, so the right end's rigid displacement is 1/20 - 1/10 = -1/20
+    /// and the rigid gap 1 + 1/20 = 21/20, opening at 0. E_int is the
+    /// strain energy E A eps0^2 L / 2 = 1/200; the right end of a uniform
+    /// rod has K = L / (3 E A) = 1/3 (here (1/2)(1 + 1/2 + 1/4)/3 +
+    /// (1/2)(1/4)/3 = 1/3 over the two halves), so B^2 = 1/300.
+    #[test]
+    fn a_strained_welded_body_relaxes_about_its_mean() {
+        let sol = solved(
+            r#"
+            [[segment]]
+            name = "a"
+            length = "1/2"
+            area = "1"
+            strain = "1/10"
+            [[segment]]
+            name = "b"
+            length = "1/2"
+            area = "1"
+            strain = "1/10"
+            [[node]]
+            name = "tail"
+            kind = "free"
+            ends = ["a.left"]
+            [[node]]
+            name = "weld"
+            kind = "weld"
+            ends = ["a.right", "b.left"]
+            [[node]]
+            name = "wall"
+            kind = "barrier"
+            ends = ["b.right"]
+            gap = "1"
+            "#,
+            "1/10",
+        );
+        let end = sol.end_of_impact();
+        let cert = end.certificate.as_ref().expect("the wall is open");
+        let wall = &cert.constraints[0];
+        assert_eq!(
+            (&wall.rigid_gap, &wall.opening_rate, &wall.vibration_squared),
+            (&q("21/20"), &q("0"), &vec![q("1/300")])
+        );
+        assert_eq!(wall.verdict, Verdict::OpenFrom { from: q("0") });
+    }
 }
