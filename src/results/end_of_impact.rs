@@ -935,4 +935,51 @@ mod tests {
         );
         assert_eq!(wall.verdict, Verdict::OpenFrom { from: q("0") });
     }
+
+    /// Exactly half of the emissions by the last transition reads the
+    /// certificate at `until`; more after it, at the last transition. Two
+    /// welded bars (L = 1, tau = 1, E = A = rho = 1), at rest with strains
+    /// 1/10 and 1/5, free ends, no constraint, so nothing ever closes and
+    /// the certificate is read at `t0 = 0`. At t = 0 each of the four
+    /// lines emits (each free end relieves its strain; the weld, with one
+    /// impedance on both sides, passes on the strain step), and at every
+    /// later integer time each line's front reaches a node that emits on
+    /// every line leaving it: four emissions an instant. Up to 1: 4 of 8
+    /// by t0, read at `until`; up to 2: 4 of 12, read at t0.
+    #[test]
+    fn half_of_the_emissions_by_the_last_transition_reads_at_until() {
+        let toml = r#"
+            [[segment]]
+            name = "a"
+            length = "1"
+            area = "1"
+            strain = "1/10"
+            [[segment]]
+            name = "b"
+            length = "1"
+            area = "1"
+            strain = "1/5"
+            [[node]]
+            name = "left"
+            kind = "free"
+            ends = ["a.left"]
+            [[node]]
+            name = "weld"
+            kind = "weld"
+            ends = ["a.right", "b.left"]
+            [[node]]
+            name = "right"
+            kind = "free"
+            ends = ["b.right"]
+            "#;
+        let emissions = |sol: &Solution<BigRational>| -> Vec<usize> {
+            sol.lines.iter().map(|l| l.emissions.len()).collect()
+        };
+        let one = solved(toml, "1");
+        assert_eq!(emissions(&one), [2, 2, 2, 2]);
+        assert_eq!(one.certificate_read(), CertificateRead::AtUntil);
+        let two = solved(toml, "2");
+        assert_eq!(emissions(&two), [3, 3, 3, 3]);
+        assert_eq!(two.certificate_read(), CertificateRead::AtLastTransition);
+    }
 }
