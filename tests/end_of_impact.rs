@@ -133,31 +133,7 @@ fn a_slow_flight_toward_a_wall_is_waited_for() {
 /// (with the whole-body bound it was t > 5).
 #[test]
 fn two_bars_separating_slowly_the_certificate_waits() {
-    let sc = scene(
-        r#"
-        [[segment]]
-        name = "striker"
-        length = "1"
-        area = "1"
-        velocity = "1"
-        [[segment]]
-        name = "bar"
-        length = "2"
-        area = "1"
-        [[node]]
-        name = "tail"
-        kind = "free"
-        ends = ["striker.left"]
-        [[node]]
-        name = "contact"
-        kind = "contact"
-        ends = ["striker.right", "bar.left"]
-        [[node]]
-        name = "end"
-        kind = "free"
-        ends = ["bar.right"]
-        "#,
-    );
+    let sc = two_bars();
     let run = to_the_end(&sc);
     assert_eq!(run.outcome, EndOutcome::Proven);
     assert_eq!(run.end.last_transition, Some(q("4")));
