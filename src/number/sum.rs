@@ -38,9 +38,10 @@ pub trait Accumulator<T>: Default + Clone + Debug + Send {
 ///
 /// ```
 /// use exactwave::number::{Accumulator, BigRational, Number, PairwiseSum};
+/// let int = <BigRational as Number>::from_integer;
 /// let mut sum = PairwiseSum::<BigRational>::default();
-/// for k in 1..=4 {
-///     sum.push(BigRational::one().divided_by(&BigRational::from_integer(k)));
+/// for n in 1..=4 {
+///     sum.push(int(1).divided_by(&int(n)));
 /// }
 /// assert_eq!(sum.total().exact_text(), "25/12");
 /// ```
