@@ -234,9 +234,10 @@ impl Number for SmallRational {
             SmallRational::Small { n, d } if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => {
                 *n as f64 / *d as f64
             }
-            // dashu's fast conversion: at most one unit in the last place
-            // off (the trait allows a few), at a fraction of the cost of the
-            // correctly rounded one on long values.
+            // dashu's fast conversion: a few units in the last place off
+            // at most (it truncates before dividing; the trait allows a
+            // few), at a fraction of the cost of the correctly rounded one
+            // on long values.
             SmallRational::Big(r) => r.to_f64_fast(),
             other => other.to_rbig().to_f64().value(),
         }

@@ -14,8 +14,9 @@
 //! (P-003-sums).
 //!
 //! Terms and sums that fit machine words are added in words (`D` a `u64`,
-//! the numerator an `i128`, every step checked); at the first overflow the
-//! word part moves to the big part, which takes every later term.
+//! the numerator an `i128`, every step checked); a word term that would
+//! overflow them joins the big terms instead, and a total adds the two
+//! parts.
 
 use std::collections::HashMap;
 
@@ -39,7 +40,7 @@ use super::{Accumulator, Number, SmallRational};
 /// ```
 #[derive(Debug, Clone, Default)]
 pub struct CommonDenominatorSum {
-    /// `numerator / denominator` in words, until it overflows.
+    /// `numerator / denominator` in words, of the word terms that fit.
     words: Option<Words>,
     /// Big terms not yet in `big`, by the denominator `d` of their long
     /// factor: `N / (d E)`, `E` a word.
@@ -84,13 +85,11 @@ struct Pending {
 }
 
 /// The big part: `numerator / denominator`, not reduced, and the multiplier
-/// `denominator / d` of each denominator `d` seen (the last one apart:
-/// consecutive terms often share theirs).
+/// `denominator / d` of each denominator `d` seen.
 #[derive(Debug, Clone)]
 struct Big {
     numerator: IBig,
     denominator: UBig,
-    last: Option<(UBig, UBig)>,
     multipliers: HashMap<UBig, UBig, FixedState>,
 }
 
@@ -99,31 +98,17 @@ impl Big {
         Big {
             numerator: IBig::ZERO,
             denominator: UBig::ONE,
-            last: None,
             multipliers: HashMap::with_capacity_and_hasher(32, FixedState::default()),
         }
     }
 
     /// Adds `n / d` (`d > 0`).
     fn push(&mut self, n: &IBig, d: &UBig) {
-        if let Some((last, m)) = &self.last
-            && last == d
-        {
-            self.numerator += n * m;
-            return;
+        if !self.multipliers.contains_key(d) {
+            let m = self.multiplier_of(d);
+            self.multipliers.insert(d.clone(), m);
         }
-        let multiplier = match self.multipliers.get(d) {
-            Some(m) => m.clone(),
-            None => {
-                let m = self.multiplier_of(d);
-                self.multipliers.insert(d.clone(), m.clone());
-                m
-            }
-        };
-        self.numerator += n * &multiplier;
-        if let Some((last, m)) = self.last.replace((d.clone(), multiplier)) {
-            self.multipliers.insert(last, m);
-        }
+        self.numerator += n * &self.multipliers[d];
     }
 
     /// `D / d`, after `D` grows to `lcm(D, d)` if `d` does not divide it.
@@ -140,7 +125,6 @@ impl Big {
         self.numerator *= &grow;
         self.denominator *= &grow;
         self.multipliers.clear();
-        self.last = None;
         &self.denominator / d
     }
 
@@ -152,19 +136,17 @@ impl Big {
 impl Accumulator<SmallRational> for CommonDenominatorSum {
     fn push(&mut self, term: SmallRational) {
         match &term {
-            SmallRational::Small { n, d } if self.big.is_none() => {
+            SmallRational::Small { n, d } => {
                 let words = self.words.unwrap_or(Words {
                     numerator: 0,
                     denominator: 1,
                 });
-                if let Some(sum) = words.plus(*n, *d as u64) {
-                    self.words = Some(sum);
-                    return;
+                match words.plus(*n, *d as u64) {
+                    Some(sum) => self.words = Some(sum),
+                    // The words keep their sum; the term joins the big ones.
+                    None => self.pend(&IBig::from(*n), &UBig::from(*d as u64), 1),
                 }
-                self.big_part();
-                self.pend(&IBig::from(*n), &UBig::from(*d as u64), 1);
             }
-            SmallRational::Small { n, d } => self.pend(&IBig::from(*n), &UBig::from(*d as u64), 1),
             SmallRational::Big(r) => self.pend(r.numerator(), r.denominator(), 1),
         }
     }
@@ -237,17 +219,9 @@ impl CommonDenominatorSum {
         }
     }
 
-    /// The big part, taking over the word part on first use.
+    /// The big part, made on first use.
     fn big_part(&mut self) -> &mut Big {
-        if self.big.is_none() {
-            let mut big = Big::new();
-            if let Some(w) = self.words.take() {
-                big.numerator = IBig::from(w.numerator);
-                big.denominator = UBig::from(w.denominator);
-            }
-            self.big = Some(big);
-        }
-        self.big.as_mut().expect("just set")
+        self.big.get_or_insert_with(Big::new)
     }
 }
 
@@ -263,9 +237,9 @@ mod tests {
 
     /// The sum is the running sum of the reference backend, term by term,
     /// through every way the sum can go: words only, a word denominator
-    /// that grows, a word numerator that overflows into the big part, big
-    /// terms with repeated and new denominators, and small terms after the
-    /// big part took over.
+    /// that grows, a word term that would overflow the words and joins the
+    /// big terms, big terms with repeated and new denominators, and word
+    /// terms after the big part exists.
     #[test]
     fn a_common_denominator_sum_is_the_running_sum() {
         let big_den = "340282366920938463463374607431768211507"; // a prime > 2^128

@@ -47,7 +47,7 @@ impl<T: Number> SegmentDomains<'_, T> {
     pub fn extremes(&self) -> SegmentExtremes<T> {
         let (strain, velocity) = self.winners(true);
         let c = &self.solution.constants(self.segment).wave_speed;
-        let extreme = |winner: Option<(usize, usize)>, value: &dyn Fn(&T, &T) -> T| {
+        let extreme = |winner: Option<Winner>, value: &dyn Fn(&T, &T) -> T| {
             winner.map(|(i, j)| {
                 let cell = self.cell(i, j);
                 Extreme {
