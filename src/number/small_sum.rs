@@ -387,4 +387,42 @@ mod tests {
         };
         assert!(full.plus(2, 1).is_none());
     }
+
+    /// A long factor times a word fraction is kept unreduced, pending under
+    /// the long factor's denominator with the word denominator beside it
+    /// (the cost `push_product` exists for: no product reduced, one key per
+    /// long denominator), whichever factor comes first. By hand, with `P`
+    /// the prime below: `3/P × 5/6` pends `15 / (P · 6)`; then `1/4 × 7/P`
+    /// grows the word denominator to `lcm(6, 4) = 12`, so `15 · 2 + 7 · 3 =
+    /// 51` over `P · 12`, whose value is `17 / (4 P)`.
+    #[test]
+    fn a_product_with_a_long_factor_pends_unreduced_under_its_denominator() {
+        let p = "340282366920938463463374607431768211507"; // a prime > 2^128
+        let mut sum = CommonDenominatorSum::default();
+        sum.push_product(&s(&format!("3/{p}")), &s("5/6"));
+        sum.push_product(&s("1/4"), &s(&format!("7/{p}")));
+        let key: UBig = p.parse().expect("a decimal");
+        assert_eq!(sum.pending.len(), 1, "one key, the long denominator");
+        let pending = &sum.pending[&key];
+        assert_eq!(pending.numerator, IBig::from(51));
+        assert_eq!(pending.small_denominator, 12);
+        assert!(sum.words.is_none() && sum.big.is_none());
+        assert_eq!(sum.total().to_rational(), q("17/4") / q(p));
+    }
+
+    /// The big part's denominator is the lcm of the denominators pushed,
+    /// not a larger multiple of it (which would give the same value with
+    /// longer numbers at every later step). By hand: `1/6` makes `D = 6`;
+    /// `1/4` grows it by `4 / gcd(6, 4) = 2` to 12, the numerator `1 · 2 +
+    /// 1 · 3 = 5`; `1/3` divides 12 (multiplier 4): `9 / 12`.
+    #[test]
+    fn the_big_part_grows_its_denominator_to_the_lcm() {
+        let mut big = Big::new();
+        for d in [6u32, 4, 3] {
+            big.push(&IBig::ONE, &UBig::from(d));
+        }
+        assert_eq!(big.denominator, UBig::from(12u32));
+        assert_eq!(big.numerator, IBig::from(9));
+        assert_eq!(big.multipliers[&UBig::from(3u32)], UBig::from(4u32));
+    }
 }
