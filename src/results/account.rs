@@ -476,8 +476,10 @@ impl<T: Number> Impulses<'_, T> {
 
 #[cfg(test)]
 mod tests {
+    use crate::engine::{SolveOptions, solve};
     use crate::network::{End, Side};
     use crate::number::{BigRational, q};
+    use crate::results::Solution;
     use crate::results::fixtures;
 
     /// Every end's displacement from the impulses' walk of its lines is the
@@ -505,6 +507,27 @@ mod tests {
                 };
                 assert_eq!(impulses.end_displacement(left), q("1/10"));
             }
+        }
+    }
+
+    /// The segments the impulses read, by hand from the scenes: in the
+    /// seed's Example 1 the contact's first end is `rod1.right` and the
+    /// barrier holds `rod3.right` (the free tail and the weld are read by
+    /// neither `transmitted` nor `external`), so `rod1` and `rod3`; a bar
+    /// fixed at both ends is read once; a free bar not at all.
+    #[test]
+    fn segments_read_are_the_constraints_first_ends_and_the_held_ends() {
+        let names = |sol: &Solution<BigRational>| -> Vec<String> {
+            let impulses = sol.impulses_at(&sol.until);
+            let read = impulses.segments_read().into_iter();
+            read.map(|s| sol.network.segment(s).name.clone()).collect()
+        };
+        assert_eq!(names(&fixtures::example_1("1")), ["rod1", "rod3"]);
+        for (ends, expected) in [("fixed", vec!["bar"]), ("free", vec![])] {
+            let network = fixtures::bar("1", ends, ends);
+            let sol =
+                solve(&network, "bar", &SolveOptions::until(q("1"))).expect("fits the budget");
+            assert_eq!(names(&sol), expected, "a bar with {ends} ends");
         }
     }
 }
