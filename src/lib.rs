@@ -35,8 +35,9 @@
 //!   bit-for-bit agreement is a real cross-check. Each backend names how it
 //!   adds the results layer's long sums ([`number::Accumulator`]): pairwise
 //!   for `BigRational` and `f64`, over one common denominator for
-//!   `SmallRational` (P-003-sums). Also exact parsing of `"37/20"` /
-//!   `"0.2"` and exact decimal rendering.
+//!   `SmallRational` (P-003-sums). [`number::Enclosure`] holds an exact
+//!   value in an outward-rounded `f64` interval (P-019-enclosure). Also
+//!   exact parsing of `"37/20"` / `"0.2"` and exact decimal rendering.
 //! - [`network`]: the rod network. Segments are the edges and nodes
 //!   (junctions and constraints) the vertices of a petgraph graph, behind
 //!   the typed ids [`network::SegmentId`] and [`network::NodeId`];
@@ -55,6 +56,8 @@
 //!   [`engine::junction`] (P-001; dashpot, absorbing and prescribed ends:
 //!   P-014, P-016, a history's steps being events too); [`engine::queue`] orders the closed set of
 //!   [`engine::event::Event`]s by exact time with a deterministic tie order.
+//!   An open constraint's gap (`gap.rs`) is summed exactly only when its
+//!   enclosure cannot decide a closure (P-019-lazy-gap).
 //!   The loop stops between instants and never depends on the horizon, so
 //!   a run can go on ([`engine::ContinuedRun`]): the run to the end of
 //!   impact (`to_the_end.rs`) continues one run while its certificate

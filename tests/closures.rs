@@ -89,3 +89,48 @@ fn a_closure_just_before_an_arrival_at_large_times_is_kept() {
     assert_eq!(transitions::<BigRational>(&scene, "10000.3"), expected);
     assert_eq!(transitions::<SmallRational>(&scene, "10000.3"), expected);
 }
+
+/// A gap that closes only after decisions deferred its exact value
+/// (P-019-lazy-gap). A free bar of length 1 (c = 1) whose left half moves
+/// at 1 and right half rests, its right end `7/4` from a wall. By hand
+/// (P-015, P-001): the breakpoint sends f = 1/2 right and phi = 0 left;
+/// the free ends reflect (`o = w`), so the wave reaching the right end is
+/// 0 on (0, 1/2), 1/2 on (1/2, 3/2), 0 on (3/2, 5/2), 1/2 from 5/2 on, and
+/// the end moves at twice it: 0, 1, 0, 1. The gap is 7/4 to 1/2, closes at
+/// rate 1 to 3/4 at 3/2, stays there to 5/2 and closes at 13/4.
+///
+/// The wall decides at 1/2 (closing, but its closing time 9/4 is surely
+/// after the next arrival at 3/2: deferred), at 3/2 (steady: deferred) and
+/// at 5/2, where the closing time 13/4 comes before the next arrival at
+/// 7/2: the exact gap is summed from the two deferred rate changes.
+#[test]
+fn a_gap_deferred_over_rate_changes_closes_at_its_exact_time() {
+    let text = r#"
+        [[segment]]
+        name = "bar"
+        length = "1"
+        area = "1"
+        [[segment.initial]]
+        from = "0"
+        to = "1/2"
+        velocity = "1"
+        [[segment.initial]]
+        from = "1/2"
+        to = "1"
+        [[node]]
+        name = "tail"
+        kind = "free"
+        ends = ["bar.left"]
+        [[node]]
+        name = "wall"
+        kind = "barrier"
+        gap = "7/4"
+        ends = ["bar.right"]
+    "#;
+    let scene = Scene::from_toml_str(text, "deferred").unwrap();
+    let expected = [(q("13/4"), "wall".to_string(), TransitionKind::Collision)];
+    assert_eq!(transitions::<BigRational>(&scene, "13/4"), expected);
+    assert_eq!(transitions::<SmallRational>(&scene, "13/4"), expected);
+    // The f64 backend keeps the eager update and agrees.
+    assert_eq!(transitions::<f64>(&scene, "13/4"), expected);
+}

@@ -6,6 +6,7 @@
 
 pub mod estimate;
 pub mod event;
+mod gap;
 pub mod junction;
 pub mod line;
 pub mod queue;

@@ -5,10 +5,11 @@ use std::cmp::Ordering;
 use num_rational::BigRational;
 
 use crate::network::{Network, NodeId};
-use crate::number::{Number, order_by_approx};
+use crate::number::{Enclosure, Number, order_by_approx};
 use crate::results::{SegmentConstants, Solution, Stats, Transition, TransitionKind};
 
 use super::event::Event;
+use super::gap::OpenGap;
 use super::junction::{Junction, constraint_force_and_rate, scatter};
 use super::line::{DelayLine, LineId};
 use super::queue::EventQueue;
@@ -117,14 +118,12 @@ impl Progress for () {
 /// How many events pass between two progress reports.
 const PROGRESS_EVERY: u64 = 1 << 12;
 
-/// The state of one unilateral constraint between its decisions. While open,
-/// the gap is `gap + rate (t - since)`.
+/// The state of one unilateral constraint between its decisions.
 #[derive(Debug, Clone)]
-struct ConstraintState<T> {
+struct ConstraintState<T: Number> {
     closed: bool,
-    gap: T,
-    since: T,
-    rate: T,
+    /// The gap while open (P-019-lazy-gap); unused while closed.
+    open: OpenGap<T>,
     /// Bumped at every decision, so that a gap closure scheduled from an
     /// older rate is ignored.
     generation: u32,
@@ -180,7 +179,7 @@ pub fn solve_with_progress<T: Number>(
 /// uses it). One work budget covers the whole run. The solution at a
 /// horizon is the one [`solve`] gives for that horizon: the loop stops
 /// between instants, and nothing in it depends on the horizon.
-pub struct ContinuedRun<'n, T> {
+pub struct ContinuedRun<'n, T: Number> {
     network: &'n Network,
     scene: String,
     run: Run<T>,
@@ -354,7 +353,7 @@ impl<'n, T: Number> ContinuedRun<'n, T> {
     }
 }
 
-struct Run<T> {
+struct Run<T: Number> {
     junctions: Vec<Junction<T>>,
     constraints: Vec<Option<ConstraintState<T>>>,
     lines: Vec<DelayLine<T>>,
@@ -385,9 +384,12 @@ impl<T: Number> Run<T> {
                     // t = 0 decision closes those with zero gap under
                     // compression, which is P-000's starting rule (P-004).
                     closed: false,
-                    gap: T::from_rational(g),
-                    since: T::zero(),
-                    rate: T::zero(),
+                    open: OpenGap::anchored(
+                        T::from_rational(g),
+                        &T::zero(),
+                        Some(Enclosure::ZERO),
+                        T::zero(),
+                    ),
                     generation: 0,
                 })
             })
@@ -453,9 +455,7 @@ impl<T: Number> Run<T> {
                 // cannot close again at this instant.
                 if force.is_positive() {
                     state.closed = false;
-                    state.gap = T::zero();
-                    state.since = t.clone();
-                    state.rate = rate;
+                    state.open = OpenGap::anchored(T::zero(), t, Enclosure::of(t), rate);
                     self.transitions.push(Transition {
                         time: t.clone(),
                         node,
@@ -463,43 +463,57 @@ impl<T: Number> Run<T> {
                     });
                 }
             } else {
-                let gap = if snapped {
-                    T::zero()
+                let t_approx = t.to_f64();
+                let t_enclosure = Enclosure::with_approximation(t, t_approx);
+                let next = || earliest_arrival(&junction.incoming, &self.lines);
+                // Most decisions need to know only that the gap stays open
+                // until the node's next arrival, which decides again: an
+                // opening or steady gap always does, a closing one when its
+                // enclosure is positive and its earliest closing time surely
+                // later. Those defer the exact gap (P-019-lazy-gap).
+                let at_t = state.open.enclosure_at(t_enclosure);
+                let deferred = T::EXACT
+                    && !snapped
+                    && (!rate.is_negative()
+                        || at_t.is_some_and(|g| {
+                            g.is_positive() && !may_close_by(g.lo, &rate, t_approx, next())
+                        }));
+                if deferred {
+                    state.open.defer(t, t_enclosure, at_t, rate);
                 } else {
-                    state.gap.plus(&state.rate.times(&t.minus(&state.since)))
-                };
-                debug_assert!(
-                    !T::EXACT || !gap.is_negative(),
-                    "an exact gap never goes negative"
-                );
-                if gap.is_zero() && rate.is_negative() {
-                    state.closed = true;
-                    state.gap = T::zero();
-                    state.rate = T::zero();
-                    state.since = t.clone();
-                    self.transitions.push(Transition {
-                        time: t.clone(),
-                        node,
-                        kind: TransitionKind::Collision,
-                    });
-                } else {
-                    // A closure is scheduled only if it can come before
-                    // the node's next arrival: that arrival makes the node
-                    // decide again, from a new rate, and schedule anew.
-                    let next = earliest_arrival(&junction.incoming, &self.lines);
-                    if rate.is_negative() && may_close_by(&gap, &rate, t, next) {
-                        let at = t.plus(&gap.divided_by(&rate.negated()));
-                        self.queue.push(
-                            at,
-                            Event::GapClosure {
-                                node,
-                                generation: state.generation,
-                            },
-                        );
+                    let gap = if snapped {
+                        T::zero()
+                    } else {
+                        state.open.exact_at(t)
+                    };
+                    debug_assert!(
+                        !T::EXACT || !gap.is_negative(),
+                        "an exact gap never goes negative"
+                    );
+                    if gap.is_zero() && rate.is_negative() {
+                        state.closed = true;
+                        self.transitions.push(Transition {
+                            time: t.clone(),
+                            node,
+                            kind: TransitionKind::Collision,
+                        });
+                    } else {
+                        // A closure is scheduled only if it can come before
+                        // the node's next arrival: that arrival makes the node
+                        // decide again, from a new rate, and schedule anew.
+                        if rate.is_negative() && may_close_by(gap.to_f64(), &rate, t_approx, next())
+                        {
+                            let at = t.plus(&gap.divided_by(&rate.negated()));
+                            self.queue.push(
+                                at,
+                                Event::GapClosure {
+                                    node,
+                                    generation: state.generation,
+                                },
+                            );
+                        }
+                        state.open = OpenGap::anchored(gap, t, t_enclosure, rate);
                     }
-                    state.gap = gap;
-                    state.since = t.clone();
-                    state.rate = rate;
                 }
             }
             closed = state.closed;
@@ -585,16 +599,17 @@ fn earliest_arrival<'a, T: Number>(
         .min_by(|a, b| order_by_approx(&a.0, a.1, &b.0, b.1))
 }
 
-/// Whether a gap closing at `rate < 0` from `gap` at `t` may reach zero by
-/// the arrival `next` (always, when nothing is on its way). Decided from
-/// `f64` approximations only when they are far enough apart to be sure;
+/// Whether a gap closing at `rate < 0` from `gap` (an approximation of the
+/// exact gap, or a lower bound of it) at `t` may reach zero by the arrival
+/// `next` (always, when nothing is on its way). Decided from `f64`
+/// approximations only when they are far enough apart to be sure;
 /// otherwise `true`, and the exact closing time is scheduled (a closure
 /// after the arrival is voided by the arrival's decision).
-fn may_close_by<T: Number>(gap: &T, rate: &T, t: &T, next: Option<&(T, f64)>) -> bool {
+fn may_close_by<T: Number>(gap: f64, rate: &T, t: f64, next: Option<&(T, f64)>) -> bool {
     let Some((_, next)) = next else {
         return true;
     };
-    let at = t.to_f64() + gap.to_f64() / -rate.to_f64();
+    let at = t + gap / -rate.to_f64();
     let scale = at.abs().max(next.abs()).max(1.0);
     !(at.is_finite() && next.is_finite() && at - next > 1e-9 * scale)
 }

@@ -7,6 +7,7 @@
 //! rational function of the inputs, so a field is all the engine needs).
 
 mod decimal;
+mod enclosure;
 mod float;
 mod parse;
 mod rational;
@@ -15,6 +16,7 @@ mod small_sum;
 mod sum;
 
 pub use decimal::to_decimal;
+pub use enclosure::Enclosure;
 pub use float::{F64_RANGE_LOG2, F64_TOLERANCE, Unrepresentable};
 pub use parse::{ParseNumberError, parse_exact};
 pub use small::SmallRational;
@@ -60,7 +62,10 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
     fn to_rational(&self) -> BigRational;
     /// An `f64` approximation, a few units in the last place off at most: for
     /// figures, progress reports, and comparisons that the approximations
-    /// already decide.
+    /// already decide. It must be within `2^-47` relative of a value of
+    /// magnitude at least `1e-300` (or not finite), and below `1e-290` in
+    /// magnitude for a smaller value: [`Enclosure`] relies on it
+    /// (P-019-enclosure).
     fn to_f64(&self) -> f64;
 
     /// `self + rhs`.

@@ -1,0 +1,194 @@
+//! Rigorous `f64` enclosures of exact values: an interval `[lo, hi]` that
+//! surely holds the value, so that a decision its bounds already make
+//! needs no exact arithmetic (P-019-enclosure).
+//!
+//! Each operation rounds to nearest and then steps one float outward
+//! (`next_down` / `next_up`): the exact result of a floating operation is
+//! within half a unit in the last place of the rounded one, so it lies
+//! between the two neighbours. A crate of interval arithmetic (inari) needs
+//! CPU features and a build setup this crate does not ask of its users; the
+//! four operations here are all the solver needs.
+
+use super::Number;
+
+/// The half-width of an enclosure relative to its approximation: `2^-46`,
+/// twice the error [`Number::to_f64`] may have (`2^-47`, far above the few
+/// units in the last place, `2^-52` each, of every backend).
+const HALF_WIDTH: f64 = 1.0 / (1u64 << 46) as f64;
+/// Below this magnitude a conversion may be subnormal or zero, and its
+/// relative error unbounded: such values get no enclosure.
+const MIN_TRUSTED: f64 = 1e-290;
+/// Above this, products of two enclosures could overflow.
+const MAX_TRUSTED: f64 = 1e150;
+
+/// A closed interval `[lo, hi]` of `f64` that holds an exact value.
+///
+/// ```
+/// # use exactwave::number::{BigRational, Enclosure, Number, parse_exact};
+/// let third: BigRational = parse_exact("1/3").unwrap();
+/// let e = Enclosure::of(&third).unwrap();
+/// assert!(e.lo < 1.0 / 3.0 && 1.0 / 3.0 < e.hi);
+/// assert!(e.is_positive());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Enclosure {
+    /// A lower bound of the value.
+    pub lo: f64,
+    /// An upper bound of the value.
+    pub hi: f64,
+}
+
+impl Enclosure {
+    /// The exact zero.
+    pub const ZERO: Enclosure = Enclosure { lo: 0.0, hi: 0.0 };
+
+    /// An enclosure of `x` from its approximation, or `None` where the
+    /// approximation's error is not bounded (tiny, huge or not finite).
+    pub fn of<T: Number>(x: &T) -> Option<Enclosure> {
+        Self::with_approximation(x, x.to_f64())
+    }
+
+    /// [`of`](Self::of) `x`, given its approximation `a = x.to_f64()`.
+    pub fn with_approximation<T: Number>(x: &T, a: f64) -> Option<Enclosure> {
+        if x.is_zero() {
+            return Some(Enclosure::ZERO);
+        }
+        Self::around(a)
+    }
+
+    /// An enclosure of a nonzero exact value from its approximation `a`
+    /// (its [`Number::to_f64`]).
+    pub fn around(a: f64) -> Option<Enclosure> {
+        let m = a.abs();
+        if !(MIN_TRUSTED..=MAX_TRUSTED).contains(&m) {
+            return None;
+        }
+        // `m · 2^-46` is exact (a power-of-two scaling of a normal float).
+        let delta = m * HALF_WIDTH;
+        Some(Enclosure {
+            lo: (a - delta).next_down(),
+            hi: (a + delta).next_up(),
+        })
+    }
+
+    /// The interval of `x + y` for `x` in `self`, `y` in `other`.
+    pub fn plus(self, other: Enclosure) -> Option<Enclosure> {
+        Self::checked(
+            (self.lo + other.lo).next_down(),
+            (self.hi + other.hi).next_up(),
+        )
+    }
+
+    /// The interval of `x - y`.
+    pub fn minus(self, other: Enclosure) -> Option<Enclosure> {
+        Self::checked(
+            (self.lo - other.hi).next_down(),
+            (self.hi - other.lo).next_up(),
+        )
+    }
+
+    /// The interval of `x · y`: the extreme products of the ends.
+    pub fn times(self, other: Enclosure) -> Option<Enclosure> {
+        let p = [
+            self.lo * other.lo,
+            self.lo * other.hi,
+            self.hi * other.lo,
+            self.hi * other.hi,
+        ];
+        let (lo, hi) = p
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                (lo.min(x), hi.max(x))
+            });
+        Self::checked(lo.next_down(), hi.next_up())
+    }
+
+    /// Whether every value in the interval is positive.
+    pub fn is_positive(self) -> bool {
+        self.lo > 0.0
+    }
+
+    fn checked(lo: f64, hi: f64) -> Option<Enclosure> {
+        // NaN fails both tests, so a NaN end gives `None` too.
+        (lo.is_finite() && hi.is_finite()).then_some(Enclosure { lo, hi })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::{BigRational, SmallRational, q};
+    use proptest::prelude::*;
+
+    fn holds(e: Enclosure, x: &BigRational) -> bool {
+        let lo = BigRational::from_float(e.lo).unwrap();
+        let hi = BigRational::from_float(e.hi).unwrap();
+        lo <= *x && *x <= hi
+    }
+
+    /// A rational of up to 60-bit numerator and denominator, any sign.
+    fn rational() -> impl Strategy<Value = BigRational> {
+        (any::<i64>(), 1..u64::MAX)
+            .prop_map(|(n, d)| BigRational::new((n >> 4).into(), (d >> 4).max(1).into()))
+    }
+
+    #[test]
+    fn zero_is_exact_and_untrusted_magnitudes_have_no_enclosure() {
+        assert_eq!(Enclosure::of(&q("0")), Some(Enclosure::ZERO));
+        assert_eq!(Enclosure::around(f64::NAN), None);
+        assert_eq!(Enclosure::around(f64::INFINITY), None);
+        assert_eq!(Enclosure::around(1e-300), None);
+        assert_eq!(Enclosure::around(1e200), None);
+        // 10^-300 as an exact value converts to a float too tiny to trust.
+        let tiny = BigRational::new(1.into(), num_bigint::BigInt::from(10).pow(300));
+        assert_eq!(Enclosure::of(&tiny), None);
+    }
+
+    #[test]
+    fn an_overflowing_product_has_no_enclosure() {
+        let big = Enclosure::around(1e150).unwrap();
+        let square = big.times(big).unwrap();
+        // 10^300 squared overflows.
+        assert!(square.lo > 1e299 && square.times(square).is_none());
+        assert!(!Enclosure::ZERO.is_positive());
+    }
+
+    proptest! {
+        /// P-019-enclosure: the enclosure of a value's approximation, and
+        /// the sum, difference and product of two enclosures, hold the
+        /// exact values, on both exact backends' conversions.
+        #[test]
+        fn enclosures_hold_the_exact_results(a in rational(), b in rational()) {
+            let ea = Enclosure::of(&a).unwrap();
+            let eb = Enclosure::of(&b).unwrap();
+            prop_assert!(holds(ea, &a));
+            let fast = Enclosure::of(&SmallRational::from_rational(&a)).unwrap();
+            prop_assert!(holds(fast, &a));
+            prop_assert!(holds(ea.plus(eb).unwrap(), &(&a + &b)));
+            prop_assert!(holds(ea.minus(eb).unwrap(), &(&a - &b)));
+            prop_assert!(holds(ea.times(eb).unwrap(), &(&a * &b)));
+            // Chained, as the solver chains them: a + b (a - b).
+            let chained = ea.plus(eb.times(ea.minus(eb).unwrap()).unwrap()).unwrap();
+            prop_assert!(holds(chained, &(&a + &b * (&a - &b))));
+        }
+
+        /// Long values (the fast backend's big tier, converted by the fast
+        /// conversion) are held too.
+        #[test]
+        fn long_values_are_held(n in rational(), k in 1u32..12) {
+            // |a| < 1, so the value stays below k while its numerator and
+            // denominator grow by some 60 bits a step.
+            let a = &n / (Number::abs(&n) + BigRational::from_integer(1.into()));
+            let long = (0..k).fold(a.clone(), |acc, i| {
+                &acc * &a + BigRational::new(1.into(), (3 + i).into())
+            });
+            prop_assume!(long != BigRational::from_integer(0.into()));
+            if let Some(e) = Enclosure::of(&SmallRational::from_rational(&long)) {
+                prop_assert!(holds(e, &long));
+            }
+            if let Some(e) = Enclosure::of(&long) {
+                prop_assert!(holds(e, &long));
+            }
+        }
+    }
+}
