@@ -117,15 +117,19 @@ impl Big {
         if r.is_zero() {
             return q;
         }
-        // `D` grows by `grow = d / gcd(D, d)`. The kept multipliers are
-        // dropped, not grown: a denominator seen again costs one division,
-        // while growing them all costs one product each at every growth.
-        let g = (&self.denominator).gcd(d);
+        // `D` grows by `grow = d / g`, `g = gcd(D, d) = gcd(d, r)` (the
+        // short operands: `D = q d + r`). The new `D / d` is `D / g = q grow
+        // + r / g`, no second division of the long `D`. The kept
+        // multipliers are dropped, not grown: a denominator seen again
+        // costs one division, while growing them all costs one product
+        // each at every growth.
+        let g = d.gcd(&r);
         let grow = d / &g;
+        let multiplier = &q * &grow + r / &g;
         self.numerator *= &grow;
         self.denominator *= &grow;
         self.multipliers.clear();
-        &self.denominator / d
+        multiplier
     }
 
     fn total(&self) -> RBig {
