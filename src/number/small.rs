@@ -346,6 +346,10 @@ mod tests {
             SmallRational::Small { n, d } if n.unsigned_abs() < 1 << 53 && *d < 1 << 53 => {
                 a.to_bits() == b.to_bits()
             }
+            // Below 1e-300 (subnormal results among them, whose last
+            // place is far above 2^-50 relative) `to_f64` promises only a
+            // value below 1e-290 (`Number::to_f64`).
+            _ if b.abs() < 1e-300 => a.abs() < 1e-290,
             _ => a == b || (a - b).abs() <= b.abs() * 2f64.powi(-50),
         }
     }
