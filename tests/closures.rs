@@ -105,29 +105,16 @@ fn a_closure_just_before_an_arrival_at_large_times_is_kept() {
 /// 7/2: the exact gap is summed from the two deferred rate changes.
 #[test]
 fn a_gap_deferred_over_rate_changes_closes_at_its_exact_time() {
-    let text = r#"
-        [[segment]]
-        name = "bar"
-        length = "1"
-        area = "1"
-        [[segment.initial]]
-        from = "0"
-        to = "1/2"
-        velocity = "1"
-        [[segment.initial]]
-        from = "1/2"
-        to = "1"
-        [[node]]
-        name = "tail"
-        kind = "free"
-        ends = ["bar.left"]
-        [[node]]
-        name = "wall"
-        kind = "barrier"
-        gap = "7/4"
-        ends = ["bar.right"]
-    "#;
-    let scene = Scene::from_toml_str(text, "deferred").unwrap();
+    // The example's half-moving bar (`examples/scenes/half-moving-bar.toml`,
+    // its wall 1/4 away) with the wall moved to 7/4.
+    let example = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/scenes/half-moving-bar.toml"
+    ))
+    .unwrap();
+    assert!(example.contains("gap = \"1/4\""));
+    let text = example.replace("gap = \"1/4\"", "gap = \"7/4\"");
+    let scene = Scene::from_toml_str(&text, "deferred").unwrap();
     let expected = [(q("13/4"), "wall".to_string(), TransitionKind::Collision)];
     assert_eq!(transitions::<BigRational>(&scene, "13/4"), expected);
     assert_eq!(transitions::<SmallRational>(&scene, "13/4"), expected);
