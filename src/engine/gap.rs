@@ -96,10 +96,6 @@ mod tests {
     use crate::number::{BigRational, SmallRational, q};
     use proptest::prelude::*;
 
-    fn holds(e: Enclosure, x: &BigRational) -> bool {
-        BigRational::from_float(e.lo).unwrap() <= *x && *x <= BigRational::from_float(e.hi).unwrap()
-    }
-
     /// A rational `n / d` with small parts, as rates and time steps.
     fn small() -> impl Strategy<Value = BigRational> {
         (-50i64..50, 1i64..40).prop_map(|(n, d)| BigRational::new(n.into(), d.into()))
@@ -164,7 +160,7 @@ mod tests {
                 expected += &rate * step;
                 prop_assert_eq!(&exact[k], &expected);
                 prop_assert_eq!(fast[k].to_rational(), expected.clone());
-                prop_assert!(holds(enclosures[k].unwrap(), &expected));
+                prop_assert!(enclosures[k].unwrap().holds(&expected));
                 rate = next_rate.clone();
             }
         }

@@ -108,6 +108,15 @@ impl Enclosure {
         self.lo > 0.0
     }
 
+    /// Whether `x` lies in the interval, compared exactly (every finite
+    /// `f64` is a binary fraction): the tests' check of an enclosure.
+    #[cfg(test)]
+    pub(crate) fn holds(self, x: &super::BigRational) -> bool {
+        let lo = super::BigRational::from_float(self.lo).unwrap();
+        let hi = super::BigRational::from_float(self.hi).unwrap();
+        lo <= *x && *x <= hi
+    }
+
     fn checked(lo: f64, hi: f64) -> Option<Enclosure> {
         // NaN fails both tests, so a NaN end gives `None` too.
         (lo.is_finite() && hi.is_finite()).then_some(Enclosure { lo, hi })
@@ -119,12 +128,6 @@ mod tests {
     use super::*;
     use crate::number::{BigRational, SmallRational, q};
     use proptest::prelude::*;
-
-    fn holds(e: Enclosure, x: &BigRational) -> bool {
-        let lo = BigRational::from_float(e.lo).unwrap();
-        let hi = BigRational::from_float(e.hi).unwrap();
-        lo <= *x && *x <= hi
-    }
 
     /// A rational of up to 60-bit numerator and denominator, any sign.
     fn rational() -> impl Strategy<Value = BigRational> {
@@ -161,15 +164,15 @@ mod tests {
         fn enclosures_hold_the_exact_results(a in rational(), b in rational()) {
             let ea = Enclosure::of(&a).unwrap();
             let eb = Enclosure::of(&b).unwrap();
-            prop_assert!(holds(ea, &a));
+            prop_assert!(ea.holds(&a));
             let fast = Enclosure::of(&SmallRational::from_rational(&a)).unwrap();
-            prop_assert!(holds(fast, &a));
-            prop_assert!(holds(ea.plus(eb).unwrap(), &(&a + &b)));
-            prop_assert!(holds(ea.minus(eb).unwrap(), &(&a - &b)));
-            prop_assert!(holds(ea.times(eb).unwrap(), &(&a * &b)));
+            prop_assert!(fast.holds(&a));
+            prop_assert!(ea.plus(eb).unwrap().holds(&(&a + &b)));
+            prop_assert!(ea.minus(eb).unwrap().holds(&(&a - &b)));
+            prop_assert!(ea.times(eb).unwrap().holds(&(&a * &b)));
             // Chained, as the solver chains them: a + b (a - b).
             let chained = ea.plus(eb.times(ea.minus(eb).unwrap()).unwrap()).unwrap();
-            prop_assert!(holds(chained, &(&a + &b * (&a - &b))));
+            prop_assert!(chained.holds(&(&a + &b * (&a - &b))));
         }
 
         /// Long values (the fast backend's big tier, converted by the fast
@@ -184,10 +187,10 @@ mod tests {
             });
             prop_assume!(long != BigRational::from_integer(0.into()));
             if let Some(e) = Enclosure::of(&SmallRational::from_rational(&long)) {
-                prop_assert!(holds(e, &long));
+                prop_assert!(e.holds(&long));
             }
             if let Some(e) = Enclosure::of(&long) {
-                prop_assert!(holds(e, &long));
+                prop_assert!(e.holds(&long));
             }
         }
     }
