@@ -16,7 +16,11 @@
 //! Terms and sums that fit machine words are added in words (`D` a `u64`,
 //! the numerator an `i128`, every step checked); a word term that would
 //! overflow them joins the big terms instead, and a total adds the two
-//! parts.
+//! parts. A product of two big factors (an event time times a long run's
+//! wave value) waits unreduced too, under the longer denominator: the
+//! shorter ones are few (powers of the impedance ratios), so it costs
+//! neither the product's cross-gcds nor one key per pair of denominators
+//! (on the chain until 24, about a sixth of the keys).
 
 use std::collections::HashMap;
 
@@ -45,6 +49,9 @@ pub struct CommonDenominatorSum {
     /// Big terms not yet in `big`, by the denominator `d` of their long
     /// factor: `N / (d E)`, `E` a word.
     pending: HashMap<UBig, Pending, FixedState>,
+    /// Products of two big factors, by the longer factor's denominator
+    /// `d`: `N / (d E)`, `E` the lcm of the other factors' denominators.
+    pending_long: HashMap<UBig, Fraction, FixedState>,
     /// Everything else.
     big: Option<Big>,
 }
@@ -84,20 +91,58 @@ struct Pending {
     small_denominator: u64,
 }
 
+/// `numerator / denominator`, not reduced.
+#[derive(Debug, Clone)]
+struct Fraction {
+    numerator: IBig,
+    denominator: UBig,
+}
+
+impl Fraction {
+    /// `D / d`, after `D` grows to `lcm(D, d)` (and `N` with it) if `d`
+    /// does not divide it; and whether it grew.
+    fn multiplier_of(&mut self, d: &UBig) -> (UBig, bool) {
+        let (q, r) = (&self.denominator).div_rem(d);
+        if r.is_zero() {
+            return (q, false);
+        }
+        // `D` grows by `grow = d / g`, `g = gcd(D, d) = gcd(d, r)` (the
+        // short operands: `D = q d + r`). The new `D / d` is `D / g = q grow
+        // + r / g`, no second division of the long `D`.
+        let g = d.gcd(&r);
+        let grow = d / &g;
+        let multiplier = &q * &grow + r / &g;
+        self.numerator *= &grow;
+        self.denominator *= &grow;
+        (multiplier, true)
+    }
+
+    /// Adds `n / d` (`d > 0`).
+    fn push(&mut self, n: &IBig, d: &UBig) {
+        if self.denominator == *d {
+            self.numerator += n;
+        } else {
+            let (m, _) = self.multiplier_of(d);
+            self.numerator += n * m;
+        }
+    }
+}
+
 /// The big part: `numerator / denominator`, not reduced, and the multiplier
 /// `denominator / d` of each denominator `d` seen.
 #[derive(Debug, Clone)]
 struct Big {
-    numerator: IBig,
-    denominator: UBig,
+    sum: Fraction,
     multipliers: HashMap<UBig, UBig, FixedState>,
 }
 
 impl Big {
     fn new() -> Self {
         Big {
-            numerator: IBig::ZERO,
-            denominator: UBig::ONE,
+            sum: Fraction {
+                numerator: IBig::ZERO,
+                denominator: UBig::ONE,
+            },
             multipliers: HashMap::with_capacity_and_hasher(32, FixedState::default()),
         }
     }
@@ -105,35 +150,20 @@ impl Big {
     /// Adds `n / d` (`d > 0`).
     fn push(&mut self, n: &IBig, d: &UBig) {
         if !self.multipliers.contains_key(d) {
-            let m = self.multiplier_of(d);
+            let (m, grew) = self.sum.multiplier_of(d);
+            // The kept multipliers are dropped, not grown, when `D` grows:
+            // a denominator seen again costs one division, while growing
+            // them all costs one product each at every growth.
+            if grew {
+                self.multipliers.clear();
+            }
             self.multipliers.insert(d.clone(), m);
         }
-        self.numerator += n * &self.multipliers[d];
-    }
-
-    /// `D / d`, after `D` grows to `lcm(D, d)` if `d` does not divide it.
-    fn multiplier_of(&mut self, d: &UBig) -> UBig {
-        let (q, r) = (&self.denominator).div_rem(d);
-        if r.is_zero() {
-            return q;
-        }
-        // `D` grows by `grow = d / g`, `g = gcd(D, d) = gcd(d, r)` (the
-        // short operands: `D = q d + r`). The new `D / d` is `D / g = q grow
-        // + r / g`, no second division of the long `D`. The kept
-        // multipliers are dropped, not grown: a denominator seen again
-        // costs one division, while growing them all costs one product
-        // each at every growth.
-        let g = d.gcd(&r);
-        let grow = d / &g;
-        let multiplier = &q * &grow + r / &g;
-        self.numerator *= &grow;
-        self.denominator *= &grow;
-        self.multipliers.clear();
-        multiplier
+        self.sum.numerator += n * &self.multipliers[d];
     }
 
     fn total(&self) -> RBig {
-        RBig::from_parts(self.numerator.clone(), self.denominator.clone())
+        RBig::from_parts(self.sum.numerator.clone(), self.sum.denominator.clone())
     }
 }
 
@@ -164,6 +194,29 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             | (&SmallRational::Small { n, d }, SmallRational::Big(long)) => {
                 self.pend(&(long.numerator() * n), long.denominator(), d as u64);
             }
+            // Both long (the wave values of a long run times event times):
+            // unreduced too, under the longer denominator, the other
+            // denominators joined by their lcm (they are few and short).
+            (SmallRational::Big(x), SmallRational::Big(y)) => {
+                let (long, other) = if x.denominator() >= y.denominator() {
+                    (x, y)
+                } else {
+                    (y, x)
+                };
+                let n = x.numerator() * y.numerator();
+                match self.pending_long.get_mut(long.denominator()) {
+                    Some(p) => p.push(&n, other.denominator()),
+                    None => {
+                        self.pending_long.insert(
+                            long.denominator().clone(),
+                            Fraction {
+                                numerator: n,
+                                denominator: other.denominator().clone(),
+                            },
+                        );
+                    }
+                }
+            }
             _ => self.push(a.times(b)),
         }
     }
@@ -176,6 +229,14 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                 big.push(&p.numerator, &(d * p.small_denominator));
             }
             self.pending = pending; // keeps its allocation
+        }
+        if !self.pending_long.is_empty() {
+            let mut pending = std::mem::take(&mut self.pending_long);
+            let big = self.big_part();
+            for (d, p) in pending.drain() {
+                big.push(&p.numerator, &(d * p.denominator));
+            }
+            self.pending_long = pending;
         }
         let words = self.words.map_or_else(SmallRational::zero, |w| {
             SmallRational::from_rbig(RBig::from_parts(
@@ -345,6 +406,40 @@ mod tests {
             proptest::prop_assert_eq!(sum.total().to_rational(), running);
         }
 
+        /// Random products of two big factors (each a big numerator over
+        /// one of a pool of big denominators, the longer one on either
+        /// side), with word-fraction products and totals read at random
+        /// points between them: always the running sum (P-003-sums).
+        #[test]
+        fn random_products_of_two_long_factors_sum_to_the_running_sum(
+            terms in proptest::collection::vec(
+                (-1_000_000i64..1_000_000, 0usize..3, -1000i64..1000, 0usize..4, proptest::bool::ANY),
+                1..60,
+            )
+        ) {
+            let longs = ["18446744073709551629", "340282366920938463463374607431768211507", "36893488147419103258"];
+            let others = ["3", "717897987691852588770249", "36893488147419103232", "18446744073709551629"];
+            let mut sum = CommonDenominatorSum::default();
+            let mut running = q("0");
+            for (k, (n, which, m, e, read)) in terms.into_iter().enumerate() {
+                let long = BigRational::new(
+                    num_bigint::BigInt::from(n) * num_bigint::BigInt::from(u64::MAX),
+                    q(longs[which]).numer().clone(),
+                );
+                let other = BigRational::new(
+                    num_bigint::BigInt::from(m) * num_bigint::BigInt::from(u64::MAX),
+                    q(others[e]).numer().clone(),
+                );
+                running += &long * &other;
+                let (a, b) = (SmallRational::from_rational(&long), SmallRational::from_rational(&other));
+                if k % 2 == 0 { sum.push_product(&a, &b) } else { sum.push_product(&b, &a) }
+                if read {
+                    proptest::prop_assert_eq!(sum.total().to_rational(), running.clone());
+                }
+            }
+            proptest::prop_assert_eq!(sum.total().to_rational(), running);
+        }
+
         /// Random terms over a small pool of denominators, small and big
         /// (word numerators times powers of a prime beyond 2^64, and one
         /// beyond 2^128): the total is the reference's, at every step
@@ -414,6 +509,36 @@ mod tests {
         assert_eq!(sum.total().to_rational(), q("17/4") / q(p));
     }
 
+    /// A product of two big factors pends unreduced under the longer
+    /// denominator, the other denominators joined by their lcm, whichever
+    /// factor comes first. By hand, with the primes `P > Q > 2^64` below:
+    /// `3/P × 5/Q` pends `15 / (P Q)`; `1/Q × 7/P` adds 7 under the same
+    /// key (`P` is the longer): `22 / (P Q)`; `2/P × 1/(2Q)` grows `Q` to
+    /// `lcm(Q, 2Q) = 2Q`: `22 · 2 + 2 = 46` over `P · 2Q`, whose value is
+    /// `23 / (P Q)` (`15 + 7 + 1`).
+    #[test]
+    fn a_product_of_two_long_factors_pends_under_the_longer_denominator() {
+        let p = "340282366920938463463374607431768211507";
+        let q_ = "18446744073709551629";
+        let mut sum = CommonDenominatorSum::default();
+        sum.push_product(&s(&format!("3/{p}")), &s(&format!("5/{q_}")));
+        sum.push_product(&s(&format!("1/{q_}")), &s(&format!("7/{p}")));
+        sum.push_product(
+            &s(&format!("2/{p}")),
+            &s(&format!("1/{}", 2 * 18446744073709551629u128)),
+        );
+        let key: UBig = p.parse().expect("a decimal");
+        assert_eq!(sum.pending_long.len(), 1, "one key, the longer denominator");
+        let pending = &sum.pending_long[&key];
+        assert_eq!(pending.numerator, IBig::from(46));
+        assert_eq!(
+            pending.denominator,
+            UBig::from(2 * 18446744073709551629u128)
+        );
+        assert!(sum.pending.is_empty() && sum.words.is_none() && sum.big.is_none());
+        assert_eq!(sum.total().to_rational(), q("23") / (q(p) * q(q_)));
+    }
+
     /// The big part's denominator is the lcm of the denominators pushed,
     /// not a larger multiple of it (which would give the same value with
     /// longer numbers at every later step). By hand: `1/6` makes `D = 6`;
@@ -425,8 +550,8 @@ mod tests {
         for d in [6u32, 4, 3] {
             big.push(&IBig::ONE, &UBig::from(d));
         }
-        assert_eq!(big.denominator, UBig::from(12u32));
-        assert_eq!(big.numerator, IBig::from(9));
+        assert_eq!(big.sum.denominator, UBig::from(12u32));
+        assert_eq!(big.sum.numerator, IBig::from(9));
         assert_eq!(big.multipliers[&UBig::from(3u32)], UBig::from(4u32));
     }
 }
