@@ -103,6 +103,22 @@ impl Enclosure {
         Self::checked(lo.next_down(), hi.next_up())
     }
 
+    /// The interval of `sqrt(x)` for the nonnegative `x` in `self` (its
+    /// negative part, where a root does not exist, cut off); `None` when
+    /// all of it is negative. IEEE `sqrt` rounds correctly, so one step
+    /// outward holds the root.
+    pub fn sqrt(self) -> Option<Enclosure> {
+        if self.hi < 0.0 {
+            return None;
+        }
+        let lo = if self.lo > 0.0 {
+            self.lo.sqrt().next_down().max(0.0)
+        } else {
+            0.0
+        };
+        Self::checked(lo, self.hi.sqrt().next_up())
+    }
+
     /// Whether every value in the interval is positive.
     pub fn is_positive(self) -> bool {
         self.lo > 0.0
@@ -154,6 +170,7 @@ mod tests {
         // 10^300 squared overflows.
         assert!(square.lo > 1e299 && square.times(square).is_none());
         assert!(!Enclosure::ZERO.is_positive());
+        assert_eq!(Enclosure { lo: -2.0, hi: -1.0 }.sqrt(), None);
     }
 
     proptest! {
@@ -173,6 +190,20 @@ mod tests {
             // Chained, as the solver chains them: a + b (a - b).
             let chained = ea.plus(eb.times(ea.minus(eb).unwrap()).unwrap()).unwrap();
             prop_assert!(chained.holds(&(&a + &b * (&a - &b))));
+        }
+
+        /// P-019-enclosure: the root of the enclosure of a nonnegative
+        /// value holds the value's root (`lo^2 <= a <= hi^2`, exactly).
+        #[test]
+        fn roots_hold_the_exact_root(a in rational()) {
+            let a = Number::abs(&a);
+            let root = Enclosure::of(&a).unwrap().sqrt().unwrap();
+            let lo = BigRational::from_float(root.lo).unwrap();
+            let hi = BigRational::from_float(root.hi).unwrap();
+            prop_assert!(root.lo >= 0.0 && &lo * &lo <= a && a <= &hi * &hi);
+            // The cut-off negative part: a root of what may be zero.
+            let around_zero = Enclosure { lo: -root.hi, hi: root.hi }.sqrt().unwrap();
+            prop_assert_eq!(around_zero.lo, 0.0);
         }
 
         /// Long values (the fast backend's big tier, converted by the fast

@@ -12,7 +12,7 @@ use std::cmp::Ordering;
 use num_rational::BigRational;
 
 use crate::network::{End, Network, NodeId, NodeKind, SegmentId, Side};
-use crate::number::Number;
+use crate::number::{Enclosure, Number};
 
 mod compliance;
 
@@ -645,6 +645,35 @@ fn exceeds<T: Number>(x: &T, b2: &[T]) -> bool {
     if !x.is_positive() {
         return false;
     }
+    // Exact numbers: the enclosures decide unless the two sides are within
+    // their widths (the gap and the bounds of a long run have thousands of
+    // bits, and their exact squares cost the most of the certificate).
+    if T::EXACT
+        && let Some(decided) = exceeds_by_enclosures(x, b2)
+    {
+        return decided;
+    }
+    exceeds_exactly(x, b2)
+}
+
+/// [`exceeds`] decided by `f64` enclosures of `x` and of the roots of
+/// `b2` (P-019-enclosure), or `None` where they overlap.
+fn exceeds_by_enclosures<T: Number>(x: &T, b2: &[T]) -> Option<bool> {
+    let x = Enclosure::of(x)?;
+    let roots = b2.iter().try_fold(Enclosure::ZERO, |sum, b| {
+        sum.plus(Enclosure::of(b)?.sqrt()?)
+    })?;
+    if x.lo > roots.hi {
+        Some(true)
+    } else if x.hi < roots.lo {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// [`exceeds`] in exact arithmetic, for `x > 0`.
+fn exceeds_exactly<T: Number>(x: &T, b2: &[T]) -> bool {
     let x2 = x.times(x);
     match b2 {
         [] => true,
@@ -678,6 +707,44 @@ fn sqrt_upper<T: Number>(a: &T) -> T {
 mod tests {
     use super::*;
     use crate::number::{BigRational, q};
+
+    proptest::proptest! {
+        /// P-011-certificate: the enclosures' decision of `x > sqrt a + sqrt b`
+        /// (and of one root), where they make one, is the exact decision,
+        /// also at and next to exact ties (`x` the sum of the roots of two
+        /// squares, moved by nothing or by a tiny step).
+        #[test]
+        fn enclosures_decide_exceeds_as_the_exact_test_does(
+            r in (1i64..1 << 40, 1i64..1 << 40),
+            s in (0i64..1 << 40, 1i64..1 << 40),
+            step in -2i64..=2,
+            scale in 0u32..80,
+        ) {
+            let r = BigRational::new(r.0.into(), r.1.into());
+            let s = BigRational::new(s.0.into(), s.1.into());
+            let tiny = BigRational::new(step.into(), num_bigint::BigInt::from(2).pow(scale));
+            let x = &r + &s + tiny;
+            let b2 = [&r * &r, &s * &s];
+            proptest::prop_assume!(x > q("0"));
+            for b2 in [&b2[..], &b2[..1]] {
+                if let Some(decided) = exceeds_by_enclosures(&x, b2) {
+                    proptest::prop_assert_eq!(decided, exceeds_exactly(&x, b2));
+                }
+                proptest::prop_assert_eq!(exceeds(&x, b2), exceeds_exactly(&x, b2));
+            }
+        }
+    }
+
+    /// Far from a tie the enclosures decide; at an exact tie they cannot,
+    /// and the exact test says "not exceeded".
+    #[test]
+    fn enclosures_decide_far_from_a_tie_and_not_at_one() {
+        let b2 = [q("4"), q("9")];
+        assert_eq!(exceeds_by_enclosures(&q("5.001"), &b2), Some(true));
+        assert_eq!(exceeds_by_enclosures(&q("4.999"), &b2), Some(false));
+        assert_eq!(exceeds_by_enclosures(&q("5"), &b2), None);
+        assert!(!exceeds(&q("5"), &b2));
+    }
 
     #[test]
     fn exceeds_compares_sums_of_roots_exactly() {
