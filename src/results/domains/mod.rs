@@ -94,22 +94,37 @@ impl<T: Number> Domain<T> {
     }
 }
 
+/// The sign of a coefficient of a clipping half-plane.
+#[derive(Debug, Clone, Copy)]
+enum Sign {
+    Plus,
+    Minus,
+}
+
 /// Clips a polygon in the `(xi, eta)` plane to `a xi + b eta <= c`
 /// (Sutherland–Hodgman, exact).
-fn clip<T: Number>(poly: &[(T, T)], a: i64, b: i64, c: &T) -> Vec<(T, T)> {
-    let (a, b) = (T::from_integer(a), T::from_integer(b));
-    let level = |p: &(T, T)| a.times(&p.0).plus(&b.times(&p.1)).minus(c);
+fn clip<T: Number>(poly: &[(T, T)], a: Sign, b: Sign, c: &T) -> Vec<(T, T)> {
+    // Each vertex's level `a xi + b eta - c` once, by signs (the same
+    // roundings as multiplying by ±1, which is exact).
+    let signed = |s: Sign, v: &T| match s {
+        Sign::Plus => v.clone(),
+        Sign::Minus => v.negated(),
+    };
+    let levels: Vec<T> = poly
+        .iter()
+        .map(|p| signed(a, &p.0).plus(&signed(b, &p.1)).minus(c))
+        .collect();
     let mut out = Vec::with_capacity(poly.len() + 2);
     for i in 0..poly.len() {
         let p = &poly[i];
         let q = &poly[(i + 1) % poly.len()];
-        let (lp, lq) = (level(p), level(q));
+        let (lp, lq) = (&levels[i], &levels[(i + 1) % poly.len()]);
         let (inp, inq) = (!lp.is_positive(), !lq.is_positive());
         if inp {
             out.push(p.clone());
         }
         if inp != inq && !lp.is_zero() && !lq.is_zero() {
-            let s = lp.divided_by(&lp.minus(&lq));
+            let s = lp.divided_by(&lp.minus(lq));
             out.push((
                 p.0.plus(&s.times(&q.0.minus(&p.0))),
                 p.1.plus(&s.times(&q.1.minus(&p.1))),
@@ -147,10 +162,11 @@ impl<T: Number> Solution<T> {
             (a1.clone(), b2.clone()),
         ];
         // Strip: -tau <= eta - xi <= tau, -tau <= xi + eta <= 2 until - tau.
-        let mut poly = clip(&rect, -1, 1, tau);
-        poly = clip(&poly, 1, -1, tau);
-        poly = clip(&poly, -1, -1, tau);
-        poly = clip(&poly, 1, 1, &top);
+        use Sign::{Minus, Plus};
+        let mut poly = clip(&rect, Minus, Plus, tau);
+        poly = clip(&poly, Plus, Minus, tau);
+        poly = clip(&poly, Minus, Minus, tau);
+        poly = clip(&poly, Plus, Plus, &top);
         // Exact cells have positive area. An inexact backend's zero test has
         // a tolerance, and a genuine but tiny cell may fall within it.
         debug_assert!(
@@ -241,7 +257,7 @@ mod tests {
             (q("1"), q("1")),
             (q("0"), q("1")),
         ];
-        let tri = clip(&square, 1, 1, &q("1"));
+        let tri = clip(&square, Sign::Plus, Sign::Plus, &q("1"));
         assert_eq!(
             tri,
             vec![(q("0"), q("0")), (q("1"), q("0")), (q("0"), q("1"))]
@@ -257,7 +273,7 @@ mod tests {
             (q("1"), q("1")),
             (q("0"), q("1")),
         ];
-        let point = clip(&square, 1, 1, &q("0"));
+        let point = clip(&square, Sign::Plus, Sign::Plus, &q("0"));
         assert!(point.len() < 3 || twice_area(&point) == q("0"));
     }
 
@@ -273,7 +289,7 @@ mod tests {
             (q("1"), q("1")),
             (q("0"), q("1")),
         ];
-        assert_eq!(clip(&square, 1, 1, &q("0")), vec![(q("0"), q("0"))]);
+        assert_eq!(clip(&square, Sign::Plus, Sign::Plus, &q("0")), vec![(q("0"), q("0"))]);
     }
 
     /// With `f64` an intersection within half a unit in the last place of a
@@ -288,6 +304,6 @@ mod tests {
     fn a_crossing_rounded_onto_the_first_vertex_is_not_repeated() {
         let (a, b) = (2f64.powi(26), 2f64.powi(26) + 1.0);
         let square = vec![(a, a), (b, a), (b, b), (a, b)];
-        assert_eq!(clip(&square, -1, 1, &2e-9), vec![(a, a), (b, a), (b, b)]);
+        assert_eq!(clip(&square, Sign::Minus, Sign::Plus, &2e-9), vec![(a, a), (b, a), (b, b)]);
     }
 }
