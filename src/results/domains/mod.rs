@@ -27,7 +27,7 @@ use cells::Cell;
 use std::cmp::Ordering;
 
 use crate::network::SegmentId;
-use crate::number::Number;
+use crate::number::{Enclosure, Number};
 
 use super::{Solution, strain_of, velocity_of};
 
@@ -138,6 +138,28 @@ fn clip<T: Number>(poly: &[(T, T)], a: Sign, b: Sign, c: &T) -> Vec<(T, T)> {
     out
 }
 
+/// Whether a cell's rectangle `[a1, a2] x [b1, b2]` lies in the strip, as
+/// shown by `f64` enclosures of its corners (P-019-enclosure): `b2 - a1 <=
+/// tau`, `a2 - b1 <= tau`, `-(a1 + b1) <= tau` and `a2 + b2 <= top`. Every
+/// corner's level is then at most 0 for each half-plane, so each clip keeps
+/// the rectangle as it is (its corners are distinct: a cell's pieces have
+/// length). `false` where the enclosures cannot tell.
+fn surely_inside<T: Number>(cell: &Cell<'_, T>, tau: &T, top: &T) -> bool {
+    let check = || -> Option<bool> {
+        let (a1, a2) = (Enclosure::of(cell.xi.0)?, Enclosure::of(cell.xi.1)?);
+        let (b1, b2) = (Enclosure::of(cell.eta.0)?, Enclosure::of(cell.eta.1)?);
+        let (tau, top) = (Enclosure::of(tau)?, Enclosure::of(top)?);
+        let at_most = |x: Enclosure, bound: Enclosure| Some(x.minus(bound)?.hi <= 0.0);
+        Some(
+            at_most(b2.minus(a1)?, tau)?
+                && at_most(a2.minus(b1)?, tau)?
+                && at_most(Enclosure::ZERO.minus(a1.plus(b1)?)?, tau)?
+                && at_most(a2.plus(b2)?, top)?,
+        )
+    };
+    check().unwrap_or(false)
+}
+
 /// Twice the signed area of a polygon.
 fn twice_area<T: Number>(poly: &[(T, T)]) -> T {
     (0..poly.len()).fold(T::zero(), |acc, i| {
@@ -162,11 +184,18 @@ impl<T: Number> Solution<T> {
             (a1.clone(), b2.clone()),
         ];
         // Strip: -tau <= eta - xi <= tau, -tau <= xi + eta <= 2 until - tau.
-        use Sign::{Minus, Plus};
-        let mut poly = clip(&rect, Minus, Plus, tau);
-        poly = clip(&poly, Plus, Minus, tau);
-        poly = clip(&poly, Minus, Minus, tau);
-        poly = clip(&poly, Plus, Plus, &top);
+        // Most cells lie inside it (all but those at the segment's ends and
+        // at t = 0 and until): with exact numbers, enclosures of the corners
+        // show it, and every clip would keep the rectangle whole.
+        let poly = if T::EXACT && surely_inside(cell, tau, &top) {
+            rect
+        } else {
+            use Sign::{Minus, Plus};
+            let mut poly = clip(&rect, Minus, Plus, tau);
+            poly = clip(&poly, Plus, Minus, tau);
+            poly = clip(&poly, Minus, Minus, tau);
+            clip(&poly, Plus, Plus, &top)
+        };
         // Exact cells have positive area. An inexact backend's zero test has
         // a tolerance, and a genuine but tiny cell may fall within it.
         debug_assert!(
@@ -249,6 +278,78 @@ mod tests {
         }
     }
 
+    /// The clip chain of `domain_of`, for the tests of its shortcut.
+    fn clipped(
+        rect: &[(BigRational, BigRational)],
+        tau: &BigRational,
+        top: &BigRational,
+    ) -> Vec<(BigRational, BigRational)> {
+        let mut poly = clip(rect, Sign::Minus, Sign::Plus, tau);
+        poly = clip(&poly, Sign::Plus, Sign::Minus, tau);
+        poly = clip(&poly, Sign::Minus, Sign::Minus, tau);
+        clip(&poly, Sign::Plus, Sign::Plus, top)
+    }
+
+    proptest::proptest! {
+        /// P-019-enclosure: where the enclosures show a cell's rectangle
+        /// inside the strip, the four clips keep it whole; rectangles are
+        /// drawn around the strip's edges, some touching them exactly.
+        #[test]
+        fn a_rectangle_surely_inside_the_strip_is_its_own_clip(
+            corners in proptest::collection::vec((-40i64..40, 1i64..8), 4),
+            tau in 1i64..20,
+        ) {
+            let v: Vec<BigRational> = corners
+                .iter()
+                .map(|&(n, d)| BigRational::new(n.into(), d.into()))
+                .collect();
+            let (a1, a2) = if v[0] < v[1] { (&v[0], &v[1]) } else { (&v[1], &v[0]) };
+            let (b1, b2) = if v[2] < v[3] { (&v[2], &v[3]) } else { (&v[3], &v[2]) };
+            proptest::prop_assume!(a1 < a2 && b1 < b2);
+            let (tau, top) = (q(&tau.to_string()), q("30"));
+            let zero = q("0");
+            let cell = Cell { f_piece: 0, phi_piece: 0, f: &zero, phi: &zero, xi: (a1, a2), eta: (b1, b2) };
+            let rect = vec![
+                (a1.clone(), b1.clone()),
+                (a2.clone(), b1.clone()),
+                (a2.clone(), b2.clone()),
+                (a1.clone(), b2.clone()),
+            ];
+            let inside = b2 - a1 <= tau && a2 - b1 <= tau && -(a1 + b1) <= tau && a2 + b2 <= top;
+            if surely_inside(&cell, &tau, &top) {
+                proptest::prop_assert!(inside);
+                proptest::prop_assert_eq!(clipped(&rect, &tau, &top), rect);
+            }
+        }
+    }
+
+    /// By hand: the unit square `[0, 1]^2` lies inside the strip of `tau =
+    /// 2` and top 10 and is surely so; against `tau = 1` it touches the
+    /// edges `eta - xi = 1` and `xi - eta = 1` at two corners, which the
+    /// enclosures cannot tell from crossing them (the clips keep it whole
+    /// too).
+    #[test]
+    fn a_rectangle_touching_the_strip_is_left_to_the_clips() {
+        let (zero, one) = (q("0"), q("1"));
+        let cell = Cell {
+            f_piece: 0,
+            phi_piece: 0,
+            f: &zero,
+            phi: &zero,
+            xi: (&zero, &one),
+            eta: (&zero, &one),
+        };
+        assert!(surely_inside(&cell, &q("2"), &q("10")));
+        assert!(!surely_inside(&cell, &q("1"), &q("10")));
+        let square = vec![
+            (q("0"), q("0")),
+            (q("1"), q("0")),
+            (q("1"), q("1")),
+            (q("0"), q("1")),
+        ];
+        assert_eq!(clipped(&square, &q("1"), &q("10")), square);
+    }
+
     #[test]
     fn clipping_a_square_by_a_diagonal_leaves_a_triangle() {
         let square = vec![
@@ -289,7 +390,10 @@ mod tests {
             (q("1"), q("1")),
             (q("0"), q("1")),
         ];
-        assert_eq!(clip(&square, Sign::Plus, Sign::Plus, &q("0")), vec![(q("0"), q("0"))]);
+        assert_eq!(
+            clip(&square, Sign::Plus, Sign::Plus, &q("0")),
+            vec![(q("0"), q("0"))]
+        );
     }
 
     /// With `f64` an intersection within half a unit in the last place of a
@@ -304,6 +408,9 @@ mod tests {
     fn a_crossing_rounded_onto_the_first_vertex_is_not_repeated() {
         let (a, b) = (2f64.powi(26), 2f64.powi(26) + 1.0);
         let square = vec![(a, a), (b, a), (b, b), (a, b)];
-        assert_eq!(clip(&square, Sign::Minus, Sign::Plus, &2e-9), vec![(a, a), (b, a), (b, b)]);
+        assert_eq!(
+            clip(&square, Sign::Minus, Sign::Plus, &2e-9),
+            vec![(a, a), (b, a), (b, b)]
+        );
     }
 }
