@@ -13,6 +13,7 @@ pub mod queue;
 mod solver;
 mod to_the_end;
 
+pub use crate::results::EndOutcome;
 pub use estimate::{WorkEstimateError, check_work, estimated_events};
 pub use solver::{ContinuedRun, Progress, SolveError, SolveOptions, solve, solve_with_progress};
-pub use to_the_end::{EndOutcome, EndRun, solve_to_the_end};
+pub use to_the_end::{EndRun, solve_to_the_end};

@@ -13,34 +13,9 @@ use num_traits::{One, Zero};
 
 use crate::network::Network;
 use crate::number::Number;
-use crate::results::{EndOfImpact, Solution};
+use crate::results::{EndOfImpact, EndOutcome, Solution};
 
 use super::solver::{ContinuedRun, Progress};
-
-/// How a run to the end of impact ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum EndOutcome {
-    /// Every constraint certified open for good: the impact ended at the
-    /// last transition.
-    Proven,
-    /// A body rests against a constraint at zero velocity: it stays
-    /// touching forever, so the impact never ends.
-    Never,
-    /// The horizon or the work budget came first.
-    NotProven,
-}
-
-impl EndOutcome {
-    /// The outcome as the report names it.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            EndOutcome::Proven => "proven",
-            EndOutcome::Never => "never ends",
-            EndOutcome::NotProven => "not proven",
-        }
-    }
-}
 
 /// The last run of [`solve_to_the_end`] and what it proves.
 #[derive(Debug, Clone)]
@@ -91,7 +66,7 @@ pub fn solve_to_the_end<T: Number>(
                 .expect("a budget stop keeps its partial solution");
             let end = partial.end_of_impact();
             return EndRun {
-                outcome: outcome_of(&end),
+                outcome: end.outcome(),
                 solution: partial,
                 end,
                 stopped: Some(stopped),
@@ -100,7 +75,7 @@ pub fn solve_to_the_end<T: Number>(
         // The certificate reads the run in place; the solution is taken
         // only when the run ends.
         let end = run.with_solution(|s| s.end_of_impact());
-        let outcome = outcome_of(&end);
+        let outcome = end.outcome();
         let at_horizon = horizon.is_some_and(|h| until >= *h);
         // A dashpot or a prescribed load keeps acting on its body: the
         // certificate can never hold, so a longer run would only spend
@@ -160,15 +135,5 @@ pub fn solve_to_the_end<T: Number>(
             next = next.min(h.clone());
         }
         until = next;
-    }
-}
-
-fn outcome_of<T: Number>(end: &EndOfImpact<T>) -> EndOutcome {
-    if end.proven {
-        EndOutcome::Proven
-    } else if end.never() {
-        EndOutcome::Never
-    } else {
-        EndOutcome::NotProven
     }
 }

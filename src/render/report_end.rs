@@ -65,13 +65,7 @@ impl EndOfImpactRow {
     ) -> Self {
         let net = &sol.network;
         let never = end.never();
-        let outcome = if end.proven {
-            "proven"
-        } else if never {
-            "never ends"
-        } else {
-            "not proven"
-        };
+        let outcome = end.outcome().as_str();
         let constraints = end
             .certificate
             .as_ref()

@@ -201,6 +201,42 @@ impl<T: Number> EndOfImpact<T> {
     pub fn never(&self) -> bool {
         self.certificate.as_ref().is_some_and(|c| c.resting())
     }
+
+    /// What the certificate says of the end: proven, never, or not proven.
+    pub fn outcome(&self) -> EndOutcome {
+        if self.proven {
+            EndOutcome::Proven
+        } else if self.never() {
+            EndOutcome::Never
+        } else {
+            EndOutcome::NotProven
+        }
+    }
+}
+
+/// How a run to the end of impact ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum EndOutcome {
+    /// Every constraint certified open for good: the impact ended at the
+    /// last transition.
+    Proven,
+    /// A body rests against a constraint at zero velocity: it stays
+    /// touching forever, so the impact never ends.
+    Never,
+    /// The horizon or the work budget came first.
+    NotProven,
+}
+
+impl EndOutcome {
+    /// The outcome as the report names it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            EndOutcome::Proven => "proven",
+            EndOutcome::Never => "never ends",
+            EndOutcome::NotProven => "not proven",
+        }
+    }
 }
 
 impl<T: Number> Solution<T> {

@@ -24,7 +24,8 @@ pub use account::{Account, EnergyMomentum, Exchange, Impulses};
 pub use bodies::{BodiesAt, Body, BodyState, Restitution, bodies};
 pub use domains::{Domain, Extreme, SegmentDomains, SegmentExtremes};
 pub use end_of_impact::{
-    BodyBound, Certificate, CertificateRead, ConstraintCertificate, EndOfImpact, Verdict,
+    BodyBound, Certificate, CertificateRead, ConstraintCertificate, EndOfImpact, EndOutcome,
+    Verdict,
 };
 pub use gauge::{Quantity, Step};
 pub use history::{History, PieceBounds};
