@@ -170,7 +170,15 @@ mod tests {
         // 10^300 squared overflows.
         assert!(square.lo > 1e299 && square.times(square).is_none());
         assert!(!Enclosure::ZERO.is_positive());
+    }
+
+    /// A negative interval holds no value with a root; the root of zero is
+    /// zero, held by `[0, up(0)]`.
+    #[test]
+    fn roots_of_negative_intervals_do_not_exist_and_of_zero_is_zero() {
         assert_eq!(Enclosure { lo: -2.0, hi: -1.0 }.sqrt(), None);
+        let root = Enclosure::ZERO.sqrt().unwrap();
+        assert_eq!((root.lo, root.hi), (0.0, 0f64.next_up()));
     }
 
     proptest! {
