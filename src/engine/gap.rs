@@ -66,9 +66,14 @@ impl<T: Number> OpenGap<T> {
         at_t: Option<Enclosure>,
         rate: T,
     ) {
-        let change = rate.minus(&self.rate);
-        if !change.is_zero() {
-            self.jumps.push_product(t, &change);
+        // Only exact backends defer, so `!=` is exact. `t (r - r_old)` goes
+        // in as two products: the long sum takes each unreduced, where the
+        // difference of two long rates would pay a reduction (most of a
+        // deferral on long runs of big values).
+        debug_assert!(T::EXACT, "only exact backends defer");
+        if rate != self.rate {
+            self.jumps.push_product(t, &rate);
+            self.jumps.push_product(t, &self.rate.negated());
             self.pending = true;
             self.rate_enclosure = Enclosure::of(&rate);
             self.rate = rate;
