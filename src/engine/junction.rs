@@ -161,8 +161,21 @@ pub fn weld_velocity<T: Number>(coef: &[T], w: &[T]) -> T {
 
 /// Weld: every outgoing wave is `V - w_k`.
 pub fn scatter_weld<T: Number>(coef: &[T], w: &[T], out: &mut Vec<T>) {
-    let v = weld_velocity(coef, w);
     out.clear();
+    if let ([c0, c1], [w0, w1]) = (coef, w)
+        && T::EXACT
+    {
+        // Two ends (a step, a closed contact), exactly: `V - w_0 = (c_0 -
+        // 1) w_0 + c_1 w_1` and `V - w_1 = c_0 w_0 + (c_1 - 1) w_1`, two
+        // sums of long values where `V` and then `V - w_k` take three (a
+        // sum of long values pays a reduction; a product with a short
+        // coefficient hardly does).
+        let one = T::one();
+        out.push(c0.minus(&one).times(w0).plus(&c1.times(w1)));
+        out.push(c0.times(w0).plus(&c1.minus(&one).times(w1)));
+        return;
+    }
+    let v = weld_velocity(coef, w);
     out.extend(w.iter().map(|wk| v.minus(wk)));
 }
 
@@ -383,5 +396,34 @@ mod tests {
         };
         let (n, r) = constraint_force_and_rate(&left_wall, &[q("-1/2")]);
         assert_eq!((n, r), (q("-1"), q("-1")));
+    }
+
+    proptest::proptest! {
+        /// P-001: the two-end weld of the exact backends (two sums of long
+        /// values) is `V - w_k`, with `V = c_0 w_0 + c_1 w_1`, on both exact
+        /// backends and with long waves (powers of three beyond `2^64` in
+        /// their denominators, as a long run's are).
+        #[test]
+        fn a_two_end_weld_is_the_common_velocity_less_each_wave(
+            c in (1i64..50, 1i64..50),
+            w in ((-1_000_000i64..1_000_000, 0u32..80), (-1_000_000i64..1_000_000, 0u32..80)),
+        ) {
+            use crate::number::SmallRational;
+            // `c_0 + c_1 = 2` (the weld's coefficients `2 Z_k / Σ Z`).
+            let c0 = BigRational::new((2 * c.0).into(), (c.0 + c.1).into());
+            let coef = [c0.clone(), q("2") - &c0];
+            let long = |(n, k): (i64, u32)| BigRational::new(n.into(), num_bigint::BigInt::from(3).pow(k));
+            let waves = [long(w.0), long(w.1)];
+            let v = &coef[0] * &waves[0] + &coef[1] * &waves[1];
+            let want: Vec<BigRational> = waves.iter().map(|wk| &v - wk).collect();
+            let mut out = Vec::new();
+            scatter_weld(&coef, &waves, &mut out);
+            proptest::prop_assert_eq!(&out, &want);
+            let fast = |x: &BigRational| SmallRational::from_rational(x);
+            let mut out_fast = Vec::new();
+            scatter_weld(&coef.map(|x| fast(&x)), &waves.map(|x| fast(&x)), &mut out_fast);
+            let back: Vec<BigRational> = out_fast.iter().map(|x| x.to_rational()).collect();
+            proptest::prop_assert_eq!(back, want);
+        }
     }
 }
