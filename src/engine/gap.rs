@@ -66,14 +66,13 @@ impl<T: Number> OpenGap<T> {
         at_t: Option<Enclosure>,
         rate: T,
     ) {
-        // Only exact backends defer, so `!=` is exact. `t (r - r_old)` goes
-        // in as two products: the long sum takes each unreduced, where the
-        // difference of two long rates would pay a reduction (most of a
+        // Only exact backends defer, so `!=` is exact. The backend's long
+        // sum takes `t (r - r_old)` in its cheapest form (with long rates,
+        // two products, not the reduction of their difference: most of a
         // deferral on long runs of big values).
         debug_assert!(T::EXACT, "only exact backends defer");
         if rate != self.rate {
-            self.jumps.push_product(t, &rate);
-            self.jumps.push_product(t, &self.rate.negated());
+            self.jumps.push_product_of_difference(t, &rate, &self.rate);
             self.pending = true;
             self.rate_enclosure = Enclosure::of(&rate);
             self.rate = rate;

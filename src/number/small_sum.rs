@@ -221,6 +221,27 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
         }
     }
 
+    fn push_product_of_difference(
+        &mut self,
+        a: &SmallRational,
+        b: &SmallRational,
+        c: &SmallRational,
+    ) {
+        // A word time or place times a jump between long values (a long
+        // run's waves): two products, each pending unreduced under the long
+        // value's denominator, where the difference would pay a reduction
+        // of two long values. Otherwise the difference is the cheaper: of
+        // words, or of values much shorter than the long factor `a`.
+        match (a, b, c) {
+            (SmallRational::Small { .. }, SmallRational::Big(_), _)
+            | (SmallRational::Small { .. }, _, SmallRational::Big(_)) => {
+                self.push_product(a, b);
+                self.push_product(a, &c.negated());
+            }
+            _ => self.push_product(a, &b.minus(c)),
+        }
+    }
+
     fn total(&mut self) -> SmallRational {
         if !self.pending.is_empty() {
             let mut pending = std::mem::take(&mut self.pending);
@@ -433,6 +454,37 @@ mod tests {
                 running += &long * &other;
                 let (a, b) = (SmallRational::from_rational(&long), SmallRational::from_rational(&other));
                 if k % 2 == 0 { sum.push_product(&a, &b) } else { sum.push_product(&b, &a) }
+                if read {
+                    proptest::prop_assert_eq!(sum.total().to_rational(), running.clone());
+                }
+            }
+            proptest::prop_assert_eq!(sum.total().to_rational(), running);
+        }
+
+        /// Random jumps `a (b - c)` of word and long values at word and
+        /// long places (every combination of tiers), with totals read at
+        /// random points: always the running sum (P-003-sums).
+        #[test]
+        fn random_products_of_differences_sum_to_the_running_sum(
+            terms in proptest::collection::vec(
+                (proptest::bool::ANY, -1000i64..1000, 0usize..3, 0usize..3, -1000i64..1000, -1000i64..1000, proptest::bool::ANY),
+                1..40,
+            )
+        ) {
+            let dens = ["7", "18446744073709551629", "717897987691852588770249"];
+            let mut sum = CommonDenominatorSum::default();
+            let mut running = q("0");
+            for (long_place, n, e1, e2, m1, m2, read) in terms {
+                let place = if long_place {
+                    BigRational::new(num_bigint::BigInt::from(n) * num_bigint::BigInt::from(u64::MAX), q(dens[1]).numer().clone())
+                } else {
+                    BigRational::new(n.into(), 3.into())
+                };
+                let b = BigRational::new(m1.into(), q(dens[e1]).numer().clone());
+                let c = BigRational::new(m2.into(), q(dens[e2]).numer().clone());
+                running += &place * (&b - &c);
+                let f = SmallRational::from_rational;
+                sum.push_product_of_difference(&f(&place), &f(&b), &f(&c));
                 if read {
                     proptest::prop_assert_eq!(sum.total().to_rational(), running.clone());
                 }

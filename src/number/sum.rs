@@ -26,6 +26,15 @@ pub trait Accumulator<T>: Default + Clone + Debug + Send {
     {
         self.push(a.times(b));
     }
+    /// Adds `a · (b − c)` (the jump of a piecewise-constant value at a
+    /// time or place `a`); an accumulator may add it as the two products
+    /// `a b` and `a (−c)` where that is cheaper than the difference.
+    fn push_product_of_difference(&mut self, a: &T, b: &T, c: &T)
+    where
+        T: Number,
+    {
+        self.push_product(a, &b.minus(c));
+    }
     /// The sum of every term so far (zero before the first). It may fold
     /// what it holds into a cheaper form, hence `&mut`.
     fn total(&mut self) -> T;

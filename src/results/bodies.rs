@@ -196,9 +196,17 @@ impl<T: Number> Solution<T> {
         let half = T::one().divided_by(&T::from_integer(2));
         let length = &self.constants(s).length;
         let jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T| {
-            let delta = now.minus(before);
-            if !delta.is_zero() {
-                sum.push_product(x, &delta);
+            if T::EXACT {
+                // The backend's sum takes `x (now - before)` in its
+                // cheapest form; exact zero jumps add nothing.
+                if now != before {
+                    sum.push_product_of_difference(x, now, before);
+                }
+            } else {
+                let delta = now.minus(before);
+                if !delta.is_zero() {
+                    sum.push_product(x, &delta);
+                }
             }
         };
         let mut last: Option<[T; 4]> = None;

@@ -87,7 +87,7 @@ impl<T: Number> History<T> {
             let to = next + self.emissions[next..].partition_point(|(s, _)| s.total_cmp(c).is_le());
             for (s, v) in &self.emissions[next..to] {
                 let v = g(v);
-                jumps.push_product(s, &v.minus(&value));
+                jumps.push_product_of_difference(s, &v, &value);
                 value = v;
             }
             next = to;
