@@ -591,6 +591,40 @@ mod tests {
         assert_eq!(sum.total().to_rational(), q("23") / (q(p) * q(q_)));
     }
 
+    /// A jump between long values at a word place goes in as two pending
+    /// products, one under each value's denominator, not as one product of
+    /// the reduced difference (which would wait under `lcm(P, Q) = P Q`).
+    /// By hand: `2/3 × (5/P − 7/Q)` pends `10 / (P · 3)` and `−14 / (Q · 3)`,
+    /// `(10 Q − 14 P) / (3 P Q)` in all.
+    #[test]
+    fn a_jump_between_long_values_at_a_word_place_pends_two_products() {
+        let p = "340282366920938463463374607431768211507";
+        let q_ = "18446744073709551629";
+        let mut sum = CommonDenominatorSum::default();
+        sum.push_product_of_difference(&s("2/3"), &s(&format!("5/{p}")), &s(&format!("7/{q_}")));
+        let (kp, kq): (UBig, UBig) = (
+            p.parse().expect("a decimal"),
+            q_.parse().expect("a decimal"),
+        );
+        assert_eq!(sum.pending.len(), 2, "one key per value's denominator");
+        assert_eq!(
+            (
+                sum.pending[&kp].numerator.clone(),
+                sum.pending[&kp].small_denominator
+            ),
+            (IBig::from(10), 3)
+        );
+        assert_eq!(
+            (
+                sum.pending[&kq].numerator.clone(),
+                sum.pending[&kq].small_denominator
+            ),
+            (IBig::from(-14), 3)
+        );
+        let want = (q("10") * q(q_) - q("14") * q(p)) / (q("3") * q(p) * q(q_));
+        assert_eq!(sum.total().to_rational(), want);
+    }
+
     /// The big part's denominator is the lcm of the denominators pushed,
     /// not a larger multiple of it (which would give the same value with
     /// longer numbers at every later step). By hand: `1/6` makes `D = 6`;
