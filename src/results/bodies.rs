@@ -632,4 +632,36 @@ mod tests {
             }
         }
     }
+
+    /// The `f64` backend's profile sums (its own rounded path) are the
+    /// exact ones to within rounding, on the seed's Example 1 at the same
+    /// instants (an approximate backend: a relative tolerance).
+    #[test]
+    fn f64_profile_sums_are_the_exact_ones_rounded() {
+        let exact = example_1();
+        let float = crate::engine::solve::<f64>(
+            &exact.network,
+            "seed",
+            &crate::engine::SolveOptions::until(q("6")),
+        )
+        .unwrap();
+        let close = |a: f64, b: &BigRational| {
+            let b = Number::to_f64(b);
+            (a - b).abs() <= 1e-9 * (1.0 + b.abs())
+        };
+        for t in ["1/7", "37/20", "3", "6"] {
+            for s in exact.network.segment_ids() {
+                let want = exact.segment_sums(s, &q(t), true);
+                let got = float.segment_sums(s, &Number::to_f64(&q(t)), true);
+                for (g, w) in [
+                    (got.v, &want.v),
+                    (got.v_squared, &want.v_squared),
+                    (got.d_squared, &want.d_squared),
+                    (got.rise, &want.rise),
+                ] {
+                    assert!(close(g, w), "t = {t}: {g} against {}", Number::to_f64(w));
+                }
+            }
+        }
+    }
 }
