@@ -3,7 +3,7 @@
 //! emissions of `[t - tau, t]`, each at its exact place).
 
 use crate::network::SegmentId;
-use crate::number::Number;
+use crate::number::{Number, order_by_approx};
 
 use super::Solution;
 
@@ -53,64 +53,72 @@ impl<T: Number> Solution<T> {
                 j => &f_line.emissions[j - 1].1,
             }
         };
-        let f_cuts = fr
-            .clone()
-            .rev()
-            .map(|j| (c.times(&t.minus(&f_line.emissions[j].0)), f_value_before(j)));
+        // Each cut's place with its approximation: most comparisons of two
+        // (long) places are then one float comparison (`order_by_approx`,
+        // the exact order; for `f64` the same as `total_cmp`).
+        let f_cuts = fr.clone().rev().map(|j| {
+            let x = c.times(&t.minus(&f_line.emissions[j].0));
+            let approx = x.to_f64();
+            (x, approx, f_value_before(j))
+        });
         let mut f_cuts = f_cuts.peekable();
         let mut phi_cuts = pr
             .clone()
             .map(|j| {
                 let (e, v) = &phi_line.emissions[j];
-                (len.minus(&c.times(&t.minus(e))), v)
+                let x = len.minus(&c.times(&t.minus(e)));
+                let approx = x.to_f64();
+                (x, approx, v)
             })
             .peekable();
+        let len_x = len.to_f64();
         // The values at x = 0+: f emitted just before t, phi just after t - tau.
         let mut f = f_value_before(fr.end);
         let mut phi = phi_line.at(&from);
-        let mut x_prev = T::zero();
+        let mut x_prev = (T::zero(), 0.0);
         let mut out: Vec<ProfilePiece<T>> = Vec::with_capacity(fr.len() + pr.len() + 1);
         loop {
-            let next_f = f_cuts.peek().map(|(x, _)| x);
-            let next_phi = phi_cuts.peek().map(|(x, _)| x);
-            let x = match (next_f, next_phi) {
-                (Some(a), Some(b)) if b.total_cmp(a).is_lt() => b.clone(),
-                (Some(a), _) => a.clone(),
-                (None, Some(b)) => b.clone(),
-                (None, None) => len.clone(),
+            let next_f = f_cuts.peek().map(|(x, a, _)| (x, *a));
+            let next_phi = phi_cuts.peek().map(|(x, a, _)| (x, *a));
+            let (x, x_approx) = match (next_f, next_phi) {
+                (Some((a, ax)), Some((b, bx))) if order_by_approx(b, bx, a, ax).is_lt() => {
+                    (b.clone(), bx)
+                }
+                (Some((a, ax)), _) => (a.clone(), ax),
+                (None, Some((b, bx))) => (b.clone(), bx),
+                (None, None) => (len.clone(), len_x),
             };
             // With f64 a computed place may round onto or past an end.
-            let x = if x.total_cmp(len).is_ge() {
-                len.clone()
+            let (x, x_approx) = if order_by_approx(&x, x_approx, len, len_x).is_ge() {
+                (len.clone(), len_x)
             } else {
-                x
+                (x, x_approx)
             };
-            if x.total_cmp(&x_prev).is_gt() && !x.coincides(&x_prev) {
+            if order_by_approx(&x, x_approx, &x_prev.0, x_prev.1).is_gt() && !x.coincides(&x_prev.0)
+            {
                 match out.last_mut() {
                     Some(last) if last.f.coincides(f) && last.phi.coincides(phi) => {
                         last.x_to = x.clone();
                     }
                     _ => out.push(ProfilePiece {
-                        x_from: x_prev,
+                        x_from: x_prev.0,
                         x_to: x.clone(),
                         f: f.clone(),
                         phi: phi.clone(),
                     }),
                 }
-                x_prev = x.clone();
+                x_prev = (x.clone(), x_approx);
             }
-            if x.total_cmp(len).is_ge() && x.coincides(len) {
+            if order_by_approx(&x, x_approx, len, len_x).is_ge() && x.coincides(len) {
                 break;
             }
             // Cross every cut at this place (both lines' when they coincide).
-            while let Some((_, v)) =
-                f_cuts.next_if(|(a, _)| a.coincides(&x) || a.total_cmp(&x).is_le())
-            {
+            let crossed =
+                |a: &T, ax: f64| a.coincides(&x) || order_by_approx(a, ax, &x, x_approx).is_le();
+            while let Some((_, _, v)) = f_cuts.next_if(|(a, ax, _)| crossed(a, *ax)) {
                 f = v;
             }
-            while let Some((_, v)) =
-                phi_cuts.next_if(|(b, _)| b.coincides(&x) || b.total_cmp(&x).is_le())
-            {
+            while let Some((_, _, v)) = phi_cuts.next_if(|(b, bx, _)| crossed(b, *bx)) {
                 phi = v;
             }
         }
