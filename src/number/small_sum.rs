@@ -17,10 +17,10 @@
 //! the numerator an `i128`, every step checked); a word term that would
 //! overflow them joins the big terms instead, and a total adds the two
 //! parts. A product of two big factors (an event time times a long run's
-//! wave value) waits unreduced too, under the longer denominator: the
-//! shorter ones are few (powers of the impedance ratios), so it costs
-//! neither the product's cross-gcds nor one key per pair of denominators
-//! (on the chain until 24, about a sixth of the keys).
+//! wave value) waits unreduced too, under the longer denominator, the
+//! shorter ones (the values', far shorter than the times') joined by their
+//! lcm: it costs neither the product's cross-gcds nor one key per pair of
+//! denominators (on the chain until 24, about a sixth of the keys).
 
 use std::collections::HashMap;
 
@@ -196,7 +196,7 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             }
             // Both long (the wave values of a long run times event times):
             // unreduced too, under the longer denominator, the other
-            // denominators joined by their lcm (they are few and short).
+            // (shorter) denominators joined by their lcm.
             (SmallRational::Big(x), SmallRational::Big(y)) => {
                 let (long, other) = if x.denominator() >= y.denominator() {
                     (x, y)
@@ -321,6 +321,15 @@ mod tests {
         SmallRational::from_rational(&q(x))
     }
 
+    /// `n (2^64 - 1) / den`: a big value (for `n != 0`) over the integer
+    /// `den` given in decimal.
+    fn long_over(n: i64, den: &str) -> BigRational {
+        BigRational::new(
+            num_bigint::BigInt::from(n) * num_bigint::BigInt::from(u64::MAX),
+            q(den).numer().clone(),
+        )
+    }
+
     /// The sum is the running sum of the reference backend, term by term,
     /// through every way the sum can go: words only, a word denominator
     /// that grows, a word term that would overflow the words and joins the
@@ -413,10 +422,7 @@ mod tests {
             let mut sum = CommonDenominatorSum::default();
             let mut running = q("0");
             for (n, which, m, e, read) in terms {
-                let long = BigRational::new(
-                    num_bigint::BigInt::from(n) * num_bigint::BigInt::from(u64::MAX),
-                    q(longs[usize::from(which)]).numer().clone(),
-                );
+                let long = long_over(n, longs[usize::from(which)]);
                 let short = BigRational::new(m.into(), q(shorts[e]).numer().clone());
                 running += &long * &short;
                 sum.push_product(&SmallRational::from_rational(&long), &SmallRational::from_rational(&short));
@@ -443,14 +449,7 @@ mod tests {
             let mut sum = CommonDenominatorSum::default();
             let mut running = q("0");
             for (k, (n, which, m, e, read)) in terms.into_iter().enumerate() {
-                let long = BigRational::new(
-                    num_bigint::BigInt::from(n) * num_bigint::BigInt::from(u64::MAX),
-                    q(longs[which]).numer().clone(),
-                );
-                let other = BigRational::new(
-                    num_bigint::BigInt::from(m) * num_bigint::BigInt::from(u64::MAX),
-                    q(others[e]).numer().clone(),
-                );
+                let (long, other) = (long_over(n, longs[which]), long_over(m, others[e]));
                 running += &long * &other;
                 let (a, b) = (SmallRational::from_rational(&long), SmallRational::from_rational(&other));
                 if k % 2 == 0 { sum.push_product(&a, &b) } else { sum.push_product(&b, &a) }
@@ -476,7 +475,7 @@ mod tests {
             let mut running = q("0");
             for (long_place, n, e1, e2, m1, m2, read) in terms {
                 let place = if long_place {
-                    BigRational::new(num_bigint::BigInt::from(n) * num_bigint::BigInt::from(u64::MAX), q(dens[1]).numer().clone())
+                    long_over(n, dens[1])
                 } else {
                     BigRational::new(n.into(), 3.into())
                 };
