@@ -98,23 +98,32 @@ struct Fraction {
     denominator: UBig,
 }
 
+/// `D / d`, after `D` grows to `lcm(D, d)` if `d` does not divide it; and
+/// the factor it grew by.
+fn grow_to(denominator: &mut UBig, d: &UBig) -> (UBig, Option<UBig>) {
+    let (q, r) = (&*denominator).div_rem(d);
+    if r.is_zero() {
+        return (q, None);
+    }
+    // `D` grows by `grow = d / g`, `g = gcd(D, d) = gcd(d, r)` (the short
+    // operands: `D = q d + r`). The new `D / d` is `D / g = q grow + r /
+    // g`, no second division of the long `D`.
+    let g = d.gcd(&r);
+    let grow = d / &g;
+    let multiplier = &q * &grow + r / &g;
+    *denominator *= &grow;
+    (multiplier, Some(grow))
+}
+
 impl Fraction {
     /// `D / d`, after `D` grows to `lcm(D, d)` (and `N` with it) if `d`
     /// does not divide it; and whether it grew.
     fn multiplier_of(&mut self, d: &UBig) -> (UBig, bool) {
-        let (q, r) = (&self.denominator).div_rem(d);
-        if r.is_zero() {
-            return (q, false);
+        let (multiplier, grow) = grow_to(&mut self.denominator, d);
+        if let Some(grow) = &grow {
+            self.numerator *= grow;
         }
-        // `D` grows by `grow = d / g`, `g = gcd(D, d) = gcd(d, r)` (the
-        // short operands: `D = q d + r`). The new `D / d` is `D / g = q grow
-        // + r / g`, no second division of the long `D`.
-        let g = d.gcd(&r);
-        let grow = d / &g;
-        let multiplier = &q * &grow + r / &g;
-        self.numerator *= &grow;
-        self.denominator *= &grow;
-        (multiplier, true)
+        (multiplier, grow.is_some())
     }
 
     /// Adds `n / d` (`d > 0`).
@@ -240,6 +249,52 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             }
             _ => self.push_product(a, &b.minus(c)),
         }
+    }
+
+    fn totals(sums: &mut [Self]) -> Vec<SmallRational> {
+        // The sums of one walk wait under the same long denominators (the
+        // places or times): one fold over their union, `D = D_long D_short`
+        // with `D_long` the lcm of the long denominators and `D_short` that
+        // of the short ones, pays one division of `D_long` per long
+        // denominator for all the sums instead of one per sum (P-003-sums).
+        if sums.len() > 1 {
+            let mut keys: Vec<UBig> = Vec::new();
+            let mut seen = std::collections::HashSet::with_hasher(FixedState::default());
+            for sum in sums.iter() {
+                for d in sum.pending_long.keys() {
+                    if seen.insert(d) {
+                        keys.push(d.clone());
+                    }
+                }
+            }
+            if !keys.is_empty() {
+                let (mut long, mut short) = (UBig::ONE, UBig::ONE);
+                let mut numerators = vec![IBig::ZERO; sums.len()];
+                for d in &keys {
+                    let (m, grow) = grow_to(&mut long, d);
+                    if let Some(grow) = grow {
+                        numerators.iter_mut().for_each(|n| *n *= &grow);
+                    }
+                    for (k, sum) in sums.iter_mut().enumerate() {
+                        let Some(p) = sum.pending_long.remove(d) else {
+                            continue;
+                        };
+                        let (m_short, grow) = grow_to(&mut short, &p.denominator);
+                        if let Some(grow) = grow {
+                            numerators.iter_mut().for_each(|n| *n *= &grow);
+                        }
+                        numerators[k] += p.numerator * &m * m_short;
+                    }
+                }
+                let joint = &long * &short;
+                for (sum, n) in sums.iter_mut().zip(&numerators) {
+                    if !n.is_zero() {
+                        sum.big_part().push(n, &joint);
+                    }
+                }
+            }
+        }
+        sums.iter_mut().map(|s| s.total()).collect()
     }
 
     fn total(&mut self) -> SmallRational {
@@ -489,6 +544,36 @@ mod tests {
                 }
             }
             proptest::prop_assert_eq!(sum.total().to_rational(), running);
+        }
+
+        /// Several sums with products at shared long places (and some
+        /// word terms), their totals at once: each is its own total, and
+        /// the reference's running sum (P-003-sums).
+        #[test]
+        fn totals_at_once_are_each_sums_total(
+            terms in proptest::collection::vec(
+                (0usize..3, -1000i64..1000, 0usize..3, -1000i64..1000, 0usize..3),
+                1..50,
+            )
+        ) {
+            let places = ["18446744073709551629", "340282366920938463463374607431768211507", "36893488147419103258"];
+            let values = ["1", "717897987691852588770249", "2147483647"];
+            let mut sums = vec![CommonDenominatorSum::default(); 3];
+            let mut running = vec![q("0"); 3];
+            for (which, n, place, m, value) in terms {
+                let x = long_over(n, places[place]);
+                let v = long_over(m, values[value]);
+                running[which] += &x * &v;
+                sums[which].push_product(&SmallRational::from_rational(&x), &SmallRational::from_rational(&v));
+            }
+            let mut one_by_one = sums.clone();
+            let singly: Vec<BigRational> = one_by_one.iter_mut().map(|s| s.total().to_rational()).collect();
+            let at_once: Vec<BigRational> = CommonDenominatorSum::totals(&mut sums).iter().map(|t| t.to_rational()).collect();
+            proptest::prop_assert_eq!(&at_once, &running);
+            proptest::prop_assert_eq!(&singly, &running);
+            // Read again, nothing pending: the same totals.
+            let again: Vec<BigRational> = CommonDenominatorSum::totals(&mut sums).iter().map(|t| t.to_rational()).collect();
+            proptest::prop_assert_eq!(again, running);
         }
 
         /// Random terms over a small pool of denominators, small and big

@@ -38,6 +38,15 @@ pub trait Accumulator<T>: Default + Clone + Debug + Send {
     /// The sum of every term so far (zero before the first). It may fold
     /// what it holds into a cheaper form, hence `&mut`.
     fn total(&mut self) -> T;
+    /// The totals of several sums, in order: what [`total`](Self::total)
+    /// gives each. An accumulator may share work between sums whose terms
+    /// share their long factors (the sums of one walk, at the same places).
+    fn totals(sums: &mut [Self]) -> Vec<T>
+    where
+        Self: Sized,
+    {
+        sums.iter_mut().map(|s| s.total()).collect()
+    }
 }
 
 /// An exact sum built as a balanced tree of additions: terms of similar

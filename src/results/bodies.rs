@@ -227,7 +227,11 @@ impl<T: Number> Solution<T> {
             last = Some(here);
         }
         let [v_sq, d_sq, v, d] = last.expect("a segment's profile has a piece");
-        let at_end = |g: &T, mut sum: T::Sum| g.times(length).minus(&sum.total());
+        // The three sums share their places: their totals at once.
+        let [v1, v2, d2]: [T; 3] = T::Sum::totals(&mut [v1, v2, d2])
+            .try_into()
+            .unwrap_or_else(|_| unreachable!("three totals"));
+        let at_end = |g: &T, total: T| g.times(length).minus(&total);
         ProfileSums {
             segment: s,
             v: at_end(&v, v1),
