@@ -138,6 +138,16 @@ fn clip<T: Number>(poly: &[(T, T)], a: Sign, b: Sign, c: &T) -> Vec<(T, T)> {
     out
 }
 
+/// A polygon in the `(xi, eta)` plane clipped to the strip `-tau <= eta -
+/// xi <= tau`, `-tau <= xi + eta <= top` (`top = 2 until - tau`).
+fn clip_to_strip<T: Number>(poly: &[(T, T)], tau: &T, top: &T) -> Vec<(T, T)> {
+    use Sign::{Minus, Plus};
+    let poly = clip(poly, Minus, Plus, tau);
+    let poly = clip(&poly, Plus, Minus, tau);
+    let poly = clip(&poly, Minus, Minus, tau);
+    clip(&poly, Plus, Plus, top)
+}
+
 /// Whether a cell's rectangle `[a1, a2] x [b1, b2]` lies in the strip, as
 /// shown by `f64` enclosures of its corners (P-019-enclosure): `b2 - a1 <=
 /// tau`, `a2 - b1 <= tau`, `-(a1 + b1) <= tau` and `a2 + b2 <= top`. Every
@@ -190,11 +200,7 @@ impl<T: Number> Solution<T> {
         let poly = if T::EXACT && surely_inside(cell, tau, &top) {
             rect
         } else {
-            use Sign::{Minus, Plus};
-            let mut poly = clip(&rect, Minus, Plus, tau);
-            poly = clip(&poly, Plus, Minus, tau);
-            poly = clip(&poly, Minus, Minus, tau);
-            clip(&poly, Plus, Plus, &top)
+            clip_to_strip(&rect, tau, &top)
         };
         // Exact cells have positive area. An inexact backend's zero test has
         // a tolerance, and a genuine but tiny cell may fall within it.
@@ -278,18 +284,6 @@ mod tests {
         }
     }
 
-    /// The clip chain of `domain_of`, for the tests of its shortcut.
-    fn clipped(
-        rect: &[(BigRational, BigRational)],
-        tau: &BigRational,
-        top: &BigRational,
-    ) -> Vec<(BigRational, BigRational)> {
-        let mut poly = clip(rect, Sign::Minus, Sign::Plus, tau);
-        poly = clip(&poly, Sign::Plus, Sign::Minus, tau);
-        poly = clip(&poly, Sign::Minus, Sign::Minus, tau);
-        clip(&poly, Sign::Plus, Sign::Plus, top)
-    }
-
     proptest::proptest! {
         /// P-019-enclosure: where the enclosures show a cell's rectangle
         /// inside the strip, the four clips keep it whole; rectangles are
@@ -318,7 +312,7 @@ mod tests {
             let inside = b2 - a1 <= tau && a2 - b1 <= tau && -(a1 + b1) <= tau && a2 + b2 <= top;
             if surely_inside(&cell, &tau, &top) {
                 proptest::prop_assert!(inside);
-                proptest::prop_assert_eq!(clipped(&rect, &tau, &top), rect);
+                proptest::prop_assert_eq!(clip_to_strip(&rect, &tau, &top), rect);
             }
         }
     }
@@ -347,7 +341,7 @@ mod tests {
             (q("1"), q("1")),
             (q("0"), q("1")),
         ];
-        assert_eq!(clipped(&square, &q("1"), &q("10")), square);
+        assert_eq!(clip_to_strip(&square, &q("1"), &q("10")), square);
     }
 
     #[test]
