@@ -19,6 +19,7 @@ pub use decimal::to_decimal;
 pub use enclosure::Enclosure;
 pub use float::{F64_RANGE_LOG2, F64_TOLERANCE, Unrepresentable};
 pub use parse::{ParseNumberError, parse_exact};
+pub(crate) use rational::rational_text;
 pub use small::SmallRational;
 pub use small_sum::CommonDenominatorSum;
 pub use sum::{Accumulator, PairwiseSum};
@@ -95,12 +96,7 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
 
     /// Exact text: `"p/q"` in lowest terms, or `"p"` when `q = 1`.
     fn exact_text(&self) -> String {
-        let r = self.to_rational();
-        if r.denom() == &num_bigint::BigInt::from(1) {
-            r.numer().to_string()
-        } else {
-            format!("{}/{}", r.numer(), r.denom())
-        }
+        rational::rational_text(&self.to_rational())
     }
 
     /// Whether [`sign`](Self::sign) is zero: exactly zero on exact backends,

@@ -8,6 +8,20 @@ use num_traits::{Signed, Zero};
 
 use super::Number;
 
+/// `"p/q"` in lowest terms, or `"p"` when `q = 1` (what
+/// [`Number::exact_text`] writes for an exact backend): word-size parts
+/// through the machine integers' formatting, the rest through num-bigint's.
+pub(crate) fn rational_text(r: &BigRational) -> String {
+    use num_traits::{One, ToPrimitive};
+    let (n, d) = (r.numer(), r.denom());
+    match (n.to_i64(), d.to_u64()) {
+        (Some(n), Some(1)) => n.to_string(),
+        (Some(n), Some(d)) => format!("{n}/{d}"),
+        _ if d.is_one() => n.to_string(),
+        _ => format!("{n}/{d}"),
+    }
+}
+
 impl Number for BigRational {
     const NAME: &'static str = "exact";
     const EXACT: bool = true;
@@ -67,6 +81,27 @@ impl Number for BigRational {
 mod tests {
     use super::*;
     use crate::number::parse_exact;
+
+    /// The text is num-rational's own `Display` (`"p"` or `"p/q"`), on
+    /// word-size parts, at the word limits and beyond them.
+    #[test]
+    fn rational_text_is_the_display_of_the_rational() {
+        for t in [
+            "0",
+            "-7",
+            "37/20",
+            "-5/7",
+            "9223372036854775807",
+            "-9223372036854775808",
+            "9223372036854775808",
+            "-1/18446744073709551615",
+            "1/18446744073709551616",
+            "-123456789012345678901234567890/7",
+        ] {
+            let r = parse_exact(t).unwrap();
+            assert_eq!(rational_text(&r), r.to_string(), "{t}");
+        }
+    }
 
     #[test]
     fn exact_text_is_lowest_terms() {

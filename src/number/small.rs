@@ -209,6 +209,14 @@ impl Number for SmallRational {
         let denominator = UBig::from_le_bytes(&r.denom().to_bytes_le().1);
         Self::from_rbig(RBig::from_parts(numerator, denominator))
     }
+    /// Word values are written straight from their parts.
+    fn exact_text(&self) -> String {
+        match self {
+            SmallRational::Small { n, d: 1 } => n.to_string(),
+            SmallRational::Small { n, d } => format!("{n}/{d}"),
+            SmallRational::Big(_) => super::rational_text(&self.to_rational()),
+        }
+    }
     fn to_rational(&self) -> BigRational {
         match self {
             SmallRational::Small { n, d } => {

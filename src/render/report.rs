@@ -5,7 +5,7 @@ use num_rational::BigRational;
 use serde::{Serialize, Serializer};
 
 use crate::network::SegmentId;
-use crate::number::Number;
+use crate::number::{Number, rational_text};
 use crate::results::{BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, Impulses, Solution};
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
@@ -25,16 +25,21 @@ pub struct Exact {
 impl Exact {
     /// A number of the solution's type.
     pub fn of<T: Number>(v: &T) -> Exact {
-        Exact {
-            text: v.exact_text(),
-            value: v.to_rational(),
-        }
+        let value = v.to_rational();
+        // An exact backend's text is its value's: one conversion serves
+        // both (`f64` writes its shortest decimal instead).
+        let text = if T::EXACT {
+            rational_text(&value)
+        } else {
+            v.exact_text()
+        };
+        Exact { text, value }
     }
 
     /// An input value (always exact).
     pub fn input(value: BigRational) -> Exact {
         Exact {
-            text: value.exact_text(),
+            text: rational_text(&value),
             value,
         }
     }

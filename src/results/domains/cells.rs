@@ -107,7 +107,8 @@ pub struct SegmentDomains<'a, T: Clone> {
     pub(crate) runs: Vec<(usize, usize)>,
     /// `until - tau`: right-going pieces ending by then meet no domain
     /// clipped by `t = until`.
-    last_full: T,
+    /// With its approximation.
+    last_full: (T, f64),
     /// The window's top: the domains are those of `0 < t < until`.
     pub(crate) until: T,
 }
@@ -160,7 +161,11 @@ impl<T: Number> Solution<T> {
             f: Vec::new(),
             phi: Vec::new(),
             runs: Vec::new(),
-            last_full: until.minus(tau),
+            last_full: {
+                let last_full = until.minus(tau);
+                let x = last_full.to_f64();
+                (last_full, x)
+            },
             until: until.clone(),
         };
         if !until.is_positive() {
@@ -169,6 +174,7 @@ impl<T: Number> Solution<T> {
         index.f = non_empty(pieces(self.f_line(s), &lo, &hi));
         index.phi = non_empty(pieces(self.phi_line(s), &lo, &hi));
         let top = T::from_integer(2).times(until).minus(tau);
+        let top_x = top.to_f64();
         // Each run's bounds (A) and (B) grow with the right-going piece:
         // the search for the next starts from the last (galloping).
         let mut hint = (0, 0);
@@ -176,7 +182,7 @@ impl<T: Number> Solution<T> {
             .f
             .iter()
             .map(|p| {
-                let (run, bounds) = index.run(p, tau, &lo, &top, hint);
+                let (run, bounds) = index.run(p, tau, &lo, (&top, top_x), hint);
                 hint = bounds;
                 run
             })
@@ -204,7 +210,7 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         f: &Piece<'a, T>,
         tau: &T,
         lo: &T,
-        top: &T,
+        top: (&T, f64),
         hint: (usize, usize),
     ) -> ((usize, usize), (usize, usize)) {
         let (a1, a2) = (&f.start, &f.end);
@@ -221,7 +227,7 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
             return (
                 (
                     a.max(phi.partition_point(|p| !before::<T>(lo, &a2.plus(&p.end)))),
-                    b.min(phi.partition_point(|p| before::<T>(&a1.plus(&p.start), top))),
+                    b.min(phi.partition_point(|p| before::<T>(&a1.plus(&p.start), top.0))),
                 ),
                 (a, b),
             );
@@ -241,23 +247,26 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         let mut to =
             partition_point_near(phi, hint.1, |p| high.cmp(&p.start, p.start_approx).is_lt());
         let bounds = (from, to);
+        // The corners are lazy bounds too: near t = until every piece of
+        // the last `tau` meets (D), and its exact corner would be a sum of
+        // long times computed for comparisons the floats decide.
         // (C) xi_end + eta_end > -tau: implied by (A) unless the piece
         // starts before t = 0 (a1 + a2 >= 0 otherwise).
         if a1.is_negative() {
-            let corner = lo.minus(a2);
-            let corner_x = corner.to_f64();
-            from = from.max(phi.partition_point(|p| {
-                order_by_approx::<T>(&p.end, p.end_approx, &corner, corner_x).is_le()
-            }));
+            let mut corner = Lazy::new(-tau_x - f.end_approx, &[tau_x, f.end_approx], || {
+                lo.minus(a2)
+            });
+            from = from.max(phi.partition_point(|p| corner.cmp(&p.end, p.end_approx).is_le()));
         }
         // (D) xi_start + eta_start < 2 until - tau: implied by (B) unless
         // the piece ends after until - tau (a2 <= until - tau otherwise).
-        if a2.total_cmp(&self.last_full).is_gt() {
-            let corner = top.minus(a1);
-            let corner_x = corner.to_f64();
-            to = to.min(phi.partition_point(|p| {
-                order_by_approx::<T>(&p.start, p.start_approx, &corner, corner_x).is_lt()
-            }));
+        let (last_full, last_full_x) = &self.last_full;
+        if order_by_approx::<T>(a2, f.end_approx, last_full, *last_full_x).is_gt() {
+            let (top, top_x) = top;
+            let mut corner = Lazy::new(top_x - f.start_approx, &[top_x, f.start_approx], || {
+                top.minus(a1)
+            });
+            to = to.min(phi.partition_point(|p| corner.cmp(&p.start, p.start_approx).is_lt()));
         }
         ((from, to), bounds)
     }
