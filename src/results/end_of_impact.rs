@@ -243,9 +243,14 @@ impl<T: Number> Solution<T> {
     /// Whether a constraint is closed just after `t` (`t <= until`): its
     /// last transition at or before `t` is a collision.
     pub fn closed_after(&self, node: NodeId, t: &T) -> bool {
-        self.transitions_of(node)
-            .take_while(|tr| tr.time.total_cmp(t).is_le())
-            .last()
+        // The transitions are in time order: searched from the last, which
+        // is where `t` (a certificate's time, near `until`) usually lies,
+        // with no comparison of the earlier (long) times.
+        self.transitions
+            .iter()
+            .rev()
+            .filter(|tr| tr.node == node)
+            .find(|tr| tr.time.total_cmp(t).is_le())
             .is_some_and(|tr| tr.kind == TransitionKind::Collision)
     }
 
@@ -670,8 +675,13 @@ fn verdict<T: Number>(t0: &T, g: &T, w: &T, b2: &[T]) -> Verdict<T> {
 /// as valid (the bound only grows) and reads far better than the exact
 /// quotient of the root's bound.
 fn round_up<T: Number>(t: &T) -> T {
-    let scale = BigRational::from_integer(1_000_000.into());
-    T::from_rational(&((t.to_rational() * &scale).ceil() / scale))
+    use num_integer::Integer;
+    let r = t.to_rational();
+    let scale = num_bigint::BigInt::from(1_000_000);
+    // `ceil(t 10^6)` by one division of integers: the product of rationals
+    // would first take the gcd of the long denominator with the scale.
+    let k = (r.numer() * &scale).div_ceil(r.denom());
+    T::from_rational(&BigRational::new(k, scale))
 }
 
 /// Whether `x > sum sqrt(b2)` for one or two non-negative `b2`, exactly:
@@ -793,6 +803,56 @@ mod tests {
         assert!(exceeds(&q("5.0000001"), &[q("4"), q("9")]));
         assert!(!exceeds(&q("0"), &[q("0")]));
         assert!(exceeds(&q("1/1000"), &[q("0"), q("0")]));
+    }
+
+    /// `closed_after` (searched from the last transition) is the
+    /// definition read forwards: the last transition at or before `t` is a
+    /// collision. Example 1 to 6, at every transition time, between them
+    /// and before the first.
+    #[test]
+    fn closed_after_reads_the_last_transition_up_to_t() {
+        let sol = crate::results::fixtures::example_1("6");
+        let mut times: Vec<BigRational> = vec![q("-1"), q("6")];
+        for tr in &sol.transitions {
+            times.push(tr.time.clone());
+            times.push(&tr.time + q("1/1000"));
+        }
+        for (id, node) in sol.network.nodes() {
+            if !node.kind.is_constraint() {
+                continue;
+            }
+            for t in &times {
+                let forwards = sol
+                    .transitions_of(id)
+                    .take_while(|tr| tr.time <= *t)
+                    .last()
+                    .is_some_and(|tr| tr.kind == TransitionKind::Collision);
+                assert_eq!(sol.closed_after(id, t), forwards, "{} at {t}", node.name);
+            }
+        }
+    }
+
+    /// `round_up` is the ceiling on the grid of `10^-6` (num-rational's
+    /// `ceil` of the scaled value), at, between and below grid points, for
+    /// negative values and for long denominators.
+    #[test]
+    fn round_up_is_the_ceiling_on_the_micro_grid() {
+        let long = "1/340282366920938463463374607431768211457";
+        for t in [
+            "0",
+            "1/2",
+            "0.500001",
+            "7/3",
+            "-7/3",
+            "-0.0000005",
+            "12",
+            long,
+            "-1/3",
+        ] {
+            let scale = q("1000000");
+            let expected = (q(t) * &scale).ceil() / &scale;
+            assert_eq!(round_up::<BigRational>(&q(t)), expected, "{t}");
+        }
     }
 
     #[test]
