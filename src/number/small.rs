@@ -70,8 +70,23 @@ pub enum SmallRational {
 /// `gcd(t, g)` for a wide `t` and a word `g > 0`.
 #[inline]
 fn gcd_wide(t: i128, g: u64) -> u64 {
-    let r = (t.unsigned_abs() % u128::from(g)) as u64;
+    // Most wide values fit a word: a word remainder, not a 128-bit one.
+    let t = t.unsigned_abs();
+    let r = match u64::try_from(t) {
+        Ok(t) => t % g,
+        Err(_) => (t % u128::from(g)) as u64,
+    };
     gcd_u64(r, g)
+}
+
+/// `t / g` for a wide `t` divisible by a word `g > 0`, by a word division
+/// when `t` fits one.
+#[inline]
+fn div_wide(t: i128, g: i64) -> i128 {
+    match i64::try_from(t) {
+        Ok(t) => i128::from(t / g),
+        Err(_) => t / i128::from(g),
+    }
 }
 
 const MAX: i128 = i64::MAX as i128;
@@ -147,7 +162,7 @@ impl SmallRational {
             if g == 1 {
                 return Self::from_reduced_wide(t, i128::from(b));
             }
-            return Self::from_reduced_wide(t / i128::from(g), i128::from(b / g as i64));
+            return Self::from_reduced_wide(div_wide(t, g as i64), i128::from(b / g as i64));
         }
         let g = gcd_u64(b as u64, d as u64) as i64;
         if g == 1 {
@@ -157,7 +172,7 @@ impl SmallRational {
         let (bg, dg) = (b / g, d / g);
         let t = i128::from(a) * i128::from(dg) + i128::from(c) * i128::from(bg);
         let g2 = gcd_wide(t, g as u64) as i64;
-        Self::from_reduced_wide(t / i128::from(g2), i128::from(bg) * i128::from(d / g2))
+        Self::from_reduced_wide(div_wide(t, g2), i128::from(bg) * i128::from(d / g2))
     }
 
     #[inline]
