@@ -236,13 +236,15 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
         b: &SmallRational,
         c: &SmallRational,
     ) {
-        // A word time or place times a jump between long values (a long
-        // run's waves): two products, each pending unreduced under the long
-        // value's denominator, where the difference would pay a reduction
-        // of two long values. Otherwise the difference is the cheaper: of
-        // words, or of values much shorter than the long factor `a`.
+        // A jump between two long values (a long run's waves), or a word
+        // time or place times a jump with one long end: two products, each
+        // pending unreduced (under the longer denominator), where the
+        // difference would pay a reduction of long values. Otherwise the
+        // difference is the cheaper: of words, or of a long value and a
+        // word (a gcd with a word) at a long time or place.
         match (a, b, c) {
-            (SmallRational::Small { .. }, SmallRational::Big(_), _)
+            (_, SmallRational::Big(_), SmallRational::Big(_))
+            | (SmallRational::Small { .. }, SmallRational::Big(_), _)
             | (SmallRational::Small { .. }, _, SmallRational::Big(_)) => {
                 self.push_product(a, b);
                 self.push_product(a, &c.negated());
