@@ -272,6 +272,11 @@ impl Number for SmallRational {
             (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
                 Self::add_small(a, b, c, d)
             }
+            // A long value and an integer: no gcd, the denominator stays.
+            (SmallRational::Big(r), &SmallRational::Small { n, d: 1 })
+            | (&SmallRational::Small { n, d: 1 }, SmallRational::Big(r)) => {
+                Self::from_rbig(r.as_ref() + IBig::from(n))
+            }
             _ => self.big_op(rhs, |a, b| a + b),
         }
     }
@@ -280,6 +285,12 @@ impl Number for SmallRational {
         match (self, rhs) {
             (&SmallRational::Small { n: a, d: b }, &SmallRational::Small { n: c, d }) => {
                 Self::add_small(a, b, -c, d)
+            }
+            (SmallRational::Big(r), &SmallRational::Small { n, d: 1 }) => {
+                Self::from_rbig(r.as_ref() - IBig::from(n))
+            }
+            (&SmallRational::Small { n, d: 1 }, SmallRational::Big(r)) => {
+                Self::from_rbig(IBig::from(n) - r.as_ref())
             }
             _ => self.big_op(rhs, |a, b| a - b),
         }
