@@ -105,9 +105,8 @@ pub struct SegmentDomains<'a, T: Clone> {
     /// Per right-going piece (in `f` order), the run `[from, to)` of `phi`
     /// it forms domains with (empty when `to <= from`).
     pub(crate) runs: Vec<(usize, usize)>,
-    /// `until - tau`: right-going pieces ending by then meet no domain
-    /// clipped by `t = until`.
-    /// With its approximation.
+    /// `until - tau` and its approximation: right-going pieces ending by
+    /// then meet no domain clipped by `t = until`.
     last_full: (T, f64),
     /// The window's top: the domains are those of `0 < t < until`.
     pub(crate) until: T,
