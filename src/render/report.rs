@@ -493,10 +493,20 @@ fn segment_rows<T: Number>(sol: &Solution<T>, parallel: bool) -> Vec<SegmentRow>
         let ex = domains.extremes();
         let value = |e: &Option<Extreme<T>>| e.as_ref().map(|e| exact(&e.value));
         let at = |e: &Option<Extreme<T>>| e.as_ref().map(|e| place(&e.domain));
+        // An exact backend's constants are the inputs' values, already
+        // computed; `f64` prints the exact inputs, not their roundings.
+        let k = sol.constants(id);
+        let input = |of_t: &T, exact: fn(&crate::network::Segment) -> BigRational| {
+            if T::EXACT {
+                Exact::of(of_t)
+            } else {
+                Exact::input(exact(s))
+            }
+        };
         SegmentRow {
             name: s.name.clone(),
-            impedance: Exact::input(s.impedance()),
-            travel_time: Exact::input(s.travel_time()),
+            impedance: input(&k.impedance, crate::network::Segment::impedance),
+            travel_time: input(&k.tau, crate::network::Segment::travel_time),
             max_abs_strain: value(&ex.max_abs_strain),
             max_abs_strain_at: at(&ex.max_abs_strain),
             max_abs_velocity: value(&ex.max_abs_velocity),
