@@ -6,7 +6,9 @@ use serde::{Serialize, Serializer};
 
 use crate::network::SegmentId;
 use crate::number::{Number, rational_text};
-use crate::results::{BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, Impulses, Solution};
+use crate::results::{
+    BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, ImpactMeasures, Impulses, Solution,
+};
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
 
@@ -291,7 +293,7 @@ impl Report {
     /// the end-of-impact certificate and the impact measures included.
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
         let at_until = sol.certificate_read() == CertificateRead::AtUntil;
-        Self::read(sol, probes, at_until, |bodies, impulses| {
+        Self::read(sol, probes, at_until, |bodies, impulses, strains| {
             let end = if at_until {
                 sol.end_of_impact_with(bodies, impulses)
             } else {
@@ -299,7 +301,7 @@ impl Report {
             };
             (
                 EndOfImpactRow::of_end(sol, &end, None),
-                MeasuresRow::read(sol, &end),
+                MeasuresRow::of(sol, &ImpactMeasures::of_knowing(sol, &end, strains)),
             )
         })
     }
@@ -314,10 +316,10 @@ impl Report {
         budget: Option<&str>,
     ) -> Report {
         // The certificate is already read: no walk at `until` for it.
-        Self::read(sol, probes, false, |_, _| {
+        Self::read(sol, probes, false, |_, _, strains| {
             (
                 EndOfImpactRow::of_end(sol, end, budget),
-                MeasuresRow::read(sol, end),
+                MeasuresRow::of(sol, &ImpactMeasures::of_knowing(sol, end, strains)),
             )
         })
     }
@@ -331,7 +333,12 @@ impl Report {
         sol: &Solution<T>,
         probes: &[Probe],
         certificate: bool,
-        end_rows: impl FnOnce(&BodiesAt<T>, &Impulses<'_, T>) -> (EndOfImpactRow, MeasuresRow) + Send,
+        end_rows: impl FnOnce(
+            &BodiesAt<T>,
+            &Impulses<'_, T>,
+            &[Option<Extreme<T>>],
+        ) -> (EndOfImpactRow, MeasuresRow)
+        + Send,
     ) -> Report {
         let net = &sol.network;
         let events = sol
@@ -361,7 +368,7 @@ impl Report {
         };
         // The long walks first, all at once: the domains of each segment,
         // the lines, each segment's profile at `until`, the restitutions.
-        let ((segments, at_until), ((), restitutions)) = join_if(
+        let (((segments, strains), at_until), ((), restitutions)) = join_if(
             parallel,
             || {
                 join_if(
@@ -378,7 +385,7 @@ impl Report {
                 )
             },
         );
-        let (end_of_impact, measures) = end_rows(&at_until, &impulses);
+        let (end_of_impact, measures) = end_rows(&at_until, &impulses, &strains);
         let summaries = sol.constraint_summaries_with(&impulses);
         let external = impulses.external();
         let account = sol.account_from(external, at_until.energy_momentum());
@@ -467,8 +474,12 @@ impl Report {
 }
 
 /// One row per segment: its domains indexed once for the count and the
-/// maxima, the segments in parallel.
-fn segment_rows<T: Number>(sol: &Solution<T>, parallel: bool) -> Vec<SegmentRow> {
+/// maxima, the segments in parallel; and each segment's largest `|eps|`
+/// with a domain reaching it (the impact measures' windows read them).
+fn segment_rows<T: Number>(
+    sol: &Solution<T>,
+    parallel: bool,
+) -> (Vec<SegmentRow>, Vec<Option<Extreme<T>>>) {
     use rayon::prelude::*;
     let net = &sol.network;
     let layout = net.layout();
@@ -503,7 +514,7 @@ fn segment_rows<T: Number>(sol: &Solution<T>, parallel: bool) -> Vec<SegmentRow>
                 Exact::input(exact(s))
             }
         };
-        SegmentRow {
+        let row = SegmentRow {
             name: s.name.clone(),
             impedance: input(&k.impedance, crate::network::Segment::impedance),
             travel_time: input(&k.tau, crate::network::Segment::travel_time),
@@ -512,13 +523,15 @@ fn segment_rows<T: Number>(sol: &Solution<T>, parallel: bool) -> Vec<SegmentRow>
             max_abs_velocity: value(&ex.max_abs_velocity),
             max_abs_velocity_at: at(&ex.max_abs_velocity),
             domains: domains.len(),
-        }
+        };
+        (row, ex.max_abs_strain)
     };
-    if parallel {
+    let rows: Vec<(SegmentRow, Option<Extreme<T>>)> = if parallel {
         segments.par_iter().map(row).collect()
     } else {
         segments.iter().map(row).collect()
-    }
+    };
+    rows.into_iter().unzip()
 }
 
 /// One row per body, at `until`.
