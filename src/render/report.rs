@@ -6,9 +6,7 @@ use serde::{Serialize, Serializer};
 
 use crate::network::SegmentId;
 use crate::number::{Number, rational_text};
-use crate::results::{
-    BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, ImpactMeasures, Impulses, Solution,
-};
+use crate::results::{BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, Impulses, Solution};
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
 
@@ -301,7 +299,7 @@ impl Report {
             };
             (
                 EndOfImpactRow::of_end(sol, &end, None),
-                MeasuresRow::of(sol, &ImpactMeasures::of_knowing(sol, &end, strains)),
+                MeasuresRow::read(sol, &end, strains),
             )
         })
     }
@@ -319,7 +317,7 @@ impl Report {
         Self::read(sol, probes, false, |_, _, strains| {
             (
                 EndOfImpactRow::of_end(sol, end, budget),
-                MeasuresRow::of(sol, &ImpactMeasures::of_knowing(sol, end, strains)),
+                MeasuresRow::read(sol, end, strains),
             )
         })
     }

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::number::Number;
-use crate::results::{EndOfImpact, ImpactMeasures, Solution, Verdict};
+use crate::results::{EndOfImpact, Extreme, ImpactMeasures, Solution, Verdict};
 
 use super::report::Exact;
 
@@ -167,9 +167,16 @@ impl MeasuresRow {
     /// The rows of a solution's impact measures.
     /// The measures of `sol`, whose end of impact is `end`: the strain
     /// maxima up to `T_I` and `T_II` are read off the solution's histories
-    /// (no new solve, no copy).
-    pub fn read<T: Number>(sol: &Solution<T>, end: &EndOfImpact<T>) -> Self {
-        Self::of(sol, &ImpactMeasures::of(sol, end))
+    /// (no new solve, no copy), or off `until_strains`, each segment's
+    /// largest `|eps|` over the whole run with a domain reaching it, where
+    /// that decides them ([`ImpactMeasures::of_knowing`]; `&[]` when not at
+    /// hand).
+    pub fn read<T: Number>(
+        sol: &Solution<T>,
+        end: &EndOfImpact<T>,
+        until_strains: &[Option<Extreme<T>>],
+    ) -> Self {
+        Self::of(sol, &ImpactMeasures::of_knowing(sol, end, until_strains))
     }
 
     /// The rows of measures already computed.
