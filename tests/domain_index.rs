@@ -13,9 +13,13 @@ mod common;
 use common::*;
 use exactwave::engine::{SolveOptions, solve};
 use exactwave::number::{Number, SmallRational};
-use exactwave::results::Solution;
+use exactwave::results::{MaximaSearch, Solution};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError};
+
+/// Each search is checked on its own, whichever [`MaximaSearch::Auto`]
+/// would choose.
+const SEARCHES: [MaximaSearch; 2] = [MaximaSearch::RangeTables, MaximaSearch::Scan];
 
 /// How many times the generated horizon each scene is solved for.
 const STRETCH: i64 = 2;
@@ -42,16 +46,21 @@ fn agree<T: Number>(spec: &Spec) -> Result<(), TestCaseError> {
             T::NAME,
             s.index()
         );
-        let fast = sol.extremes(s);
         let slow = sol.extremes_by_enumeration(s);
-        prop_assert!(
-            fast == slow,
-            "{}: extremes of segment {} differ:\nindexed {:?}\nenumerated {:?}",
-            T::NAME,
-            s.index(),
-            fast,
-            slow
-        );
+        let index = sol.segment_domains(s);
+        for search in SEARCHES {
+            let fast = index.extremes_by(search);
+            prop_assert!(
+                fast == slow,
+                "{}: extremes of segment {} differ ({:?}):\nindexed {:?}\nenumerated {:?}",
+                T::NAME,
+                s.index(),
+                search,
+                fast,
+                slow
+            );
+        }
+        prop_assert!(sol.extremes(s) == slow, "{}: the chosen search", T::NAME);
     }
     Ok(())
 }
@@ -92,7 +101,12 @@ fn indexed_maxima_equal_the_enumeration_on_the_benchmark_scenes() {
         for s in scene.network.segment_ids() {
             assert!(sol.domain_count(s) > 500, "{file}: a demanding case");
             assert_eq!(sol.domains(s), sol.domains_by_enumeration(s), "{file}");
-            assert_eq!(sol.extremes(s), sol.extremes_by_enumeration(s), "{file}");
+            let slow = sol.extremes_by_enumeration(s);
+            for search in SEARCHES {
+                let index = sol.segment_domains(s);
+                assert_eq!(index.extremes_by(search), slow, "{file} {search:?}");
+            }
+            assert_eq!(sol.extremes(s), slow, "{file}");
         }
     }
 }

@@ -6,6 +6,12 @@
 //! the run's largest or smallest `phi` (each is monotone in `phi`, also
 //! after rounding), so one arg-max and one arg-min query per right-going
 //! piece give its best domain, and only the winners' polygons are built.
+//!
+//! Where the domains are few against the pieces (at most
+//! [`SCAN_FACTOR`]` (n_f + n_phi) (1 + log2 m)`, `m` the longest run), a
+//! scan of their approximate keys costs less than building the tables and
+//! stays within the same `O(n log m)` bound: [`MaximaSearch`] chooses
+//! (P-009-scan).
 
 use std::cmp::Ordering;
 
@@ -19,6 +25,28 @@ use super::{Domain, SegmentDomains};
 /// A domain that reaches an extreme, as `(right-going piece, left-going
 /// piece)` of the index.
 type Winner = (usize, usize);
+
+/// How [`SegmentDomains::extremes_by`] searches the maxima. Every search
+/// gives the same extremes, with the same witness domain (P-009,
+/// P-009-scan).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MaximaSearch {
+    /// The scan where the domains are few against the pieces, else the
+    /// range tables (what [`SegmentDomains::extremes`] does).
+    Auto,
+    /// Range arg-max and arg-min tables over the left-going values: one
+    /// query pair per right-going piece, `O(n log m)` whatever the count.
+    RangeTables,
+    /// Every domain's key in floats, then exact keys for those within the
+    /// rounding margin of the largest: `O(domains)`.
+    Scan,
+}
+
+/// The scan is chosen while the domains number at most this many times
+/// `(n_f + n_phi) (1 + log2 m)`: a scan step is one float subtraction and
+/// comparison, a table entry an exact-or-float comparison and a store, and
+/// two tables are built per key pair.
+pub const SCAN_FACTOR: usize = 4;
 
 /// Where an extreme value is reached: the value and one domain reaching it.
 #[derive(Debug, Clone, PartialEq)]
@@ -45,7 +73,13 @@ impl<T: Number> SegmentDomains<'_, T> {
     /// reaching each maximum, as [`Solution::extremes_by_enumeration`]
     /// finds it, in `O(n log m)` comparisons (`m` the longest run).
     pub fn extremes(&self) -> SegmentExtremes<T> {
-        let (strain, velocity) = self.winners(true);
+        self.extremes_by(MaximaSearch::Auto)
+    }
+
+    /// [`extremes`](Self::extremes) by a given search: the same answer
+    /// whichever (the tests check each against the enumeration).
+    pub fn extremes_by(&self, search: MaximaSearch) -> SegmentExtremes<T> {
+        let (strain, velocity) = self.winners(true, search);
         let c = &self.solution.constants(self.segment).wave_speed;
         let extreme = |winner: Option<Winner>, value: &dyn Fn(&T, &T) -> T| {
             winner.map(|(i, j)| {
@@ -68,7 +102,7 @@ impl<T: Number> SegmentDomains<'_, T> {
     /// and no domain polygon (what the impact measures read).
     pub fn max_abs_strain(&self) -> Option<T> {
         let c = &self.solution.constants(self.segment).wave_speed;
-        self.winners(false).0.map(|(i, j)| {
+        self.winners(false, MaximaSearch::Auto).0.map(|(i, j)| {
             let cell = self.cell(i, j);
             strain_of(cell.f, cell.phi, c).abs()
         })
@@ -76,17 +110,16 @@ impl<T: Number> SegmentDomains<'_, T> {
 
     /// The winning cells of the largest `|strain|` and, when asked, of the
     /// largest `|velocity|`.
-    fn winners(&self, velocity: bool) -> (Option<Winner>, Option<Winner>) {
+    fn winners(&self, velocity: bool, search: MaximaSearch) -> (Option<Winner>, Option<Winner>) {
         let values: Vec<&T> = self.phi.iter().map(|p| p.value).collect();
         let approx: Vec<f64> = values.iter().map(|v| v.to_f64()).collect();
+        let f_approx: Vec<f64> = self.f.iter().map(|p| p.value.to_f64()).collect();
         let longest = self
             .runs
             .iter()
             .map(|&(from, to)| to.saturating_sub(from))
             .max()
             .unwrap_or(0);
-        let max = RangeArg::new(&values, &approx, Which::Max, longest);
-        let min = RangeArg::new(&values, &approx, Which::Min, longest);
         let c = &self.solution.constants(self.segment).wave_speed;
         // Exact: `|phi - f|` orders the domains as `|phi - f| / c` does, so
         // the division waits for the winner. Rounded: divide as the
@@ -99,20 +132,115 @@ impl<T: Number> SegmentDomains<'_, T> {
             }
         };
         let velocity_key = |f: &T, phi: &T| velocity_of(f, phi).abs();
+        let strain_x = |f: f64, phi: f64| (phi - f).abs();
+        let velocity_x = |f: f64, phi: f64| (f + phi).abs();
+        let scan = match search {
+            MaximaSearch::Auto => {
+                let pieces = self.f.len() + self.phi.len();
+                let levels = 1 + longest.max(1).ilog2() as usize;
+                self.len() <= SCAN_FACTOR * pieces * levels
+            }
+            MaximaSearch::RangeTables => false,
+            MaximaSearch::Scan => true,
+        };
+        if scan {
+            // The largest magnitude of the approximations (infinite when
+            // one is not finite, so that the floats decide nothing).
+            let scale = approx.iter().chain(&f_approx).fold(0f64, |m, x| {
+                if x.is_finite() {
+                    m.max(x.abs())
+                } else {
+                    f64::INFINITY
+                }
+            });
+            let keys = Keys {
+                values: &values,
+                approx: &approx,
+                f_approx: &f_approx,
+                scale,
+            };
+            let strain = self.best_by_scan(&keys, &strain_key, strain_x);
+            let velocity = velocity
+                .then(|| self.best_by_scan(&keys, &velocity_key, velocity_x))
+                .flatten();
+            return (strain, velocity);
+        }
+        let max = RangeArg::new(&values, &approx, Which::Max, longest);
+        let min = RangeArg::new(&values, &approx, Which::Min, longest);
         let tables = Tables {
             values: &values,
             approx: &approx,
-            f_approx: self.f.iter().map(|p| p.value.to_f64()).collect(),
+            f_approx,
             max: &max,
             min: &min,
         };
-        let strain = self.best(&tables, &strain_key, |f, phi| (phi - f).abs());
+        let strain = self.best(&tables, &strain_key, strain_x);
         let velocity = if velocity {
-            self.best(&tables, &velocity_key, |f, phi| (f + phi).abs())
+            self.best(&tables, &velocity_key, velocity_x)
         } else {
             None
         };
         (strain, velocity)
+    }
+
+    /// The first domain `(i, j)` in listing order with the largest `key`,
+    /// by visiting every domain. Exact: first each run's largest
+    /// approximate key `key_x` (a float loop), then exact keys only for the
+    /// domains whose approximate key is within the rounding margin of the
+    /// largest of all (the true largest is among them); `f64`: its keys, in
+    /// order, as the enumeration compares them.
+    fn best_by_scan(
+        &self,
+        keys: &Keys<'_, T>,
+        key: &dyn Fn(&T, &T) -> T,
+        key_x: impl Fn(f64, f64) -> f64,
+    ) -> Option<Winner> {
+        let Keys {
+            values,
+            approx,
+            f_approx,
+            scale,
+        } = keys;
+        // Below `floor` a domain's key is surely not the largest; `None`
+        // where the approximations cannot tell (then every key is exact).
+        let mut floor = None;
+        let mut run_top = Vec::new();
+        if T::EXACT {
+            run_top = (self.runs.iter().zip(f_approx.iter()))
+                .map(|(&(from, to), &fx)| {
+                    let run = approx.get(from..to).unwrap_or_default();
+                    run.iter()
+                        .fold(f64::NEG_INFINITY, |m, &p| m.max(key_x(fx, p)))
+                })
+                .collect();
+            let top = run_top.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            // The keys are off by a few units in the last place of the
+            // largest value involved; the margin is far wider.
+            let scale = scale.max(top.abs());
+            if scale.is_finite() && scale >= f64::MIN_POSITIVE {
+                floor = Some(top - 1e-12 * scale);
+            }
+        }
+        let mut best: Option<(Winner, T)> = None;
+        for (i, &(from, to)) in self.runs.iter().enumerate() {
+            let fx = f_approx[i];
+            if floor.is_some_and(|floor| run_top[i] < floor) {
+                continue;
+            }
+            for j in from..to {
+                if floor.is_some_and(|floor| key_x(fx, approx[j]) < floor) {
+                    continue;
+                }
+                let here = key(self.f[i].value, values[j]);
+                if best
+                    .as_ref()
+                    .is_none_or(|(_, b)| here.total_cmp(b) == Ordering::Greater)
+                {
+                    best = Some(((i, j), here));
+                }
+            }
+        }
+        best.map(|(winner, _)| winner)
     }
 
     /// The first domain `(i, j)` in listing order with the largest `key`.
@@ -177,6 +305,16 @@ impl<T: Number> SegmentDomains<'_, T> {
     }
 }
 
+/// One segment's left-going values and both lines' approximations, what
+/// a scan reads.
+struct Keys<'a, T> {
+    values: &'a [&'a T],
+    approx: &'a [f64],
+    f_approx: &'a [f64],
+    /// The largest `|x|` of the approximations.
+    scale: f64,
+}
+
 /// The range tables over one segment's left-going values, and the
 /// approximations of both lines' values.
 struct Tables<'a, T> {
@@ -209,6 +347,11 @@ mod tests {
     use crate::network::SegmentId;
     use crate::number::{Number, SmallRational, q};
     use crate::results::{History, SegmentConstants, Solution, Stats, fixtures};
+
+    use super::MaximaSearch;
+
+    /// Both searches, each checked whichever the segment's size chooses.
+    const SEARCHES: [MaximaSearch; 2] = [MaximaSearch::RangeTables, MaximaSearch::Scan];
 
     /// A hand-made solution on the free bar of [`fixtures::bar`] (L = c = 1,
     /// tau = 1) to `until`, whose right-going and left-going lines carry `f`
@@ -262,15 +405,74 @@ mod tests {
                 emissions: vec![],
             },
         );
-        let e = sol.extremes(s);
-        let strain = e.max_abs_strain.unwrap();
-        let velocity = e.max_abs_velocity.unwrap();
-        assert_eq!(
-            (strain.value.clone(), strain.domain.f_piece),
-            (top.clone(), 2)
-        );
-        assert_eq!((velocity.value.clone(), velocity.domain.f_piece), (top, 2));
+        for search in SEARCHES {
+            let e = sol.segment_domains(s).extremes_by(search);
+            let strain = e.max_abs_strain.unwrap();
+            let velocity = e.max_abs_velocity.unwrap();
+            assert_eq!(
+                (strain.value.clone(), strain.domain.f_piece),
+                (top.clone(), 2),
+                "{search:?}"
+            );
+            assert_eq!(
+                (velocity.value.clone(), velocity.domain.f_piece),
+                (top.clone(), 2),
+                "{search:?}"
+            );
+        }
         assert_eq!(sol.extremes(s), sol.extremes_by_enumeration(s));
+    }
+
+    /// Where the approximations decide nothing the keys are all exact: on
+    /// the bar of [`bar_carrying`] to t = 3 with `f` of `10^400` (beyond
+    /// `f64`, its approximation infinite), then `10^400 + 1` from t = 1/2,
+    /// then `10^400` again from t = 3/2, and with `phi` 0, the largest
+    /// `|eps| = |v|` is `10^400 + 1`, at the second piece; and on a bar at
+    /// rest (every key 0, no scale to measure a margin by) it is 0 at the
+    /// first domain.
+    #[test]
+    fn keys_the_floats_cannot_tell_apart_are_compared_exactly() {
+        fn check<T: Number>() {
+            let huge = q(&format!("1{}", "0".repeat(400)));
+            let rest = || History {
+                initial: q("0"),
+                emissions: vec![],
+            };
+            let (sol, s) = bar_carrying::<T>(
+                "3",
+                History {
+                    initial: huge.clone(),
+                    emissions: vec![(q("1/2"), huge.clone() + q("1")), (q("3/2"), huge.clone())],
+                },
+                rest(),
+            );
+            let (still, s_still) = bar_carrying::<T>("3", rest(), rest());
+            for search in SEARCHES {
+                let e = sol.segment_domains(s).extremes_by(search);
+                let strain = e.max_abs_strain.unwrap();
+                assert_eq!(
+                    (strain.value.to_rational(), strain.domain.f_piece),
+                    (huge.clone() + q("1"), 1),
+                    "{} {search:?}",
+                    T::NAME
+                );
+                let e = still.segment_domains(s_still).extremes_by(search);
+                let strain = e.max_abs_strain.unwrap();
+                assert_eq!(
+                    (strain.value, strain.domain.f_piece, strain.domain.phi_piece),
+                    (T::zero(), 0, 0),
+                    "{} {search:?}",
+                    T::NAME
+                );
+            }
+            assert_eq!(sol.extremes(s), sol.extremes_by_enumeration(s));
+            assert_eq!(
+                still.extremes(s_still),
+                still.extremes_by_enumeration(s_still)
+            );
+        }
+        check::<BigRational>();
+        check::<SmallRational>();
     }
 
     /// The rounding margin of the shortcut is relative to the magnitude of
@@ -319,26 +521,28 @@ mod tests {
             assert_eq!(T::from_rational(&f1).to_f64(), -u_x / 4.0, "{}", T::NAME);
             assert_eq!(a_x - (-u_x / 4.0), a_x);
 
-            let e = sol.extremes(s);
-            let strain = e.max_abs_strain.unwrap();
-            let top = T::from_rational(&sixteenth("11"));
-            assert_eq!(
-                (strain.value, strain.domain.f_piece, strain.domain.phi_piece),
-                (top, 1, 1),
-                "{}",
-                T::NAME
-            );
-            let velocity = e.max_abs_velocity.unwrap();
-            assert_eq!(
-                (
-                    velocity.value,
-                    velocity.domain.f_piece,
-                    velocity.domain.phi_piece
-                ),
-                (T::from_rational(&high), 0, 0),
-                "{}",
-                T::NAME
-            );
+            for search in SEARCHES {
+                let e = sol.segment_domains(s).extremes_by(search);
+                let strain = e.max_abs_strain.unwrap();
+                let top = T::from_rational(&sixteenth("11"));
+                assert_eq!(
+                    (strain.value, strain.domain.f_piece, strain.domain.phi_piece),
+                    (top, 1, 1),
+                    "{} {search:?}",
+                    T::NAME
+                );
+                let velocity = e.max_abs_velocity.unwrap();
+                assert_eq!(
+                    (
+                        velocity.value,
+                        velocity.domain.f_piece,
+                        velocity.domain.phi_piece
+                    ),
+                    (T::from_rational(&high), 0, 0),
+                    "{} {search:?}",
+                    T::NAME
+                );
+            }
             assert_eq!(
                 sol.extremes(s),
                 sol.extremes_by_enumeration(s),

@@ -20,7 +20,7 @@ mod range_arg;
 mod reference;
 
 pub use cells::SegmentDomains;
-pub use extremes::{Extreme, SegmentExtremes};
+pub use extremes::{Extreme, MaximaSearch, SCAN_FACTOR, SegmentExtremes};
 
 use cells::Cell;
 
