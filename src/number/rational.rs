@@ -10,16 +10,29 @@ use super::Number;
 
 /// `"p/q"` in lowest terms, or `"p"` when `q = 1` (what
 /// [`Number::exact_text`] writes for an exact backend): word-size parts
-/// through the machine integers' formatting, the rest through num-bigint's.
+/// through [`word_text`], the rest through num-bigint's formatting.
 pub(crate) fn rational_text(r: &BigRational) -> String {
     use num_traits::{One, ToPrimitive};
     let (n, d) = (r.numer(), r.denom());
     match (n.to_i64(), d.to_u64()) {
-        (Some(n), Some(1)) => n.to_string(),
-        (Some(n), Some(d)) => format!("{n}/{d}"),
+        (Some(n), Some(d)) => word_text(n, d),
         _ if d.is_one() => n.to_string(),
         _ => format!("{n}/{d}"),
     }
+}
+
+/// The text of `n / d` (in lowest terms, `d > 0`) held in words, written
+/// by `itoa`: a report writes hundreds of them, and the formatting
+/// machinery costs several times the digits.
+pub(crate) fn word_text(n: i64, d: u64) -> String {
+    let mut digits = itoa::Buffer::new();
+    let mut text = String::with_capacity(41);
+    text.push_str(digits.format(n));
+    if d != 1 {
+        text.push('/');
+        text.push_str(digits.format(d));
+    }
+    text
 }
 
 impl Number for BigRational {

@@ -227,8 +227,7 @@ impl Number for SmallRational {
     /// Word values are written straight from their parts.
     fn exact_text(&self) -> String {
         match self {
-            SmallRational::Small { n, d: 1 } => n.to_string(),
-            SmallRational::Small { n, d } => format!("{n}/{d}"),
+            SmallRational::Small { n, d } => super::rational::word_text(*n, *d as u64),
             SmallRational::Big(_) => super::rational_text(&self.to_rational()),
         }
     }

@@ -141,33 +141,60 @@ fn clip<T: Number>(poly: &[(T, T)], a: Sign, b: Sign, c: &T) -> Vec<(T, T)> {
 /// A polygon in the `(xi, eta)` plane clipped to the strip `-tau <= eta -
 /// xi <= tau`, `-tau <= xi + eta <= top` (`top = 2 until - tau`).
 fn clip_to_strip<T: Number>(poly: &[(T, T)], tau: &T, top: &T) -> Vec<(T, T)> {
-    use Sign::{Minus, Plus};
-    let poly = clip(poly, Minus, Plus, tau);
-    let poly = clip(&poly, Plus, Minus, tau);
-    let poly = clip(&poly, Minus, Minus, tau);
-    clip(&poly, Plus, Plus, top)
+    clip_to_strip_but(poly, tau, top, [false; 4])
 }
 
-/// Whether a cell's rectangle `[a1, a2] x [b1, b2]` lies in the strip, as
-/// shown by `f64` enclosures of its corners (P-019-enclosure): `b2 - a1 <=
-/// tau`, `a2 - b1 <= tau`, `-(a1 + b1) <= tau` and `a2 + b2 <= top`. Every
-/// corner's level is then at most 0 for each half-plane, so each clip keeps
-/// the rectangle as it is (its corners are distinct: a cell's pieces have
-/// length). `false` where the enclosures cannot tell.
-fn surely_inside<T: Number>(cell: &Cell<'_, T>, tau: &T, top: &T) -> bool {
-    let check = || -> Option<bool> {
+/// The strip's four half-planes, in the order of [`clip_to_strip`]: the
+/// signs of `xi` and `eta` in `a xi + b eta <= c`, and whether `c` is `top`
+/// (else `tau`).
+const HALF_PLANES: [(Sign, Sign, bool); 4] = [
+    (Sign::Minus, Sign::Plus, false),
+    (Sign::Plus, Sign::Minus, false),
+    (Sign::Minus, Sign::Minus, false),
+    (Sign::Plus, Sign::Plus, true),
+];
+
+/// [`clip_to_strip`], without the clips by the half-planes `inside` marks:
+/// a polygon inside a half-plane is its own clip by it (every vertex kept,
+/// no edge crossing), and so is every part of it the other clips leave.
+fn clip_to_strip_but<T: Number>(
+    poly: &[(T, T)],
+    tau: &T,
+    top: &T,
+    inside: [bool; 4],
+) -> Vec<(T, T)> {
+    let mut poly = poly.to_vec();
+    for (&(a, b, at_top), inside) in HALF_PLANES.iter().zip(inside) {
+        if !inside {
+            poly = clip(&poly, a, b, if at_top { top } else { tau });
+        }
+    }
+    poly
+}
+
+/// Which of the strip's half-planes (in the order of [`HALF_PLANES`]) a
+/// cell's rectangle `[a1, a2] x [b1, b2]` lies in, as shown by `f64`
+/// enclosures of its corners (P-019-enclosure): `b2 - a1 <= tau`, `a2 - b1
+/// <= tau`, `-(a1 + b1) <= tau` and `a2 + b2 <= top`. Every corner's level
+/// is then at most 0 for that half-plane, so its clip keeps the rectangle
+/// as it is (its corners are distinct: a cell's pieces have length).
+/// `false` where the enclosures cannot tell.
+fn surely_inside<T: Number>(cell: &Cell<'_, T>, tau: &T, top: &T) -> [bool; 4] {
+    let check = || -> Option<[bool; 4]> {
         let (a1, a2) = (Enclosure::of(cell.xi.0)?, Enclosure::of(cell.xi.1)?);
         let (b1, b2) = (Enclosure::of(cell.eta.0)?, Enclosure::of(cell.eta.1)?);
         let (tau, top) = (Enclosure::of(tau)?, Enclosure::of(top)?);
-        let at_most = |x: Enclosure, bound: Enclosure| Some(x.minus(bound)?.hi <= 0.0);
-        Some(
-            at_most(b2.minus(a1)?, tau)?
-                && at_most(a2.minus(b1)?, tau)?
-                && at_most(Enclosure::ZERO.minus(a1.plus(b1)?)?, tau)?
-                && at_most(a2.plus(b2)?, top)?,
-        )
+        let at_most = |x: Option<Enclosure>, bound: Enclosure| {
+            x.and_then(|x| x.minus(bound)).is_some_and(|d| d.hi <= 0.0)
+        };
+        Some([
+            at_most(b2.minus(a1), tau),
+            at_most(a2.minus(b1), tau),
+            at_most(a1.plus(b1).and_then(|s| Enclosure::ZERO.minus(s)), tau),
+            at_most(a2.plus(b2), top),
+        ])
     };
-    check().unwrap_or(false)
+    check().unwrap_or([false; 4])
 }
 
 /// Twice the signed area of a polygon.
@@ -197,8 +224,8 @@ impl<T: Number> Solution<T> {
         // Most cells lie inside it (all but those at the segment's ends and
         // at t = 0 and until): with exact numbers, enclosures of the corners
         // show it, and every clip would keep the rectangle whole.
-        let poly = if T::EXACT && surely_inside(cell, tau, &top) {
-            rect
+        let poly = if T::EXACT {
+            clip_to_strip_but(&rect, tau, &top, surely_inside(cell, tau, &top))
         } else {
             clip_to_strip(&rect, tau, &top)
         };
@@ -286,12 +313,15 @@ mod tests {
 
     proptest::proptest! {
         /// P-019-enclosure: where the enclosures show a cell's rectangle
-        /// inside the strip, the four clips keep it whole; rectangles are
-        /// drawn around the strip's edges, some touching them exactly.
+        /// inside one of the strip's half-planes it is, and the clips
+        /// without those half-planes are the four clips; rectangles are
+        /// drawn around the strip's edges, some touching or crossing them
+        /// exactly.
         #[test]
-        fn a_rectangle_surely_inside_the_strip_is_its_own_clip(
+        fn the_clips_a_rectangle_is_surely_inside_change_nothing(
             corners in proptest::collection::vec((-40i64..40, 1i64..8), 4),
             tau in 1i64..20,
+            top in 10i64..40,
         ) {
             let v: Vec<BigRational> = corners
                 .iter()
@@ -300,7 +330,7 @@ mod tests {
             let (a1, a2) = if v[0] < v[1] { (&v[0], &v[1]) } else { (&v[1], &v[0]) };
             let (b1, b2) = if v[2] < v[3] { (&v[2], &v[3]) } else { (&v[3], &v[2]) };
             proptest::prop_assume!(a1 < a2 && b1 < b2);
-            let (tau, top) = (q(&tau.to_string()), q("30"));
+            let (tau, top) = (q(&tau.to_string()), q(&top.to_string()));
             let zero = q("0");
             let cell = Cell { f_piece: 0, phi_piece: 0, f: &zero, phi: &zero, xi: (a1, a2), eta: (b1, b2) };
             let rect = vec![
@@ -309,9 +339,16 @@ mod tests {
                 (a2.clone(), b2.clone()),
                 (a1.clone(), b2.clone()),
             ];
-            let inside = b2 - a1 <= tau && a2 - b1 <= tau && -(a1 + b1) <= tau && a2 + b2 <= top;
-            if surely_inside(&cell, &tau, &top) {
-                proptest::prop_assert!(inside);
+            let inside = [b2 - a1 <= tau, a2 - b1 <= tau, -(a1 + b1) <= tau, a2 + b2 <= top];
+            let sure = surely_inside(&cell, &tau, &top);
+            for k in 0..4 {
+                proptest::prop_assert!(!sure[k] || inside[k], "half-plane {}", k);
+            }
+            proptest::prop_assert_eq!(
+                clip_to_strip_but(&rect, &tau, &top, sure),
+                clip_to_strip(&rect, &tau, &top)
+            );
+            if sure == [true; 4] {
                 proptest::prop_assert_eq!(clip_to_strip(&rect, &tau, &top), rect);
             }
         }
@@ -333,8 +370,17 @@ mod tests {
             xi: (&zero, &one),
             eta: (&zero, &one),
         };
-        assert!(surely_inside(&cell, &q("2"), &q("10")));
-        assert!(!surely_inside(&cell, &q("1"), &q("10")));
+        assert_eq!(surely_inside(&cell, &q("2"), &q("10")), [true; 4]);
+        assert_eq!(
+            surely_inside(&cell, &q("1"), &q("10")),
+            [false, false, true, true]
+        );
+        // Against top 1 the square crosses `xi + eta = 1`: that clip alone
+        // is made, and leaves the triangle below the diagonal.
+        assert_eq!(
+            surely_inside(&cell, &q("2"), &q("1")),
+            [true, true, true, false]
+        );
         let square = vec![
             (q("0"), q("0")),
             (q("1"), q("0")),
