@@ -18,7 +18,6 @@ pub use representable::unrepresentable_value;
 pub use segment::Segment;
 
 use num_rational::BigRational;
-use num_traits::Zero;
 use petgraph::graph::{DiGraph, EdgeIndex, NodeIndex};
 
 /// Index of a segment in its network (the order of the scene file).
@@ -124,21 +123,28 @@ impl Network {
     /// leftmost point is at `x = 0`; a contact's initial gap is the distance
     /// between the bodies it joins.
     pub fn layout(&self) -> Option<Vec<BigRational>> {
+        self.layout_as::<BigRational>()
+    }
+
+    /// [`layout`](Self::layout) in an exact backend's numbers: the same
+    /// values, in its own arithmetic (a report places its extremes with
+    /// them; `f64` would round the sums, so it converts the exact layout).
+    pub fn layout_as<T: crate::number::Number>(&self) -> Option<Vec<T>> {
         let n = self.segment_count();
         if n == 0 {
             return None;
         }
-        let mut x: Vec<Option<BigRational>> = vec![None; n];
-        x[0] = Some(BigRational::zero());
+        let mut x: Vec<Option<T>> = vec![None; n];
+        x[0] = Some(T::zero());
         let mut stack = vec![SegmentId(0)];
         while let Some(s) = stack.pop() {
             let here = x[s.index()].clone()?;
-            let seg = self.segment(s);
+            let length = |s: SegmentId| T::from_rational(&self.segment(s).length);
             for side in [Side::Left, Side::Right] {
                 let node = self.node(self.node_at(End { segment: s, side }));
                 let (offset, [a, b]) = match (&node.kind, node.ends.as_slice()) {
-                    (NodeKind::Weld, [a, b]) => (BigRational::zero(), [*a, *b]),
-                    (NodeKind::Contact { gap }, [a, b]) => (gap.clone(), [*a, *b]),
+                    (NodeKind::Weld, [a, b]) => (T::zero(), [*a, *b]),
+                    (NodeKind::Contact { gap }, [a, b]) => (T::from_rational(gap), [*a, *b]),
                     (_, [_]) => continue,
                     _ => return None,
                 };
@@ -148,15 +154,17 @@ impl Network {
                     _ => return None,
                 };
                 let (other, other_x) = if right.segment == s && side == Side::Right {
-                    (left.segment, &here + &seg.length + offset)
+                    (left.segment, here.plus(&length(s)).plus(&offset))
                 } else if left.segment == s && side == Side::Left {
-                    let o = self.segment(right.segment);
-                    (right.segment, &here - offset - &o.length)
+                    (
+                        right.segment,
+                        here.minus(&offset).minus(&length(right.segment)),
+                    )
                 } else {
                     return None;
                 };
                 match &x[other.index()] {
-                    Some(known) if *known != other_x => return None,
+                    Some(known) if known.total_cmp(&other_x).is_ne() => return None,
                     Some(_) => {}
                     None => {
                         x[other.index()] = Some(other_x);
@@ -165,8 +173,62 @@ impl Network {
                 }
             }
         }
-        let x: Vec<BigRational> = x.into_iter().collect::<Option<_>>()?;
-        let min = x.iter().min()?.clone();
-        Some(x.into_iter().map(|v| v - &min).collect())
+        let x: Vec<T> = x.into_iter().collect::<Option<_>>()?;
+        let min = x
+            .iter()
+            .reduce(|a, b| if b.total_cmp(a).is_lt() { b } else { a })?
+            .clone();
+        Some(x.iter().map(|v| v.minus(&min)).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::number::{BigRational, SmallRational, q};
+    use crate::scene::Scene;
+
+    fn scene(file: &str) -> Scene {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("examples/scenes")
+            .join(file);
+        Scene::from_file(&path).expect("a valid scene")
+    }
+
+    /// The chain of three bodies: the striker at 0, the contacts' gaps
+    /// between the bodies (1/10, then 0), each left end after the one
+    /// before by its length; in either exact arithmetic the same values.
+    #[test]
+    fn a_line_of_bodies_is_laid_out_with_its_gaps() {
+        let net = scene("chain-of-three-bodies.toml").network;
+        let want = vec![
+            q("0"),
+            q("1/2") + q("1/10"),
+            q("1/2") + q("1/10") + q("1/3"),
+        ];
+        assert_eq!(net.layout(), Some(want.clone()));
+        let words: Option<Vec<SmallRational>> = net.layout_as();
+        let words: Vec<BigRational> = words
+            .unwrap()
+            .iter()
+            .map(crate::number::Number::to_rational)
+            .collect();
+        assert_eq!(words, want);
+    }
+
+    /// Three segments welded at one node are not a line: no layout.
+    #[test]
+    fn a_branched_network_has_no_layout() {
+        let text = "[[segment]]\nname = \"a\"\nlength = \"1\"\narea = \"1\"\n\
+            [[segment]]\nname = \"b\"\nlength = \"1\"\narea = \"1\"\n\
+            [[segment]]\nname = \"c\"\nlength = \"1\"\narea = \"1\"\n\
+            [[node]]\nname = \"joint\"\nkind = \"weld\"\nends = [\"a.right\", \"b.left\", \"c.left\"]\n\
+            [[node]]\nname = \"a_end\"\nkind = \"free\"\nends = [\"a.left\"]\n\
+            [[node]]\nname = \"b_end\"\nkind = \"free\"\nends = [\"b.right\"]\n\
+            [[node]]\nname = \"c_end\"\nkind = \"fixed\"\nends = [\"c.right\"]\n";
+        let net = Scene::from_toml_str(text, "branch")
+            .expect("a valid scene")
+            .network;
+        assert_eq!(net.layout(), None);
+        assert_eq!(net.layout_as::<SmallRational>(), None);
     }
 }

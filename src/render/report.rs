@@ -480,14 +480,21 @@ fn segment_rows<T: Number>(
 ) -> (Vec<SegmentRow>, Vec<Option<Extreme<T>>>) {
     use rayon::prelude::*;
     let net = &sol.network;
-    let layout = net.layout();
+    // Exact: the layout in the backend's own (machine-word) arithmetic;
+    // `f64` adds a rounding of the exact layout, as it always has.
+    let layout: Option<Vec<T>> = if T::EXACT {
+        net.layout_as::<T>()
+    } else {
+        net.layout()
+            .map(|l| l.iter().map(T::from_rational).collect())
+    };
     let place = |d: &Domain<T>| {
         let (x, t) = d.inner_point();
         let (t_from, t_to) = d.time_span();
         Place {
             position: layout
                 .as_ref()
-                .map(|l| exact(&T::from_rational(&l[d.segment.index()]).plus(&x))),
+                .map(|l| exact(&l[d.segment.index()].plus(&x))),
             x: exact(&x),
             t: exact(&t),
             t_from: exact(&t_from),
