@@ -585,10 +585,7 @@ impl<T: Number> BodyBound<T> {
 /// and welds keep the displacement continuous (P-011-initial-strain).
 fn initial_offsets<T: Number>(network: &Network, body: &Body) -> Vec<Option<T>> {
     let mut w: Vec<Option<T>> = vec![None; network.segment_count()];
-    let stretch = |s: crate::network::SegmentId| {
-        let seg = network.segment(s);
-        T::from_rational(&(&seg.strain * &seg.length))
-    };
+    let stretch = |s: crate::network::SegmentId| stretch_of(network, s);
     let mut stack = vec![body.segments[0]];
     w[body.segments[0].index()] = Some(T::zero());
     while let Some(s) = stack.pop() {
@@ -624,10 +621,18 @@ fn offset_at<T: Number>(network: &Network, offsets: &[Option<T>], end: End) -> T
         .expect("offset of a body segment");
     match end.side {
         Side::Left => left,
-        Side::Right => {
-            let seg = network.segment(end.segment);
-            left.plus(&T::from_rational(&(&seg.strain * &seg.length)))
-        }
+        Side::Right => left.plus(&stretch_of(network, end.segment)),
+    }
+}
+
+/// `eps0 L`, how much a segment's initial strain stretches it: zero
+/// without one (most scenes), with no product of the scene's rationals.
+fn stretch_of<T: Number>(network: &Network, s: crate::network::SegmentId) -> T {
+    let seg = network.segment(s);
+    if seg.strain.is_zero() {
+        T::zero()
+    } else {
+        T::from_rational(&(&seg.strain * &seg.length))
     }
 }
 

@@ -10,6 +10,8 @@
 
 use std::collections::{HashMap, HashSet};
 
+use foldhash::fast::FixedState;
+
 use num_rational::BigRational;
 
 use crate::network::{End, Network, NodeId, NodeKind, SegmentId, Side};
@@ -82,7 +84,8 @@ struct Search {
 
 impl Search {
     fn from(network: &Network, body: &Body, root: End) -> Self {
-        let mut at: HashMap<Vertex, Vec<End>> = HashMap::new();
+        let mut at: HashMap<Vertex, Vec<End>, FixedState> =
+            HashMap::with_capacity_and_hasher(body.segments.len() + 1, FixedState::default());
         for &s in &body.segments {
             for side in [Side::Left, Side::Right] {
                 let end = End { segment: s, side };
@@ -92,7 +95,9 @@ impl Search {
         // A connected graph is a tree iff it has one vertex more than edges.
         let tree = at.len() == body.segments.len() + 1;
         let start = vertex(network, root);
-        let mut seen: HashSet<Vertex> = HashSet::from([start]);
+        let mut seen: HashSet<Vertex, FixedState> =
+            HashSet::with_capacity_and_hasher(at.len(), FixedState::default());
+        seen.insert(start);
         let mut order = Vec::with_capacity(at.len());
         let mut stack = vec![(start, None)];
         while let Some((v, via)) = stack.pop() {
