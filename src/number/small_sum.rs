@@ -16,11 +16,15 @@
 //! Terms and sums that fit machine words are added in words (`D` a `u64`,
 //! the numerator an `i128`, every step checked); a word term that would
 //! overflow them joins the big terms instead, and a total adds the two
-//! parts. A product of two big factors (an event time times a long run's
-//! wave value) waits unreduced too, under the longer denominator, the
-//! shorter ones (the values', far shorter than the times') joined by their
-//! lcm: it costs neither the product's cross-gcds nor one key per pair of
-//! denominators (on the chain until 24, about a sixth of the keys).
+//! parts. A product or jump of word fractions enters the words unreduced:
+//! as `n D / d` when `d` divides `n D` (its reduced denominator divides
+//! `D`), one product and one division where reducing it cost two or three
+//! gcds; reduced only when `D` must grow. A product of two big factors (an
+//! event time times a long run's wave value) waits unreduced too, under the
+//! longer denominator, the shorter ones (the values', far shorter than the
+//! times') joined by their lcm: it costs neither the product's cross-gcds
+//! nor one key per pair of denominators (on the chain until 24, about a
+//! sixth of the keys).
 
 use std::collections::HashMap;
 
@@ -81,6 +85,40 @@ impl Words {
             denominator,
         })
     }
+
+    /// `self + n / d` for a term not reduced (`d > 0`) whose reduced
+    /// denominator divides `D`, or `None` when it does not or on overflow
+    /// (self unchanged). The reduced denominator divides `D` exactly when
+    /// `d` divides `n D`, and the term is then the integer `n D / d`: a
+    /// product and a division, no gcd (P-003-sums). When `n D` overflows,
+    /// `n (D / d)` still serves if `d` divides `D`.
+    fn plus_unreduced(self, n: i128, d: u128) -> Option<Words> {
+        let term = match n.checked_mul(i128::from(self.denominator)) {
+            Some(scaled) => exact_quotient(scaled, d)?,
+            None => {
+                let d = u64::try_from(d).ok()?;
+                if !self.denominator.is_multiple_of(d) {
+                    return None;
+                }
+                n.checked_mul(i128::from(self.denominator / d))?
+            }
+        };
+        Some(Words {
+            numerator: self.numerator.checked_add(term)?,
+            denominator: self.denominator,
+        })
+    }
+}
+
+/// `t / d` if `d > 0` divides `t`. Most terms of small runs fit a word: a
+/// word division then, not a 128-bit one.
+fn exact_quotient(t: i128, d: u128) -> Option<i128> {
+    if let (Ok(t), Ok(d)) = (i64::try_from(t), i64::try_from(d)) {
+        return (t % d == 0).then_some(i128::from(t / d));
+    }
+    let d = i128::try_from(d).ok()?;
+    let q = t / d;
+    (q * d == t).then_some(q)
 }
 
 /// The pending terms of one long denominator `d`: `numerator / (d
@@ -226,7 +264,14 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                     }
                 }
             }
-            _ => self.push(a.times(b)),
+            // Two word fractions: unreduced (no gcd where the reduced
+            // denominator divides the words'), `|na nb|, da db < 2^126`.
+            (&SmallRational::Small { n: na, d: da }, &SmallRational::Small { n: nb, d: db }) => {
+                let n = i128::from(na) * i128::from(nb);
+                if !self.push_unreduced(n, da as u128 * db as u128) {
+                    self.push(a.times(b));
+                }
+            }
         }
     }
 
@@ -248,6 +293,23 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             | (SmallRational::Small { .. }, _, SmallRational::Big(_)) => {
                 self.push_product(a, b);
                 self.push_product(a, &c.negated());
+            }
+            // All words: `na (nb dc − nc db) / (da db dc)` unreduced, the
+            // difference below `2^127`.
+            (
+                &SmallRational::Small { n: na, d: da },
+                &SmallRational::Small { n: nb, d: db },
+                &SmallRational::Small { n: nc, d: dc },
+            ) => {
+                let t = i128::from(nb) * i128::from(dc) - i128::from(nc) * i128::from(db);
+                let e = db as u128 * dc as u128;
+                let fits = match (t.checked_mul(i128::from(na)), e.checked_mul(da as u128)) {
+                    (Some(n), Some(d)) => self.push_unreduced(n, d),
+                    _ => false,
+                };
+                if !fits {
+                    self.push_product(a, &b.minus(c));
+                }
             }
             _ => self.push_product(a, &b.minus(c)),
         }
@@ -362,6 +424,39 @@ impl CommonDenominatorSum {
         }
     }
 
+    /// Adds the word term `n / d` (not reduced, `d > 0`; a word product or
+    /// jump): as it is when its reduced denominator divides the word
+    /// denominator (no gcd); else reduced, and pushed as the reduced
+    /// product or jump is, so that `D` stays the lcm of reduced
+    /// denominators (P-003-sums). False (nothing added) when the reduced
+    /// term is not a word fraction, or `d` is past a word: the caller then
+    /// pushes it as before.
+    fn push_unreduced(&mut self, n: i128, d: u128) -> bool {
+        let words = self.words.unwrap_or(Words {
+            numerator: 0,
+            denominator: 1,
+        });
+        if let Some(sum) = words.plus_unreduced(n, d) {
+            self.words = Some(sum);
+            return true;
+        }
+        // A word gcd only: past a word, the factors' cross gcds are cheaper.
+        let Ok(e) = u64::try_from(d) else {
+            return false;
+        };
+        let m = n.unsigned_abs();
+        let g = match u64::try_from(m) {
+            Ok(m) => m.gcd(e),
+            Err(_) => ((m % d) as u64).gcd(e),
+        };
+        let (Ok(m), Ok(d)) = (i64::try_from(m / u128::from(g)), i64::try_from(e / g)) else {
+            return false;
+        };
+        let n = if n < 0 { -m } else { m };
+        self.push(SmallRational::Small { n, d });
+        true
+    }
+
     /// The big part, made on first use.
     fn big_part(&mut self) -> &mut Big {
         self.big.get_or_insert_with(Big::new)
@@ -462,6 +557,20 @@ mod tests {
         assert_eq!(sum.total().to_rational(), running);
     }
 
+    /// A word fraction `(n, d)`, not reduced: small parts (over a few
+    /// denominators, so that terms share them) most often, and parts near
+    /// `i64::MAX`, which overflow the unreduced terms or the words.
+    fn word_fraction() -> impl proptest::strategy::Strategy<Value = (i64, i64)> {
+        use proptest::prelude::*;
+        let n = prop_oneof![
+            4 => -100i64..100,
+            1 => (i64::MAX - 100)..=i64::MAX,
+            1 => -i64::MAX..(-i64::MAX + 100),
+        ];
+        let d = prop_oneof![4 => 1i64..=24, 1 => (i64::MAX - 100)..=i64::MAX];
+        (n, d)
+    }
+
     proptest::proptest! {
         /// Random products of a long factor (a big numerator over one of two
         /// big denominators) and a word fraction, and some plain terms, with
@@ -548,6 +657,39 @@ mod tests {
             proptest::prop_assert_eq!(sum.total().to_rational(), running);
         }
 
+        /// Random word products `a b` and jumps `a (b − c)` (all of word
+        /// fractions, small or near `i64::MAX`), with totals read at random
+        /// points: always the running sum (P-003-sums).
+        #[test]
+        fn random_word_products_and_jumps_sum_to_the_running_sum(
+            terms in proptest::collection::vec(
+                (word_fraction(), word_fraction(), proptest::option::of(word_fraction()), proptest::bool::ANY),
+                1..40,
+            )
+        ) {
+            let mut sum = CommonDenominatorSum::default();
+            let mut running = q("0");
+            let value = |(n, d): (i64, i64)| BigRational::new(n.into(), d.into());
+            for (a, b, c, read) in terms {
+                let (a, b) = (value(a), value(b));
+                let f = SmallRational::from_rational;
+                match c.map(value) {
+                    None => {
+                        running += &a * &b;
+                        sum.push_product(&f(&a), &f(&b));
+                    }
+                    Some(c) => {
+                        running += &a * (&b - &c);
+                        sum.push_product_of_difference(&f(&a), &f(&b), &f(&c));
+                    }
+                }
+                if read {
+                    proptest::prop_assert_eq!(sum.total().to_rational(), running.clone());
+                }
+            }
+            proptest::prop_assert_eq!(sum.total().to_rational(), running);
+        }
+
         /// Several sums with products at shared long places (and some
         /// word terms), their totals at once: each is its own total, and
         /// the reference's running sum (P-003-sums).
@@ -623,6 +765,71 @@ mod tests {
             denominator: 1,
         };
         assert!(full.plus(2, 1).is_none());
+    }
+
+    /// Word products and jumps enter the word part unreduced, against the
+    /// reference's running sum at every step. By hand: `1/6 × 3/4 = 3/24`
+    /// is not over a divisor of `D = 1`, so it is reduced (`1/8`) and `D`
+    /// grows to 8; `3/4 × 1/2 = 3/8` adds `3 · 8 / 8 = 3` (no growth); the
+    /// jump `2/3 (1/4 − 1/12) = 16/144` is `1/9` reduced, `D` grows to 72
+    /// (`4 · 9 + 8 = 44`); `(3^20/2^40)(2^40/3^21)` is over `2^40 3^21 >
+    /// 2^64` unreduced, `1/3` reduced: it adds `n · 72 / d = 24`; a product
+    /// near `2^124` over 24 overflows `n D` but 24 divides 72: it adds `3 n`.
+    /// Then a product whose term overflows the words, and a jump near
+    /// `i64::MAX` that overflows `i128`, fall back to the pending terms, and
+    /// a word term after them enters the words again.
+    #[test]
+    fn word_products_and_jumps_enter_the_words_unreduced() {
+        let max = i64::MAX;
+        let steps: Vec<Vec<String>> = vec![
+            vec!["1/6".to_string(), "3/4".into()],
+            vec!["3/4".into(), "1/2".into()],
+            vec!["2/3".into(), "1/4".into(), "1/12".into()],
+            vec![
+                format!("{}/{}", 3i64.pow(20), 1i64 << 40),
+                format!("{}/{}", 1i64 << 40, 3i64.pow(21)),
+            ],
+            vec![
+                format!("{}/3", 1i64 << 62),
+                format!("{}/8", (1i64 << 62) + 1),
+            ],
+            vec![format!("{max}/2"), format!("{}/3", max - 2)],
+            vec![
+                format!("{max}"),
+                format!("{max}/{}", max - 1),
+                format!("-{max}/{}", max - 2),
+            ],
+            vec!["5/24".into(), "1/3".into()],
+        ];
+        let n5 = i128::from(1i64 << 62) * i128::from((1i64 << 62) + 1);
+        let words: [(i128, u64); 8] = [
+            (1, 8),
+            (4, 8),
+            (44, 72),
+            (68, 72),
+            (68 + 3 * n5, 72),
+            (68 + 3 * n5, 72),
+            (68 + 3 * n5, 72),
+            (68 + 3 * n5 + 5, 72),
+        ];
+        let mut sum = CommonDenominatorSum::default();
+        let mut running = q("0");
+        for (k, (step, want)) in steps.iter().zip(words).enumerate() {
+            if let [a, b] = &step[..] {
+                running += q(a) * q(b);
+                sum.push_product(&s(a), &s(b));
+            } else {
+                let [a, b, c] = &step[..] else { unreachable!() };
+                running += q(a) * (q(b) - q(c));
+                sum.push_product_of_difference(&s(a), &s(b), &s(c));
+            }
+            let w = sum.words.expect("a word part");
+            assert_eq!((w.numerator, w.denominator), want, "words after step {k}");
+            assert_eq!(sum.pending.is_empty(), k < 5, "pending after step {k}");
+            assert_eq!(sum.clone().total().to_rational(), running, "after step {k}");
+        }
+        assert_eq!(sum.pending.len(), 2, "the two fallbacks");
+        assert_eq!(sum.total().to_rational(), running);
     }
 
     /// A long factor times a word fraction is kept unreduced, pending under
