@@ -174,6 +174,7 @@ impl<T: Number> Solution<T> {
         index.phi = non_empty(pieces(self.phi_line(s), &lo, &hi));
         let top = T::from_integer(2).times(until).minus(tau);
         let top_x = top.to_f64();
+        let tau_x = tau.to_f64();
         // Each run's bounds (A) and (B) grow with the right-going piece:
         // the search for the next starts from the last (galloping).
         let mut hint = (0, 0);
@@ -181,7 +182,7 @@ impl<T: Number> Solution<T> {
             .f
             .iter()
             .map(|p| {
-                let (run, bounds) = index.run(p, tau, &lo, (&top, top_x), hint);
+                let (run, bounds) = index.run(p, (tau, tau_x), &lo, (&top, top_x), hint);
                 hint = bounds;
                 run
             })
@@ -207,7 +208,7 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
     fn run(
         &self,
         f: &Piece<'a, T>,
-        tau: &T,
+        (tau, tau_x): (&T, f64),
         lo: &T,
         top: (&T, f64),
         hint: (usize, usize),
@@ -233,7 +234,6 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         }
         // Exact: each bound is a sum known first by its approximation and
         // computed only when a comparison is too close to call (P-009).
-        let tau_x = tau.to_f64();
         // (A) eta_end > xi_start - tau
         let mut low = Lazy::new(f.start_approx - tau_x, &[f.start_approx, tau_x], || {
             a1.minus(tau)
