@@ -215,6 +215,21 @@ mod tests {
         assert_eq!(words, want);
     }
 
+    /// Two segments welded into a ring are not a line: the walk comes back
+    /// to the first segment at another place, and there is no layout.
+    #[test]
+    fn a_ring_has_no_layout() {
+        let text = "[[segment]]\nname = \"a\"\nlength = \"1\"\narea = \"1\"\n\
+            [[segment]]\nname = \"b\"\nlength = \"2\"\narea = \"1\"\n\
+            [[node]]\nname = \"j1\"\nkind = \"weld\"\nends = [\"a.right\", \"b.left\"]\n\
+            [[node]]\nname = \"j2\"\nkind = \"weld\"\nends = [\"b.right\", \"a.left\"]\n";
+        let net = Scene::from_toml_str(text, "ring")
+            .expect("a valid scene")
+            .network;
+        assert_eq!(net.layout(), None);
+        assert_eq!(net.layout_as::<SmallRational>(), None);
+    }
+
     /// Three segments welded at one node are not a line: no layout.
     #[test]
     fn a_branched_network_has_no_layout() {

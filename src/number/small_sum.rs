@@ -473,6 +473,19 @@ mod tests {
         SmallRational::from_rational(&q(x))
     }
 
+    /// `exact_quotient` past the words: a quotient where `d` divides `t`,
+    /// none where it does not, also where `t = q + d` for the truncated
+    /// quotient `q` (a sum is not the product it should be checked by).
+    #[test]
+    fn an_exact_quotient_of_wide_values() {
+        let d: u128 = 1 << 65;
+        assert_eq!(exact_quotient(1 << 66, d), Some(2));
+        assert_eq!(exact_quotient(-(3i128 << 65), d), Some(-3));
+        assert_eq!(exact_quotient((1 << 65) + 1, d), None);
+        assert_eq!(exact_quotient(12, 4), Some(3));
+        assert_eq!(exact_quotient(13, 4), None);
+    }
+
     /// `n (2^64 - 1) / den`: a big value (for `n != 0`) over the integer
     /// `den` given in decimal.
     fn long_over(n: i64, den: &str) -> BigRational {
