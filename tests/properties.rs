@@ -71,6 +71,19 @@ proptest! {
         on_scene(&spec, spec.solve().and_then(|sol| check_momentum(&sol)))?;
     }
 
+    /// P-082-free: the coefficients of restitution read with the bodies'
+    /// states at `until` (a body free from a last separation on has its
+    /// rigid velocity there) are those read off the lines' windows at the
+    /// separation.
+    #[test]
+    fn restitutions_read_at_until_are_those_at_the_separations(spec in any_scene(&WILD)) {
+        on_scene(&spec, spec.solve().and_then(|sol| {
+            let at = sol.bodies_at(&sol.until);
+            prop_assert_eq!(sol.restitutions_knowing(Some(&at)), sol.restitutions());
+            Ok(())
+        }))?;
+    }
+
     /// Gaps (from displacements) >= 0; closed: zero gap, compression or zero
     /// force, balanced forces; open: no force; force * gap = 0; transitions
     /// alternate from a collision.

@@ -365,8 +365,8 @@ impl Report {
             impulses.segments_read()
         };
         // The long walks first, all at once: the domains of each segment,
-        // the lines, each segment's profile at `until`, the restitutions.
-        let (((segments, strains), at_until), ((), restitutions)) = join_if(
+        // the lines, each segment's profile at `until`.
+        let (((segments, strains), at_until), ()) = join_if(
             parallel,
             || {
                 join_if(
@@ -375,14 +375,11 @@ impl Report {
                     || sol.bodies_at_with(&sol.until, parallel, certificate),
                 )
             },
-            || {
-                join_if(
-                    parallel,
-                    || impulses.walk(&lines, parallel),
-                    || sol.restitutions(),
-                )
-            },
+            || impulses.walk(&lines, parallel),
         );
+        // After the walk at `until`: a body free from a last separation on
+        // has its rigid velocity there (P-082-free).
+        let restitutions = sol.restitutions_knowing(Some(&at_until));
         let (end_of_impact, measures) = end_rows(&at_until, &impulses, &strains);
         let summaries = sol.constraint_summaries_with(&impulses);
         let external = impulses.external();

@@ -310,6 +310,30 @@ impl<T: Number> Solution<T> {
         }
     }
 
+    /// Whether no external force acts on a body over `(t, until]`: each of
+    /// its ends is free, welded or held by a contact or barrier that is open
+    /// over all of `(t, until]` (open just after `t`, no transition after
+    /// it). Its momentum is then the same at `t` and at `until` (P-082-free).
+    pub(crate) fn free_after(&self, body: &Body, t: &T) -> bool {
+        body.segments.iter().all(|&s| {
+            [Side::Left, Side::Right].into_iter().all(|side| {
+                let id = self
+                    .network
+                    .node_at(crate::network::End { segment: s, side });
+                match &self.network.node(id).kind {
+                    NodeKind::Free | NodeKind::Weld => true,
+                    kind if kind.is_constraint() => {
+                        !self.closed_after(id, t)
+                            && self
+                                .transitions_of(id)
+                                .all(|tr| tr.time.total_cmp(t).is_le())
+                    }
+                    _ => false,
+                }
+            })
+        })
+    }
+
     /// The velocity of a body's rigid motion at `t`: `P / M`, or 0 for a
     /// body with a fixed end.
     pub fn rigid_velocity(&self, body: &Body, t: &T) -> T {
@@ -394,6 +418,16 @@ impl<T: Number> Solution<T> {
     /// The coefficient of restitution of every contact and barrier that is
     /// open at `until` after at least one separation, in network order.
     pub fn restitutions(&self) -> Vec<Restitution<T>> {
+        self.restitutions_knowing(None)
+    }
+
+    /// [`restitutions`](Self::restitutions), with the bodies' states at
+    /// `until` when at hand: on exact backends a body on which no external
+    /// force acts from a last separation to `until` has there the rigid
+    /// velocity it has at `until` (P-082-free), read off those states
+    /// instead of its lines' windows at the separation. The same values.
+    pub fn restitutions_knowing(&self, at_until: Option<&BodiesAt<T>>) -> Vec<Restitution<T>> {
+        let at_until = at_until.filter(|at| T::EXACT && at.t == self.until);
         let all = bodies(&self.network);
         let body_of = |s: SegmentId| {
             all.iter()
@@ -415,13 +449,22 @@ impl<T: Number> Solution<T> {
             if last.kind != TransitionKind::Separation {
                 continue;
             }
+            // The rigid velocity of a body at `t`, read at `until` where it
+            // is the same (P-082-free).
+            let velocity = |body: &Body, t: &T| {
+                let lasting = at_until.and_then(|at| {
+                    let i = at.bodies.iter().position(|b| b == body)?;
+                    (!body.fixed && self.free_after(body, t)).then(|| at.states[i].velocity.clone())
+                });
+                lasting.unwrap_or_else(|| self.rigid_velocity(body, t))
+            };
             // Opening speed of the rigid motions: d(gap)/dt.
             let opening = |t: &T| match (&node.kind, node.ends.as_slice()) {
-                (NodeKind::Contact { .. }, [a, b]) => self
-                    .rigid_velocity(body_of(b.segment), t)
-                    .minus(&self.rigid_velocity(body_of(a.segment), t)),
+                (NodeKind::Contact { .. }, [a, b]) => {
+                    velocity(body_of(b.segment), t).minus(&velocity(body_of(a.segment), t))
+                }
                 (_, [e]) => {
-                    let v = self.rigid_velocity(body_of(e.segment), t);
+                    let v = velocity(body_of(e.segment), t);
                     match e.side {
                         Side::Right => v.negated(),
                         Side::Left => v,
@@ -564,6 +607,46 @@ mod tests {
             r[1].coefficient,
             Some(r[1].recession.clone() / r[1].approach.clone())
         );
+    }
+
+    /// P-082-free on Example 1: after the contact's last separation (14/5)
+    /// the striker is free to `until` (its other end is free) but the
+    /// stepped rod is not (the barrier holds it until 17/4); after 17/4 it
+    /// is. The restitutions read with the states at `until` are those read
+    /// off the lines' windows, on both exact backends and at horizons
+    /// before and after the last transitions (where the shortcut applies to
+    /// fewer bodies).
+    #[test]
+    fn a_body_free_after_its_last_separation_has_its_velocity_at_until() {
+        let sol = example_1();
+        let all = bodies(&sol.network);
+        let (striker, stepped) = (&all[0], &all[1]);
+        assert_eq!(striker.name(&sol.network), "rod1");
+        assert!(sol.free_after(striker, &q("14/5")));
+        assert!(!sol.free_after(stepped, &q("14/5")));
+        assert!(sol.free_after(stepped, &q("17/4")));
+        assert!(!sol.free_after(striker, &q("1")), "the contact is closed");
+        for until in ["3", "17/4", "5", "6"] {
+            let exact = fixtures::example_1(until);
+            let at = exact.bodies_at(&exact.until);
+            assert_eq!(
+                exact.restitutions_knowing(Some(&at)),
+                exact.restitutions(),
+                "{until}"
+            );
+            let fast: Solution<crate::number::SmallRational> = crate::engine::solve(
+                &exact.network,
+                "seed",
+                &crate::engine::SolveOptions::until(q(until)),
+            )
+            .unwrap();
+            let at = fast.bodies_at(&fast.until);
+            assert_eq!(
+                fast.restitutions_knowing(Some(&at)),
+                fast.restitutions(),
+                "{until}"
+            );
+        }
     }
 
     /// A bar (L = c = Z = 1, so M = 1) moving at v = 1 into a fixed right
