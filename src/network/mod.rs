@@ -223,11 +223,7 @@ mod tests {
             [[segment]]\nname = \"b\"\nlength = \"2\"\narea = \"1\"\n\
             [[node]]\nname = \"j1\"\nkind = \"weld\"\nends = [\"a.right\", \"b.left\"]\n\
             [[node]]\nname = \"j2\"\nkind = \"weld\"\nends = [\"b.right\", \"a.left\"]\n";
-        let net = Scene::from_toml_str(text, "ring")
-            .expect("a valid scene")
-            .network;
-        assert_eq!(net.layout(), None);
-        assert_eq!(net.layout_as::<SmallRational>(), None);
+        assert_no_layout(text);
     }
 
     /// Three segments welded at one node are not a line: no layout.
@@ -240,7 +236,12 @@ mod tests {
             [[node]]\nname = \"a_end\"\nkind = \"free\"\nends = [\"a.left\"]\n\
             [[node]]\nname = \"b_end\"\nkind = \"free\"\nends = [\"b.right\"]\n\
             [[node]]\nname = \"c_end\"\nkind = \"fixed\"\nends = [\"c.right\"]\n";
-        let net = Scene::from_toml_str(text, "branch")
+        assert_no_layout(text);
+    }
+
+    /// The scene `text` is valid and has no layout, in either arithmetic.
+    fn assert_no_layout(text: &str) {
+        let net = Scene::from_toml_str(text, "no line")
             .expect("a valid scene")
             .network;
         assert_eq!(net.layout(), None);
