@@ -646,7 +646,33 @@ mod tests {
                 fast.restitutions(),
                 "{until}"
             );
+            // `f64` keeps its own rounding: the windows at the separation.
+            let float: Solution<f64> = crate::engine::solve(
+                &exact.network,
+                "seed",
+                &crate::engine::SolveOptions::until(q(until)),
+            )
+            .unwrap();
+            let at = float.bodies_at(&float.until);
+            assert_eq!(
+                float.restitutions_knowing(Some(&at)),
+                float.restitutions(),
+                "{until}"
+            );
         }
+        // A body held by a dashpot is never free, open constraints or not.
+        let text = "[[segment]]\nname = \"bar\"\nlength = \"1\"\narea = \"1\"\nvelocity = \"1\"\n\
+            [[node]]\nname = \"left\"\nkind = \"dashpot\"\ndamping = \"3\"\nends = [\"bar.left\"]\n\
+            [[node]]\nname = \"wall\"\nkind = \"barrier\"\ngap = \"1\"\nends = [\"bar.right\"]\n";
+        let scene = crate::scene::Scene::from_toml_str(text, "damped").unwrap();
+        let damped: Solution<BigRational> = crate::engine::solve(
+            &scene.network,
+            "damped",
+            &crate::engine::SolveOptions::until(q("1/2")),
+        )
+        .unwrap();
+        let body = &bodies(&damped.network)[0];
+        assert!(!damped.free_after(body, &q("1/4")));
     }
 
     /// A bar (L = c = Z = 1, so M = 1) moving at v = 1 into a fixed right
