@@ -660,19 +660,15 @@ fn verdict<T: Number>(t0: &T, g: &T, w: &T, b2: &[T]) -> Verdict<T> {
     // Rational `U >= sum B`; grown a little until the exact test passes
     // (it fails only when `U` equals the sum of roots exactly).
     let mut upper = b2.iter().fold(T::zero(), |acc, b| acc.plus(&sqrt_upper(b)));
-    let grow = T::one().plus(&T::from_rational(&BigRational::new(
-        1.into(),
-        (1u64 << 40).into(),
-    )));
+    // `2^-40`, in the backend's own numbers.
+    let step = T::one().divided_by(&T::from_integer(1 << 40));
+    let grow = T::one().plus(&step);
     loop {
         let from = round_up(&t0.plus(&upper.minus(g).divided_by(w)));
         if exceeds(&g.plus(&w.times(&from.minus(t0))), b2) {
             return Verdict::OpenFrom { from };
         }
-        upper = upper.times(&grow).plus(&T::from_rational(&BigRational::new(
-            1.into(),
-            (1u64 << 40).into(),
-        )));
+        upper = upper.times(&grow).plus(&step);
     }
 }
 
@@ -681,10 +677,22 @@ fn verdict<T: Number>(t0: &T, g: &T, w: &T, b2: &[T]) -> Verdict<T> {
 /// quotient of the root's bound.
 fn round_up<T: Number>(t: &T) -> T {
     use num_integer::Integer;
+    const SCALE: i64 = 1_000_000;
     let r = t.to_rational();
-    let scale = num_bigint::BigInt::from(1_000_000);
     // `ceil(t 10^6)` by one division of integers: the product of rationals
-    // would first take the gcd of the long denominator with the scale.
+    // would first take the gcd of the long denominator with the scale. In
+    // words where the parts fit (`|n| 10^6` fits `i128`), and `k / 10^6`
+    // then reduced by the backend (a word gcd), not by num-rational.
+    if let (Some(n), Some(d)) = (
+        num_traits::ToPrimitive::to_i64(r.numer()),
+        num_traits::ToPrimitive::to_i64(r.denom()),
+    ) && let Ok(k) = i64::try_from(Integer::div_ceil(
+        &(i128::from(n) * i128::from(SCALE)),
+        &i128::from(d),
+    )) {
+        return T::from_integer(k).divided_by(&T::from_integer(SCALE));
+    }
+    let scale = num_bigint::BigInt::from(SCALE);
     let k = (r.numer() * &scale).div_ceil(r.denom());
     T::from_rational(&BigRational::new(k, scale))
 }
@@ -738,6 +746,30 @@ fn exceeds_exactly<T: Number>(x: &T, b2: &[T]) -> bool {
     }
 }
 
+/// The value of a finite, positive float as a rational in lowest terms:
+/// its mantissa over a power of two with the common powers of two shifted
+/// out, the value `BigRational::from_float` gives, without its gcd.
+fn dyadic(x: f64) -> BigRational {
+    use num_bigint::BigInt;
+    debug_assert!(x.is_finite() && x > 0.0);
+    let bits = x.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as i32;
+    let fraction = bits & ((1 << 52) - 1);
+    // `x = m 2^e`: subnormals have no implicit leading bit.
+    let (m, e) = if exponent == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | (1 << 52), exponent - 1075)
+    };
+    let zeros = m.trailing_zeros() as i32;
+    let (m, e) = (m >> zeros, e + zeros);
+    if e >= 0 {
+        BigRational::from_integer(BigInt::from(m) << e)
+    } else {
+        BigRational::new_raw(BigInt::from(m), BigInt::from(1) << -e)
+    }
+}
+
 /// A rational `r >= sqrt(a)` (`a >= 0`) close to it: one Newton step
 /// `(r0 + a / r0) / 2` from a float guess `r0 > 0` is never below the root
 /// (the arithmetic–geometric mean inequality).
@@ -747,7 +779,7 @@ fn sqrt_upper<T: Number>(a: &T) -> T {
     }
     let guess = a.to_f64().sqrt();
     let r0 = if guess.is_finite() && guess > 0.0 {
-        T::from_rational(&BigRational::from_float(guess).expect("finite"))
+        T::from_rational(&dyadic(guess))
     } else {
         T::one().plus(a)
     };
@@ -853,10 +885,42 @@ mod tests {
             "12",
             long,
             "-1/3",
+            "9223372036854775807/3",
+            "-9223372036854775807/7",
         ] {
             let scale = q("1000000");
             let expected = (q(t) * &scale).ceil() / &scale;
             assert_eq!(round_up::<BigRational>(&q(t)), expected, "{t}");
+            let fast = crate::number::SmallRational::from_rational(&q(t));
+            assert_eq!(round_up(&fast).to_rational(), expected, "{t}");
+        }
+    }
+
+    /// `dyadic` is `from_float`'s value, in lowest terms, for normal and
+    /// subnormal floats, integers, powers of two and the extremes.
+    #[test]
+    fn dyadic_is_the_floats_value() {
+        for x in [
+            1.0,
+            0.5,
+            3.0,
+            0.1,
+            1.0 / 3.0,
+            123456789.125,
+            2f64.powi(60),
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            f64::MIN_POSITIVE / 3.0,
+            5e-324,
+        ] {
+            let d = dyadic(x);
+            assert_eq!(d, BigRational::from_float(x).unwrap(), "{x:e}");
+            let reduced = BigRational::new(d.numer().clone(), d.denom().clone());
+            assert_eq!(
+                (d.numer(), d.denom()),
+                (reduced.numer(), reduced.denom()),
+                "{x:e}"
+            );
         }
     }
 
