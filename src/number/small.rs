@@ -97,6 +97,18 @@ impl SmallRational {
         matches!(self, SmallRational::Small { .. })
     }
 
+    /// `n / d` for a wide numerator over a word denominator `d > 0`, not
+    /// reduced: reduced by a word gcd (a long sum's word part at its
+    /// total), promoting when it does not fit.
+    pub(super) fn from_wide(n: i128, d: u64) -> Self {
+        let g = gcd_wide(n, d);
+        let n = match i64::try_from(g) {
+            Ok(g) => div_wide(n, g),
+            Err(_) => n / i128::from(g),
+        };
+        Self::from_reduced_wide(n, i128::from(d / g))
+    }
+
     /// From an already reduced fraction with `d > 0`, promoting when it does
     /// not fit.
     #[inline]
@@ -364,6 +376,26 @@ mod tests {
     use crate::number::q;
     fn s(x: &str) -> SmallRational {
         SmallRational::from_rational(&q(x))
+    }
+
+    /// `from_wide` reduces a wide numerator over a word denominator: to a
+    /// word value where it fits (also with a common factor above `i64`,
+    /// and for zero), to the big tier where the reduced numerator does not.
+    #[test]
+    fn a_wide_fraction_over_a_word_is_reduced() {
+        let big_d = u64::MAX - 58; // a prime above `i64::MAX`
+        let cases: [(i128, u64, &str); 5] = [
+            (0, 12, "0"),
+            (-36, 24, "-3/2"),
+            (3 * i128::from(big_d), big_d, "3"),
+            (i128::from(i64::MAX) * 4, 8, "9223372036854775807/2"),
+            (i128::from(i64::MAX) * 6, 3, "18446744073709551614"),
+        ];
+        for (n, d, want) in cases {
+            let got = SmallRational::from_wide(n, d);
+            assert_eq!(got.to_rational(), q(want), "{n} / {d}");
+            assert_eq!(got.is_small(), q(want).numer().bits() < 64, "{n} / {d}");
+        }
     }
 
     /// The approximation the trait promises: the reference's correctly

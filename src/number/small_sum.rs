@@ -379,10 +379,7 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             self.pending_long = pending;
         }
         let words = self.words.map_or_else(SmallRational::zero, |w| {
-            SmallRational::from_rbig(RBig::from_parts(
-                IBig::from(w.numerator),
-                UBig::from(w.denominator),
-            ))
+            SmallRational::from_wide(w.numerator, w.denominator)
         });
         match &self.big {
             None => words,
