@@ -209,8 +209,13 @@ impl<T: Number> SegmentDomains<'_, T> {
             run_top = (self.runs.iter().zip(f_approx.iter()))
                 .map(|(&(from, to), &fx)| {
                     let run = approx.get(from..to).unwrap_or_default();
-                    run.iter()
-                        .fold(f64::NEG_INFINITY, |m, &p| m.max(key_x(fx, p)))
+                    // A NaN key is passed over, as `f64::max` would, with
+                    // one comparison (a NaN approximation makes the scale
+                    // infinite, and then no floor is used).
+                    run.iter().fold(f64::NEG_INFINITY, |m, &p| {
+                        let k = key_x(fx, p);
+                        if k > m { k } else { m }
+                    })
                 })
                 .collect();
             let top = run_top.iter().copied().fold(f64::NEG_INFINITY, f64::max);
