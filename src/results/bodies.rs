@@ -626,39 +626,23 @@ mod tests {
         assert!(!sol.free_after(stepped, &q("14/5")));
         assert!(sol.free_after(stepped, &q("17/4")));
         assert!(!sol.free_after(striker, &q("1")), "the contact is closed");
+        // The same restitutions either way, on each backend (`f64` keeps its
+        // own rounding: the windows at the separation).
+        fn same_either_way<T: Number>(network: &Network, until: &str) {
+            let sol: Solution<T> = crate::engine::solve(
+                network,
+                "seed",
+                &crate::engine::SolveOptions::until(q(until)),
+            )
+            .unwrap();
+            let at = sol.bodies_at(&sol.until);
+            let read = sol.restitutions_knowing(Some(&at));
+            assert_eq!(read, sol.restitutions(), "{} until {until}", T::NAME);
+        }
         for until in ["3", "17/4", "5", "6"] {
-            let exact = fixtures::example_1(until);
-            let at = exact.bodies_at(&exact.until);
-            assert_eq!(
-                exact.restitutions_knowing(Some(&at)),
-                exact.restitutions(),
-                "{until}"
-            );
-            let fast: Solution<crate::number::SmallRational> = crate::engine::solve(
-                &exact.network,
-                "seed",
-                &crate::engine::SolveOptions::until(q(until)),
-            )
-            .unwrap();
-            let at = fast.bodies_at(&fast.until);
-            assert_eq!(
-                fast.restitutions_knowing(Some(&at)),
-                fast.restitutions(),
-                "{until}"
-            );
-            // `f64` keeps its own rounding: the windows at the separation.
-            let float: Solution<f64> = crate::engine::solve(
-                &exact.network,
-                "seed",
-                &crate::engine::SolveOptions::until(q(until)),
-            )
-            .unwrap();
-            let at = float.bodies_at(&float.until);
-            assert_eq!(
-                float.restitutions_knowing(Some(&at)),
-                float.restitutions(),
-                "{until}"
-            );
+            same_either_way::<BigRational>(&sol.network, until);
+            same_either_way::<crate::number::SmallRational>(&sol.network, until);
+            same_either_way::<f64>(&sol.network, until);
         }
         // A body held by a dashpot is never free, open constraints or not.
         let text = "[[segment]]\nname = \"bar\"\nlength = \"1\"\narea = \"1\"\nvelocity = \"1\"\n\
