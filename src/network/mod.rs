@@ -136,10 +136,10 @@ impl Network {
         }
         let mut x: Vec<Option<T>> = vec![None; n];
         x[0] = Some(T::zero());
+        let length = |s: SegmentId| T::from_rational(&self.segment(s).length);
         let mut stack = vec![SegmentId(0)];
         while let Some(s) = stack.pop() {
             let here = x[s.index()].clone()?;
-            let length = |s: SegmentId| T::from_rational(&self.segment(s).length);
             for side in [Side::Left, Side::Right] {
                 let node = self.node(self.node_at(End { segment: s, side }));
                 let (offset, [a, b]) = match (&node.kind, node.ends.as_slice()) {

@@ -438,19 +438,14 @@ impl CommonDenominatorSum {
             return true;
         }
         // A word gcd only: past a word, the factors' cross gcds are cheaper.
-        let Ok(e) = u64::try_from(d) else {
+        let Ok(d) = u64::try_from(d) else {
             return false;
         };
-        let m = n.unsigned_abs();
-        let g = match u64::try_from(m) {
-            Ok(m) => m.gcd(e),
-            Err(_) => ((m % d) as u64).gcd(e),
-        };
-        let (Ok(m), Ok(d)) = (i64::try_from(m / u128::from(g)), i64::try_from(e / g)) else {
+        let reduced = SmallRational::from_wide(n, d);
+        if !reduced.is_small() {
             return false;
-        };
-        let n = if n < 0 { -m } else { m };
-        self.push(SmallRational::Small { n, d });
+        }
+        self.push(reduced);
         true
     }
 

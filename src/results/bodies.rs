@@ -322,12 +322,16 @@ impl<T: Number> Solution<T> {
                     .node_at(crate::network::End { segment: s, side });
                 match &self.network.node(id).kind {
                     NodeKind::Free | NodeKind::Weld => true,
-                    kind if kind.is_constraint() => {
-                        !self.closed_after(id, t)
-                            && self
-                                .transitions_of(id)
-                                .all(|tr| tr.time.total_cmp(t).is_le())
-                    }
+                    // Open over `(t, until]`: its last transition, if any,
+                    // is at or before `t` and is not a collision.
+                    kind if kind.is_constraint() => self
+                        .transitions
+                        .iter()
+                        .rev()
+                        .find(|tr| tr.node == id)
+                        .is_none_or(|tr| {
+                            tr.kind != TransitionKind::Collision && tr.time.total_cmp(t).is_le()
+                        }),
                     _ => false,
                 }
             })

@@ -752,17 +752,10 @@ fn exceeds_exactly<T: Number>(x: &T, b2: &[T]) -> bool {
 fn dyadic(x: f64) -> BigRational {
     use num_bigint::BigInt;
     debug_assert!(x.is_finite() && x > 0.0);
-    let bits = x.to_bits();
-    let exponent = ((bits >> 52) & 0x7ff) as i32;
-    let fraction = bits & ((1 << 52) - 1);
-    // `x = m 2^e`: subnormals have no implicit leading bit.
-    let (m, e) = if exponent == 0 {
-        (fraction, -1074)
-    } else {
-        (fraction | (1 << 52), exponent - 1075)
-    };
-    let zeros = m.trailing_zeros() as i32;
-    let (m, e) = (m >> zeros, e + zeros);
+    // `x = m 2^e`.
+    let (m, e, _) = num_traits::Float::integer_decode(x);
+    let zeros = m.trailing_zeros();
+    let (m, e) = (m >> zeros, i32::from(e) + zeros as i32);
     if e >= 0 {
         BigRational::from_integer(BigInt::from(m) << e)
     } else {

@@ -143,6 +143,11 @@ impl<T: Number> SegmentDomains<'_, T> {
             MaximaSearch::RangeTables => false,
             MaximaSearch::Scan => true,
         };
+        let keys = Keys {
+            values: &values,
+            approx: &approx,
+            f_approx: &f_approx,
+        };
         if scan {
             // The largest magnitude of the approximations (infinite when
             // one is not finite, so that the floats decide nothing).
@@ -153,24 +158,16 @@ impl<T: Number> SegmentDomains<'_, T> {
                     f64::INFINITY
                 }
             });
-            let keys = Keys {
-                values: &values,
-                approx: &approx,
-                f_approx: &f_approx,
-                scale,
-            };
-            let strain = self.best_by_scan(&keys, &strain_key, strain_x);
+            let strain = self.best_by_scan(&keys, scale, &strain_key, strain_x);
             let velocity = velocity
-                .then(|| self.best_by_scan(&keys, &velocity_key, velocity_x))
+                .then(|| self.best_by_scan(&keys, scale, &velocity_key, velocity_x))
                 .flatten();
             return (strain, velocity);
         }
         let max = RangeArg::new(&values, &approx, Which::Max, longest);
         let min = RangeArg::new(&values, &approx, Which::Min, longest);
         let tables = Tables {
-            values: &values,
-            approx: &approx,
-            f_approx,
+            keys,
             max: &max,
             min: &min,
         };
@@ -188,10 +185,12 @@ impl<T: Number> SegmentDomains<'_, T> {
     /// approximate key `key_x` (a float loop), then exact keys only for the
     /// domains whose approximate key is within the rounding margin of the
     /// largest of all (the true largest is among them); `f64`: its keys, in
-    /// order, as the enumeration compares them.
+    /// order, as the enumeration compares them. `scale` is the largest
+    /// `|x|` of the approximations.
     fn best_by_scan(
         &self,
         keys: &Keys<'_, T>,
+        scale: f64,
         key: &dyn Fn(&T, &T) -> T,
         key_x: impl Fn(f64, f64) -> f64,
     ) -> Option<Winner> {
@@ -199,7 +198,6 @@ impl<T: Number> SegmentDomains<'_, T> {
             values,
             approx,
             f_approx,
-            scale,
         } = keys;
         // Below `floor` a domain's key is surely not the largest; `None`
         // where the approximations cannot tell (then every key is exact).
@@ -259,9 +257,12 @@ impl<T: Number> SegmentDomains<'_, T> {
         key_x: fn(f64, f64) -> f64,
     ) -> Option<(usize, usize)> {
         let Tables {
-            values,
-            approx,
-            f_approx,
+            keys:
+                Keys {
+                    values,
+                    approx,
+                    f_approx,
+                },
             max,
             min,
         } = tables;
@@ -311,21 +312,16 @@ impl<T: Number> SegmentDomains<'_, T> {
 }
 
 /// One segment's left-going values and both lines' approximations, what
-/// a scan reads.
+/// both searches read.
 struct Keys<'a, T> {
     values: &'a [&'a T],
     approx: &'a [f64],
     f_approx: &'a [f64],
-    /// The largest `|x|` of the approximations.
-    scale: f64,
 }
 
-/// The range tables over one segment's left-going values, and the
-/// approximations of both lines' values.
+/// The range tables over one segment's left-going values, beside the keys.
 struct Tables<'a, T> {
-    values: &'a [&'a T],
-    approx: &'a [f64],
-    f_approx: Vec<f64>,
+    keys: Keys<'a, T>,
     max: &'a RangeArg<'a, T>,
     min: &'a RangeArg<'a, T>,
 }
