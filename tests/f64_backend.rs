@@ -149,8 +149,8 @@ gap = "1e99""#,
 /// Example 2's barrier collision at exactly 1424/455 lies at the horizon
 /// `--until 1424/455`. In f64 its time comes out a few units in the last
 /// place above the rounded horizon; only the tolerance of the horizon test
-/// (`coincides`) keeps it, as MODEL.md's "events at exactly until are
-/// included" requires. (Removing that tolerance from the solver's loop
+/// (`coincides`) keeps it, as P-000's rule that a result up to `until`
+/// includes the events at exactly `until` requires. (Removing that tolerance from the solver's loop
 /// drops the event, and this test fails.)
 #[test]
 fn f64_keeps_an_event_at_exactly_until() {

@@ -150,8 +150,8 @@ fn closed_after_before(sol: &Solution<BigRational>, node: NodeId, t: &BigRationa
 }
 
 /// The force a constraint would carry closed and its open gap rate, from
-/// the waves arriving at it just after `t` (MODEL.md, from the histories:
-/// a wave arriving at `t` was emitted at `t - tau` at the far end).
+/// the waves arriving at it just after `t` (P-000, from the histories: a
+/// wave arriving at `t` was emitted at `t - tau` at the far end).
 fn force_and_rate(
     sol: &Solution<BigRational>,
     node: NodeId,
