@@ -611,6 +611,41 @@ fn readme_command_lines_run_as_written() {
     assert!(ran >= 8, "only {ran} README lines ran");
 }
 
+/// A long run's instants are hundreds of digits: the budget message gives
+/// them by their decimal and sizes (a short one whole), and the one it says
+/// the results hold up to is the report's exact `until`.
+#[test]
+fn a_budget_message_gives_long_instants_by_their_decimal() {
+    let o = exactwave(&[
+        "solve",
+        &example("chain-of-three-bodies.toml"),
+        "--until",
+        "40",
+        "--max-events",
+        "3000",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let until = report["until"].as_str().unwrap();
+    assert!(until.len() > exactwave::number::LONGEST_EXACT, "{until}");
+    let (n, d) = until.split_once('/').unwrap();
+    let (decimal, _) =
+        exactwave::number::significant(&exactwave::number::parse_exact(until).unwrap());
+    let held = format!(
+        "the results hold up to t ≈ {decimal} [{}/{} digits]",
+        n.len(),
+        d.len()
+    );
+    assert!(err.contains(&held), "{err}");
+    assert!(!err.contains(until), "{err}");
+    // The instant the budget ran out at is short here: whole.
+    assert!(err.contains("ran out at t = "), "{err}");
+    assert!(err.lines().all(|l| l.len() < 300), "{err}");
+}
+
 /// Without a horizon, a run that runs out of its work budget is "not
 /// proven by t = …": exit status 0, the flag and the reason in the report
 /// (P-011-run); with a horizon before the end, the same flag, no failure.

@@ -74,22 +74,35 @@ impl SolveOptions {
 pub enum SolveError<T> {
     /// The work budget ran out. The solution up to the last instant that
     /// was completely solved is kept (`partial.until` is that instant).
+    /// The message gives the two instants [`brief`](crate::number::brief)ly
+    /// (a long run's are hundreds of digits); the fields keep them exact.
     #[error(
-        "the work budget of {limit} events ran out at t = {reached}, before the horizon {until}; \
-         the results hold up to t = {solved}"
+        "the work budget of {limit} events ran out at t {}, before the horizon {until}; \
+         the results hold up to t {}",
+        brief_text(.reached),
+        brief_text(.solved)
     )]
     EventBudget {
         /// The budget that ran out (`SolveOptions::max_events`).
         limit: u64,
-        /// The instant at which the budget ran out.
+        /// The instant at which the budget ran out (exact text).
         reached: String,
         /// The requested horizon.
         until: String,
-        /// The last instant completely solved.
+        /// The last instant completely solved (exact text; the partial
+        /// solution's `until`).
         solved: String,
         /// Everything up to `solved`.
         partial: Box<Solution<T>>,
     },
+}
+
+/// An exact text in a sentence ([`crate::number::brief`]).
+fn brief_text(text: &str) -> String {
+    match crate::number::parse_exact(text) {
+        Ok(r) => crate::number::brief(&r),
+        Err(_) => format!("= {text}"),
+    }
 }
 
 impl<T> SolveError<T> {

@@ -15,7 +15,8 @@ mod small;
 mod small_sum;
 mod sum;
 
-pub use decimal::to_decimal;
+pub(crate) use decimal::abbreviated;
+pub use decimal::{LONGEST_EXACT, brief, significant, to_decimal};
 pub use enclosure::Enclosure;
 pub use float::{F64_RANGE_LOG2, F64_TOLERANCE, Unrepresentable};
 pub use parse::{ParseNumberError, parse_exact};
