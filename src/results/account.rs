@@ -245,6 +245,40 @@ impl<T: Number> Solution<T> {
         Some(gap_of(n, &g0, |e| self.end_state(*e, t).displacement))
     }
 
+    /// A constraint's gap at `0`, at each instant in `(0, until]` where the
+    /// state changes at one of its ends, and at `until`: `(t, gap)`, linear
+    /// in between (its ends' velocities are constant there). Carried from
+    /// the scene's gap by the opening rate at its ends ([`gap_of`] of the
+    /// velocities) times the time between (P-082-carried): a few products
+    /// per instant, where [`gap_at`](Self::gap_at) integrates the ends'
+    /// whole histories at each. `None` for a node without a gap.
+    pub fn gap_history(&self, node: NodeId) -> Option<Vec<(T, T)>> {
+        let n = self.network.node(node);
+        let g0 = T::from_rational(n.kind.gap()?);
+        let at_end = |e: &End| match e.side {
+            Side::Left => T::zero(),
+            Side::Right => self.constants(e.segment).length.clone(),
+        };
+        let mut times = vec![T::zero()];
+        for e in &n.ends {
+            times.extend(self.section_changes(e.segment, &at_end(e)));
+        }
+        times.push(self.until.clone());
+        times.sort_by(|a, b| a.total_cmp(b));
+        times.dedup_by(|a, b| a.coincides(b));
+        let mut out = vec![(times[0].clone(), g0)];
+        for w in times.windows(2) {
+            let rate = gap_of(n, &T::zero(), |e| {
+                let (f, phi) = self.waves_at(e.segment, &at_end(e), &w[0]);
+                f.plus(&phi)
+            });
+            let (_, gap) = out.last().expect("the gap at 0");
+            let next = gap.plus(&rate.times(&w[1].minus(&w[0])));
+            out.push((w[1].clone(), next));
+        }
+        Some(out)
+    }
+
     /// The energy and momentum account over `[0, until]`.
     pub fn account(&self) -> Account<T> {
         self.account_with(&self.impulses_at(&self.until))
@@ -508,6 +542,65 @@ mod tests {
                 assert_eq!(impulses.end_displacement(left), q("1/10"));
             }
         }
+    }
+
+    /// P-082-carried: a constraint's gap carried from the scene's gap by
+    /// the opening rate at its ends is the gap the ends' displacements give
+    /// ([`Solution::gap_at`]) at every instant of the history, exactly, on
+    /// both exact backends; contacts and barriers with and without gaps.
+    #[test]
+    fn carried_gaps_are_the_gaps_of_the_displacements() {
+        fn check<T: crate::number::Number>(file: &str, until: &str) -> usize {
+            let scene = crate::scene::Scene::from_toml_str(file, "gaps").unwrap();
+            let sol =
+                solve::<T>(&scene.network, &scene.name, &SolveOptions::until(q(until))).unwrap();
+            let mut checked = 0;
+            for (id, node) in sol.network.nodes() {
+                let Some(history) = sol.gap_history(id) else {
+                    assert!(node.kind.gap().is_none());
+                    continue;
+                };
+                assert_eq!(history.first().map(|p| &p.0), Some(&T::zero()));
+                assert_eq!(history.last().map(|p| &p.0), Some(&sol.until));
+                for (t, gap) in &history {
+                    assert_eq!(
+                        Some(gap),
+                        sol.gap_at(id, t).as_ref(),
+                        "{} at {}",
+                        node.name,
+                        t.exact_text()
+                    );
+                    checked += 1;
+                }
+            }
+            checked
+        }
+        let scenes = [
+            (
+                include_str!("../../examples/scenes/seed-example-1.toml"),
+                "6",
+            ),
+            (
+                include_str!("../../examples/scenes/chain-of-three-bodies.toml"),
+                "6",
+            ),
+            (
+                include_str!("../../examples/scenes/hopkinson-bar.toml"),
+                "1/2",
+            ),
+            (
+                include_str!("../../examples/scenes/half-moving-bar.toml"),
+                "4",
+            ),
+        ];
+        let mut total = 0;
+        for (file, until) in scenes {
+            let n = check::<BigRational>(file, until);
+            assert_eq!(n, check::<crate::number::SmallRational>(file, until));
+            assert!(n >= 3, "{n} instants");
+            total += n;
+        }
+        assert!(total > 50, "{total} instants");
     }
 
     /// The segments the impulses read, by hand from the scenes: in the

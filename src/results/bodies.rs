@@ -10,7 +10,7 @@
 
 use petgraph::unionfind::UnionFind;
 
-use crate::network::{Network, NodeId, NodeKind, SegmentId, Side};
+use crate::network::{End, Network, NodeId, NodeKind, SegmentId, Side};
 use crate::number::{Accumulator, Number};
 
 use super::account::EnergyMomentum;
@@ -358,63 +358,141 @@ impl<T: Number> Solution<T> {
         momentum.divided_by(&mass)
     }
 
-    /// The instants in `(0, until]` where a body's energy may change slope:
-    /// where the state changes at one of its ends held by a contact or a
-    /// barrier (the only ends through which power `N v` flows: free ends
-    /// carry no force, fixed ends do not move, welds inside a body pass
-    /// power on). Between them the energy is linear in time (P-082).
-    pub fn body_energy_kinks(&self, body: &Body) -> Vec<T> {
+    /// A body's ends held from outside it: by a contact, a barrier or a
+    /// load (a dashpot, an absorbing end, a prescribed force or velocity),
+    /// through which power `N v` flows, and, with `fixed`, its fixed ends,
+    /// which pass force but no power (they do not move). Free ends carry no
+    /// force, welds inside a body pass both on.
+    fn held_ends(&self, body: &Body, fixed: bool) -> Vec<End> {
+        body.segments
+            .iter()
+            .flat_map(|&segment| [Side::Left, Side::Right].map(|side| End { segment, side }))
+            .filter(|&end| {
+                let kind = &self.network.node(self.network.node_at(end)).kind;
+                kind.is_constraint() || kind.is_load() || (fixed && *kind == NodeKind::Fixed)
+            })
+            .collect()
+    }
+
+    /// The instants in `(0, until]` where the state changes at one of
+    /// `ends`, in order, without repeats.
+    fn changes_at(&self, ends: &[End]) -> Vec<T> {
         let mut out: Vec<T> = Vec::new();
-        for &s in &body.segments {
-            for side in [Side::Left, Side::Right] {
-                let end = crate::network::End { segment: s, side };
-                if !self
-                    .network
-                    .node(self.network.node_at(end))
-                    .kind
-                    .is_constraint()
-                {
-                    continue;
-                }
-                let x = match side {
-                    Side::Left => T::zero(),
-                    Side::Right => self.constants(s).length.clone(),
-                };
-                out.extend(self.section_changes(s, &x));
-            }
+        for end in ends {
+            let x = match end.side {
+                Side::Left => T::zero(),
+                Side::Right => self.constants(end.segment).length.clone(),
+            };
+            out.extend(self.section_changes(end.segment, &x));
         }
         out.sort_by(|a, b| a.total_cmp(b));
         out.dedup_by(|a, b| a.coincides(b));
         out
     }
 
+    /// The instants in `(0, until]` where a body's energy may change slope:
+    /// where the state changes at one of its ends held by a contact, a
+    /// barrier or a load, the ends through which power flows (free ends
+    /// carry no force, fixed ends do not move, welds inside a body pass
+    /// power on). Between them the energy is linear in time, and the forces
+    /// on a body without a fixed end are constant (P-082).
+    pub fn body_energy_kinks(&self, body: &Body) -> Vec<T> {
+        self.changes_at(&self.held_ends(body, false))
+    }
+
+    /// A body's energy and momentum at `0`, at each of its
+    /// [kinks](Self::body_energy_kinks) and at `until`: `(t, E, P)`. The
+    /// state at `0` is integrated over the profile; from each instant the
+    /// state changes at a held end (fixed ends included) to the next, `E`
+    /// grows by the power and `P` by the force at those ends times the time
+    /// between, both constant there (P-082-carried). Exact, and a few
+    /// products per instant and end where a profile at each instant costs
+    /// the segments' contents: the energy plot of a long run follows its
+    /// kinks.
+    fn carried_states(&self, body: &Body) -> Vec<(T, T, T)> {
+        let ends = self.held_ends(body, true);
+        let mut steps = vec![T::zero()];
+        steps.extend(self.changes_at(&ends));
+        if steps.last().is_none_or(|t| !t.coincides(&self.until)) {
+            steps.push(self.until.clone());
+        }
+        // The kinks are the steps at the ends that pass power: the others
+        // (a fixed end's) only carry the momentum on.
+        let mut kinks = self.body_energy_kinks(body).into_iter().peekable();
+        let start = self.body_state(body, &T::zero());
+        let mut out: Vec<(T, T, T)> = Vec::with_capacity(steps.len());
+        out.push((steps[0].clone(), start.energy(), start.momentum));
+        let (mut energy, mut momentum) = (out[0].1.clone(), out[0].2.clone());
+        for (k, w) in steps.windows(2).enumerate() {
+            let (mut power, mut force) = (T::zero(), T::zero());
+            for end in &ends {
+                let c = self.constants(end.segment);
+                let x = match end.side {
+                    Side::Left => T::zero(),
+                    Side::Right => c.length.clone(),
+                };
+                // The end's state just after `w[0]`, constant up to `w[1]`;
+                // the outside pulls a right end by `N`, a left one by `-N`.
+                let (f, phi) = self.waves_at(end.segment, &x, &w[0]);
+                let n = c.impedance.times(&phi.minus(&f));
+                let n = match end.side {
+                    Side::Right => n,
+                    Side::Left => n.negated(),
+                };
+                power = power.plus(&n.times(&f.plus(&phi)));
+                force = force.plus(&n);
+            }
+            let dt = w[1].minus(&w[0]);
+            energy = energy.plus(&power.times(&dt));
+            momentum = momentum.plus(&force.times(&dt));
+            // (Past any kink a rounding of `f64` merged into this step.)
+            let mut kink = false;
+            while kinks
+                .next_if(|t| t.coincides(&w[1]) || t.total_cmp(&w[1]).is_lt())
+                .is_some()
+            {
+                kink = true;
+            }
+            if kink || k + 2 == steps.len() {
+                out.push((w[1].clone(), energy.clone(), momentum.clone()));
+            }
+        }
+        out
+    }
+
+    /// A body's energy `K + U` at `0`, at each of its
+    /// [kinks](Self::body_energy_kinks) and at `until`, linear in between
+    /// (P-082-carried).
+    pub fn body_energies(&self, body: &Body) -> Vec<(T, T)> {
+        self.carried_states(body)
+            .into_iter()
+            .map(|(t, e, _)| (t, e))
+            .collect()
+    }
+
     /// The rigid motion of a body over `[0, until]`: at `t = 0`, at each of
     /// its [energy kinks](Self::body_energy_kinks) and at `until`, the time,
     /// the rigid displacement `D(t) = ∫_0^t V ds` and the momentum `P(t)`
     /// (`V = P / M`, or 0 with a fixed end). Between two breakpoints the
-    /// forces on the body are constant, so `P` is linear and `D` quadratic:
-    /// `D` at the breakpoints is exact (the trapezoid rule is exact for a
-    /// linear integrand), and in between `D(t_i + s) = D_i + (P_i s +
-    /// (P_{i+1} - P_i) s^2 / (2 Δ)) / M` (P-082).
+    /// forces on a body without a fixed end are constant, so `P` is linear
+    /// and `D` quadratic: `D` at the breakpoints is exact (the trapezoid
+    /// rule is exact for a linear integrand), and in between `D(t_i + s) =
+    /// D_i + (P_i s + (P_{i+1} - P_i) s^2 / (2 Δ)) / M` (P-082). `P` is
+    /// carried from `0` by the forces at the body's ends (P-082-carried).
     pub fn rigid_motion(&self, body: &Body) -> Vec<(T, T, T)> {
-        let mut times = vec![T::zero()];
-        times.extend(self.body_energy_kinks(body));
-        if times.last().is_none_or(|t| !t.coincides(&self.until)) {
-            times.push(self.until.clone());
-        }
         let half = T::one().divided_by(&T::from_integer(2));
-        let mut out: Vec<(T, T, T)> = Vec::with_capacity(times.len());
-        for t in times {
-            let st = self.body_state(body, &t);
+        let mass = self.body_state(body, &T::zero()).mass;
+        let mut out: Vec<(T, T, T)> = Vec::new();
+        for (t, _, momentum) in self.carried_states(body) {
             let d = match out.last() {
                 None => T::zero(),
                 Some(_) if body.fixed => T::zero(),
                 Some((t_prev, d_prev, p_prev)) => {
-                    let mean = p_prev.plus(&st.momentum).times(&half);
-                    d_prev.plus(&mean.times(&t.minus(t_prev)).divided_by(&st.mass))
+                    let mean = p_prev.plus(&momentum).times(&half);
+                    d_prev.plus(&mean.times(&t.minus(t_prev)).divided_by(&mass))
                 }
             };
-            out.push((t, d, st.momentum));
+            out.push((t, d, momentum));
         }
         out
     }
@@ -541,11 +619,11 @@ mod tests {
         }
     }
 
-    /// Between two kinks a body's energy is linear in time: its value at
-    /// the midpoint is the mean of the values at the ends.
-    #[test]
-    fn body_energy_is_linear_between_kinks() {
-        let sol = example_1();
+    /// Between two kinks a body's energy is linear in time, and so is its
+    /// momentum: their values at the midpoint are the means of the values
+    /// at the ends.
+    fn energy_and_momentum_are_linear_between_kinks(sol: &Solution<BigRational>) -> usize {
+        let mut pieces = 0;
         for body in bodies(&sol.network) {
             let mut t = vec![q("0")];
             t.extend(sol.body_energy_kinks(&body));
@@ -554,8 +632,96 @@ mod tests {
                 let mid = (&w[0] + &w[1]) / q("2");
                 let e = |t: &BigRational| sol.body_state(&body, t).energy();
                 assert_eq!(e(&mid) * q("2"), e(&w[0]) + e(&w[1]), "{w:?}");
+                let p = |t: &BigRational| sol.body_state(&body, t).momentum;
+                assert_eq!(p(&mid) * q("2"), p(&w[0]) + p(&w[1]), "{w:?}");
+                pieces += 1;
             }
         }
+        pieces
+    }
+
+    #[test]
+    fn body_energy_is_linear_between_kinks() {
+        energy_and_momentum_are_linear_between_kinks(&example_1());
+    }
+
+    /// P-082-carried: the energies carried from `0` by the power at the
+    /// ends, and the momenta by the forces, are those integrated over the
+    /// profiles at every breakpoint, exactly, on both exact backends (and
+    /// the rigid motions' momenta with them), for bodies held by contacts,
+    /// barriers, loads and fixed ends.
+    #[test]
+    fn carried_energies_and_momenta_are_the_profiles() {
+        fn check<T: Number>(file: &str, until: &str) -> usize {
+            let scene = crate::scene::Scene::from_toml_str(file, "carried").unwrap();
+            let sol = scene
+                .solve::<T>(&crate::engine::SolveOptions::until(q(until)))
+                .unwrap();
+            let mut checked = 0;
+            for body in bodies(&sol.network) {
+                let carried = sol.carried_states(&body);
+                let energies = sol.body_energies(&body);
+                let motion = sol.rigid_motion(&body);
+                assert_eq!(carried.len(), energies.len());
+                assert_eq!(carried.len(), motion.len());
+                for (((t, e, p), (te, ee)), (tm, _, pm)) in
+                    carried.iter().zip(&energies).zip(&motion)
+                {
+                    let st = sol.body_state(&body, t);
+                    assert_eq!((t, e), (te, ee));
+                    assert_eq!(e, &st.energy(), "energy of {body:?} at {}", t.exact_text());
+                    assert_eq!(p, &st.momentum, "momentum at {}", t.exact_text());
+                    assert_eq!((tm, pm), (t, &st.momentum));
+                    checked += 1;
+                }
+            }
+            checked
+        }
+        let scenes = [
+            (
+                include_str!("../../examples/scenes/seed-example-1.toml"),
+                "6",
+            ),
+            (
+                include_str!("../../examples/scenes/chain-of-three-bodies.toml"),
+                "6",
+            ),
+            (
+                include_str!("../../examples/scenes/pile-hammer-blow.toml"),
+                "12",
+            ),
+            (
+                include_str!("../../examples/scenes/hopkinson-bar.toml"),
+                "1/2",
+            ),
+            (
+                include_str!("../../examples/scenes/welded-unrelated-travel-times.toml"),
+                "4",
+            ),
+        ];
+        for (file, until) in scenes {
+            let n = check::<BigRational>(file, until);
+            assert_eq!(n, check::<crate::number::SmallRational>(file, until));
+            assert!(n > 10, "{n} instants");
+        }
+    }
+
+    /// A pile driven at its head (a prescribed velocity) into soil (a
+    /// dashpot at its toe): power flows through both loads, so the changes
+    /// at them are kinks too. Before, the pile had none, and its energy
+    /// was drawn as one straight line from 0 to `until`.
+    #[test]
+    fn the_energy_of_a_body_held_by_loads_kinks_where_they_change() {
+        let scene = crate::scene::Scene::from_toml_str(
+            include_str!("../../examples/scenes/pile-hammer-blow.toml"),
+            "pile",
+        )
+        .unwrap();
+        let sol = scene
+            .solve::<BigRational>(&crate::engine::SolveOptions::until(q("12")))
+            .unwrap();
+        let pieces = energy_and_momentum_are_linear_between_kinks(&sol);
+        assert!(pieces > 5, "{pieces} pieces");
     }
 
     /// After its last separation at 14/5 the striker flies free with V =

@@ -22,7 +22,9 @@ mod summary;
 
 pub use account::{Account, EnergyMomentum, Exchange, Impulses};
 pub use bodies::{BodiesAt, Body, BodyState, Restitution, bodies};
-pub use domains::{Domain, Extreme, MaximaSearch, SCAN_FACTOR, SegmentDomains, SegmentExtremes};
+pub use domains::{
+    Domain, DrawnDomain, Extreme, MaximaSearch, SCAN_FACTOR, SegmentDomains, SegmentExtremes,
+};
 pub use end_of_impact::{
     BodyBound, Certificate, CertificateRead, ConstraintCertificate, EndOfImpact, EndOutcome,
     Verdict,

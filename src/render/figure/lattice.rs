@@ -10,7 +10,9 @@ use plotters::prelude::*;
 
 use crate::network::{End, Side};
 use crate::number::Number;
-use crate::results::{Quantity, Solution, TransitionKind, bodies, domain_label};
+use crate::results::{
+    Domain, DrawnDomain, Quantity, Solution, TransitionKind, bodies, domain_label,
+};
 
 use super::{FigureError, Placement, clip_to_window, diverging, f64_of};
 
@@ -115,15 +117,28 @@ pub fn lattice_svg<T: Number>(
     let xs = paths.iter().chain(&rigid).flatten().map(|p| p.0);
     let (x_lo, x_hi) = xs.fold((0.0f64, place.width), |(lo, hi), x| (lo.min(x), hi.max(x)));
     let shown = |span: (T, T)| span.1.to_f64() > t0 && span.0.to_f64() < t1;
+    // A drawn domain's time span, rounded as its polygon is.
+    let drawn_shown = |d: &DrawnDomain| {
+        let (lo, hi) = d
+            .vertices
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p.1), hi.max(p.1))
+            });
+        hi > t0 && lo < t1
+    };
+    // The domains of each segment, indexed once for both passes; without
+    // labels they are drawn from their rounded polygons (P-009-drawn).
+    let indices: Vec<_> = net.segment_ids().map(|s| sol.segment_domains(s)).collect();
 
     // First pass: the colour scale's range over the domains shown.
     let mut max = 0.0f64;
     let mut count = 0usize;
-    for (s, _) in net.segments() {
-        let c = &sol.constants(s).wave_speed;
-        sol.for_each_domain(s, |d| {
-            if shown(d.time_span()) {
-                max = max.max(d.strain(c).to_f64().abs());
+    for index in &indices {
+        let c = sol.constants(index.segment()).wave_speed.to_f64();
+        index.for_each_drawn(|d| {
+            if drawn_shown(&d) {
+                max = max.max(((d.phi - d.f) / c).abs());
                 count += 1;
             }
         });
@@ -157,23 +172,20 @@ pub fn lattice_svg<T: Number>(
             .draw()?;
 
         // Domains, filled, then their edges: the fronts.
-        for (s, _) in net.segments() {
+        for index in &indices {
+            let s = index.segment();
             let off = place.offsets[s.index()];
-            let c = sol.constants(s).wave_speed.clone();
-            let mut draw = |label: Option<String>, d: crate::results::Domain<T>| {
-                if !shown(d.time_span()) {
+            let c = sol.constants(s).wave_speed.to_f64();
+            let mut draw = |label: Option<String>, d: DrawnDomain| {
+                if !drawn_shown(&d) {
                     return Ok::<(), FigureError>(());
                 }
-                let pts: Vec<(f64, f64)> = d
-                    .vertices
-                    .iter()
-                    .map(|(x, t)| (off + x.to_f64(), t.to_f64()))
-                    .collect();
+                let pts: Vec<(f64, f64)> = d.vertices.iter().map(|(x, t)| (off + x, *t)).collect();
                 let poly = clip_to_window(&pts, t0, t1);
                 if poly.len() < 3 {
                     return Ok(());
                 }
-                let colour = diverging(d.strain(&c).to_f64(), max);
+                let colour = diverging((d.phi - d.f) / c, max);
                 chart.draw_series([Polygon::new(poly.clone(), colour.filled())])?;
                 let mut outline = poly.clone();
                 outline.push(poly[0]);
@@ -193,12 +205,15 @@ pub fn lattice_svg<T: Number>(
                 Ok(())
             };
             if opts.labels {
+                // The labels number the domains in time order, exactly.
                 for (k, d) in sol.domains_in_time_order(s).into_iter().enumerate() {
-                    draw(Some(domain_label(s, k)), d)?;
+                    if shown(d.time_span()) {
+                        draw(Some(domain_label(s, k)), drawn(&d))?;
+                    }
                 }
             } else {
                 let mut failure = None;
-                sol.for_each_domain(s, |d| {
+                index.for_each_drawn(|d| {
                     if failure.is_none()
                         && let Err(e) = draw(None, d)
                     {
@@ -284,6 +299,21 @@ pub fn lattice_svg<T: Number>(
         root.present()?;
     }
     Ok(svg)
+}
+
+/// An exact domain as drawn: its vertices and waves rounded.
+fn drawn<T: Number>(d: &Domain<T>) -> DrawnDomain {
+    DrawnDomain {
+        f_piece: d.f_piece,
+        phi_piece: d.phi_piece,
+        f: d.f.to_f64(),
+        phi: d.phi.to_f64(),
+        vertices: d
+            .vertices
+            .iter()
+            .map(|(x, t)| (x.to_f64(), t.to_f64()))
+            .collect(),
+    }
 }
 
 /// The path `(x + u(t), t)` of every segment end over the window: exact

@@ -234,28 +234,14 @@ fn quantity_desc(q: Quantity) -> &'static str {
     }
 }
 
-/// The instants where something changes at the ends of a constraint.
-fn constraint_changes<T: Number>(sol: &Solution<T>, node: NodeId) -> Vec<T> {
-    let mut times = vec![T::zero()];
-    for e in &sol.network.node(node).ends {
-        let x = match e.side {
-            Side::Left => T::zero(),
-            Side::Right => sol.constants(e.segment).length.clone(),
-        };
-        times.extend(sol.section_changes(e.segment, &x));
-    }
-    times.push(sol.until.clone());
-    times.sort_by(|a, b| a.total_cmp(b));
-    times.dedup_by(|a, b| a.coincides(b));
-    times
-}
-
 /// The gap of a contact or barrier over time: linear between the changes
 /// of its ends' velocities, drawn through its exact values there.
 pub fn gap_panel<T: Number>(sol: &Solution<T>, node: NodeId) -> Panel {
-    let points = constraint_changes(sol, node)
+    let points = sol
+        .gap_history(node)
+        .unwrap_or_default()
         .iter()
-        .filter_map(|t| Some((t.to_f64(), sol.gap_at(node, t)?.to_f64())))
+        .map(|(t, g)| (t.to_f64(), g.to_f64()))
         .collect();
     let name = &sol.network.node(node).name;
     Panel {
@@ -321,14 +307,10 @@ pub fn energy_panel<T: Number>(sol: &Solution<T>) -> Panel {
     let all = bodies(&sol.network);
     let mut series = Vec::new();
     for body in &all {
-        let mut times = vec![T::zero()];
-        times.extend(sol.body_energy_kinks(body));
-        if times.last().is_none_or(|t| !t.coincides(&sol.until)) {
-            times.push(sol.until.clone());
-        }
-        let points = times
+        let points = sol
+            .body_energies(body)
             .iter()
-            .map(|t| (t.to_f64(), sol.body_state(body, t).energy().to_f64()))
+            .map(|(t, e)| (t.to_f64(), e.to_f64()))
             .collect();
         series.push(Series {
             name: body.name(&sol.network),

@@ -316,6 +316,62 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
     }
 }
 
+/// A state domain as a figure draws it: which it is (exactly), and its
+/// polygon and waves rounded to `f64`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DrawnDomain {
+    /// As [`Domain::f_piece`](super::Domain::f_piece).
+    pub f_piece: usize,
+    /// As [`Domain::phi_piece`](super::Domain::phi_piece).
+    pub phi_piece: usize,
+    /// The right-going wave `f`, rounded.
+    pub f: f64,
+    /// The left-going wave `phi`, rounded.
+    pub phi: f64,
+    /// Vertices `(x, t)` around the polygon, computed in `f64` from the
+    /// pieces' rounded ends: within a few units in the last place of the
+    /// exact ones, far below a pixel. A domain thinner than that may come
+    /// out with fewer than three vertices or no area.
+    pub vertices: Vec<(f64, f64)>,
+}
+
+impl<T: Number> SegmentDomains<'_, T> {
+    /// Calls `visit` for every domain, in the order of
+    /// [`for_each`](Self::for_each), with its polygon computed in `f64`
+    /// (a figure's pixels): which domains there are is this index's exact
+    /// decision, only their shapes are rounded. The work per domain is a
+    /// few float operations whatever the sizes of the exact times, where
+    /// the exact polygon of a long run costs products and gcds of
+    /// kilobit numbers (P-009-drawn).
+    pub fn for_each_drawn(&self, mut visit: impl FnMut(DrawnDomain)) {
+        let k = self.solution.constants(self.segment);
+        let (tau, c) = (k.tau.to_f64(), k.wave_speed.to_f64());
+        let top = 2.0 * self.until.to_f64() - tau;
+        // A left-going piece is in many runs: its value rounded once.
+        let phi_values: Vec<f64> = self.phi.iter().map(|p| p.value.to_f64()).collect();
+        for (f, &(from, to)) in self.f.iter().zip(&self.runs) {
+            let (a1, a2) = (f.start_approx, f.end_approx);
+            let f_value = f.value.to_f64();
+            let run = from..to.max(from);
+            for (phi, &phi_value) in self.phi[run.clone()].iter().zip(&phi_values[run]) {
+                let (b1, b2) = (phi.start_approx, phi.end_approx);
+                let rect = [(a1, b1), (a2, b1), (a2, b2), (a1, b2)];
+                let vertices = super::clip_to_strip(&rect, &tau, &top)
+                    .into_iter()
+                    .map(|(xi, eta)| (c * (eta - xi + tau) / 2.0, (xi + eta + tau) / 2.0))
+                    .collect();
+                visit(DrawnDomain {
+                    f_piece: f.index,
+                    phi_piece: phi.index,
+                    f: f_value,
+                    phi: phi_value,
+                    vertices,
+                });
+            }
+        }
+    }
+}
+
 /// `items.partition_point(pred)`, searched from `hint` outwards: steps of
 /// 1, 2, 4, … to the side where the answer lies, then a binary search
 /// between the last two probes. `O(log d)` calls of `pred` for an answer
@@ -368,6 +424,77 @@ mod tests {
     use crate::scene::{SEED_EXAMPLE_1, Scene};
 
     use super::partition_point_near;
+
+    /// The drawn domains are the exact ones, in the same order, their
+    /// waves and polygons rounded (P-009-drawn): each polygon's bounding
+    /// box and area agree with the exact polygon's to rounding (a float
+    /// path; the tolerance is its rounding, `1e-9` of the strip's size),
+    /// on every backend and on scenes with long event times.
+    #[test]
+    fn drawn_domains_are_the_exact_ones_rounded() {
+        fn check<T: crate::number::Number>(toml: &str, until: &str) -> usize {
+            let scene = Scene::from_toml_str(toml, "drawn").unwrap();
+            let sol = scene.solve::<T>(&SolveOptions::until(q(until))).unwrap();
+            let mut checked = 0;
+            for s in sol.network.segment_ids() {
+                let index = sol.segment_domains(s);
+                let (mut exact, mut drawn) = (Vec::new(), Vec::new());
+                index.for_each(|d| exact.push(d));
+                index.for_each_drawn(|d| drawn.push(d));
+                assert_eq!(exact.len(), drawn.len());
+                let k = sol.constants(s);
+                let size = k.length.to_f64().max(sol.until.to_f64()).max(1.0);
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * size;
+                let area = |p: &[(f64, f64)]| {
+                    (0..p.len())
+                        .map(|i| {
+                            let (a, b) = (p[i], p[(i + 1) % p.len()]);
+                            a.0 * b.1 - b.0 * a.1
+                        })
+                        .sum::<f64>()
+                        .abs()
+                        / 2.0
+                };
+                let bbox = |p: &[(f64, f64)]| {
+                    p.iter().fold(
+                        [
+                            f64::INFINITY,
+                            f64::NEG_INFINITY,
+                            f64::INFINITY,
+                            f64::NEG_INFINITY,
+                        ],
+                        |[x0, x1, t0, t1], v| [x0.min(v.0), x1.max(v.0), t0.min(v.1), t1.max(v.1)],
+                    )
+                };
+                for (e, d) in exact.iter().zip(&drawn) {
+                    assert_eq!((e.f_piece, e.phi_piece), (d.f_piece, d.phi_piece));
+                    assert_eq!((e.f.to_f64(), e.phi.to_f64()), (d.f, d.phi));
+                    let rounded: Vec<(f64, f64)> = e
+                        .vertices
+                        .iter()
+                        .map(|(x, t)| (x.to_f64(), t.to_f64()))
+                        .collect();
+                    let (a, b) = (bbox(&rounded), bbox(&d.vertices));
+                    assert!(a.iter().zip(&b).all(|(a, b)| close(*a, *b)), "{a:?} {b:?}");
+                    assert!(
+                        close(area(&rounded), area(&d.vertices)),
+                        "{rounded:?} {:?}",
+                        d.vertices
+                    );
+                    checked += 1;
+                }
+            }
+            checked
+        }
+        let chain = include_str!("../../../examples/scenes/chain-of-three-bodies.toml");
+        let welded = include_str!("../../../examples/scenes/welded-unrelated-travel-times.toml");
+        for (scene, until) in [(chain, "8"), (welded, "6"), (SEED_EXAMPLE_1, "6")] {
+            let n = check::<BigRational>(scene, until);
+            assert_eq!(n, check::<crate::number::SmallRational>(scene, until));
+            assert!(n > 100, "{n} domains");
+            check::<f64>(scene, until);
+        }
+    }
 
     /// From every hint, on sequences whose answer is anywhere (start, end,
     /// inside, empty), the search finds what `partition_point` finds.

@@ -19,7 +19,7 @@ mod extremes;
 mod range_arg;
 mod reference;
 
-pub use cells::SegmentDomains;
+pub use cells::{DrawnDomain, SegmentDomains};
 pub use extremes::{Extreme, MaximaSearch, SCAN_FACTOR, SegmentExtremes};
 
 use cells::Cell;
