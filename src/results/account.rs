@@ -551,9 +551,7 @@ mod tests {
     #[test]
     fn carried_gaps_are_the_gaps_of_the_displacements() {
         fn check<T: crate::number::Number>(file: &str, until: &str) -> usize {
-            let scene = crate::scene::Scene::from_toml_str(file, "gaps").unwrap();
-            let sol =
-                solve::<T>(&scene.network, &scene.name, &SolveOptions::until(q(until))).unwrap();
+            let sol = fixtures::example_scene::<T>(file, until);
             let mut checked = 0;
             for (id, node) in sol.network.nodes() {
                 let Some(history) = sol.gap_history(id) else {
@@ -576,22 +574,10 @@ mod tests {
             checked
         }
         let scenes = [
-            (
-                include_str!("../../examples/scenes/seed-example-1.toml"),
-                "6",
-            ),
-            (
-                include_str!("../../examples/scenes/chain-of-three-bodies.toml"),
-                "6",
-            ),
-            (
-                include_str!("../../examples/scenes/hopkinson-bar.toml"),
-                "1/2",
-            ),
-            (
-                include_str!("../../examples/scenes/half-moving-bar.toml"),
-                "4",
-            ),
+            ("seed-example-1.toml", "6"),
+            ("chain-of-three-bodies.toml", "6"),
+            ("hopkinson-bar.toml", "1/2"),
+            ("half-moving-bar.toml", "4"),
         ];
         let mut total = 0;
         for (file, until) in scenes {

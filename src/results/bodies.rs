@@ -653,10 +653,7 @@ mod tests {
     #[test]
     fn carried_energies_and_momenta_are_the_profiles() {
         fn check<T: Number>(file: &str, until: &str) -> usize {
-            let scene = crate::scene::Scene::from_toml_str(file, "carried").unwrap();
-            let sol = scene
-                .solve::<T>(&crate::engine::SolveOptions::until(q(until)))
-                .unwrap();
+            let sol = fixtures::example_scene::<T>(file, until);
             let mut checked = 0;
             for body in bodies(&sol.network) {
                 let carried = sol.carried_states(&body);
@@ -678,26 +675,11 @@ mod tests {
             checked
         }
         let scenes = [
-            (
-                include_str!("../../examples/scenes/seed-example-1.toml"),
-                "6",
-            ),
-            (
-                include_str!("../../examples/scenes/chain-of-three-bodies.toml"),
-                "6",
-            ),
-            (
-                include_str!("../../examples/scenes/pile-hammer-blow.toml"),
-                "12",
-            ),
-            (
-                include_str!("../../examples/scenes/hopkinson-bar.toml"),
-                "1/2",
-            ),
-            (
-                include_str!("../../examples/scenes/welded-unrelated-travel-times.toml"),
-                "4",
-            ),
+            ("seed-example-1.toml", "6"),
+            ("chain-of-three-bodies.toml", "6"),
+            ("pile-hammer-blow.toml", "12"),
+            ("hopkinson-bar.toml", "1/2"),
+            ("welded-unrelated-travel-times.toml", "4"),
         ];
         for (file, until) in scenes {
             let n = check::<BigRational>(file, until);
@@ -712,14 +694,7 @@ mod tests {
     /// was drawn as one straight line from 0 to `until`.
     #[test]
     fn the_energy_of_a_body_held_by_loads_kinks_where_they_change() {
-        let scene = crate::scene::Scene::from_toml_str(
-            include_str!("../../examples/scenes/pile-hammer-blow.toml"),
-            "pile",
-        )
-        .unwrap();
-        let sol = scene
-            .solve::<BigRational>(&crate::engine::SolveOptions::until(q("12")))
-            .unwrap();
+        let sol = fixtures::example_scene::<BigRational>("pile-hammer-blow.toml", "12");
         let pieces = energy_and_momentum_are_linear_between_kinks(&sol);
         assert!(pieces > 5, "{pieces} pieces");
     }

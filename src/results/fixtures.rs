@@ -26,3 +26,10 @@ pub(crate) fn bar(velocity: &str, left: &str, right: &str) -> Network {
         .expect("a valid bar")
         .network
 }
+
+/// A scene of `examples/scenes/` (by file name) solved up to `until`.
+pub(crate) fn example_scene<T: crate::number::Number>(file: &str, until: &str) -> Solution<T> {
+    let path = format!("{}/examples/scenes/{file}", env!("CARGO_MANIFEST_DIR"));
+    let scene = Scene::from_file(std::path::Path::new(&path)).expect("an example scene");
+    solve(&scene.network, &scene.name, &SolveOptions::until(q(until))).expect("fits the budget")
+}
