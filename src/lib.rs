@@ -69,7 +69,9 @@
 //!   (in time order with the seed's labels, P-081), per-segment extremes,
 //!   energy, momentum, impulses and gaps, the history at a section
 //!   (P-083), the profile along a segment, and bodies with their momenta,
-//!   energies and coefficients of restitution (P-082).
+//!   energies and coefficients of restitution (P-082); curves over time
+//!   (a body's energy and momentum, a gap) carried from `t = 0` between
+//!   their kinks (P-082-carried).
 //! - [`render`]: a [`render::Report`] read off a solution, printed as text
 //!   tables or as JSON (the stable machine interface); tables for
 //!   publication (Markdown, LaTeX booktabs, CSV, HTML: `table.rs`), the
@@ -125,6 +127,10 @@
 //!   `until` and, when read there, the end-of-impact certificate,
 //!   P-011-until) run in parallel with rayon; each is a pure function of
 //!   the solution, so the report is the same whatever the scheduling.
+//! - A figure decides exactly what it shows and rounds only where it
+//!   draws: the diagram's domains are the index's exact ones, their
+//!   polygons computed in floats (P-009-drawn), so no figure does exact
+//!   arithmetic per domain.
 //! - Exact backends agree bit for bit: `SmallRational` and `BigRational`
 //!   give identical histories (checked by proptests on the arithmetic and
 //!   by the speed report on every benchmark scene).

@@ -626,3 +626,35 @@ fn may_close_by<T: Number>(gap: f64, rate: &T, t: f64, next: Option<&(T, f64)>) 
     let scale = at.abs().max(next.abs()).max(1.0);
     !(at.is_finite() && next.is_finite() && at - next > 1e-9 * scale)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::{SmallRational, brief, parse_exact};
+
+    /// The budget message gives each instant by [`brief`]: whole when its
+    /// exact text is short, by its decimal and digit counts when long; the
+    /// fields keep the exact texts.
+    #[test]
+    fn the_budget_message_gives_instants_briefly() {
+        let scene = crate::scene::Scene::from_toml_str(
+            include_str!("../../examples/scenes/chain-of-three-bodies.toml"),
+            "chain",
+        )
+        .unwrap();
+        let options = SolveOptions::until(parse_exact("40").unwrap()).with_max_events(3000);
+        let e = solve::<SmallRational>(&scene.network, &scene.name, &options).unwrap_err();
+        let message = e.to_string();
+        let SolveError::EventBudget {
+            reached, solved, ..
+        } = &e;
+        let (reached, solved) = (parse_exact(reached).unwrap(), parse_exact(solved).unwrap());
+        assert!(
+            message.contains(&format!("ran out at t {},", brief(&reached))),
+            "{message}"
+        );
+        let held = format!("hold up to t {}", brief(&solved));
+        assert!(message.ends_with(&held), "{message}");
+        assert!(held.ends_with(" digits]"), "{held}");
+    }
+}
