@@ -688,6 +688,24 @@ mod tests {
         }
     }
 
+    /// The chain's anvil has a contact at its left end and a fixed right
+    /// end: its kinks are the changes at the contact alone (a fixed end
+    /// passes no power), though its fixed end changes too.
+    #[test]
+    fn a_fixed_end_brings_no_energy_kinks() {
+        let sol = fixtures::example_scene::<BigRational>("chain-of-three-bodies.toml", "6");
+        let anvil = sol.network.find_segment("anvil").unwrap();
+        let body = bodies(&sol.network)
+            .into_iter()
+            .find(|b| b.segments == [anvil])
+            .unwrap();
+        assert!(body.fixed);
+        let at_contact = sol.section_changes(anvil, &q("0"));
+        assert_eq!(sol.body_energy_kinks(&body), at_contact);
+        let at_fixed = sol.section_changes(anvil, &sol.constants(anvil).length);
+        assert!(at_fixed.iter().any(|t| !at_contact.contains(t)));
+    }
+
     /// A pile driven at its head (a prescribed velocity) into soil (a
     /// dashpot at its toe): power flows through both loads, so the changes
     /// at them are kinks too. Before, the pile had none, and its energy

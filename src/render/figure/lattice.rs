@@ -654,6 +654,46 @@ mod tests {
         );
     }
 
+    /// Each domain is filled by its strain on the diverging scale of the
+    /// largest |strain| shown: the fills, in drawing order (segments in
+    /// scene order, each segment's domains in index order), are those of
+    /// the exact strains rounded, with and without labels.
+    #[test]
+    fn each_domain_is_filled_by_its_strain() {
+        let sol = example_1("3");
+        let strains: Vec<f64> = sol
+            .network
+            .segment_ids()
+            .flat_map(|s| {
+                let c = sol.constants(s).wave_speed.clone();
+                sol.domains(s)
+                    .into_iter()
+                    .map(move |d| d.strain(&c).to_f64())
+            })
+            .collect();
+        let max = strains.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+        let fill = |e: f64| {
+            let c = diverging(e, max);
+            format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+        };
+        let want: Vec<String> = strains.iter().map(|&e| fill(e)).collect();
+        let fills = |opts: &LatticeOptions| -> Vec<String> {
+            let svg = lattice_svg(&sol, opts).unwrap();
+            let doc = roxmltree::Document::parse(&svg).unwrap();
+            doc.descendants()
+                .filter(|n| n.has_tag_name("polygon"))
+                .map(|n| n.attribute("fill").unwrap().to_string())
+                .collect()
+        };
+        assert_eq!(fills(&LatticeOptions::default()), want);
+        // With labels the domains come in time order: the same fills.
+        let mut labelled = fills(&LatticeOptions::default().with_labels());
+        let mut sorted = want.clone();
+        labelled.sort();
+        sorted.sort();
+        assert_eq!(labelled, sorted);
+    }
+
     /// The segment ends of the seed's line, 0, 0.2, 0.6 and 1, each one
     /// line from the bottom to the top; the names at the segments' middles,
     /// 0.1, 0.4 and 0.8.
