@@ -655,12 +655,32 @@ mod tests {
     }
 
     /// Each domain is filled by its strain on the diverging scale of the
-    /// largest |strain| shown: the fills, in drawing order (segments in
+    /// largest |strain| shown (the chain: wave speeds 1 and 2): the fills, in drawing order (segments in
     /// scene order, each segment's domains in index order), are those of
     /// the exact strains rounded, with and without labels.
     #[test]
     fn each_domain_is_filled_by_its_strain() {
-        let sol = example_1("3");
+        // Two wave speeds, 1 and 2: the strain is `(phi - f) / c`.
+        let chain = crate::results::fixtures::example_scene::<BigRational>(
+            "chain-of-three-bodies.toml",
+            "3",
+        );
+        // A bar at 4 into a wall, c = 2: strains of magnitude 2, past c.
+        let fast = crate::scene::Scene::from_toml_str(
+            "[[segment]]\nname = \"bar\"\nlength = \"1\"\narea = \"1\"\nmodulus = \"4\"\n\
+             wave_speed = \"2\"\nvelocity = \"4\"\n[[node]]\nname = \"wall\"\n\
+             kind = \"barrier\"\nends = [\"bar.right\"]\n[[node]]\nname = \"tail\"\nkind = \"free\"\n\
+             ends = [\"bar.left\"]\n",
+            "fast bar",
+        )
+        .unwrap()
+        .solve::<BigRational>(&SolveOptions::until(q("1")))
+        .unwrap();
+        fills_are_the_strains(&chain);
+        fills_are_the_strains(&fast);
+    }
+
+    fn fills_are_the_strains(sol: &Solution<BigRational>) {
         let strains: Vec<f64> = sol
             .network
             .segment_ids()
@@ -678,7 +698,7 @@ mod tests {
         };
         let want: Vec<String> = strains.iter().map(|&e| fill(e)).collect();
         let fills = |opts: &LatticeOptions| -> Vec<String> {
-            let svg = lattice_svg(&sol, opts).unwrap();
+            let svg = lattice_svg(sol, opts).unwrap();
             let doc = roxmltree::Document::parse(&svg).unwrap();
             doc.descendants()
                 .filter(|n| n.has_tag_name("polygon"))
