@@ -408,9 +408,10 @@ impl<T: Number> Solution<T> {
     /// between, both constant there (P-082-carried). Exact, and a few
     /// products per instant and end where a profile at each instant costs
     /// the segments' contents: the energy plot of a long run follows its
-    /// kinks.
-    fn carried_states(&self, body: &Body) -> Vec<(T, T, T)> {
-        let ends = self.held_ends(body, true);
+    /// kinks. Without `momentum` only the energy is carried (`P` is
+    /// `None`), over the kinks alone.
+    fn carried_states(&self, body: &Body, momentum: bool) -> Vec<(T, T, Option<T>)> {
+        let ends = self.held_ends(body, momentum);
         let mut steps = vec![T::zero()];
         steps.extend(self.changes_at(&ends));
         if steps.last().is_none_or(|t| !t.coincides(&self.until)) {
@@ -420,9 +421,13 @@ impl<T: Number> Solution<T> {
         // (a fixed end's) only carry the momentum on.
         let mut kinks = self.body_energy_kinks(body).into_iter().peekable();
         let start = self.body_state(body, &T::zero());
-        let mut out: Vec<(T, T, T)> = Vec::with_capacity(steps.len());
-        out.push((steps[0].clone(), start.energy(), start.momentum));
-        let (mut energy, mut momentum) = (out[0].1.clone(), out[0].2.clone());
+        let mut out: Vec<(T, T, Option<T>)> = Vec::with_capacity(steps.len());
+        let (mut energy, mut p) = (start.energy(), start.momentum);
+        out.push((
+            steps[0].clone(),
+            energy.clone(),
+            momentum.then(|| p.clone()),
+        ));
         for (k, w) in steps.windows(2).enumerate() {
             let (mut power, mut force) = (T::zero(), T::zero());
             for end in &ends {
@@ -440,11 +445,15 @@ impl<T: Number> Solution<T> {
                     Side::Left => n.negated(),
                 };
                 power = power.plus(&n.times(&f.plus(&phi)));
-                force = force.plus(&n);
+                if momentum {
+                    force = force.plus(&n);
+                }
             }
             let dt = w[1].minus(&w[0]);
             energy = energy.plus(&power.times(&dt));
-            momentum = momentum.plus(&force.times(&dt));
+            if momentum {
+                p = p.plus(&force.times(&dt));
+            }
             // (Past any kink a rounding of `f64` merged into this step.)
             let mut kink = false;
             while kinks
@@ -454,7 +463,7 @@ impl<T: Number> Solution<T> {
                 kink = true;
             }
             if kink || k + 2 == steps.len() {
-                out.push((w[1].clone(), energy.clone(), momentum.clone()));
+                out.push((w[1].clone(), energy.clone(), momentum.then(|| p.clone())));
             }
         }
         out
@@ -464,7 +473,7 @@ impl<T: Number> Solution<T> {
     /// [kinks](Self::body_energy_kinks) and at `until`, linear in between
     /// (P-082-carried).
     pub fn body_energies(&self, body: &Body) -> Vec<(T, T)> {
-        self.carried_states(body)
+        self.carried_states(body, false)
             .into_iter()
             .map(|(t, e, _)| (t, e))
             .collect()
@@ -483,7 +492,8 @@ impl<T: Number> Solution<T> {
         let half = T::one().divided_by(&T::from_integer(2));
         let mass = self.body_state(body, &T::zero()).mass;
         let mut out: Vec<(T, T, T)> = Vec::new();
-        for (t, _, momentum) in self.carried_states(body) {
+        for (t, _, momentum) in self.carried_states(body, true) {
+            let momentum = momentum.expect("carried");
             let d = match out.last() {
                 None => T::zero(),
                 Some(_) if body.fixed => T::zero(),
@@ -656,7 +666,7 @@ mod tests {
             let sol = fixtures::example_scene::<T>(file, until);
             let mut checked = 0;
             for body in bodies(&sol.network) {
-                let carried = sol.carried_states(&body);
+                let carried = sol.carried_states(&body, true);
                 let energies = sol.body_energies(&body);
                 let motion = sol.rigid_motion(&body);
                 assert_eq!(carried.len(), energies.len());
@@ -667,7 +677,12 @@ mod tests {
                     let st = sol.body_state(&body, t);
                     assert_eq!((t, e), (te, ee));
                     assert_eq!(e, &st.energy(), "energy of {body:?} at {}", t.exact_text());
-                    assert_eq!(p, &st.momentum, "momentum at {}", t.exact_text());
+                    assert_eq!(
+                        p.as_ref(),
+                        Some(&st.momentum),
+                        "momentum at {}",
+                        t.exact_text()
+                    );
                     assert_eq!((tm, pm), (t, &st.momentum));
                     checked += 1;
                 }
