@@ -464,6 +464,16 @@ pub fn history(args: HistoryArgs) -> Result<Output, Failure> {
 }
 
 /// A figure drawn from the solution, written as it is.
+/// Runs `draw` with a spinner saying `what` on standard error, drawn only
+/// on a terminal: a long run's figure takes seconds after its solve.
+fn drawing<R>(what: &'static str, draw: impl FnOnce() -> R) -> R {
+    let spinner = ProgressBar::new_spinner().with_message(what);
+    spinner.enable_steady_tick(std::time::Duration::from_millis(120));
+    let drawn = draw();
+    spinner.finish_and_clear();
+    drawn
+}
+
 fn write_figure(svg: Result<String, FigureError>, out: &mut dyn Write) -> io::Result<()> {
     let svg = svg.map_err(io::Error::other)?;
     out.write_all(svg.as_bytes())
@@ -475,7 +485,10 @@ struct LatticeJob {
 
 impl Job for LatticeJob {
     fn run<T: Number>(&self, sol: &Solution<T>, out: &mut dyn Write) -> io::Result<()> {
-        write_figure(lattice_svg(sol, &self.options), out)
+        write_figure(
+            drawing("drawing the diagram", || lattice_svg(sol, &self.options)),
+            out,
+        )
     }
 }
 
@@ -532,14 +545,14 @@ enum PlotJob {
 
 impl Job for PlotJob {
     fn run<T: Number>(&self, sol: &Solution<T>, out: &mut dyn Write) -> io::Result<()> {
-        let svg = match self {
+        let svg = drawing("drawing the plot", || match self {
             PlotJob::Gap(n) => panels_svg(&[gap_panel(sol, *n)], PLOT_SIZE),
             PlotJob::Force(n) => panels_svg(&[force_panel(sol, *n)], PLOT_SIZE),
             PlotJob::Energy => panels_svg(&[energy_panel(sol)], PLOT_SIZE),
             PlotJob::Profile(t) => {
                 panels_svg(&profile_panels(sol, &T::from_rational(t)), (900, 820))
             }
-        };
+        });
         write_figure(svg, out)
     }
 }
@@ -597,7 +610,12 @@ struct ReportJob;
 
 impl Job for ReportJob {
     fn run<T: Number>(&self, sol: &Solution<T>, out: &mut dyn Write) -> io::Result<()> {
-        write_figure(report_html(sol, &Report::new(sol, &[])), out)
+        write_figure(
+            drawing("reading the results and drawing the page", || {
+                report_html(sol, &Report::new(sol, &[]))
+            }),
+            out,
+        )
     }
 }
 
