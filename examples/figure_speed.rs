@@ -4,6 +4,7 @@
 //!
 //! ```text
 //! cargo run --release --example figure_speed > examples/figures/figure-speed.md
+//! cargo run --example figure_speed -- --quick   # first horizon of each scene only (CI)
 //! ```
 //!
 //! Each figure is timed over the median of three runs, after one solve
@@ -25,7 +26,7 @@ use exactwave::scene::Scene;
 /// The jobs: scene file (under `examples/scenes/`) and horizons.
 const JOBS: &[(&str, &[&str])] = &[
     ("seed-example-1.toml", &["6", "300"]),
-    ("seed-example-2.toml", &["240"]),
+    ("seed-example-2.toml", &["10", "240"]),
     ("chain-of-three-bodies.toml", &["12", "16", "20"]),
     ("welded-unrelated-travel-times.toml", &["10", "20"]),
 ];
@@ -52,6 +53,7 @@ fn mb(bytes: usize) -> String {
 }
 
 fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
     println!("# The figures a user draws: speed against output\n");
     println!(
         "`cargo run --release --example figure_speed`, on {} (`nproc` = {}). Times in ms, \
@@ -71,7 +73,8 @@ fn main() {
             .join("examples/scenes")
             .join(file);
         let scene = Scene::from_file(&path).expect("a valid scene");
-        for until in *horizons {
+        let horizons = if quick { &horizons[..1] } else { horizons };
+        for until in horizons {
             let options = SolveOptions::until(parse_exact(until).expect("a number"));
             let start = Instant::now();
             let sol = scene
