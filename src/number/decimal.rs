@@ -88,7 +88,7 @@ fn pow10(k: i64) -> BigRational {
     }
 }
 
-/// `r` to [`DIGITS`] significant digits, rounded half away from zero, with
+/// `r` to six significant digits, rounded half away from zero, with
 /// trailing zeros dropped; computed in integers, so that no value passes
 /// through `f64`. The flag says whether the decimal is `r` exactly.
 pub fn significant(r: &BigRational) -> (String, bool) {

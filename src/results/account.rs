@@ -248,7 +248,7 @@ impl<T: Number> Solution<T> {
     /// A constraint's gap at `0`, at each instant in `(0, until]` where the
     /// state changes at one of its ends, and at `until`: `(t, gap)`, linear
     /// in between (its ends' velocities are constant there). Carried from
-    /// the scene's gap by the opening rate at its ends ([`gap_of`] of the
+    /// the scene's gap by the opening rate at its ends (the gap of the
     /// velocities) times the time between (P-082-carried): a few products
     /// per instant, where [`gap_at`](Self::gap_at) integrates the ends'
     /// whole histories at each. `None` for a node without a gap.
