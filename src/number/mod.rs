@@ -15,6 +15,7 @@ mod small;
 mod small_sum;
 mod sum;
 
+#[cfg(feature = "text")]
 pub(crate) use decimal::abbreviated;
 pub use decimal::{LONGEST_EXACT, brief, significant, to_decimal};
 pub use enclosure::Enclosure;
