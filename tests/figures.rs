@@ -57,9 +57,25 @@ fn lattice_has_every_domain_front_marker_and_the_legend() {
     // 66 + 122 + 120 (the counts of `solve`).
     assert_eq!(domains, 308);
     assert_eq!(count(&doc, "polygon", &[]), domains);
-    // Fronts: each domain's outline, plus the legend's sample line.
+    // Fronts: one line each (the distinct emission times of each line
+    // before the horizon), plus the legend's sample line.
+    let emitted: usize = sol
+        .network
+        .segment_ids()
+        .flat_map(|s| [sol.f_line(s), sol.phi_line(s)])
+        .map(|line| {
+            let mut times: Vec<&BigRational> = line
+                .emissions
+                .iter()
+                .map(|(e, _)| e)
+                .filter(|e| **e < sol.until)
+                .collect();
+            times.dedup();
+            times.len()
+        })
+        .sum();
     let fronts = count(&doc, "polyline", &[("stroke", "#141414")]);
-    assert_eq!(fronts, domains + 1);
+    assert_eq!(fronts, emitted + 1);
     // Collisions: filled 10 x 10 squares; separations: stroked circles.
     let squares = count(
         &doc,

@@ -144,9 +144,10 @@ pub fn lattice_svg<T: Number>(
         });
     }
     // Fronts fade as they crowd, so that the domains' colours still show
-    // with thousands of them.
-    let front =
-        RGBColor(20, 20, 20).mix((0.45 * (400.0 / count.max(1) as f64).sqrt()).clamp(0.06, 0.45));
+    // with thousands of them. Each front is one line, where two domains'
+    // outlines used to draw it twice: `1 - (1 - a)^2` keeps the look.
+    let fade = (0.45 * (400.0 / count.max(1) as f64).sqrt()).clamp(0.06, 0.45);
+    let front = RGBColor(20, 20, 20).mix(1.0 - (1.0 - fade) * (1.0 - fade));
 
     let mut svg = String::new();
     {
@@ -171,7 +172,7 @@ pub fn lattice_svg<T: Number>(
             .axis_desc_style(("sans-serif", 16))
             .draw()?;
 
-        // Domains, filled, then their edges: the fronts.
+        // Domains, filled, then their edges: the fronts, one line each.
         for index in &indices {
             let s = index.segment();
             let off = place.offsets[s.index()];
@@ -187,9 +188,6 @@ pub fn lattice_svg<T: Number>(
                 }
                 let colour = diverging((d.phi - d.f) / c, max);
                 chart.draw_series([Polygon::new(poly.clone(), colour.filled())])?;
-                let mut outline = poly.clone();
-                outline.push(poly[0]);
-                chart.draw_series([PathElement::new(outline, front.stroke_width(1))])?;
                 if let Some(label) = label {
                     let n = poly.len() as f64;
                     let cx = poly.iter().map(|p| p.0).sum::<f64>() / n;
@@ -225,6 +223,12 @@ pub fn lattice_svg<T: Number>(
                 }
             }
         }
+
+        chart.draw_series(
+            fronts(sol, &place, (t0, t1))
+                .into_iter()
+                .map(|line| PathElement::new(line, front.stroke_width(1))),
+        )?;
 
         // Segment ends.
         let mut ends: Vec<f64> = Vec::new();
@@ -299,6 +303,47 @@ pub fn lattice_svg<T: Number>(
         root.present()?;
     }
     Ok(svg)
+}
+
+/// Every front as drawn: the characteristic it travels along its segment,
+/// from its emission at one end to its arrival at the other, within the
+/// window and the run (`0 <= t <= until`); its ends rounded. Fronts emitted
+/// at the same instant by the same end coincide: one line. These are the
+/// domains' edges inside the strip, one line per front where the domains'
+/// outlines are one per domain (P-009-drawn).
+fn fronts<T: Number>(
+    sol: &Solution<T>,
+    place: &Placement,
+    (t0, t1): (f64, f64),
+) -> Vec<Vec<(f64, f64)>> {
+    let (lo, hi) = (t0.max(0.0), t1.min(sol.until.to_f64()));
+    let mut out = Vec::new();
+    for s in sol.network.segment_ids() {
+        let k = sol.constants(s);
+        let (off, len) = (place.offsets[s.index()], k.length.to_f64());
+        let (tau, c) = (k.tau.to_f64(), k.wave_speed.to_f64());
+        for (line, from_left) in [(sol.f_line(s), true), (sol.phi_line(s), false)] {
+            let mut last: Option<&T> = None;
+            for (e, _) in &line.emissions {
+                if last == Some(e) {
+                    continue;
+                }
+                last = Some(e);
+                let e = e.to_f64();
+                let (a, b) = (e.max(lo), (e + tau).min(hi));
+                if b <= a {
+                    continue;
+                }
+                // Travelled `c (t - e)` from the emitting end.
+                let x = |t: f64| {
+                    let d = (c * (t - e)).clamp(0.0, len);
+                    off + if from_left { d } else { len - d }
+                };
+                out.push(vec![(x(a), a), (x(b), b)]);
+            }
+        }
+    }
+    out
 }
 
 /// An exact domain as drawn: its vertices and waves rounded.
@@ -582,7 +627,8 @@ mod tests {
         let sol = example_1("10");
         let n: usize = sol.network.segment_ids().map(|s| sol.domain_count(s)).sum();
         assert!(n > 400, "{n} domains");
-        let want = 0.45 * (400.0 / n as f64).sqrt();
+        let fade = 0.45 * (400.0 / n as f64).sqrt();
+        let want = 1.0 - (1.0 - fade) * (1.0 - fade);
         let svg = lattice_svg(&sol, &LatticeOptions::default()).unwrap();
         let doc = roxmltree::Document::parse(&svg).unwrap();
         let fronts: Vec<f64> = doc
@@ -590,11 +636,59 @@ mod tests {
             .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#141414"))
             .map(|n| n.attribute("opacity").unwrap().parse().unwrap())
             .collect();
-        // One outline per domain, and the legend's sample (at 0.45).
-        assert_eq!(fronts.len(), n + 1);
-        for o in &fronts[..n] {
+        // One line per front, and the legend's sample.
+        let lines = front_count(&sol);
+        assert_eq!(fronts.len(), lines + 1);
+        for o in &fronts[..lines] {
             assert!((o - want).abs() < 1e-9, "opacity {o}, want {want}");
         }
+    }
+
+    /// The fronts a diagram of the whole run draws: per line, the distinct
+    /// emission times before `until`.
+    pub(crate) fn front_count(sol: &Solution<BigRational>) -> usize {
+        sol.network
+            .segment_ids()
+            .flat_map(|s| [sol.f_line(s), sol.phi_line(s)])
+            .map(|line| {
+                let mut times: Vec<&BigRational> = line
+                    .emissions
+                    .iter()
+                    .map(|(e, _)| e)
+                    .filter(|e| **e < sol.until)
+                    .collect();
+                times.dedup();
+                times.len()
+            })
+            .sum()
+    }
+
+    /// Each front is drawn once, from its emission at one end to its
+    /// arrival at the other (or to the horizon): in the seed's Example 1
+    /// to t = 1 the striker's contact end emits at t = 0, and that front
+    /// reaches the striker's free left end (x = 0) at tau = 1/5.
+    #[test]
+    fn each_front_is_one_line_from_its_emission_to_its_arrival() {
+        let sol = example_1("1");
+        let opts = LatticeOptions::default();
+        let svg = lattice_svg(&sol, &opts).unwrap();
+        let (x, t, _, _) = main_chart(&svg, &opts);
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let lines: Vec<Vec<(f64, f64)>> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#141414"))
+            .map(|n| points(&n))
+            // Not the legend's sample, right of the chart.
+            .filter(|p| p.iter().all(|q| q.0 < 810.0))
+            .collect();
+        assert_eq!(lines.len(), front_count(&sol));
+        let near =
+            |p: (f64, f64), q: (f64, f64)| (p.0 - q.0).abs() <= 1.5 && (p.1 - q.1).abs() <= 1.5;
+        let (from, to) = ((x.pixel(0.2), t.pixel(0.0)), (x.pixel(0.0), t.pixel(0.2)));
+        assert!(
+            lines.iter().any(|l| near(l[0], from) && near(l[1], to)),
+            "no front from {from:?} to {to:?} in {lines:?}"
+        );
     }
 
     /// Each domain lies within its segment (rod1 on [0, 0.2], rod2 on
