@@ -57,23 +57,12 @@ fn lattice_has_every_domain_front_marker_and_the_legend() {
     // 66 + 122 + 120 (the counts of `solve`).
     assert_eq!(domains, 308);
     assert_eq!(count(&doc, "polygon", &[]), domains);
-    // Fronts: one line each (the distinct emission times of each line
-    // before the horizon), plus the legend's sample line.
-    let emitted: usize = sol
-        .network
-        .segment_ids()
-        .flat_map(|s| [sol.f_line(s), sol.phi_line(s)])
-        .map(|line| {
-            let mut times: Vec<&BigRational> = line
-                .emissions
-                .iter()
-                .map(|(e, _)| e)
-                .filter(|e| **e < sol.until)
-                .collect();
-            times.dedup();
-            times.len()
-        })
-        .sum();
+    // Fronts: one line each (the emissions before the horizon), plus the
+    // legend's sample line.
+    let before = |l: &exactwave::results::History<BigRational>| {
+        l.emissions.iter().filter(|(e, _)| *e < sol.until).count()
+    };
+    let emitted: usize = sol.lines.iter().map(before).sum();
     let fronts = count(&doc, "polyline", &[("stroke", "#141414")]);
     assert_eq!(fronts, emitted + 1);
     // Collisions: filled 10 x 10 squares; separations: stroked circles.

@@ -307,10 +307,11 @@ pub fn lattice_svg<T: Number>(
 
 /// Every front as drawn: the characteristic it travels along its segment,
 /// from its emission at one end to its arrival at the other, within the
-/// window and the run (`0 <= t <= until`); its ends rounded. Fronts emitted
-/// at the same instant by the same end coincide: one line. These are the
-/// domains' edges inside the strip, one line per front where the domains'
-/// outlines are one per domain (P-009-drawn).
+/// window and the run (`0 <= t <= until`); its ends rounded. A line's
+/// emissions are at distinct instants (a node decides once per instant,
+/// P-000), so no two lines coincide. These are the domains' edges inside
+/// the strip, one line per front where the domains' outlines are one per
+/// domain (P-009-drawn).
 fn fronts<T: Number>(
     sol: &Solution<T>,
     place: &Placement,
@@ -323,12 +324,7 @@ fn fronts<T: Number>(
         let (off, len) = (place.offsets[s.index()], k.length.to_f64());
         let (tau, c) = (k.tau.to_f64(), k.wave_speed.to_f64());
         for (line, from_left) in [(sol.f_line(s), true), (sol.phi_line(s), false)] {
-            let mut last: Option<&T> = None;
             for (e, _) in &line.emissions {
-                if last == Some(e) {
-                    continue;
-                }
-                last = Some(e);
                 let e = e.to_f64();
                 let (a, b) = (e.max(lo), (e + tau).min(hi));
                 if b <= a {
@@ -644,23 +640,13 @@ mod tests {
         }
     }
 
-    /// The fronts a diagram of the whole run draws: per line, the distinct
-    /// emission times before `until`.
+    /// The fronts a diagram of the whole run draws: the emissions before
+    /// `until`.
     pub(crate) fn front_count(sol: &Solution<BigRational>) -> usize {
-        sol.network
-            .segment_ids()
-            .flat_map(|s| [sol.f_line(s), sol.phi_line(s)])
-            .map(|line| {
-                let mut times: Vec<&BigRational> = line
-                    .emissions
-                    .iter()
-                    .map(|(e, _)| e)
-                    .filter(|e| **e < sol.until)
-                    .collect();
-                times.dedup();
-                times.len()
-            })
-            .sum()
+        let before = |l: &crate::results::History<BigRational>| {
+            l.emissions.iter().filter(|(e, _)| *e < sol.until).count()
+        };
+        sol.lines.iter().map(before).sum()
     }
 
     /// Each front is drawn once, from its emission at one end to its
