@@ -670,11 +670,17 @@ mod tests {
         assert_eq!(lines.len(), front_count(&sol));
         let near =
             |p: (f64, f64), q: (f64, f64)| (p.0 - q.0).abs() <= 1.5 && (p.1 - q.1).abs() <= 1.5;
-        let (from, to) = ((x.pixel(0.2), t.pixel(0.0)), (x.pixel(0.0), t.pixel(0.2)));
-        assert!(
-            lines.iter().any(|l| near(l[0], from) && near(l[1], to)),
-            "no front from {from:?} to {to:?} in {lines:?}"
-        );
+        // The striker's free end reflects it at 1/5: a front from x = 0 at
+        // t = 1/5 back to the contact end at 2/5.
+        for (from, to) in [
+            ((x.pixel(0.2), t.pixel(0.0)), (x.pixel(0.0), t.pixel(0.2))),
+            ((x.pixel(0.0), t.pixel(0.2)), (x.pixel(0.2), t.pixel(0.4))),
+        ] {
+            assert!(
+                lines.iter().any(|l| near(l[0], from) && near(l[1], to)),
+                "no front from {from:?} to {to:?} in {lines:?}"
+            );
+        }
     }
 
     /// Each domain lies within its segment (rod1 on [0, 0.2], rod2 on
