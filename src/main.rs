@@ -17,7 +17,8 @@ use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
 use exactwave::engine::{
-    SolveOptions, check_work, estimate, solve_to_the_end, solve_with_progress,
+    SolveOptions, TO_THE_END_MAX_EVENTS, check_work, estimate, solve_to_the_end,
+    solve_with_progress,
 };
 use exactwave::network::{Item, Problem, Problems, unrepresentable_value};
 use exactwave::number::{Number, SmallRational, parse_exact};
@@ -120,9 +121,11 @@ struct SolveArgs {
     /// Write the report to FILE instead of stdout.
     #[arg(short, long, value_name = "FILE")]
     output: Option<PathBuf>,
-    /// Stop with an error after this many events (front arrivals and gap closures).
-    #[arg(long, default_value_t = SolveOptions::DEFAULT_MAX_EVENTS)]
-    max_events: u64,
+    /// Stop after this many events (front arrivals and gap closures): with an error at a
+    /// horizon (default 10000000), as "not proven" in a run to the end of impact with no
+    /// horizon anywhere (default 200000).
+    #[arg(long)]
+    max_events: Option<u64>,
     /// Report the state at a section: SEGMENT:X:T, with X from the segment's left end (repeatable).
     #[arg(long = "probe", value_name = "SEGMENT:X:T", allow_hyphen_values = true)]
     probes: Vec<String>,
@@ -279,7 +282,7 @@ fn run(command: Option<Command>) -> Result<Output, Failure> {
             let run = RunOptions {
                 until: None,
                 format: Format::Text,
-                max_events: SolveOptions::DEFAULT_MAX_EVENTS,
+                max_events: None,
                 numbers: Numbers::Fast,
                 layout: TextOptions::for_stdout(),
                 tables: Vec::new(),
@@ -350,7 +353,8 @@ fn emit(out: &Output) -> Result<(), Failure> {
 struct RunOptions {
     until: Option<String>,
     format: Format,
-    max_events: u64,
+    /// `None`: the default of the kind of run.
+    max_events: Option<u64>,
     numbers: Numbers,
     /// The terminal's width on a terminal, a fixed one in a file or a pipe.
     layout: TextOptions,
@@ -432,15 +436,16 @@ fn run_scene(
     ));
     let report = if to_the_end {
         checked(Some(BigRational::default()), problems, origin)?;
+        let max_events = run.max_events.unwrap_or(TO_THE_END_MAX_EVENTS);
         match run.numbers {
-            Numbers::Fast => report_to_the_end::<SmallRational>(scene, run.max_events, &probes),
-            Numbers::Exact => report_to_the_end::<BigRational>(scene, run.max_events, &probes),
-            Numbers::F64 => report_to_the_end::<f64>(scene, run.max_events, &probes),
+            Numbers::Fast => report_to_the_end::<SmallRational>(scene, max_events, &probes),
+            Numbers::Exact => report_to_the_end::<BigRational>(scene, max_events, &probes),
+            Numbers::F64 => report_to_the_end::<f64>(scene, max_events, &probes),
         }
     } else {
         let until = checked(until, problems, origin)?;
         let mut options = SolveOptions::until(until);
-        options.max_events = run.max_events;
+        options.max_events = run.max_events.unwrap_or(SolveOptions::DEFAULT_MAX_EVENTS);
         refuse_runaway(scene, &options, origin)?;
         match run.numbers {
             Numbers::Fast => report::<SmallRational>(scene, &options, &probes),

@@ -611,6 +611,33 @@ fn readme_command_lines_run_as_written() {
     assert!(ran >= 8, "only {ran} README lines ran");
 }
 
+/// A run to the end of impact with no horizon anywhere has the budget of a
+/// map's point by default, `TO_THE_END_MAX_EVENTS` (200,000): a bar bouncing
+/// between two walls never stops, and the run ends "not proven" (exit 0)
+/// after exactly that many events; `--max-events` still sets it.
+#[test]
+fn a_run_to_the_end_without_a_horizon_has_its_own_default_budget() {
+    let bounce = temp_scene(
+        "bounce.toml",
+        "name = \"bounce\"\n[[segment]]\nname = \"bar\"\nlength = \"1\"\narea = \"1\"\n\
+         velocity = \"1\"\n[[node]]\nname = \"left_wall\"\nkind = \"barrier\"\ngap = \"1/2\"\n\
+         ends = [\"bar.left\"]\n[[node]]\nname = \"right_wall\"\nkind = \"barrier\"\n\
+         gap = \"1/2\"\nends = [\"bar.right\"]\n",
+    );
+    let events = |extra: &[&str]| {
+        let mut args = vec!["solve", bounce.as_str(), "--format", "json"];
+        args.extend_from_slice(extra);
+        let o = exactwave(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(report["end_of_impact"]["proven"], false);
+        let work = &report["work"];
+        work["front_arrivals"].as_u64().unwrap() + work["gap_closures"].as_u64().unwrap()
+    };
+    assert_eq!(events(&[]), exactwave::engine::TO_THE_END_MAX_EVENTS);
+    assert_eq!(events(&["--max-events", "5000"]), 5000);
+}
+
 /// A long run's instants are hundreds of digits: the budget message gives
 /// them by their decimal and sizes (a short one whole), and the one it says
 /// the results hold up to is the report's exact `until`.

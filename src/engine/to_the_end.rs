@@ -17,6 +17,19 @@ use crate::results::{EndOfImpact, EndOutcome, Solution};
 
 use super::solver::{ContinuedRun, Progress};
 
+/// The default work budget of a run to the end of impact that has no
+/// horizon (`exactwave solve` with none anywhere, each point of a map):
+/// far more than a seed-like impact needs to be proven over (a few hundred
+/// events), while a run whose impact never ends, or whose certificate
+/// waits long (P-011), stops after seconds as "not proven" instead of
+/// running for hours into gigabytes. Without a horizon the runaway
+/// estimate (P-013) has nothing to estimate, and the event times' sizes
+/// grow with the run: on the chain of three bodies with no horizon,
+/// 20,000 events take 0.34 s and 23 MB, 200,000 take 10 s and 482 MB, and
+/// the general default ([`SolveOptions::DEFAULT_MAX_EVENTS`](super::SolveOptions::DEFAULT_MAX_EVENTS))
+/// ran for minutes before it was stopped. A larger `--max-events` goes on.
+pub const TO_THE_END_MAX_EVENTS: u64 = 200_000;
+
 /// The last run of [`solve_to_the_end`] and what it proves.
 #[derive(Debug, Clone)]
 pub struct EndRun<T> {

@@ -14,13 +14,14 @@ use super::run::{SweepOptions, solve_values};
 use super::template::Template;
 
 /// The default work budget of each point of a map (and of each
-/// bisection step): far more than a typical point of the seed's family
-/// needs (a median of a few hundred events), while a point near a regime
-/// boundary, whose certificate waits long (P-011), stops after seconds
-/// instead of running for many minutes and gigabytes. Such a point is
-/// drawn as "not proven" and its boundaries are listed unresolved; a
-/// larger budget proves it.
-pub const MAP_MAX_EVENTS: u64 = 200_000;
+/// bisection step), that of every run to the end of impact without a
+/// horizon: far more than a typical point of the seed's family needs (a
+/// median of a few hundred events), while a point near a regime boundary,
+/// whose certificate waits long (P-011), stops after seconds instead of
+/// running for many minutes and gigabytes. Such a point is drawn as "not
+/// proven" and its boundaries are listed unresolved; a larger budget
+/// proves it.
+pub const MAP_MAX_EVENTS: u64 = crate::engine::TO_THE_END_MAX_EVENTS;
 
 /// What colours a map.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
