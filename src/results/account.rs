@@ -255,21 +255,11 @@ impl<T: Number> Solution<T> {
     pub fn gap_history(&self, node: NodeId) -> Option<Vec<(T, T)>> {
         let n = self.network.node(node);
         let g0 = T::from_rational(n.kind.gap()?);
-        let at_end = |e: &End| match e.side {
-            Side::Left => T::zero(),
-            Side::Right => self.constants(e.segment).length.clone(),
-        };
-        let mut times = vec![T::zero()];
-        for e in &n.ends {
-            times.extend(self.section_changes(e.segment, &at_end(e)));
-        }
-        times.push(self.until.clone());
-        times.sort_by(|a, b| a.total_cmp(b));
-        times.dedup_by(|a, b| a.coincides(b));
-        let mut out = vec![(times[0].clone(), g0)];
-        for w in times.windows(2) {
+        let steps = self.steps_at(&n.ends);
+        let mut out = vec![(steps[0].clone(), g0)];
+        for w in steps.windows(2) {
             let rate = gap_of(n, &T::zero(), |e| {
-                let (f, phi) = self.waves_at(e.segment, &at_end(e), &w[0]);
+                let (f, phi) = self.waves_at(e.segment, &self.end_section(*e), &w[0]);
                 f.plus(&phi)
             });
             let (_, gap) = out.last().expect("the gap at 0");

@@ -374,22 +374,6 @@ impl<T: Number> Solution<T> {
             .collect()
     }
 
-    /// The instants in `(0, until]` where the state changes at one of
-    /// `ends`, in order, without repeats.
-    fn changes_at(&self, ends: &[End]) -> Vec<T> {
-        let mut out: Vec<T> = Vec::new();
-        for end in ends {
-            let x = match end.side {
-                Side::Left => T::zero(),
-                Side::Right => self.constants(end.segment).length.clone(),
-            };
-            out.extend(self.section_changes(end.segment, &x));
-        }
-        out.sort_by(|a, b| a.total_cmp(b));
-        out.dedup_by(|a, b| a.coincides(b));
-        out
-    }
-
     /// The instants in `(0, until]` where a body's energy may change slope:
     /// where the state changes at one of its ends held by a contact, a
     /// barrier or a load, the ends through which power flows (free ends
@@ -412,14 +396,20 @@ impl<T: Number> Solution<T> {
     /// `None`), over the kinks alone.
     fn carried_states(&self, body: &Body, momentum: bool) -> Vec<(T, T, Option<T>)> {
         let ends = self.held_ends(body, momentum);
-        let mut steps = vec![T::zero()];
-        steps.extend(self.changes_at(&ends));
-        if steps.last().is_none_or(|t| !t.coincides(&self.until)) {
-            steps.push(self.until.clone());
-        }
+        let steps = self.steps_at(&ends);
         // The kinks are the steps at the ends that pass power: the others
-        // (a fixed end's) only carry the momentum on.
-        let mut kinks = self.body_energy_kinks(body).into_iter().peekable();
+        // (a fixed end's) only carry the momentum on. Without such ends
+        // every step is a kink, and none is looked up.
+        let all_kinks = !momentum || !body.fixed;
+        let mut kinks = if all_kinks {
+            Vec::new()
+        } else {
+            self.body_energy_kinks(body)
+        }
+        .into_iter()
+        .peekable();
+        // Each end's section, once.
+        let ends: Vec<(End, T)> = ends.iter().map(|&e| (e, self.end_section(e))).collect();
         let start = self.body_state(body, &T::zero());
         let mut out: Vec<(T, T, Option<T>)> = Vec::with_capacity(steps.len());
         let (mut energy, mut p) = (start.energy(), start.momentum);
@@ -430,16 +420,11 @@ impl<T: Number> Solution<T> {
         ));
         for (k, w) in steps.windows(2).enumerate() {
             let (mut power, mut force) = (T::zero(), T::zero());
-            for end in &ends {
-                let c = self.constants(end.segment);
-                let x = match end.side {
-                    Side::Left => T::zero(),
-                    Side::Right => c.length.clone(),
-                };
+            for (end, x) in &ends {
                 // The end's state just after `w[0]`, constant up to `w[1]`;
                 // the outside pulls a right end by `N`, a left one by `-N`.
-                let (f, phi) = self.waves_at(end.segment, &x, &w[0]);
-                let n = c.impedance.times(&phi.minus(&f));
+                let (f, phi) = self.waves_at(end.segment, x, &w[0]);
+                let n = self.constants(end.segment).impedance.times(&phi.minus(&f));
                 let n = match end.side {
                     Side::Right => n,
                     Side::Left => n.negated(),
@@ -462,7 +447,7 @@ impl<T: Number> Solution<T> {
             {
                 kink = true;
             }
-            if kink || k + 2 == steps.len() {
+            if all_kinks || kink || k + 2 == steps.len() {
                 out.push((w[1].clone(), energy.clone(), momentum.then(|| p.clone())));
             }
         }

@@ -11,7 +11,7 @@
 
 use std::cmp::Ordering;
 
-use crate::network::SegmentId;
+use crate::network::{End, SegmentId};
 use crate::number::Number;
 
 use super::{Solution, strain_of, velocity_of};
@@ -94,6 +94,29 @@ impl<T: Number> Solution<T> {
             }
         }
         out
+    }
+
+    /// The instants in `(0, until]` at which the state changes at one of
+    /// `ends`, in increasing order, without repeats.
+    pub(crate) fn changes_at(&self, ends: &[End]) -> Vec<T> {
+        let mut out: Vec<T> = Vec::new();
+        for &end in ends {
+            out.extend(self.section_changes(end.segment, &self.end_section(end)));
+        }
+        out.sort_by(|a, b| a.total_cmp(b));
+        out.dedup_by(|a, b| a.coincides(b));
+        out
+    }
+
+    /// `0`, the [changes](Self::changes_at) at `ends` and `until`: the
+    /// steps between which the state at every one of `ends` is constant.
+    pub(crate) fn steps_at(&self, ends: &[End]) -> Vec<T> {
+        let mut steps = vec![T::zero()];
+        steps.extend(self.changes_at(ends));
+        if steps.last().is_none_or(|t| !t.coincides(&self.until)) {
+            steps.push(self.until.clone());
+        }
+        steps
     }
 
     /// The exact history of `quantity` at section `x` of segment `s` over

@@ -58,12 +58,17 @@ impl<T: Number> Solution<T> {
         }
     }
 
-    /// The state at a segment end.
-    pub fn end_state(&self, end: End, t: &T) -> SectionState<T> {
-        let x = match end.side {
+    /// The section `x` of a segment end: `0` at its left end, `L` at its
+    /// right.
+    pub fn end_section(&self, end: End) -> T {
+        match end.side {
             Side::Left => T::zero(),
             Side::Right => self.constants(end.segment).length.clone(),
-        };
-        self.state_at(end.segment, &x, t)
+        }
+    }
+
+    /// The state at a segment end.
+    pub fn end_state(&self, end: End, t: &T) -> SectionState<T> {
+        self.state_at(end.segment, &self.end_section(end), t)
     }
 }

@@ -116,9 +116,8 @@ pub fn lattice_svg<T: Number>(
     };
     let xs = paths.iter().chain(&rigid).flatten().map(|p| p.0);
     let (x_lo, x_hi) = xs.fold((0.0f64, place.width), |(lo, hi), x| (lo.min(x), hi.max(x)));
-    let shown = |span: (T, T)| span.1.to_f64() > t0 && span.0.to_f64() < t1;
-    // A drawn domain's time span, rounded as its polygon is.
-    let drawn_shown = |d: &DrawnDomain| {
+    // Whether a domain meets the window, by its rounded time span.
+    let shown = |d: &DrawnDomain| {
         let (lo, hi) = d
             .vertices
             .iter()
@@ -137,8 +136,8 @@ pub fn lattice_svg<T: Number>(
     for index in &indices {
         let c = sol.constants(index.segment()).wave_speed.to_f64();
         index.for_each_drawn(|d| {
-            if drawn_shown(&d) {
-                max = max.max(((d.phi - d.f) / c).abs());
+            if shown(&d) {
+                max = max.max(d.strain(c).abs());
                 count += 1;
             }
         });
@@ -178,7 +177,7 @@ pub fn lattice_svg<T: Number>(
             let off = place.offsets[s.index()];
             let c = sol.constants(s).wave_speed.to_f64();
             let mut draw = |label: Option<String>, d: DrawnDomain| {
-                if !drawn_shown(&d) {
+                if !shown(&d) {
                     return Ok::<(), FigureError>(());
                 }
                 let pts: Vec<(f64, f64)> = d.vertices.iter().map(|(x, t)| (off + x, *t)).collect();
@@ -186,7 +185,7 @@ pub fn lattice_svg<T: Number>(
                 if poly.len() < 3 {
                     return Ok(());
                 }
-                let colour = diverging((d.phi - d.f) / c, max);
+                let colour = diverging(d.strain(c), max);
                 chart.draw_series([Polygon::new(poly.clone(), colour.filled())])?;
                 if let Some(label) = label {
                     let n = poly.len() as f64;
@@ -205,9 +204,7 @@ pub fn lattice_svg<T: Number>(
             if opts.labels {
                 // The labels number the domains in time order, exactly.
                 for (k, d) in sol.domains_in_time_order(s).into_iter().enumerate() {
-                    if shown(d.time_span()) {
-                        draw(Some(domain_label(s, k)), drawn(&d))?;
-                    }
+                    draw(Some(domain_label(s, k)), drawn(&d))?;
                 }
             } else {
                 let mut failure = None;

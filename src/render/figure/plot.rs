@@ -6,7 +6,7 @@
 
 use plotters::prelude::*;
 
-use crate::network::{NodeId, SegmentId, Side};
+use crate::network::{NodeId, SegmentId};
 use crate::number::Number;
 use crate::results::{Quantity, Solution, bodies};
 
@@ -260,11 +260,7 @@ pub fn gap_panel<T: Number>(sol: &Solution<T>, node: NodeId) -> Panel {
 pub fn force_panel<T: Number>(sol: &Solution<T>, node: NodeId) -> Panel {
     let n = sol.network.node(node);
     let e = n.ends[0];
-    let x = match e.side {
-        Side::Left => T::zero(),
-        Side::Right => sol.constants(e.segment).length.clone(),
-    };
-    let mut panel = history_panel(sol, e.segment, &x, Quantity::Force);
+    let mut panel = history_panel(sol, e.segment, &sol.end_section(e), Quantity::Force);
     panel.title = format!("Force at {} — {}", n.name, sol.scene);
     panel.series[0].name = format!("N at {}", n.name);
     panel

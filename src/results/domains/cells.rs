@@ -335,6 +335,13 @@ pub struct DrawnDomain {
     pub vertices: Vec<(f64, f64)>,
 }
 
+impl DrawnDomain {
+    /// `(phi - f) / c`, rounded.
+    pub fn strain(&self, wave_speed: f64) -> f64 {
+        (self.phi - self.f) / wave_speed
+    }
+}
+
 impl<T: Number> SegmentDomains<'_, T> {
     /// Calls `visit` for every domain, in the order of
     /// [`for_each`](Self::for_each), with its polygon computed in `f64`
@@ -355,10 +362,10 @@ impl<T: Number> SegmentDomains<'_, T> {
             let run = from..to.max(from);
             for (phi, &phi_value) in self.phi[run.clone()].iter().zip(&phi_values[run]) {
                 let (b1, b2) = (phi.start_approx, phi.end_approx);
-                let rect = [(a1, b1), (a2, b1), (a2, b2), (a1, b2)];
+                let rect = super::rectangle((&a1, &a2), (&b1, &b2));
                 let vertices = super::clip_to_strip(&rect, &tau, &top)
-                    .into_iter()
-                    .map(|(xi, eta)| (c * (eta - xi + tau) / 2.0, (xi + eta + tau) / 2.0))
+                    .iter()
+                    .map(|(xi, eta)| super::place_of(xi, eta, &tau, &c))
                     .collect();
                 visit(DrawnDomain {
                     f_piece: f.index,

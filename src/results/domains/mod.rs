@@ -197,6 +197,27 @@ fn surely_inside<T: Number>(cell: &Cell<'_, T>, tau: &T, top: &T) -> [bool; 4] {
     check().unwrap_or([false; 4])
 }
 
+/// A cell's rectangle `[a1, a2] x [b1, b2]` in the `(xi, eta)` plane, its
+/// corners in order around it.
+fn rectangle<T: Clone>((a1, a2): (&T, &T), (b1, b2): (&T, &T)) -> Vec<(T, T)> {
+    vec![
+        (a1.clone(), b1.clone()),
+        (a2.clone(), b1.clone()),
+        (a2.clone(), b2.clone()),
+        (a1.clone(), b2.clone()),
+    ]
+}
+
+/// The point `(x, t)` of a segment of travel time `tau` and wave speed `c`
+/// where `xi = t - x/c` and `eta = t - (L - x)/c`: `t = (xi + eta + tau) /
+/// 2`, `x = c (eta - xi + tau) / 2`.
+fn place_of<T: Number>(xi: &T, eta: &T, tau: &T, c: &T) -> (T, T) {
+    let two = T::from_integer(2);
+    let t = xi.plus(eta).plus(tau).divided_by(&two);
+    let x = c.times(&eta.minus(xi).plus(tau)).divided_by(&two);
+    (x, t)
+}
+
 /// Twice the signed area of a polygon.
 fn twice_area<T: Number>(poly: &[(T, T)]) -> T {
     (0..poly.len()).fold(T::zero(), |acc, i| {
@@ -213,13 +234,7 @@ impl<T: Number> Solution<T> {
         let tau = &k.tau;
         let two = T::from_integer(2);
         let top = two.times(until).minus(tau);
-        let ((a1, a2), (b1, b2)) = (cell.xi, cell.eta);
-        let rect = vec![
-            (a1.clone(), b1.clone()),
-            (a2.clone(), b1.clone()),
-            (a2.clone(), b2.clone()),
-            (a1.clone(), b2.clone()),
-        ];
+        let rect = rectangle(cell.xi, cell.eta);
         // Strip: -tau <= eta - xi <= tau, -tau <= xi + eta <= 2 until - tau.
         // Most cells lie inside it (all but those at the segment's ends and
         // at t = 0 and until): with exact numbers, enclosures of the corners
@@ -237,14 +252,7 @@ impl<T: Number> Solution<T> {
         );
         let vertices = poly
             .iter()
-            .map(|(xi, eta)| {
-                let t = xi.plus(eta).plus(tau).divided_by(&two);
-                let x = k
-                    .wave_speed
-                    .times(&eta.minus(xi).plus(tau))
-                    .divided_by(&two);
-                (x, t)
-            })
+            .map(|(xi, eta)| place_of(xi, eta, tau, &k.wave_speed))
             .collect();
         Domain {
             segment: s,
