@@ -1,6 +1,9 @@
 //! The report: every figure a renderer prints, read off a [`Solution`] once.
 //! The JSON form of this struct is the stable machine interface.
 
+use std::borrow::Cow;
+use std::sync::OnceLock;
+
 use num_rational::BigRational;
 use serde::{Serialize, Serializer};
 
@@ -10,50 +13,76 @@ use crate::results::{BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, Im
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
 
-/// A number of the report: its text in the backend's own notation (`"p/q"`
-/// in lowest terms or `"p"` for exact backends, the shortest round-trip
-/// decimal for `f64`), which is what JSON carries, and the exact value it
-/// stands for.
-#[derive(Debug, Clone, PartialEq)]
+/// A number of the report: the exact value it stands for, and its text in
+/// the backend's own notation (`"p/q"` in lowest terms or `"p"` for exact
+/// backends, the shortest round-trip decimal for `f64`), which is what JSON
+/// carries.
+///
+/// An exact backend's text is written on first use and kept: writing the
+/// digits of long values is the renderers' work (and only the numbers a
+/// renderer prints pay for it), not the reading's.
+///
+/// ```
+/// use exactwave::number::parse_exact;
+/// use exactwave::render::Exact;
+/// let e = Exact::input(parse_exact("0.25").unwrap());
+/// assert_eq!(e.text(), "1/4");
+/// assert_eq!(e.to_string(), "1/4");
+/// ```
+#[derive(Debug, Clone)]
 pub struct Exact {
-    /// The number in the backend's notation (what JSON carries).
-    pub text: String,
     /// The exact value it stands for (of the float itself, for `f64`).
     pub value: BigRational,
+    /// The text, once written.
+    text: OnceLock<String>,
 }
 
 impl Exact {
     /// A number of the solution's type.
     pub fn of<T: Number>(v: &T) -> Exact {
-        let value = v.to_rational();
-        // An exact backend's text is its value's: one conversion serves
-        // both (`f64` writes its shortest decimal instead).
-        let text = if T::EXACT {
-            rational_text(&value)
-        } else {
-            v.exact_text()
-        };
-        Exact { text, value }
+        let text = OnceLock::new();
+        if !T::EXACT {
+            // `f64` writes its shortest decimal, which the exact value of
+            // the float does not give back.
+            let _ = text.set(v.exact_text());
+        }
+        Exact {
+            value: v.to_rational(),
+            text,
+        }
     }
 
     /// An input value (always exact).
     pub fn input(value: BigRational) -> Exact {
         Exact {
-            text: rational_text(&value),
             value,
+            text: OnceLock::new(),
         }
+    }
+
+    /// The number in the backend's notation (what JSON carries).
+    pub fn text(&self) -> &str {
+        self.text.get_or_init(|| rational_text(&self.value))
+    }
+}
+
+/// Equal values written alike (an `f64` and the exact value of the float
+/// are written differently).
+impl PartialEq for Exact {
+    fn eq(&self, other: &Exact) -> bool {
+        self.value == other.value && self.text() == other.text()
     }
 }
 
 impl std::fmt::Display for Exact {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.text)
+        f.write_str(self.text())
     }
 }
 
 impl Serialize for Exact {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(&self.text)
+        s.serialize_str(self.text())
     }
 }
 
@@ -291,16 +320,14 @@ impl Report {
     /// the end-of-impact certificate and the impact measures included.
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
         let at_until = sol.certificate_read() == CertificateRead::AtUntil;
-        Self::read(sol, probes, at_until, |bodies, impulses, strains| {
+        Self::read(sol, probes, at_until, |bodies, impulses| {
             let end = if at_until {
                 sol.end_of_impact_with(bodies, impulses)
             } else {
                 sol.end_of_impact()
             };
-            (
-                EndOfImpactRow::of_end(sol, &end, None),
-                MeasuresRow::read(sol, &end, strains),
-            )
+            let row = EndOfImpactRow::of_end(sol, &end, None);
+            (Cow::Owned(end), row)
         })
     }
 
@@ -314,46 +341,34 @@ impl Report {
         budget: Option<&str>,
     ) -> Report {
         // The certificate is already read: no walk at `until` for it.
-        Self::read(sol, probes, false, |_, _, strains| {
-            (
-                EndOfImpactRow::of_end(sol, end, budget),
-                MeasuresRow::read(sol, end, strains),
-            )
+        Self::read(sol, probes, false, |_, _| {
+            (Cow::Borrowed(end), EndOfImpactRow::of_end(sol, end, budget))
         })
     }
 
-    /// The report, with `end_rows` giving the end-of-impact row and the
-    /// measures from the bodies' states and the impulses at `until` (run in
-    /// parallel with the other parts); `certificate` says whether it reads
-    /// the certificate there, which needs the displacement sums and every
+    /// The report, with `end_of_impact` giving the end of impact and its
+    /// row from the bodies' states and the impulses at `until` (run beside
+    /// the other parts); `certificate` says whether it reads the
+    /// certificate there, which needs the displacement sums and every
     /// segment's lines (P-011-until).
-    fn read<T: Number>(
+    fn read<'e, T: Number>(
         sol: &Solution<T>,
         probes: &[Probe],
         certificate: bool,
-        end_rows: impl FnOnce(
+        end_of_impact: impl FnOnce(
             &BodiesAt<T>,
             &Impulses<'_, T>,
-            &[Option<Extreme<T>>],
-        ) -> (EndOfImpactRow, MeasuresRow)
+        ) -> (Cow<'e, EndOfImpact<T>>, EndOfImpactRow)
         + Send,
     ) -> Report {
         let net = &sol.network;
-        let events = sol
-            .transitions
-            .iter()
-            .map(|t| EventRow {
-                time: exact(&t.time),
-                constraint: net.node(t.node).name.clone(),
-                kind: t.kind.as_str(),
-            })
-            .collect();
-        // The parts read independent things off the solution: they run in
-        // parallel (rayon), and each part's result is the same whatever the
-        // scheduling, so the report is deterministic. One walk of each line
-        // serves every impulse (and the end displacements), one walk of each
-        // profile at `until` the bodies, the energy at `until` and, read
-        // there, the end-of-impact certificate.
+        // The parts read independent things off the solution, in two
+        // halves of about equal work run side by side, and each part's
+        // result is the same whatever the scheduling, so the report is
+        // deterministic. One walk of each line serves every impulse (and
+        // the end displacements), one walk of each profile at `until` the
+        // bodies, the energy at `until` and, read there, the end-of-impact
+        // certificate.
         let parallel = worth_threads(sol);
         let impulses = sol.impulses_at(&sol.until);
         // The lines whose integrals some part reads: every segment's when
@@ -364,27 +379,44 @@ impl Report {
         } else {
             impulses.segments_read()
         };
-        // The long walks first, all at once: the domains of each segment,
-        // the lines, each segment's profile at `until`.
-        let (((segments, strains), at_until), ()) = join_if(
-            parallel,
-            || {
-                join_if(
-                    parallel,
-                    || segment_rows(sol, parallel),
-                    || sol.bodies_at_with(&sol.until, parallel, certificate),
-                )
-            },
-            || impulses.walk(&lines, parallel),
-        );
-        // After the walk at `until`: a body free from a last separation on
-        // has its rigid velocity there (P-082-free).
-        let restitutions = sol.restitutions_knowing(Some(&at_until));
-        let (end_of_impact, measures) = end_rows(&at_until, &impulses, &strains);
+        // Off this thread: each segment's profile at `until`, the parts
+        // that read them, the lines from the last one back, and the end of
+        // impact, which reads both.
+        let profiles = || {
+            let at_until = sol.bodies_at_with(&sol.until, parallel, certificate);
+            // A body free from a last separation on has its rigid velocity
+            // at `until` (P-082-free).
+            let restitutions = sol.restitutions_knowing(Some(&at_until));
+            let bodies = body_rows(sol, &at_until);
+            let back: Vec<SegmentId> = lines.iter().rev().copied().collect();
+            impulses.walk(&back, false);
+            let end = end_of_impact(&at_until, &impulses);
+            (at_until, restitutions, bodies, end)
+        };
+        // On this thread: the events, the domains of each segment, then the
+        // lines from the first one on. The two walks of the lines meet
+        // where the halves' other work lets them: each line is walked once,
+        // by whichever half reaches it first.
+        let domains = || {
+            let events: Vec<EventRow> = sol
+                .transitions
+                .iter()
+                .map(|t| EventRow {
+                    time: exact(&t.time),
+                    constraint: net.node(t.node).name.clone(),
+                    kind: t.kind.as_str(),
+                })
+                .collect();
+            let rows = segment_rows(sol, false);
+            impulses.walk(&lines, false);
+            (events, rows)
+        };
+        let ((at_until, restitutions, bodies, (end, end_of_impact)), (events, (segments, strains))) =
+            beside(parallel, profiles, domains);
+        let measures = MeasuresRow::read(sol, &end, &strains);
         let summaries = sol.constraint_summaries_with(&impulses);
         let external = impulses.external();
         let account = sol.account_from(external, at_until.energy_momentum());
-        let bodies = body_rows(sol, &at_until);
         let constraints: Vec<ConstraintRow> = summaries
             .into_iter()
             .map(|c| {
@@ -570,17 +602,25 @@ fn worth_threads<T: Number>(sol: &Solution<T>) -> bool {
     sol.lines.iter().map(|l| l.emissions.len()).sum::<usize>() >= EMISSIONS
 }
 
-/// `rayon::join(a, b)`, or `a` then `b` on this thread.
-fn join_if<A, B, RA, RB>(parallel: bool, a: A, b: B) -> (RA, RB)
+/// `(off(), here())`: `off` on a thread of rayon's pool while this thread
+/// runs `here`, when `parallel`; else one after the other here. This
+/// thread works from the start (it is hot with the solution), where
+/// `rayon::join` from outside the pool would hand both halves to the pool
+/// and wait: on the two-core benchmark machine the report of the chain of
+/// three bodies to t = 12 then gained nothing from the second core.
+fn beside<A, B, RA, RB>(parallel: bool, off: A, here: B) -> (RA, RB)
 where
     A: FnOnce() -> RA + Send,
-    B: FnOnce() -> RB + Send,
+    B: FnOnce() -> RB,
     RA: Send,
-    RB: Send,
 {
-    if parallel {
-        rayon::join(a, b)
-    } else {
-        (a(), b())
+    if !parallel {
+        return (off(), here());
     }
+    let mut done = None;
+    let here = rayon::in_place_scope(|scope| {
+        scope.spawn(|_| done = Some(off()));
+        here()
+    });
+    (done.expect("the scope waits for what it spawned"), here)
 }
