@@ -148,7 +148,7 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     };
     let options = SweepOptions {
         until,
-        max_events: args.max_events,
+        max_events: Some(args.max_events),
     };
     let pool = thread_pool(args.jobs)?;
     let bar = points_bar(x.values.len() * y.values.len());

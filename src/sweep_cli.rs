@@ -15,7 +15,6 @@ use std::path::{Path, PathBuf};
 use clap::ValueEnum;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use exactwave::engine::SolveOptions;
 use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::parse_exact;
 use exactwave::scene::SceneError;
@@ -39,9 +38,11 @@ pub struct SweepArgs {
     #[arg(long, allow_hyphen_values = true)]
     until: Option<String>,
     /// The work budget of each point: a point that exceeds it gets a
-    /// "not proven" row and the sweep goes on.
-    #[arg(long, default_value_t = SolveOptions::DEFAULT_MAX_EVENTS)]
-    max_events: u64,
+    /// "not proven" row and the sweep goes on [default: 200000 events for
+    /// a point that runs to its proven end with no horizon, 10000000 for
+    /// one with a horizon].
+    #[arg(long)]
+    max_events: Option<u64>,
     /// Row format (errors too: with `jsonl` they are a JSON object on stderr).
     #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
     pub format: SweepFormat,

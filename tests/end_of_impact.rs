@@ -549,6 +549,60 @@ fn a_run_to_the_end_goes_on_to_the_certified_time_or_doubles() {
     assert_eq!(slow.solution.until, q("64"));
 }
 
+/// P-011-run: a run goes no further than twice its horizon, even where the
+/// certificate asks for a later time. The seed family's point (l1, l2, λ)
+/// = (3/22, 1/5, 53/22): at the horizon 4 its certificate (at an early
+/// transition) asks for t = 65714541/250000 ≈ 262.86, and a run straight
+/// there took 293,320 events; the certificate at its last transition (T_II
+/// ≈ 15.948) holds from t = 8639137/500000 ≈ 17.278, which the run reaches
+/// from the horizon 16 in 6,351 events.
+#[test]
+fn a_run_to_the_end_goes_no_further_than_twice_its_horizon() {
+    let sc = scene(
+        r#"
+        [[segment]]
+        name = "rod1"
+        length = "3/22"
+        area = "2809/484"
+        velocity = "1"
+        [[segment]]
+        name = "rod2"
+        length = "1/5"
+        area = "53/22"
+        [[segment]]
+        name = "rod3"
+        length = "73/110"
+        area = "1"
+        [[node]]
+        name = "striker_tail"
+        kind = "free"
+        ends = ["rod1.left"]
+        [[node]]
+        name = "contact"
+        kind = "contact"
+        ends = ["rod1.right", "rod2.left"]
+        [[node]]
+        name = "step"
+        kind = "weld"
+        ends = ["rod2.right", "rod3.left"]
+        [[node]]
+        name = "barrier"
+        kind = "barrier"
+        ends = ["rod3.right"]
+        "#,
+    );
+    let run = solve_to_the_end::<SmallRational>(&sc.network, &sc.name, None, BUDGET, &());
+    assert_eq!(run.outcome, EndOutcome::Proven);
+    assert_eq!(run.solution.until.to_rational(), q("8639137/500000"));
+    let certificate = run.end.certificate.as_ref().expect("a certificate");
+    assert_eq!(
+        certificate.at.to_rational(),
+        q("53785883174286271102/3372557415295234595")
+    );
+    let events = run.solution.stats.arrivals + run.solution.stats.gap_closures;
+    assert_eq!(events, 6351);
+}
+
 /// P-011-run: a given horizon ends the run only once the run reaches it,
 /// and then with no message (no budget stop, no "no event"). The two bars
 /// to 4.1 (certified only from 4.154701): not proven at 4.1, no message.

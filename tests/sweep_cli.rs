@@ -151,3 +151,48 @@ fn sweep_output_is_identical_with_one_and_two_jobs() {
     assert_eq!(read(&one), read(&two));
     assert_eq!(read(&one).lines().count(), 36);
 }
+
+/// A point that runs to its end with no horizon has the budget of `solve`
+/// run so (`TO_THE_END_MAX_EVENTS`), not the general default of ten
+/// million events: a bar bouncing between two walls never ends, and its
+/// row is "not proven" after exactly that many events; `--max-events` and
+/// a horizon still set the budget as before.
+#[test]
+fn a_point_without_a_horizon_has_the_budget_of_a_run_to_the_end() {
+    let dir = tempdir();
+    let template = dir.join("bounce.toml");
+    std::fs::write(
+        &template,
+        "name = \"bounce\"\n[sweep]\nv = [\"1\"]\n[[segment]]\nname = \"bar\"\nlength = \"1\"\n\
+         area = \"1\"\nvelocity = \"v\"\n[[node]]\nname = \"left_wall\"\nkind = \"barrier\"\n\
+         gap = \"1/2\"\nends = [\"bar.left\"]\n[[node]]\nname = \"right_wall\"\n\
+         kind = \"barrier\"\ngap = \"1/2\"\nends = [\"bar.right\"]\n",
+    )
+    .unwrap();
+    let row = |extra: &[&str]| {
+        let assert = exactwave()
+            .args(["sweep"])
+            .arg(&template)
+            .args(["--format", "jsonl"])
+            .args(extra)
+            .assert()
+            .success();
+        let out = String::from_utf8(assert.get_output().stdout.clone()).unwrap();
+        let row: serde_json::Value = serde_json::from_str(out.lines().next().unwrap()).unwrap();
+        row
+    };
+    let default = row(&[]);
+    assert_eq!(default["status"], "not proven", "{default}");
+    assert_eq!(
+        default["events"].as_u64(),
+        Some(exactwave::engine::TO_THE_END_MAX_EVENTS)
+    );
+    assert_eq!(
+        row(&["--max-events", "5000"])["events"].as_u64(),
+        Some(5000)
+    );
+    // With a horizon the point stops there, well within the budget.
+    let horizon = row(&["--until", "3"]);
+    assert_eq!(horizon["solved_until"], "3", "{horizon}");
+    assert!(horizon["events"].as_u64().unwrap() < 100, "{horizon}");
+}

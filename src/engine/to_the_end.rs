@@ -137,11 +137,18 @@ pub fn solve_to_the_end<T: Number>(
         previous_events = Some(events);
         let doubled = &until * BigRational::from_integer(2.into());
         // The time the certificate asks for, when every constraint is
-        // certified but from beyond this horizon (the run continued to
-        // exactly that time evaluates the same certificate); otherwise
-        // twice as far.
+        // certified but from beyond this horizon and that time comes
+        // before twice this horizon (the run continued to exactly that
+        // time evaluates the same certificate unless a constraint closes
+        // or opens on the way); otherwise twice as far. Never further:
+        // the certificate at an early transition can ask for a time far
+        // beyond the one a later transition's certificate asks for (the
+        // seed family's point (l1, l2, λ) = (3/22, 1/5, 53/22) asked at t =
+        // 4 for t ≈ 262.86, and its last transition's certificate holds
+        // from t ≈ 17.28), and a run to the far time would spend its
+        // events there without looking.
         let mut next = match end.needs_until() {
-            Some(t) if t.to_rational() > until => t.to_rational(),
+            Some(t) if t.to_rational() > until => t.to_rational().min(doubled),
             _ => doubled,
         };
         if let Some(h) = horizon {

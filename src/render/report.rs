@@ -319,8 +319,13 @@ impl Report {
     /// Reads every figure off a solution (and the state at each probe),
     /// the end-of-impact certificate and the impact measures included.
     pub fn new<T: Number>(sol: &Solution<T>, probes: &[Probe]) -> Report {
+        Self::new_on(sol, probes, worth_threads(sol))
+    }
+
+    /// [`new`](Self::new), its two halves side by side when `parallel`.
+    fn new_on<T: Number>(sol: &Solution<T>, probes: &[Probe], parallel: bool) -> Report {
         let at_until = sol.certificate_read() == CertificateRead::AtUntil;
-        Self::read(sol, probes, at_until, |bodies, impulses| {
+        Self::read(sol, probes, at_until, parallel, |bodies, impulses| {
             let end = if at_until {
                 sol.end_of_impact_with(bodies, impulses)
             } else {
@@ -341,7 +346,7 @@ impl Report {
         budget: Option<&str>,
     ) -> Report {
         // The certificate is already read: no walk at `until` for it.
-        Self::read(sol, probes, false, |_, _| {
+        Self::read(sol, probes, false, worth_threads(sol), |_, _| {
             (Cow::Borrowed(end), EndOfImpactRow::of_end(sol, end, budget))
         })
     }
@@ -350,11 +355,13 @@ impl Report {
     /// row from the bodies' states and the impulses at `until` (run beside
     /// the other parts); `certificate` says whether it reads the
     /// certificate there, which needs the displacement sums and every
-    /// segment's lines (P-011-until).
+    /// segment's lines (P-011-until); `parallel` whether the two halves
+    /// run side by side.
     fn read<'e, T: Number>(
         sol: &Solution<T>,
         probes: &[Probe],
         certificate: bool,
+        parallel: bool,
         end_of_impact: impl FnOnce(
             &BodiesAt<T>,
             &Impulses<'_, T>,
@@ -369,7 +376,6 @@ impl Report {
         // the end displacements), one walk of each profile at `until` the
         // bodies, the energy at `until` and, read there, the end-of-impact
         // certificate.
-        let parallel = worth_threads(sol);
         let impulses = sol.impulses_at(&sol.until);
         // The lines whose integrals some part reads: every segment's when
         // the certificate reads their end displacements, else those the
@@ -623,4 +629,28 @@ where
         here()
     });
     (done.expect("the scope waits for what it spawned"), here)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::number::SmallRational;
+    use crate::results::fixtures;
+
+    /// The two halves give the same report side by side as one after the
+    /// other: the chain until 12 (1,148 emissions, so `new` reads it on two
+    /// threads), every number and text of its JSON.
+    #[test]
+    fn a_report_read_on_two_threads_is_the_one_read_on_one() {
+        let sol = fixtures::example_scene::<SmallRational>("chain-of-three-bodies.toml", "12");
+        assert!(
+            worth_threads(&sol),
+            "the case must take the two-thread path"
+        );
+        // The certificate at `until` is the part that reads both halves.
+        assert_eq!(sol.certificate_read(), CertificateRead::AtUntil);
+        let two = super::super::render_json(&Report::new(&sol, &[]));
+        let one = super::super::render_json(&Report::new_on(&sol, &[], false));
+        assert_eq!(two, one);
+    }
 }

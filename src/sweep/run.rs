@@ -9,7 +9,7 @@
 use num_rational::BigRational;
 use rayon::prelude::*;
 
-use crate::engine::{EndOutcome, SolveOptions, solve_to_the_end};
+use crate::engine::{EndOutcome, SolveOptions, TO_THE_END_MAX_EVENTS, solve_to_the_end};
 use crate::network::NodeId;
 use crate::number::{Number, SmallRational};
 use crate::results::{EndOfImpact, ImpactMeasures, Solution, TransitionKind};
@@ -23,16 +23,44 @@ pub struct SweepOptions {
     /// A horizon for every point (overrides the template's `until`);
     /// without one anywhere, each point runs to its proven end.
     pub until: Option<BigRational>,
-    /// The work budget of each point's run.
-    pub max_events: u64,
+    /// The work budget of each point's run; `None` for the default of
+    /// [`SweepOptions::budget`].
+    pub max_events: Option<u64>,
 }
 
 impl Default for SweepOptions {
     fn default() -> Self {
         SweepOptions {
             until: None,
-            max_events: SolveOptions::DEFAULT_MAX_EVENTS,
+            max_events: None,
         }
+    }
+}
+
+impl SweepOptions {
+    /// The work budget of a point with or without a horizon: `max_events`
+    /// when set; else a point that runs to its proven end with no horizon
+    /// has the budget of `exactwave solve` run so
+    /// ([`TO_THE_END_MAX_EVENTS`]), since one whose impact never ends
+    /// would otherwise run the general default of
+    /// [`SolveOptions::DEFAULT_MAX_EVENTS`] events, for hours, and a
+    /// point with a horizon has that general default.
+    ///
+    /// ```
+    /// use exactwave::engine::{SolveOptions, TO_THE_END_MAX_EVENTS};
+    /// use exactwave::sweep::SweepOptions;
+    /// let default = SweepOptions::default();
+    /// assert_eq!(default.budget(false), TO_THE_END_MAX_EVENTS);
+    /// assert_eq!(default.budget(true), SolveOptions::DEFAULT_MAX_EVENTS);
+    /// let set = SweepOptions { max_events: Some(5000), ..default };
+    /// assert_eq!(set.budget(false), 5000);
+    /// ```
+    pub fn budget(&self, horizon: bool) -> u64 {
+        self.max_events.unwrap_or(if horizon {
+            SolveOptions::DEFAULT_MAX_EVENTS
+        } else {
+            TO_THE_END_MAX_EVENTS
+        })
     }
 }
 
@@ -72,7 +100,7 @@ pub fn solve_values(
         &scene.network,
         &scene.name,
         horizon,
-        options.max_events,
+        options.budget(horizon.is_some()),
         &(),
     );
     let status = match run.outcome {
