@@ -18,7 +18,7 @@ use super::row::{ConstraintCounts, PointMeasures, PointStatus, SweepRow};
 use super::template::Template;
 
 /// How each point is solved.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct SweepOptions {
     /// A horizon for every point (overrides the template's `until`);
     /// without one anywhere, each point runs to its proven end.
@@ -26,15 +26,6 @@ pub struct SweepOptions {
     /// The work budget of each point's run; `None` for the default of
     /// [`SweepOptions::budget`].
     pub max_events: Option<u64>,
-}
-
-impl Default for SweepOptions {
-    fn default() -> Self {
-        SweepOptions {
-            until: None,
-            max_events: None,
-        }
-    }
 }
 
 impl SweepOptions {
