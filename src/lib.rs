@@ -128,8 +128,7 @@
 //!   P-011-until) run in two halves side by side, the calling thread
 //!   working on one while a thread of rayon's pool works on the other;
 //!   each is a pure function of the solution, so the report is the same
-//!   whatever the scheduling. A report's numbers keep their exact values
-//!   and write their digits only when a renderer prints them.
+//!   whatever the scheduling.
 //! - A figure decides exactly what it shows and rounds only where it
 //!   draws: the diagram's domains are the index's exact ones, their
 //!   polygons computed in floats (P-009-drawn), so no figure does exact

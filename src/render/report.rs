@@ -2,7 +2,6 @@
 //! The JSON form of this struct is the stable machine interface.
 
 use std::borrow::Cow;
-use std::sync::OnceLock;
 
 use num_rational::BigRational;
 use serde::{Serialize, Serializer};
@@ -13,76 +12,50 @@ use crate::results::{BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, Im
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
 
-/// A number of the report: the exact value it stands for, and its text in
-/// the backend's own notation (`"p/q"` in lowest terms or `"p"` for exact
-/// backends, the shortest round-trip decimal for `f64`), which is what JSON
-/// carries.
-///
-/// An exact backend's text is written on first use and kept: writing the
-/// digits of long values is the renderers' work (and only the numbers a
-/// renderer prints pay for it), not the reading's.
-///
-/// ```
-/// use exactwave::number::parse_exact;
-/// use exactwave::render::Exact;
-/// let e = Exact::input(parse_exact("0.25").unwrap());
-/// assert_eq!(e.text(), "1/4");
-/// assert_eq!(e.to_string(), "1/4");
-/// ```
-#[derive(Debug, Clone)]
+/// A number of the report: its text in the backend's own notation (`"p/q"`
+/// in lowest terms or `"p"` for exact backends, the shortest round-trip
+/// decimal for `f64`), which is what JSON carries, and the exact value it
+/// stands for.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Exact {
+    /// The number in the backend's notation (what JSON carries).
+    pub text: String,
     /// The exact value it stands for (of the float itself, for `f64`).
     pub value: BigRational,
-    /// The text, once written.
-    text: OnceLock<String>,
 }
 
 impl Exact {
     /// A number of the solution's type.
     pub fn of<T: Number>(v: &T) -> Exact {
-        let text = OnceLock::new();
-        if !T::EXACT {
-            // `f64` writes its shortest decimal, which the exact value of
-            // the float does not give back.
-            let _ = text.set(v.exact_text());
-        }
-        Exact {
-            value: v.to_rational(),
-            text,
-        }
+        let value = v.to_rational();
+        // An exact backend's text is its value's: one conversion serves
+        // both (`f64` writes its shortest decimal instead).
+        let text = if T::EXACT {
+            rational_text(&value)
+        } else {
+            v.exact_text()
+        };
+        Exact { text, value }
     }
 
     /// An input value (always exact).
     pub fn input(value: BigRational) -> Exact {
         Exact {
+            text: rational_text(&value),
             value,
-            text: OnceLock::new(),
         }
-    }
-
-    /// The number in the backend's notation (what JSON carries).
-    pub fn text(&self) -> &str {
-        self.text.get_or_init(|| rational_text(&self.value))
-    }
-}
-
-/// Equal values written alike (an `f64` and the exact value of the float
-/// are written differently).
-impl PartialEq for Exact {
-    fn eq(&self, other: &Exact) -> bool {
-        self.value == other.value && self.text() == other.text()
     }
 }
 
 impl std::fmt::Display for Exact {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.text())
+        f.write_str(&self.text)
     }
 }
 
 impl Serialize for Exact {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.text())
+        s.serialize_str(&self.text)
     }
 }
 
