@@ -558,39 +558,11 @@ fn a_run_to_the_end_goes_on_to_the_certified_time_or_doubles() {
 /// from the horizon 16 in 6,351 events.
 #[test]
 fn a_run_to_the_end_goes_no_further_than_twice_its_horizon() {
-    let sc = scene(
-        r#"
-        [[segment]]
-        name = "rod1"
-        length = "3/22"
-        area = "2809/484"
-        velocity = "1"
-        [[segment]]
-        name = "rod2"
-        length = "1/5"
-        area = "53/22"
-        [[segment]]
-        name = "rod3"
-        length = "73/110"
-        area = "1"
-        [[node]]
-        name = "striker_tail"
-        kind = "free"
-        ends = ["rod1.left"]
-        [[node]]
-        name = "contact"
-        kind = "contact"
-        ends = ["rod1.right", "rod2.left"]
-        [[node]]
-        name = "step"
-        kind = "weld"
-        ends = ["rod2.right", "rod3.left"]
-        [[node]]
-        name = "barrier"
-        kind = "barrier"
-        ends = ["rod3.right"]
-        "#,
-    );
+    // The template's parameters in declaration order: l1, l2, lambda.
+    let family = Template::from_file("examples/templates/seed-family.toml", &[]).unwrap();
+    let sc = family
+        .scene_at(&[q("3/22"), q("1/5"), q("53/22")])
+        .expect("a valid point");
     let run = solve_to_the_end::<SmallRational>(&sc.network, &sc.name, None, BUDGET, &());
     assert_eq!(run.outcome, EndOutcome::Proven);
     assert_eq!(run.solution.until.to_rational(), q("8639137/500000"));
