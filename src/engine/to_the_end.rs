@@ -147,9 +147,10 @@ pub fn solve_to_the_end<T: Number>(
         // 4 for t ≈ 262.86, and its last transition's certificate holds
         // from t ≈ 17.28), and a run to the far time would spend its
         // events there without looking.
+        // (Not proven here, so a certified time lies beyond this horizon.)
         let mut next = match end.needs_until() {
-            Some(t) if t.to_rational() > until => t.to_rational().min(doubled),
-            _ => doubled,
+            Some(t) => t.to_rational().min(doubled),
+            None => doubled,
         };
         if let Some(h) = horizon {
             next = next.min(h.clone());

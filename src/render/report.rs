@@ -571,14 +571,18 @@ fn body_rows<T: Number>(sol: &Solution<T>, at_until: &BodiesAt<T>) -> Vec<BodyRo
         .collect()
 }
 
-/// Whether a report is worth reading on several threads: below about a
-/// thousand emissions the parts take less than starting the threads (the
-/// seed's Example 1 to t = 6, 0.2 ms of results); from there on, a run
-/// whose numbers have hundreds of bits (the chain of three bodies to t =
-/// 12, 1,030 arrivals) already takes milliseconds.
+/// Whether a report is worth reading in two halves side by side: below
+/// about a thousand emissions waking a thread of the pool takes longer
+/// than the halves save (the seed's Example 1 to t = 6 read in halves took
+/// 2.8–2.9 times its solve, against 1.4–1.5 on one thread); from there
+/// on, a run whose numbers have hundreds of bits (the chain of three
+/// bodies to t = 12, 1,030 arrivals) already takes milliseconds.
 fn worth_threads<T: Number>(sol: &Solution<T>) -> bool {
     const EMISSIONS: usize = 1024;
-    sol.lines.iter().map(|l| l.emissions.len()).sum::<usize>() >= EMISSIONS
+    // One thread in rayon's pool (`RAYON_NUM_THREADS=1`) is a request for
+    // one thread of work: the halves would add the pool's to this one.
+    rayon::current_num_threads() > 1
+        && sol.lines.iter().map(|l| l.emissions.len()).sum::<usize>() >= EMISSIONS
 }
 
 /// `(off(), here())`: `off` on a thread of rayon's pool while this thread
