@@ -17,8 +17,7 @@ use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use num_rational::BigRational;
 
 use exactwave::engine::{
-    SolveOptions, TO_THE_END_MAX_EVENTS, check_work, estimate, solve_to_the_end,
-    solve_with_progress,
+    SolveOptions, check_work, default_max_events, estimate, solve_to_the_end, solve_with_progress,
 };
 use exactwave::network::{Item, Problem, Problems, unrepresentable_value};
 use exactwave::number::{Number, SmallRational, parse_exact};
@@ -436,7 +435,7 @@ fn run_scene(
     ));
     let report = if to_the_end {
         checked(Some(BigRational::default()), problems, origin)?;
-        let max_events = run.max_events.unwrap_or(TO_THE_END_MAX_EVENTS);
+        let max_events = run.max_events.unwrap_or_else(|| default_max_events(false));
         match run.numbers {
             Numbers::Fast => report_to_the_end::<SmallRational>(scene, max_events, &probes),
             Numbers::Exact => report_to_the_end::<BigRational>(scene, max_events, &probes),
@@ -445,7 +444,7 @@ fn run_scene(
     } else {
         let until = checked(until, problems, origin)?;
         let mut options = SolveOptions::until(until);
-        options.max_events = run.max_events.unwrap_or(SolveOptions::DEFAULT_MAX_EVENTS);
+        options.max_events = run.max_events.unwrap_or_else(|| default_max_events(true));
         refuse_runaway(scene, &options, origin)?;
         match run.numbers {
             Numbers::Fast => report::<SmallRational>(scene, &options, &probes),

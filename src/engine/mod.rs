@@ -16,4 +16,4 @@ mod to_the_end;
 pub use crate::results::EndOutcome;
 pub use estimate::{WorkEstimateError, check_work, estimated_events};
 pub use solver::{ContinuedRun, Progress, SolveError, SolveOptions, solve, solve_with_progress};
-pub use to_the_end::{EndRun, TO_THE_END_MAX_EVENTS, solve_to_the_end};
+pub use to_the_end::{EndRun, TO_THE_END_MAX_EVENTS, default_max_events, solve_to_the_end};

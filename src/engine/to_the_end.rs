@@ -30,6 +30,25 @@ use super::solver::{ContinuedRun, Progress};
 /// ran for minutes before it was stopped. A larger `--max-events` goes on.
 pub const TO_THE_END_MAX_EVENTS: u64 = 200_000;
 
+/// The default work budget of a run: the general default
+/// ([`SolveOptions::DEFAULT_MAX_EVENTS`](super::SolveOptions::DEFAULT_MAX_EVENTS))
+/// with a horizon, [`TO_THE_END_MAX_EVENTS`] for a run to the end of
+/// impact with no horizon anywhere (`exactwave solve`, each point of a
+/// sweep).
+///
+/// ```
+/// use exactwave::engine::{SolveOptions, TO_THE_END_MAX_EVENTS, default_max_events};
+/// assert_eq!(default_max_events(true), SolveOptions::DEFAULT_MAX_EVENTS);
+/// assert_eq!(default_max_events(false), TO_THE_END_MAX_EVENTS);
+/// ```
+pub fn default_max_events(horizon: bool) -> u64 {
+    if horizon {
+        super::SolveOptions::DEFAULT_MAX_EVENTS
+    } else {
+        TO_THE_END_MAX_EVENTS
+    }
+}
+
 /// The last run of [`solve_to_the_end`] and what it proves.
 #[derive(Debug, Clone)]
 pub struct EndRun<T> {
@@ -146,8 +165,8 @@ pub fn solve_to_the_end<T: Number>(
         // seed family's point (l1, l2, λ) = (3/22, 1/5, 53/22) asked at t =
         // 4 for t ≈ 262.86, and its last transition's certificate holds
         // from t ≈ 17.28), and a run to the far time would spend its
-        // events there without looking.
-        // (Not proven here, so a certified time lies beyond this horizon.)
+        // events there without looking. (Not proven here, so a certified
+        // time lies beyond this horizon.)
         let mut next = match end.needs_until() {
             Some(t) => t.to_rational().min(doubled),
             None => doubled,

@@ -386,7 +386,7 @@ impl Report {
                     kind: t.kind.as_str(),
                 })
                 .collect();
-            let rows = segment_rows(sol, false);
+            let rows = segment_rows(sol);
             impulses.walk(&lines, false);
             (events, rows)
         };
@@ -480,13 +480,9 @@ impl Report {
 }
 
 /// One row per segment: its domains indexed once for the count and the
-/// maxima, the segments in parallel; and each segment's largest `|eps|`
-/// with a domain reaching it (the impact measures' windows read them).
-fn segment_rows<T: Number>(
-    sol: &Solution<T>,
-    parallel: bool,
-) -> (Vec<SegmentRow>, Vec<Option<Extreme<T>>>) {
-    use rayon::prelude::*;
+/// maxima; and each segment's largest `|eps|` with a domain reaching it
+/// (the impact measures' windows read them).
+fn segment_rows<T: Number>(sol: &Solution<T>) -> (Vec<SegmentRow>, Vec<Option<Extreme<T>>>) {
     let net = &sol.network;
     // Exact: the layout in the backend's own (machine-word) arithmetic;
     // `f64` adds a rounding of the exact layout, as it always has.
@@ -509,8 +505,7 @@ fn segment_rows<T: Number>(
             t_to: exact(&t_to),
         }
     };
-    let segments: Vec<(SegmentId, &crate::network::Segment)> = net.segments().collect();
-    let row = |&(id, s): &(SegmentId, &crate::network::Segment)| {
+    let row = |(id, s): (SegmentId, &crate::network::Segment)| {
         // One index of the segment's domains serves the count and
         // the maxima.
         let domains = sol.segment_domains(id);
@@ -539,12 +534,7 @@ fn segment_rows<T: Number>(
         };
         (row, ex.max_abs_strain)
     };
-    let rows: Vec<(SegmentRow, Option<Extreme<T>>)> = if parallel {
-        segments.par_iter().map(row).collect()
-    } else {
-        segments.iter().map(row).collect()
-    };
-    rows.into_iter().unzip()
+    net.segments().map(row).unzip()
 }
 
 /// One row per body, at `until`.

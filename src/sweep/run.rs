@@ -9,7 +9,7 @@
 use num_rational::BigRational;
 use rayon::prelude::*;
 
-use crate::engine::{EndOutcome, SolveOptions, TO_THE_END_MAX_EVENTS, solve_to_the_end};
+use crate::engine::{EndOutcome, default_max_events, solve_to_the_end};
 use crate::network::NodeId;
 use crate::number::{Number, SmallRational};
 use crate::results::{EndOfImpact, ImpactMeasures, Solution, TransitionKind};
@@ -30,12 +30,13 @@ pub struct SweepOptions {
 
 impl SweepOptions {
     /// The work budget of a point with or without a horizon: `max_events`
-    /// when set; else a point that runs to its proven end with no horizon
-    /// has the budget of `exactwave solve` run so
-    /// ([`TO_THE_END_MAX_EVENTS`]), since one whose impact never ends
-    /// would otherwise run the general default of
-    /// [`SolveOptions::DEFAULT_MAX_EVENTS`] events, for hours, and a
-    /// point with a horizon has that general default.
+    /// when set, else the default of a run so ([`default_max_events`]): a
+    /// point that runs to its proven end with no horizon has the budget of
+    /// `exactwave solve` run so
+    /// ([`TO_THE_END_MAX_EVENTS`](crate::engine::TO_THE_END_MAX_EVENTS)), since one
+    /// whose impact never ends would otherwise run the general default of
+    /// [`SolveOptions::DEFAULT_MAX_EVENTS`](crate::engine::SolveOptions::DEFAULT_MAX_EVENTS)
+    /// events, for hours.
     ///
     /// ```
     /// use exactwave::engine::{SolveOptions, TO_THE_END_MAX_EVENTS};
@@ -47,11 +48,8 @@ impl SweepOptions {
     /// assert_eq!(set.budget(false), 5000);
     /// ```
     pub fn budget(&self, horizon: bool) -> u64 {
-        self.max_events.unwrap_or(if horizon {
-            SolveOptions::DEFAULT_MAX_EVENTS
-        } else {
-            TO_THE_END_MAX_EVENTS
-        })
+        self.max_events
+            .unwrap_or_else(|| default_max_events(horizon))
     }
 }
 
