@@ -256,7 +256,7 @@ fn report_fields_of_seed_example_1() {
     // By the transitions 0, 4/5, 37/20, 14/5 (lib.rs doc example): two
     // collisions, one repeated.
     assert_eq!(contact.repeated_collisions, 1);
-    assert_eq!(contact.first_collision.as_ref().unwrap().text, "0");
+    assert_eq!(contact.first_collision.as_ref().unwrap().text(), "0");
 }
 
 /// `Exact` prints as its text (no renderer uses `Display`, so only this
@@ -265,5 +265,5 @@ fn report_fields_of_seed_example_1() {
 fn exact_displays_its_text() {
     let e = exactwave::render::Exact::input(frac(37, 20));
     assert_eq!(e.to_string(), "37/20");
-    assert_eq!(format!("{e}"), e.text);
+    assert_eq!(format!("{e}"), e.text());
 }

@@ -13,50 +13,82 @@ use crate::results::{BodiesAt, CertificateRead, Domain, EndOfImpact, Extreme, Im
 
 use super::report_end::{EndOfImpactRow, MeasuresRow};
 
-/// A number of the report: its text in the backend's own notation (`"p/q"`
-/// in lowest terms or `"p"` for exact backends, the shortest round-trip
-/// decimal for `f64`), which is what JSON carries, and the exact value it
-/// stands for.
-#[derive(Debug, Clone, PartialEq)]
+/// A number of the report: the exact value it stands for, and its text in
+/// the backend's own notation (`"p/q"` in lowest terms or `"p"` for exact
+/// backends, the shortest round-trip decimal for `f64`), which is what JSON
+/// carries.
+///
+/// The text is written when a renderer first asks for it
+/// ([`text`](Self::text)), not when the report is read: writing numbers is
+/// rendering, and a report read for its values (the library's use, a sweep's
+/// rows) writes none.
+///
+/// ```
+/// use exactwave::number::{Number, SmallRational, parse_exact};
+/// use exactwave::render::Exact;
+/// let e = Exact::of(&SmallRational::from_rational(&parse_exact("-37/20").unwrap()));
+/// assert_eq!(e.text(), "-37/20");
+/// assert_eq!(Exact::of(&0.1f64).text(), "0.1");
+/// ```
+#[derive(Debug, Clone)]
 pub struct Exact {
-    /// The number in the backend's notation (what JSON carries).
-    pub text: String,
     /// The exact value it stands for (of the float itself, for `f64`).
     pub value: BigRational,
+    /// The float of an inexact backend, whose shortest decimal is the text;
+    /// `None` for exact backends, whose text is the value's.
+    float: Option<f64>,
+    /// The text, once written.
+    text: OnceLock<String>,
 }
 
 impl Exact {
     /// A number of the solution's type.
     pub fn of<T: Number>(v: &T) -> Exact {
-        let value = v.to_rational();
-        // An exact backend's text is its value's: one conversion serves
-        // both (`f64` writes its shortest decimal instead).
-        let text = if T::EXACT {
-            rational_text(&value)
-        } else {
-            v.exact_text()
-        };
-        Exact { text, value }
+        Exact {
+            value: v.to_rational(),
+            float: (!T::EXACT).then(|| v.to_f64()),
+            text: OnceLock::new(),
+        }
     }
 
     /// An input value (always exact).
     pub fn input(value: BigRational) -> Exact {
         Exact {
-            text: rational_text(&value),
             value,
+            float: None,
+            text: OnceLock::new(),
         }
+    }
+
+    /// The number in the backend's notation (what JSON carries), written
+    /// on the first call.
+    pub fn text(&self) -> &str {
+        self.text.get_or_init(|| match self.float {
+            // The backend's own text (`Number::exact_text` of `f64`).
+            Some(x) => x.exact_text(),
+            None => rational_text(&self.value),
+        })
+    }
+}
+
+/// Equal values in the same notation (whether the texts are written yet
+/// does not count); a float by its bits, so `-0` and `0` differ as their
+/// texts do.
+impl PartialEq for Exact {
+    fn eq(&self, other: &Self) -> bool {
+        self.value == other.value && self.float.map(f64::to_bits) == other.float.map(f64::to_bits)
     }
 }
 
 impl std::fmt::Display for Exact {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.text)
+        f.write_str(self.text())
     }
 }
 
 impl Serialize for Exact {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(&self.text)
+        s.serialize_str(self.text())
     }
 }
 

@@ -209,9 +209,9 @@ impl<'w> TableWriter<'w> {
 
     fn exact(&self, e: &Exact) -> String {
         match self.format {
-            TableFormat::Latex => latex_number(&e.text),
-            TableFormat::Html => html_escape(&e.text),
-            _ => e.text.clone(),
+            TableFormat::Latex => latex_number(e.text()),
+            TableFormat::Html => html_escape(e.text()),
+            _ => e.text().to_string(),
         }
     }
 
@@ -235,7 +235,7 @@ impl<'w> TableWriter<'w> {
             (Cell::Points(points), _) => {
                 let num = |e: &Exact| match self.style {
                     NumberStyle::Decimal(n) => to_decimal(&e.value, n),
-                    _ => e.text.clone(),
+                    _ => e.text().to_string(),
                 };
                 let list: Vec<String> = points
                     .iter()

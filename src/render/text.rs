@@ -99,13 +99,13 @@ impl Style {
         let sign = if is_exact { "=" } else { "≈" };
         if !self.exact {
             decimal
-        } else if !self.all_digits && e.text.len() > TextOptions::LONGEST_EXACT {
+        } else if !self.all_digits && e.text().len() > TextOptions::LONGEST_EXACT {
             self.abbreviated.set(true);
-            abbreviated(&e.text, &decimal, is_exact)
+            abbreviated(e.text(), &decimal, is_exact)
         } else if e.value.is_integer() {
-            e.text.clone()
+            e.text().to_string()
         } else {
-            format!("{} {sign} {decimal}", e.text)
+            format!("{} {sign} {decimal}", e.text())
         }
     }
 
@@ -703,9 +703,9 @@ mod tests {
         assert_eq!(s.num(&big), "≈ 1e61 [62 digits]");
         let s = style(false);
         let short = Exact::input(BigRational::new(1.into(), BigInt::from(10).pow(57)));
-        assert_eq!(short.text.len(), 60);
-        assert_eq!(s.num(&short), format!("{} = 1e-57", short.text));
-        assert_eq!(s.is(&short), format!("= {} = 1e-57", short.text));
+        assert_eq!(short.text().len(), 60);
+        assert_eq!(s.num(&short), format!("{} = 1e-57", short.text()));
+        assert_eq!(s.is(&short), format!("= {} = 1e-57", short.text()));
         assert!(!s.abbreviated.get());
         let all = style(true);
         let whole = all.num(&third);

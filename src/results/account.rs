@@ -74,7 +74,7 @@ impl<T: Number> Solution<T> {
         let lin = [self.f_line(s), self.phi_line(s)]
             .iter()
             .fold(T::zero(), |acc, line| {
-                acc.plus(&line.integrals_to(&from, &[t]).swap_remove(0))
+                acc.plus(&line.integrate(&from, t, |v| v.clone()))
             });
         k.mass_per_length.times(&k.wave_speed).times(&lin)
     }
@@ -87,11 +87,7 @@ impl<T: Number> Solution<T> {
         let sq = [self.f_line(s), self.phi_line(s)]
             .iter()
             .fold(T::zero(), |acc, line| {
-                acc.plus(
-                    &line
-                        .integrals_of(&from, &[t], |v| v.squared())
-                        .swap_remove(0),
-                )
+                acc.plus(&line.integrate(&from, t, |v| v.squared()))
             });
         EnergyMomentum {
             energy: k.mass_per_length.times(&k.wave_speed).times(&sq),

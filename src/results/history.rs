@@ -98,6 +98,24 @@ impl<T: Number> History<T> {
 
     /// `∫_a^b g(value(s)) ds` for `a <= b`, summing over the constant pieces.
     pub fn integrate(&self, a: &T, b: &T, g: impl Fn(&T) -> T) -> T {
+        // No emission inside `(a, b)`: the value at `a` holds over the
+        // whole window (one at `b` itself changes nothing), and the
+        // integral is one product, not a sum by parts (P-002-window). Exact
+        // numbers only: `f64` keeps the roundings of the sum by parts.
+        let next = self
+            .emissions
+            .partition_point(|(t, _)| t.total_cmp(a).is_le());
+        if T::EXACT
+            && self
+                .emissions
+                .get(next)
+                .is_none_or(|(t, _)| t.total_cmp(b).is_ge())
+        {
+            let value = next
+                .checked_sub(1)
+                .map_or(&self.initial, |k| &self.emissions[k].1);
+            return g(value).times(&b.minus(a));
+        }
         self.integrals_of(a, &[b], g).swap_remove(0)
     }
 }
@@ -166,5 +184,39 @@ mod tests {
         // The borrowed bound is the emission's own time, not a copy.
         let (_, end, _) = h.pieces_over(&q("-1"), &q("1")).next().unwrap();
         assert!(std::ptr::eq(end.unwrap(), &h.emissions[0].0));
+    }
+
+    proptest::proptest! {
+        /// P-002-window: one window's integral, with or without emissions
+        /// inside it (and with emissions at its bounds, which change
+        /// nothing), is the sum over its constant pieces of value times
+        /// length, for the plain and the squared values.
+        #[test]
+        fn a_window_integral_is_the_sum_over_its_pieces(
+            initial in -9i64..9,
+            steps in proptest::collection::vec((1i64..4, -9i64..9), 0..6),
+            a in -4i64..30,
+            length in 0i64..12,
+        ) {
+            // Emission times on the grid of quarters, so that windows often
+            // start or end exactly at one.
+            let mut t = 0;
+            let emissions: Vec<(BigRational, BigRational)> = steps
+                .iter()
+                .map(|&(dt, v)| {
+                    t += dt;
+                    (BigRational::new(t.into(), 4.into()), BigRational::from_integer(v.into()))
+                })
+                .collect();
+            let h = History { initial: BigRational::from_integer(initial.into()), emissions };
+            let (a, b) = (BigRational::new(a.into(), 4.into()), BigRational::new((a + length).into(), 4.into()));
+            let by_pieces = |g: &dyn Fn(&BigRational) -> BigRational| -> BigRational {
+                h.pieces_over(&a, &b)
+                    .map(|(s, e, v)| g(v) * (e.unwrap_or(&b) - s.unwrap_or(&a)))
+                    .sum()
+            };
+            proptest::prop_assert_eq!(h.integrate(&a, &b, |v| v.clone()), by_pieces(&|v| v.clone()));
+            proptest::prop_assert_eq!(h.integrate(&a, &b, |v| v.squared()), by_pieces(&|v| v.squared()));
+        }
     }
 }

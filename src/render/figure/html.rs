@@ -37,7 +37,7 @@ pub fn report_html<T: Number>(sol: &Solution<T>, report: &Report) -> Result<Stri
         page,
         "<dl><dt>horizon</dt><dd>t = {}</dd><dt>numbers</dt><dd>{} ({})</dd>\
          <dt>segments</dt><dd>{}</dd><dt>events</dt><dd>{}</dd></dl>",
-        html_escape(&report.until.text),
+        html_escape(report.until.text()),
         report.numbers,
         if report.exact {
             "exact"

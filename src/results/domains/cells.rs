@@ -123,12 +123,19 @@ pub struct SegmentDomains<'a, T: Clone> {
     pub(crate) until: T,
 }
 
-fn non_empty<'a, T: Number>(pieces: Vec<(Cow<'a, T>, Cow<'a, T>, &'a T)>) -> Vec<Piece<'a, T>> {
+/// The non-empty constant pieces of a history over `[lo, hi]`, as
+/// [`pieces`] counts them, read in one pass over the history.
+fn non_empty<'a, T: Number>(h: &'a History<T>, lo: &T, hi: &T) -> Vec<Piece<'a, T>> {
+    let pieces = h.pieces_over(lo, hi);
     let mut out = Vec::with_capacity(pieces.len());
     // Consecutive pieces share their boundary: one conversion each.
-    let mut start_approx = pieces.first().map_or(0.0, |p| p.0.to_f64());
-    for (index, (start, end, value)) in pieces.into_iter().enumerate() {
-        let end_approx = end.to_f64();
+    let mut start_approx = lo.to_f64();
+    for (index, (start, end, value)) in pieces.enumerate() {
+        let end_approx = end.map_or_else(|| hi.to_f64(), T::to_f64);
+        let (start, end) = (
+            start.map_or_else(|| Cow::Owned(lo.clone()), Cow::Borrowed),
+            end.map_or_else(|| Cow::Owned(hi.clone()), Cow::Borrowed),
+        );
         // Exact: decided by the approximations unless too close to call.
         let has_length = if T::EXACT {
             order_by_approx::<T>(&start, start_approx, &end, end_approx).is_lt()
@@ -181,8 +188,8 @@ impl<T: Number> Solution<T> {
         if !until.is_positive() {
             return index; // the strip has no area
         }
-        index.f = non_empty(pieces(self.f_line(s), &lo, &hi));
-        index.phi = non_empty(pieces(self.phi_line(s), &lo, &hi));
+        index.f = non_empty(self.f_line(s), &lo, &hi);
+        index.phi = non_empty(self.phi_line(s), &lo, &hi);
         let top = T::from_integer(2).times(until).minus(tau);
         let top_x = top.to_f64();
         let tau_x = tau.to_f64();
