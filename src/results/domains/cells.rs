@@ -15,8 +15,11 @@ use super::super::{History, Solution};
 pub(crate) struct Piece<'a, T: Clone> {
     /// 0 for the initial value, `i` after the `i`-th emission.
     pub(crate) index: usize,
-    pub(crate) start: Cow<'a, T>,
-    pub(crate) end: Cow<'a, T>,
+    /// The emission that starts it, `None` for the window's bottom
+    /// ([`SegmentDomains::start`] reads either).
+    start: Option<&'a T>,
+    /// The emission that ends it, `None` for the window's top.
+    end: Option<&'a T>,
     pub(crate) value: &'a T,
     /// `start` and `end` as floats, for cheap comparisons.
     start_approx: f64,
@@ -116,6 +119,8 @@ pub struct SegmentDomains<'a, T: Clone> {
     /// Per right-going piece (in `f` order), the run `[from, to)` of `phi`
     /// it forms domains with (empty when `to <= from`).
     pub(crate) runs: Vec<(usize, usize)>,
+    /// The window's bottom `-tau`, where the first pieces start.
+    lo: T,
     /// `until - tau` and its approximation: right-going pieces ending by
     /// then meet no domain clipped by `t = until`.
     last_full: (T, f64),
@@ -132,15 +137,12 @@ fn non_empty<'a, T: Number>(h: &'a History<T>, lo: &T, hi: &T) -> Vec<Piece<'a, 
     let mut start_approx = lo.to_f64();
     for (index, (start, end, value)) in pieces.enumerate() {
         let end_approx = end.map_or_else(|| hi.to_f64(), T::to_f64);
-        let (start, end) = (
-            start.map_or_else(|| Cow::Owned(lo.clone()), Cow::Borrowed),
-            end.map_or_else(|| Cow::Owned(hi.clone()), Cow::Borrowed),
-        );
+        let (a, b) = (start.unwrap_or(lo), end.unwrap_or(hi));
         // Exact: decided by the approximations unless too close to call.
         let has_length = if T::EXACT {
-            order_by_approx::<T>(&start, start_approx, &end, end_approx).is_lt()
+            order_by_approx::<T>(a, start_approx, b, end_approx).is_lt()
         } else {
-            before::<T>(&start, &end)
+            before::<T>(a, b)
         };
         if has_length {
             out.push(Piece {
@@ -170,14 +172,13 @@ impl<T: Number> Solution<T> {
     /// `until` enters the window, without copying the histories.
     pub fn segment_domains_to(&self, s: SegmentId, until: &T) -> SegmentDomains<'_, T> {
         let tau = &self.constants(s).tau;
-        let lo = T::zero().minus(tau);
-        let hi = until.clone();
         let mut index = SegmentDomains {
             solution: self,
             segment: s,
             f: Vec::new(),
             phi: Vec::new(),
             runs: Vec::new(),
+            lo: T::zero().minus(tau),
             last_full: {
                 let last_full = until.minus(tau);
                 let x = last_full.to_f64();
@@ -188,8 +189,8 @@ impl<T: Number> Solution<T> {
         if !until.is_positive() {
             return index; // the strip has no area
         }
-        index.f = non_empty(self.f_line(s), &lo, &hi);
-        index.phi = non_empty(self.phi_line(s), &lo, &hi);
+        index.f = non_empty(self.f_line(s), &index.lo, until);
+        index.phi = non_empty(self.phi_line(s), &index.lo, until);
         let top = T::from_integer(2).times(until).minus(tau);
         let top_x = top.to_f64();
         let tau_x = tau.to_f64();
@@ -200,7 +201,7 @@ impl<T: Number> Solution<T> {
             .f
             .iter()
             .map(|p| {
-                let (run, bounds) = index.run(p, (tau, tau_x), &lo, (&top, top_x), hint);
+                let (run, bounds) = index.run(p, (tau, tau_x), (&top, top_x), hint);
                 hint = bounds;
                 run
             })
@@ -227,11 +228,11 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         &self,
         f: &Piece<'a, T>,
         (tau, tau_x): (&T, f64),
-        lo: &T,
         top: (&T, f64),
         hint: (usize, usize),
     ) -> ((usize, usize), (usize, usize)) {
-        let (a1, a2) = (&f.start, &f.end);
+        let lo = &self.lo;
+        let (a1, a2) = (self.start(f), self.end(f));
         let phi = &self.phi;
         if !T::EXACT {
             // Rounded sums are compared as the enumeration compares them,
@@ -239,13 +240,13 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
             let low = a1.minus(tau);
             let high = a2.plus(tau);
             let (a, b) = (
-                partition_point_near(phi, hint.0, |p| !before::<T>(&low, &p.end)),
-                partition_point_near(phi, hint.1, |p| before::<T>(&p.start, &high)),
+                partition_point_near(phi, hint.0, |p| !before::<T>(&low, self.end(p))),
+                partition_point_near(phi, hint.1, |p| before::<T>(self.start(p), &high)),
             );
             return (
                 (
-                    a.max(phi.partition_point(|p| !before::<T>(lo, &a2.plus(&p.end)))),
-                    b.min(phi.partition_point(|p| before::<T>(&a1.plus(&p.start), top.0))),
+                    a.max(phi.partition_point(|p| !before::<T>(lo, &a2.plus(self.end(p))))),
+                    b.min(phi.partition_point(|p| before::<T>(&a1.plus(self.start(p)), top.0))),
                 ),
                 (a, b),
             );
@@ -256,11 +257,11 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         let (a1, a2): (&T, &T) = (a1, a2);
         // (A) eta_end > xi_start - tau
         let mut low = Lazy::new(f.start_approx - tau_x, &[f.start_approx, tau_x], (a1, tau));
-        let from = partition_point_near(phi, hint.0, |p| low.cmp(&p.end, p.end_approx).is_le());
+        let from = partition_point_near(phi, hint.0, |p| low.cmp(self.end(p), p.end_approx).is_le());
         // (B) eta_start < xi_end + tau
         let mut high = Lazy::new(f.end_approx + tau_x, &[f.end_approx, tau_x], (a2, lo));
         let mut to =
-            partition_point_near(phi, hint.1, |p| high.cmp(&p.start, p.start_approx).is_lt());
+            partition_point_near(phi, hint.1, |p| high.cmp(self.start(p), p.start_approx).is_lt());
         let bounds = (from, to);
         // (C) xi_end + eta_end > -tau never binds (P-009): every piece
         // but the initial one has a1 >= 0, and then (A) implies it; the
@@ -276,9 +277,19 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         if order_by_approx::<T>(a2, f.end_approx, last_full, *last_full_x).is_gt() {
             let (top, top_x) = top;
             let mut corner = Lazy::new(top_x - f.start_approx, &[top_x, f.start_approx], (top, a1));
-            to = to.min(phi.partition_point(|p| corner.cmp(&p.start, p.start_approx).is_lt()));
+            to = to.min(phi.partition_point(|p| corner.cmp(self.start(p), p.start_approx).is_lt()));
         }
         ((from, to), bounds)
+    }
+
+    /// Where a piece starts: its emission, or the window's bottom.
+    fn start<'s>(&'s self, p: &Piece<'s, T>) -> &'s T {
+        p.start.unwrap_or(&self.lo)
+    }
+
+    /// Where a piece ends: its emission, or the window's top `until`.
+    fn end<'s>(&'s self, p: &Piece<'s, T>) -> &'s T {
+        p.end.unwrap_or(&self.until)
     }
 
     /// The segment these domains belong to.
@@ -308,8 +319,8 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
             phi_piece: phi.index,
             f: f.value,
             phi: phi.value,
-            xi: (&f.start, &f.end),
-            eta: (&phi.start, &phi.end),
+            xi: (self.start(f), self.end(f)),
+            eta: (self.start(phi), self.end(phi)),
         }
     }
 
