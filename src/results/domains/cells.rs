@@ -257,11 +257,13 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         let (a1, a2): (&T, &T) = (a1, a2);
         // (A) eta_end > xi_start - tau
         let mut low = Lazy::new(f.start_approx - tau_x, &[f.start_approx, tau_x], (a1, tau));
-        let from = partition_point_near(phi, hint.0, |p| low.cmp(self.end(p), p.end_approx).is_le());
+        let from =
+            partition_point_near(phi, hint.0, |p| low.cmp(self.end(p), p.end_approx).is_le());
         // (B) eta_start < xi_end + tau
         let mut high = Lazy::new(f.end_approx + tau_x, &[f.end_approx, tau_x], (a2, lo));
-        let mut to =
-            partition_point_near(phi, hint.1, |p| high.cmp(self.start(p), p.start_approx).is_lt());
+        let mut to = partition_point_near(phi, hint.1, |p| {
+            high.cmp(self.start(p), p.start_approx).is_lt()
+        });
         let bounds = (from, to);
         // (C) xi_end + eta_end > -tau never binds (P-009): every piece
         // but the initial one has a1 >= 0, and then (A) implies it; the

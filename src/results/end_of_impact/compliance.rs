@@ -8,7 +8,7 @@
 //! per length is uniform, so `w` is linear along it and its piece of `K`
 //! is exact: `L (w_a² + w_a w_b + w_b²) / (3 E A)`.
 
-use std::collections::{HashMap, HashSet};
+use std::collections::HashSet;
 
 use foldhash::fast::FixedState;
 
@@ -74,42 +74,59 @@ pub(crate) fn body_compliance<T: Number>(body: &Body, weights: Weights<'_, T>) -
 
 /// A search of a body's graph from the vertex of one end: the vertices in
 /// the order found, each with the end (at that vertex) of the segment it
-/// was reached through. On a tree this is the tree rooted at the end; on a
-/// graph with a cycle, one spanning tree of it.
+/// was reached through and the position in `order` of the vertex it was
+/// reached from. On a tree this is the tree rooted at the end; on a graph
+/// with a cycle, one spanning tree of it.
 struct Search {
-    order: Vec<(Vertex, Option<End>)>,
+    order: Vec<Found>,
     /// Whether the body's graph is a tree (no cycle of welded segments).
     tree: bool,
 }
 
+/// A vertex as the search found it.
+struct Found {
+    vertex: Vertex,
+    /// The end (at this vertex) of the segment toward the root.
+    via: Option<End>,
+    /// The position in the search's order of the vertex toward the root.
+    parent: Option<usize>,
+}
+
 impl Search {
     fn from(network: &Network, body: &Body, root: End) -> Self {
-        let mut at: HashMap<Vertex, Vec<End>, FixedState> =
-            HashMap::with_capacity_and_hasher(body.segments.len() + 1, FixedState::default());
-        for &s in &body.segments {
-            for side in [Side::Left, Side::Right] {
-                let end = End { segment: s, side };
-                at.entry(vertex(network, end)).or_default().push(end);
-            }
-        }
-        // A connected graph is a tree iff it has one vertex more than edges.
-        let tree = at.len() == body.segments.len() + 1;
         let start = vertex(network, root);
         let mut seen: HashSet<Vertex, FixedState> =
-            HashSet::with_capacity_and_hasher(at.len(), FixedState::default());
+            HashSet::with_capacity_and_hasher(body.segments.len() + 1, FixedState::default());
         seen.insert(start);
-        let mut order = Vec::with_capacity(at.len());
-        let mut stack = vec![(start, None)];
-        while let Some((v, via)) = stack.pop() {
-            order.push((v, via));
-            for &e in &at[&v] {
+        let mut order: Vec<Found> = Vec::with_capacity(body.segments.len() + 1);
+        let mut stack = vec![(start, None, None)];
+        // The ends at a vertex in the order of the body's segments, left
+        // before right (every end at a weld is the body's: welds are what
+        // join segments into bodies).
+        let mut ends: Vec<End> = Vec::new();
+        while let Some((v, via, parent)) = stack.pop() {
+            let here = order.len();
+            order.push(Found {
+                vertex: v,
+                via,
+                parent,
+            });
+            ends.clear();
+            match v {
+                Vertex::Weld(id) => ends.extend_from_slice(&network.node(id).ends),
+                Vertex::Open(e) => ends.push(e),
+            }
+            ends.sort_by_key(|e| (e.segment, e.side == Side::Right));
+            for &e in &ends {
                 let far = other(e);
                 let w = vertex(network, far);
                 if seen.insert(w) {
-                    stack.push((w, Some(far)));
+                    stack.push((w, Some(far), Some(here)));
                 }
             }
         }
+        // A connected graph is a tree iff it has one vertex more than edges.
+        let tree = order.len() == body.segments.len() + 1;
         Search { order, tree }
     }
 }
@@ -126,21 +143,18 @@ pub(crate) fn end_compliance<T: Number>(
     weights: Weights<'_, T>,
 ) -> T {
     let search = Search::from(network, body, end);
-    // The end (at the child) of each vertex's segment toward the root.
-    let parent: HashMap<Vertex, End> = search
-        .order
-        .iter()
-        .filter_map(|(v, via)| via.map(|e| (*v, e)))
-        .collect();
     if let Some(f) = fixed {
         // `U(x0) − U(f) = ± ∫ eps` along the path: weight 1 on it.
-        let root = vertex(network, end);
-        let mut v = vertex(network, f);
+        let target = vertex(network, f);
+        let mut at = search
+            .order
+            .iter()
+            .position(|found| found.vertex == target)
+            .expect("the fixed end is in the body");
         let mut k = T::zero();
-        while v != root {
-            let e = parent[&v];
+        while let (Some(e), Some(parent)) = (search.order[at].via, search.order[at].parent) {
             k = k.plus(&weights(e.segment).0);
-            v = vertex(network, other(e));
+            at = parent;
         }
         return k;
     }
@@ -152,12 +166,15 @@ pub(crate) fn end_compliance<T: Number>(
         .iter()
         .fold(T::zero(), |m, &s| m.plus(&weights(s).1));
     let three = T::from_integer(3);
-    // Mass beyond each vertex (away from the root), children before parents.
-    let mut beyond: HashMap<Vertex, T> = HashMap::new();
+    // Mass beyond each vertex (away from the root), children before parents,
+    // by position in the search's order.
+    let mut beyond: Vec<Option<T>> = vec![None; search.order.len()];
     let mut k = T::zero();
-    for (v, via) in search.order.iter().rev() {
-        let Some(e) = via else { continue };
-        let below = beyond.remove(v).unwrap_or_else(T::zero);
+    for (at, found) in search.order.iter().enumerate().rev() {
+        let (Some(e), Some(parent)) = (found.via, found.parent) else {
+            continue;
+        };
+        let below = beyond[at].take().unwrap_or_else(T::zero);
         let (compliance, mass) = weights(e.segment);
         let w_far = below.divided_by(&total);
         let through = below.plus(&mass);
@@ -167,9 +184,7 @@ pub(crate) fn end_compliance<T: Number>(
             .plus(&w_near.times(&w_far))
             .plus(&w_far.times(&w_far));
         k = k.plus(&compliance.times(&square_mean).divided_by(&three));
-        let far = beyond
-            .entry(vertex(network, other(*e)))
-            .or_insert_with(T::zero);
+        let far = beyond[parent].get_or_insert_with(T::zero);
         *far = far.plus(&through);
     }
     k
