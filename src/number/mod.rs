@@ -121,6 +121,12 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
     fn squared(&self) -> Self {
         self.times(self)
     }
+    /// `self / 2`; backends may skip the general division (halving a
+    /// reduced fraction halves an even numerator or doubles the
+    /// denominator, and stays reduced).
+    fn halved(&self) -> Self {
+        self.divided_by(&Self::from_integer(2))
+    }
     /// `|self|`.
     fn abs(&self) -> Self {
         if self.is_negative() {

@@ -338,6 +338,18 @@ impl Number for SmallRational {
         }
     }
     #[inline]
+    fn halved(&self) -> Self {
+        match *self {
+            // `n / d` reduced: an even `n` leaves an odd `d`, an odd `n`
+            // is prime to `2 d`.
+            SmallRational::Small { n, d } if n % 2 == 0 => SmallRational::Small { n: n / 2, d },
+            SmallRational::Small { n, d } if d <= i64::MAX / 2 => {
+                SmallRational::Small { n, d: 2 * d }
+            }
+            _ => self.divided_by(&Self::from_integer(2)),
+        }
+    }
+    #[inline]
     fn negated(&self) -> Self {
         match self {
             SmallRational::Small { n, d } => SmallRational::Small { n: -n, d: *d },
@@ -675,6 +687,10 @@ mod tests {
                 prop_assert!(canonical(&fx.divided_by(&fy)));
             }
             prop_assert!(canonical(&fx.plus(&fy)) && canonical(&fx.minus(&fy)) && canonical(&fx.times(&fy)));
+            // Halving: an even numerator halved, an odd one over twice the
+            // denominator, promoted where that overflows the words.
+            prop_assert_eq!(fx.halved().to_rational(), &x / BigRational::from_integer(2.into()));
+            prop_assert!(canonical(&fx.halved()), "not canonical: {:?}", fx.halved());
             prop_assert_eq!(fx.total_cmp(&fy), x.cmp(&y));
         }
 

@@ -193,7 +193,6 @@ impl<T: Number> Solution<T> {
         let mut v2 = T::Sum::default();
         let mut d2 = T::Sum::default();
         let mut u = T::Sum::default();
-        let half = T::one().divided_by(&T::from_integer(2));
         let length = &self.constants(s).length;
         let jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T| {
             if T::EXACT {
@@ -220,7 +219,7 @@ impl<T: Number> Solution<T> {
                 jump(&mut v2, x, &here[0], v_sq);
                 jump(&mut d2, x, &here[1], d_sq);
                 if displacement {
-                    let g = x.times(&length.minus(&x.times(&half)));
+                    let g = x.times(&length.minus(&x.halved()));
                     jump(&mut u, &g, &here[3], d);
                 }
             }
@@ -239,9 +238,7 @@ impl<T: Number> Solution<T> {
             d_squared: at_end(&d_sq, d2),
             rise: if displacement {
                 // `G(L) = L^2 / 2`.
-                d.times(&length.times(&half))
-                    .times(length)
-                    .minus(&u.total())
+                d.times(&length.halved()).times(length).minus(&u.total())
             } else {
                 T::zero()
             },
@@ -250,7 +247,6 @@ impl<T: Number> Solution<T> {
 
     /// A body's state from its [`body_sums`](Self::body_sums).
     pub(crate) fn body_state_of(&self, body: &Body, sums: &[ProfileSums<T>]) -> BodyState<T> {
-        let half = T::one().divided_by(&T::from_integer(2));
         let zero = || T::zero();
         let (mut mass, mut momentum, mut kinetic, mut strain) = (zero(), zero(), zero(), zero());
         for (&s, sum) in body.segments.iter().zip(sums) {
@@ -265,8 +261,8 @@ impl<T: Number> Solution<T> {
             velocity: momentum.divided_by(&mass),
             mass,
             momentum,
-            kinetic: kinetic.times(&half),
-            strain: strain.times(&half),
+            kinetic: kinetic.halved(),
+            strain: strain.halved(),
         }
     }
 
@@ -467,7 +463,6 @@ impl<T: Number> Solution<T> {
     /// D_i + (P_i s + (P_{i+1} - P_i) s^2 / (2 Δ)) / M` (P-082). `P` is
     /// carried from `0` by the forces at the body's ends (P-082-carried).
     pub fn rigid_motion(&self, body: &Body) -> Vec<(T, T, T)> {
-        let half = T::one().divided_by(&T::from_integer(2));
         let mass = self.body_state(body, &T::zero()).mass;
         let mut out: Vec<(T, T, T)> = Vec::new();
         for (t, _, momentum) in self.carried_states(body, true) {
@@ -476,7 +471,7 @@ impl<T: Number> Solution<T> {
                 None => T::zero(),
                 Some(_) if body.fixed => T::zero(),
                 Some((t_prev, d_prev, p_prev)) => {
-                    let mean = p_prev.plus(&momentum).times(&half);
+                    let mean = p_prev.plus(&momentum).halved();
                     d_prev.plus(&mean.times(&t.minus(t_prev)).divided_by(&mass))
                 }
             };

@@ -125,9 +125,8 @@ mod tests {
                 .map(|s| sol.extremes(s).max_abs_strain)
                 .collect();
             let times: Vec<T> = sol.transitions.iter().map(|t| t.time.clone()).collect();
-            let half = T::one().divided_by(&T::from_integer(2));
             let mut tops = times.clone();
-            tops.extend(times.windows(2).map(|w| w[0].plus(&w[1]).times(&half)));
+            tops.extend(times.windows(2).map(|w| w[0].plus(&w[1]).halved()));
             tops.push(sol.until.clone());
             let (mut read, mut indexed) = (0, 0);
             for t in tops.iter().filter(|t| t.is_positive()) {

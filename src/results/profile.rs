@@ -168,10 +168,9 @@ mod tests {
         cuts.push(len.clone());
         cuts.sort_by(|a, b| a.total_cmp(b));
         cuts.dedup_by(|a, b| a.coincides(b));
-        let two = T::from_integer(2);
         let mut out: Vec<ProfilePiece<T>> = Vec::new();
         for w in cuts.windows(2) {
-            let (f, phi) = sol.waves_at(s, &w[0].plus(&w[1]).divided_by(&two), t);
+            let (f, phi) = sol.waves_at(s, &w[0].plus(&w[1]).halved(), t);
             match out.last_mut() {
                 Some(last) if last.f.coincides(&f) && last.phi.coincides(&phi) => {
                     last.x_to = w[1].clone();
@@ -202,10 +201,9 @@ mod tests {
         }
         times.sort_by(|a, b| a.total_cmp(b));
         times.dedup_by(|a, b| a.coincides(b));
-        let two = T::from_integer(2);
         let mids: Vec<T> = times
             .windows(2)
-            .map(|w| w[0].plus(&w[1]).divided_by(&two))
+            .map(|w| w[0].plus(&w[1]).halved())
             .collect();
         let mut checked = 0;
         for t in times.iter().chain(&mids) {

@@ -212,9 +212,8 @@ fn rectangle<T: Clone>((a1, a2): (&T, &T), (b1, b2): (&T, &T)) -> Vec<(T, T)> {
 /// where `xi = t - x/c` and `eta = t - (L - x)/c`: `t = (xi + eta + tau) /
 /// 2`, `x = c (eta - xi + tau) / 2`.
 fn place_of<T: Number>(xi: &T, eta: &T, tau: &T, c: &T) -> (T, T) {
-    let two = T::from_integer(2);
-    let t = xi.plus(eta).plus(tau).divided_by(&two);
-    let x = c.times(&eta.minus(xi).plus(tau)).divided_by(&two);
+    let t = xi.plus(eta).plus(tau).halved();
+    let x = c.times(&eta.minus(xi).plus(tau)).halved();
     (x, t)
 }
 
