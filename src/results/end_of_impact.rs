@@ -694,6 +694,11 @@ fn round_up<T: Number>(t: &T) -> T {
     }
     let scale = num_bigint::BigInt::from(SCALE);
     let k = (r.numer() * &scale).div_ceil(r.denom());
+    // A long `t` near a short multiple (the usual case: certified times
+    // are of the order of the run's): `k / 10^6` reduced in words.
+    if let Some(k) = num_traits::ToPrimitive::to_i64(&k) {
+        return T::from_integer(k).divided_by(&T::from_integer(SCALE));
+    }
     T::from_rational(&BigRational::new(k, scale))
 }
 
