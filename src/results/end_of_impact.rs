@@ -869,7 +869,7 @@ mod tests {
 
     /// `round_up` is the ceiling on the grid of `10^-6` (num-rational's
     /// `ceil` of the scaled value), at, between and below grid points, for
-    /// negative values and for long denominators.
+    /// negative values, for long denominators and for long values.
     #[test]
     fn round_up_is_the_ceiling_on_the_micro_grid() {
         let long = "1/340282366920938463463374607431768211457";
@@ -885,6 +885,11 @@ mod tests {
             "-1/3",
             "9223372036854775807/3",
             "-9223372036854775807/7",
+            // Long values whose multiple of 10^-6 is past the words, and
+            // one near a short multiple.
+            "340282366920938463463374607431768211457/3",
+            "-340282366920938463463374607431768211457/3",
+            "340282366920938463463374607431768211457/340282366920938463463374607431768211459",
         ] {
             let scale = q("1000000");
             let expected = (q(t) * &scale).ceil() / &scale;
