@@ -136,8 +136,8 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
         }
     }
     /// The order of `self` against `a - b` when the backend can tell it
-    /// without forming the reduced difference (a machine-word
-    /// cross-multiplication, no gcd); `None` when it cannot, and then the
+    /// without forming the reduced difference (a cross-multiplication, no
+    /// gcd); `None` when it cannot, and then the
     /// caller forms `a - b`. Exact backends: the exact order.
     ///
     /// ```

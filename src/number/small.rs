@@ -162,7 +162,38 @@ impl SmallRational {
         if self == other {
             return Ordering::Equal;
         }
-        self.to_rbig().as_ref().cmp(other.to_rbig().as_ref())
+        match (self, other) {
+            (SmallRational::Big(x), SmallRational::Big(y)) => x.as_ref().cmp(y.as_ref()),
+            // A word operand: `a d` against `c b`, with no big rational made
+            // of the words (which would take their gcd again).
+            _ => {
+                let ((a, b), (c, d)) = (self.parts(), other.parts());
+                (a.as_ref() * d.as_ref()).cmp(&(c.as_ref() * b.as_ref()))
+            }
+        }
+    }
+
+    /// [`Number::cmp_difference_fast`] with a big operand: in products of
+    /// the parts.
+    #[inline(never)]
+    fn big_cmp_difference(&self, a: &Self, b: &Self) -> Ordering {
+        let ((p, q), (r, s), (u, v)) = (self.parts(), a.parts(), b.parts());
+        let left = p.as_ref() * s.as_ref() * v.as_ref();
+        let right = (r.as_ref() * v.as_ref() - u.as_ref() * s.as_ref()) * q.as_ref();
+        left.cmp(&right)
+    }
+
+    /// The numerator and denominator, borrowed from the big tier or widened
+    /// from the words (reduced already: no gcd).
+    fn parts(&self) -> (std::borrow::Cow<'_, IBig>, std::borrow::Cow<'_, UBig>) {
+        use std::borrow::Cow;
+        match self {
+            SmallRational::Small { n, d } => (
+                Cow::Owned(IBig::from(*n)),
+                Cow::Owned(UBig::from(*d as u64)),
+            ),
+            SmallRational::Big(r) => (Cow::Borrowed(r.numerator()), Cow::Borrowed(r.denominator())),
+        }
     }
 
     #[inline]
@@ -372,14 +403,16 @@ impl Number for SmallRational {
     }
     fn cmp_difference_fast(&self, a: &Self, b: &Self) -> Option<Ordering> {
         // `p/q` against `r/s - u/v`: `p s v` against `(r v - u s) q`, all
-        // denominators positive, in checked 128-bit products.
+        // denominators positive, in checked 128-bit products; with a big
+        // operand, in products of the parts (five products, where the
+        // reduced difference costs a gcd of the long parts).
         let (
             &SmallRational::Small { n: p, d: q },
             &SmallRational::Small { n: r, d: s },
             &SmallRational::Small { n: u, d: v },
         ) = (self, a, b)
         else {
-            return None;
+            return Some(self.big_cmp_difference(a, b));
         };
         let (p, q, r, s, u, v) = (
             i128::from(p),
@@ -694,10 +727,11 @@ mod tests {
             prop_assert_eq!(fx.total_cmp(&fy), x.cmp(&y));
         }
 
-        /// The word cross-multiplication orders a value against a
-        /// difference as the difference itself does, wherever it answers;
-        /// on word values that cannot overflow it (parts under 2^40) it
-        /// always answers. Edge values, and a value equal to the difference.
+        /// The cross-multiplication orders a value against a difference as
+        /// the difference itself does, wherever it answers; on word values
+        /// that cannot overflow it (parts under 2^40) and with a big operand
+        /// (products of the parts) it always answers. Edge values, and a
+        /// value equal to the difference.
         #[test]
         fn a_difference_compared_in_words_is_the_exact_order(
             x in value_strategy(), y in value_strategy(), z in value_strategy(),
@@ -716,6 +750,10 @@ mod tests {
             }
             let short = |r: &BigRational| r.numer().bits() < 40 && r.denom().bits() < 40;
             if short(&x) && short(&y) && short(&z) {
+                prop_assert_eq!(fx.cmp_difference_fast(&fy, &fz), Some(x.cmp(&exact)));
+            }
+            // With a big operand it always answers (in products of parts).
+            if !(fx.is_small() && fy.is_small() && fz.is_small()) {
                 prop_assert_eq!(fx.cmp_difference_fast(&fy, &fz), Some(x.cmp(&exact)));
             }
             prop_assert_eq!(Number::cmp_difference_fast(&x, &y, &z), None);
