@@ -283,13 +283,19 @@ impl<T: Number> Solution<T> {
         );
         // `K` in the run's own numbers, from its segment constants (`E A =
         // Z c`): the scene's rationals are slower to compute with.
-        let weights = |s: SegmentId| {
-            let k = self.constants(s);
-            (
-                k.length.divided_by(&k.impedance.times(&k.wave_speed)),
-                k.mass_per_length.times(&k.length),
-            )
-        };
+        // Each segment's once: every body bound and constraint end reads them.
+        let table: Vec<(T, T)> = self
+            .network
+            .segment_ids()
+            .map(|s| {
+                let k = self.constants(s);
+                (
+                    k.length.divided_by(&k.impedance.times(&k.wave_speed)),
+                    k.mass_per_length.times(&k.length),
+                )
+            })
+            .collect();
+        let weights = |s: SegmentId| table[s.index()].clone();
         let bounds: Vec<BodyBound<T>> = (0..at.bodies.len())
             .map(|i| self.body_bound(at, i, t0, &displacement, &weights))
             .collect();
