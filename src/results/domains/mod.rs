@@ -141,7 +141,7 @@ fn clip<T: Number>(poly: &[(T, T)], a: Sign, b: Sign, c: &T) -> Vec<(T, T)> {
 /// A polygon in the `(xi, eta)` plane clipped to the strip `-tau <= eta -
 /// xi <= tau`, `-tau <= xi + eta <= top` (`top = 2 until - tau`).
 fn clip_to_strip<T: Number>(poly: &[(T, T)], tau: &T, top: &T) -> Vec<(T, T)> {
-    clip_to_strip_but(poly, tau, top, [false; 4])
+    clip_to_strip_but(poly.to_vec(), tau, top, [false; 4])
 }
 
 /// The strip's four half-planes, in the order of [`clip_to_strip`]: the
@@ -158,12 +158,12 @@ const HALF_PLANES: [(Sign, Sign, bool); 4] = [
 /// a polygon inside a half-plane is its own clip by it (every vertex kept,
 /// no edge crossing), and so is every part of it the other clips leave.
 fn clip_to_strip_but<T: Number>(
-    poly: &[(T, T)],
+    poly: Vec<(T, T)>,
     tau: &T,
     top: &T,
     inside: [bool; 4],
 ) -> Vec<(T, T)> {
-    let mut poly = poly.to_vec();
+    let mut poly = poly;
     for (&(a, b, at_top), inside) in HALF_PLANES.iter().zip(inside) {
         if !inside {
             poly = clip(&poly, a, b, if at_top { top } else { tau });
@@ -212,6 +212,12 @@ fn rectangle<T: Clone>((a1, a2): (&T, &T), (b1, b2): (&T, &T)) -> Vec<(T, T)> {
 /// where `xi = t - x/c` and `eta = t - (L - x)/c`: `t = (xi + eta + tau) /
 /// 2`, `x = c (eta - xi + tau) / 2`.
 fn place_of<T: Number>(xi: &T, eta: &T, tau: &T, c: &T) -> (T, T) {
+    if T::EXACT {
+        // `eta + tau` serves both (the same values, one addition fewer).
+        let w = eta.plus(tau);
+        return (c.times(&w.minus(xi)).halved(), xi.plus(&w).halved());
+    }
+    // `f64`: the roundings it has always had.
     let t = xi.plus(eta).plus(tau).halved();
     let x = c.times(&eta.minus(xi).plus(tau)).halved();
     (x, t)
@@ -239,7 +245,7 @@ impl<T: Number> Solution<T> {
         // at t = 0 and until): with exact numbers, enclosures of the corners
         // show it, and every clip would keep the rectangle whole.
         let poly = if T::EXACT {
-            clip_to_strip_but(&rect, tau, &top, surely_inside(cell, tau, &top))
+            clip_to_strip_but(rect, tau, &top, surely_inside(cell, tau, &top))
         } else {
             clip_to_strip(&rect, tau, &top)
         };
@@ -352,7 +358,7 @@ mod tests {
                 proptest::prop_assert!(!sure[k] || inside[k], "half-plane {}", k);
             }
             proptest::prop_assert_eq!(
-                clip_to_strip_but(&rect, &tau, &top, sure),
+                clip_to_strip_but(rect.clone(), &tau, &top, sure),
                 clip_to_strip(&rect, &tau, &top)
             );
             if sure == [true; 4] {
