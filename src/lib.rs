@@ -130,7 +130,8 @@
 //!   of rayon's pool works on the other (a smaller report stays on the
 //!   calling thread and does not start the pool); each part is a pure
 //!   function of the solution, so the report is the same whatever the
-//!   scheduling.
+//!   scheduling. A report holds its numbers as exact values; their texts
+//!   are written when a renderer first asks for one ([`render::Exact::text`]).
 //! - A figure decides exactly what it shows and rounds only where it
 //!   draws: the diagram's domains are the index's exact ones, their
 //!   polygons computed in floats (P-009-drawn), so no figure does exact
