@@ -675,6 +675,27 @@ mod tests {
     use crate::number::SmallRational;
     use crate::results::fixtures;
 
+    /// Two numbers are equal when their values and notations are, whether
+    /// or not their texts are written yet: an exact `1/2` is not the float
+    /// `0.5`, nor `-0` the float `0`, and a written text changes nothing.
+    #[test]
+    fn numbers_are_equal_by_value_and_notation_not_by_written_text() {
+        let tenth = SmallRational::from_rational(&crate::number::q("1/10"));
+        let (a, b) = (Exact::of(&tenth), Exact::of(&tenth));
+        assert_eq!(a.text(), "1/10");
+        assert_eq!(a, b, "one text written, the other not");
+        assert_ne!(a, Exact::of(&SmallRational::from_integer(1)));
+        // The same value, 1/2, in the two notations.
+        assert_eq!(
+            Exact::of(&0.5f64).value,
+            Exact::input(crate::number::q("1/2")).value
+        );
+        assert_ne!(Exact::of(&0.5f64), Exact::input(crate::number::q("1/2")));
+        assert_ne!(Exact::of(&0.0f64), Exact::of(&-0.0f64));
+        assert_eq!(Exact::of(&-0.0f64).text(), "-0");
+        assert_eq!(Exact::of(&0.1f64), Exact::of(&0.1f64));
+    }
+
     /// The two halves give the same report side by side as one after the
     /// other: the chain until 12 (1,148 emissions, so `new` reads it on two
     /// threads), every number and text of its JSON.
