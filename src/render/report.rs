@@ -360,8 +360,9 @@ impl Report {
     /// The report, with `end_of_impact` giving the end of impact and its
     /// row from the bodies' states and the impulses at `until` (run beside
     /// the other parts); `certificate` says whether it reads the
-    /// certificate there, which needs the displacement sums and every
-    /// segment's lines (P-011-until); `parallel` whether the two halves
+    /// certificate there, which needs the displacement sums and the lines
+    /// of one segment per free body (P-011-until, P-011-stretch; every
+    /// segment's with `f64`); `parallel` whether the two halves
     /// run side by side.
     fn read<'e, T: Number>(
         sol: &Solution<T>,
@@ -382,11 +383,11 @@ impl Report {
         // bodies, the energy at `until` and, read there, the end-of-impact
         // certificate.
         let impulses = sol.impulses_at(&sol.until);
-        // The lines whose integrals some part reads: every segment's when
-        // the certificate reads their end displacements, else those the
-        // impulse summaries and the account read.
+        // The lines whose integrals some part reads: those the impulse
+        // summaries and the account read, and, when the certificate reads
+        // the end displacements, one segment's per free body.
         let lines: Vec<SegmentId> = if certificate {
-            net.segment_ids().collect()
+            sol.certificate_lines(impulses.segments_read())
         } else {
             impulses.segments_read()
         };

@@ -103,6 +103,9 @@ pub(crate) struct ProfileSums<T> {
     pub(crate) d_squared: T,
     /// `c ∫_0^L (u(x) - u(0)) dx` (zero unless asked for).
     pub(crate) rise: T,
+    /// `Σ d dx = c (u(L) - u(0))`, the segment's stretch times `c` (zero
+    /// unless the displacement sums are asked for).
+    pub(crate) stretch: T,
 }
 
 /// Every body's state at one instant ([`Solution::bodies_at`]), read off
@@ -176,13 +179,19 @@ impl<T: Number> Solution<T> {
     pub(crate) fn body_sums(&self, body: &Body, t: &T, displacement: bool) -> Vec<ProfileSums<T>> {
         body.segments
             .iter()
-            .map(|&s| self.segment_sums(s, t, displacement))
+            .map(|&s| self.segment_sums(s, t, displacement, false))
             .collect()
     }
 
     /// One walk of a segment's profile at `t`: the sums of
     /// [`body_sums`](Self::body_sums).
-    fn segment_sums(&self, s: SegmentId, t: &T, displacement: bool) -> ProfileSums<T> {
+    fn segment_sums(
+        &self,
+        s: SegmentId,
+        t: &T,
+        displacement: bool,
+        stretch: bool,
+    ) -> ProfileSums<T> {
         // Summed by parts over the breakpoints `x_k` of the profile (`x_0 =
         // 0`, `x_n = L`): `Σ g_k (x_{k+1} - x_k) = g_last L - Σ x_k Δg_k`,
         // one product of a (long) place with a (short) jump per breakpoint
@@ -193,6 +202,7 @@ impl<T: Number> Solution<T> {
         let mut v2 = T::Sum::default();
         let mut d2 = T::Sum::default();
         let mut u = T::Sum::default();
+        let mut d1 = T::Sum::default();
         let length = &self.constants(s).length;
         let jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T| {
             if T::EXACT {
@@ -222,15 +232,27 @@ impl<T: Number> Solution<T> {
                     let g = x.times(&length.minus(&x.halved()));
                     jump(&mut u, &g, &here[3], d);
                 }
+                if stretch {
+                    jump(&mut d1, x, &here[3], d);
+                }
             }
             last = Some(here);
         }
         let [v_sq, d_sq, v, d] = last.expect("a segment's profile has a piece");
-        // The three sums share their places: their totals at once.
-        let [v1, v2, d2]: [T; 3] = T::Sum::totals(&mut [v1, v2, d2])
-            .try_into()
-            .unwrap_or_else(|_| unreachable!("three totals"));
+        // The sums over the places share them: their totals at once.
+        let (v1, v2, d2, d1) = if stretch {
+            let [v1, v2, d2, d1]: [T; 4] = T::Sum::totals(&mut [v1, v2, d2, d1])
+                .try_into()
+                .unwrap_or_else(|_| unreachable!("four totals"));
+            (v1, v2, d2, Some(d1))
+        } else {
+            let [v1, v2, d2]: [T; 3] = T::Sum::totals(&mut [v1, v2, d2])
+                .try_into()
+                .unwrap_or_else(|_| unreachable!("three totals"));
+            (v1, v2, d2, None)
+        };
         let at_end = |g: &T, total: T| g.times(length).minus(&total);
+        let stretch = d1.map_or_else(T::zero, |d1| at_end(&d, d1));
         ProfileSums {
             segment: s,
             v: at_end(&v, v1),
@@ -242,6 +264,7 @@ impl<T: Number> Solution<T> {
             } else {
                 T::zero()
             },
+            stretch,
         }
     }
 
@@ -281,7 +304,13 @@ impl<T: Number> Solution<T> {
             .map(|b| {
                 b.segments
                     .iter()
-                    .map(|&s| self.segment_sums(s, t, displacement && !b.fixed))
+                    .map(|&s| {
+                        // The stretch carries a left end's displacement
+                        // across a body of several segments, with exact
+                        // numbers (P-011-stretch).
+                        let free = displacement && !b.fixed;
+                        self.segment_sums(s, t, free, free && T::EXACT && b.segments.len() > 1)
+                    })
                     .collect()
             })
             .collect();
@@ -851,14 +880,15 @@ mod tests {
     /// with fronts inside the segments: `Σ v dx`, `Σ v² dx` and `Σ d² dx`
     /// piece by piece, and the displacement sum `c ∫_0^L (u(x) - u(0)) dx`
     /// from `state_at`'s displacement at the pieces' ends (`u` is linear on
-    /// a piece, so the trapezoid rule is exact there; P-011-until).
+    /// a piece, so the trapezoid rule is exact there; P-011-until), and the
+    /// stretch `c (u(L) - u(0))` (P-011-stretch).
     #[test]
     fn profile_sums_are_the_integrals_of_the_fields() {
         let sol = example_1();
         for t in ["0", "1/7", "37/20", "3", "6"] {
             let t = q(t);
             for s in sol.network.segment_ids() {
-                let sums = sol.segment_sums(s, &t, true);
+                let sums = sol.segment_sums(s, &t, true, true);
                 let (mut v, mut v2, mut d2, mut u) = (q("0"), q("0"), q("0"), q("0"));
                 let u0 = sol.state_at(s, &q("0"), &t).displacement;
                 for p in sol.profile_at(s, &t) {
@@ -872,9 +902,18 @@ mod tests {
                     u += (a + b) / q("2") * &dx;
                 }
                 let c = &sol.constants(s).wave_speed;
+                // The stretch: `c (u(L) - u(0))` (P-011-stretch).
+                let length = &sol.constants(s).length;
+                let stretch = c * (sol.state_at(s, length, &t).displacement - &u0);
                 assert_eq!(
-                    (sums.v, sums.v_squared, sums.d_squared, sums.rise),
-                    (v, v2, d2, c * u),
+                    (
+                        sums.v,
+                        sums.v_squared,
+                        sums.d_squared,
+                        sums.rise,
+                        sums.stretch
+                    ),
+                    (v, v2, d2, c * u, stretch),
                     "t = {t}"
                 );
             }
@@ -899,8 +938,8 @@ mod tests {
         };
         for t in ["1/7", "37/20", "3", "6"] {
             for s in exact.network.segment_ids() {
-                let want = exact.segment_sums(s, &q(t), true);
-                let got = float.segment_sums(s, &Number::to_f64(&q(t)), true);
+                let want = exact.segment_sums(s, &q(t), true, false);
+                let got = float.segment_sums(s, &Number::to_f64(&q(t)), true, false);
                 for (g, w) in [
                     (got.v, &want.v),
                     (got.v_squared, &want.v_squared),

@@ -437,7 +437,116 @@ impl<T: Number> Solution<T> {
             return end;
         }
         let t0 = self.last_transition_or_start();
-        self.end_with(self.certificate_from(&t0, at_until, |e| impulses.end_displacement(e)))
+        if !T::EXACT {
+            // `f64`: every left end off its own lines, the roundings it has
+            // always had.
+            return self
+                .end_with(self.certificate_from(&t0, at_until, |e| impulses.end_displacement(e)));
+        }
+        let left = self.left_end_displacements(at_until, &impulses.segments_read(), |e| {
+            impulses.end_displacement(e)
+        });
+        self.end_with(self.certificate_from(&t0, at_until, |e| {
+            left[e.segment.index()]
+                .clone()
+                .unwrap_or_else(|| impulses.end_displacement(e))
+        }))
+    }
+
+    /// Per segment of a body with displacement sums, the displacement of
+    /// its left end at the sums' instant, each body's from the lines of one
+    /// segment only, its root (P-011-stretch): the first of the body's
+    /// segments in `read` (whose lines the impulses walk anyway), else its
+    /// first. Across a weld every end has the same displacement, and along
+    /// a segment the right end's is the left end's plus the stretch
+    /// `(1/c) ∫ d dx` of its profile less its initial one, `eps0 L`.
+    pub(crate) fn left_end_displacements(
+        &self,
+        at: &BodiesAt<T>,
+        read: &[SegmentId],
+        walk: impl Fn(End) -> T,
+    ) -> Vec<Option<T>> {
+        let net = &self.network;
+        let mut left: Vec<Option<T>> = vec![None; net.segment_count()];
+        if !at.displacement {
+            return left;
+        }
+        // `u(L) − u(0)`: the profile's stretch less the initial one, since
+        // displacements are measured from the initial positions
+        // (P-011-initial-strain).
+        let stretch = |sums: &ProfileSums<T>| {
+            let s = sums.segment;
+            sums.stretch
+                .divided_by(&self.constants(s).wave_speed)
+                .minus(&stretch_of::<T>(net, s))
+        };
+        for (body, sums) in at.bodies.iter().zip(&at.sums) {
+            if body.fixed {
+                continue; // anchored at its fixed end: no displacement read
+            }
+            let of = |s: SegmentId| {
+                sums.iter()
+                    .find(|p| p.segment == s)
+                    .expect("a body's sums cover its segments")
+            };
+            let root = self.displacement_root(body, read);
+            left[root.index()] = Some(walk(End {
+                segment: root,
+                side: Side::Left,
+            }));
+            let mut queue = vec![root];
+            while let Some(s) = queue.pop() {
+                let at_left = left[s.index()].clone().expect("queued with its left end");
+                let at_right = at_left.plus(&stretch(of(s)));
+                for (side, u) in [(Side::Left, at_left), (Side::Right, at_right)] {
+                    let node = net.node(net.node_at(End { segment: s, side }));
+                    if node.kind != NodeKind::Weld {
+                        continue;
+                    }
+                    for e in &node.ends {
+                        if left[e.segment.index()].is_some() {
+                            continue;
+                        }
+                        left[e.segment.index()] = Some(match e.side {
+                            Side::Left => u.clone(),
+                            Side::Right => u.minus(&stretch(of(e.segment))),
+                        });
+                        queue.push(e.segment);
+                    }
+                }
+            }
+        }
+        left
+    }
+
+    /// The segments whose lines a certificate read at `until` walks, with
+    /// `read` those the impulses walk: with exact numbers, `read` and each
+    /// free body's root (P-011-stretch); with `f64`, every segment.
+    pub(crate) fn certificate_lines(&self, read: Vec<SegmentId>) -> Vec<SegmentId> {
+        if !T::EXACT {
+            return self.network.segment_ids().collect();
+        }
+        let roots: Vec<SegmentId> = super::bodies::bodies(&self.network)
+            .iter()
+            .filter(|b| !b.fixed)
+            .map(|b| self.displacement_root(b, &read))
+            .collect();
+        let mut lines = read;
+        lines.extend(roots);
+        lines.sort();
+        lines.dedup();
+        lines
+    }
+
+    /// The segment whose lines give a free body's displacements
+    /// ([`left_end_displacements`](Self::left_end_displacements)): its
+    /// first segment in `read`, else its first.
+    pub(crate) fn displacement_root(&self, body: &Body, read: &[SegmentId]) -> SegmentId {
+        body.segments
+            .iter()
+            .copied()
+            .find(|s| read.contains(s))
+            .unwrap_or(body.segments[0])
     }
 
     /// Whether [`end_of_impact`](Self::end_of_impact) evaluates the
@@ -1013,6 +1122,88 @@ mod tests {
             assert!(&r * &r >= a);
             assert!(r <= &a / q("2") + q("1"));
         }
+    }
+
+    /// P-011-stretch: the left ends' displacements carried from one root
+    /// segment per free body across welds and along the stretches are
+    /// those read off each segment's own lines, on the seed's stepped rod,
+    /// on the three welded pieces with unrelated travel times and on the
+    /// chain (a long run), whose roots are their bodies' right-hand pieces,
+    /// and on two welded pieces thrown against a wall on their left, whose
+    /// root is the left-hand one, which starts stretched
+    /// (P-011-initial-strain); on both exact backends. The root is the
+    /// body's first segment the impulses read.
+    #[test]
+    fn left_end_displacements_carried_across_welds_are_the_walked_ones() {
+        const WALL_ON_THE_LEFT: &str = r#"
+            [[segment]]
+            name = "a"
+            length = "1"
+            area = "2"
+            velocity = "-1"
+            strain = "1/20"
+            [[segment]]
+            name = "b"
+            length = "3/2"
+            area = "1"
+            velocity = "-1"
+            [[node]]
+            name = "wall"
+            kind = "barrier"
+            ends = ["a.left"]
+            gap = "1/3"
+            [[node]]
+            name = "weld"
+            kind = "weld"
+            ends = ["a.right", "b.left"]
+            [[node]]
+            name = "tail"
+            kind = "free"
+            ends = ["b.right"]
+        "#;
+        fn check<T: Number>(sol: Solution<T>, file: &str) {
+            let at = sol.bodies_at(&sol.until);
+            let impulses = sol.impulses_at(&sol.until);
+            let read = impulses.segments_read();
+            let walked = |e: End| impulses.end_displacement(e);
+            let left = sol.left_end_displacements(&at, &read, walked);
+            for body in at.bodies.iter().filter(|b| !b.fixed) {
+                let root = sol.displacement_root(body, &read);
+                assert!(body.segments.contains(&root));
+                assert!(read.contains(&root) || root == body.segments[0]);
+                for &s in &body.segments {
+                    let end = End {
+                        segment: s,
+                        side: Side::Left,
+                    };
+                    assert_eq!(left[s.index()].as_ref(), Some(&walked(end)), "{file} {s:?}");
+                }
+            }
+        }
+        use crate::number::SmallRational;
+        use crate::results::fixtures::example_scene;
+        for (file, until) in [
+            ("seed-example-1.toml", "6"),
+            ("welded-unrelated-travel-times.toml", "10"),
+            ("chain-of-three-bodies.toml", "12"),
+        ] {
+            check(example_scene::<BigRational>(file, until), file);
+            check(example_scene::<SmallRational>(file, until), file);
+        }
+        let scene = crate::scene::Scene::from_toml_str(WALL_ON_THE_LEFT, "wall").expect("valid");
+        let options = crate::engine::SolveOptions::until(q("7"));
+        let sol = scene
+            .solve::<SmallRational>(&options)
+            .expect("within the budget");
+        // Thrown at the wall, and away from it by `until`.
+        assert_eq!(sol.transitions.len(), 2);
+        check(sol, "wall on the left");
+        check(
+            scene
+                .solve::<BigRational>(&options)
+                .expect("within the budget"),
+            "wall",
+        );
     }
 
     fn solved(toml: &str, until: &str) -> Solution<BigRational> {
