@@ -490,31 +490,11 @@ impl<T: Number> Solution<T> {
                     .expect("a body's sums cover its segments")
             };
             let root = self.displacement_root(body, read);
-            left[root.index()] = Some(walk(End {
+            let at_root = walk(End {
                 segment: root,
                 side: Side::Left,
-            }));
-            let mut queue = vec![root];
-            while let Some(s) = queue.pop() {
-                let at_left = left[s.index()].clone().expect("queued with its left end");
-                let at_right = at_left.plus(&stretch(of(s)));
-                for (side, u) in [(Side::Left, at_left), (Side::Right, at_right)] {
-                    let node = net.node(net.node_at(End { segment: s, side }));
-                    if node.kind != NodeKind::Weld {
-                        continue;
-                    }
-                    for e in &node.ends {
-                        if left[e.segment.index()].is_some() {
-                            continue;
-                        }
-                        left[e.segment.index()] = Some(match e.side {
-                            Side::Left => u.clone(),
-                            Side::Right => u.minus(&stretch(of(e.segment))),
-                        });
-                        queue.push(e.segment);
-                    }
-                }
-            }
+            });
+            carry_to_left_ends(net, root, at_root, |s| stretch(of(s)), &mut left);
         }
         left
     }
@@ -700,25 +680,47 @@ impl<T: Number> BodyBound<T> {
 /// and welds keep the displacement continuous (P-011-initial-strain).
 fn initial_offsets<T: Number>(network: &Network, body: &Body) -> Vec<Option<T>> {
     let mut w: Vec<Option<T>> = vec![None; network.segment_count()];
-    let stretch = |s: crate::network::SegmentId| stretch_of(network, s);
-    let mut stack = vec![body.segments[0]];
-    w[body.segments[0].index()] = Some(T::zero());
+    carry_to_left_ends(
+        network,
+        body.segments[0],
+        T::zero(),
+        |s| stretch_of(network, s),
+        &mut w,
+    );
+    w
+}
+
+/// A quantity of each left end of a body, carried from the left end of
+/// `root` (where it is `at_root`) across welds, where every end has the
+/// same, and along segments, where the right end's is the left end's plus
+/// `stretch` of the segment: written into `left` by segment (the initial
+/// offsets, P-011-initial-strain; the displacements at `until`,
+/// P-011-stretch).
+fn carry_to_left_ends<T: Number>(
+    network: &Network,
+    root: SegmentId,
+    at_root: T,
+    stretch: impl Fn(SegmentId) -> T,
+    left: &mut [Option<T>],
+) {
+    left[root.index()] = Some(at_root);
+    let mut stack = vec![root];
     while let Some(s) = stack.pop() {
-        let left = w[s.index()].clone().expect("visited");
+        let at_left = left[s.index()].clone().expect("visited");
         for side in [Side::Left, Side::Right] {
             let here = match side {
-                Side::Left => left.clone(),
-                Side::Right => left.plus(&stretch(s)),
+                Side::Left => at_left.clone(),
+                Side::Right => at_left.plus(&stretch(s)),
             };
             let node = network.node(network.node_at(End { segment: s, side }));
             if node.kind != NodeKind::Weld {
                 continue;
             }
             for e in &node.ends {
-                if w[e.segment.index()].is_some() {
+                if left[e.segment.index()].is_some() {
                     continue;
                 }
-                w[e.segment.index()] = Some(match e.side {
+                left[e.segment.index()] = Some(match e.side {
                     Side::Left => here.clone(),
                     Side::Right => here.minus(&stretch(e.segment)),
                 });
@@ -726,7 +728,6 @@ fn initial_offsets<T: Number>(network: &Network, body: &Body) -> Vec<Option<T>> 
             }
         }
     }
-    w
 }
 
 /// The offset `w` at a segment end.
