@@ -240,19 +240,19 @@ impl<T: Number> Solution<T> {
         }
         let [v_sq, d_sq, v, d] = last.expect("a segment's profile has a piece");
         // The sums over the places share them: their totals at once.
-        let (v1, v2, d2, d1) = if stretch {
-            let [v1, v2, d2, d1]: [T; 4] = T::Sum::totals(&mut [v1, v2, d2, d1])
-                .try_into()
-                .unwrap_or_else(|_| unreachable!("four totals"));
-            (v1, v2, d2, Some(d1))
-        } else {
-            let [v1, v2, d2]: [T; 3] = T::Sum::totals(&mut [v1, v2, d2])
-                .try_into()
-                .unwrap_or_else(|_| unreachable!("three totals"));
-            (v1, v2, d2, None)
-        };
+        let mut shared = vec![v1, v2, d2];
+        if stretch {
+            shared.push(d1);
+        }
+        let mut totals = T::Sum::totals(&mut shared).into_iter();
+        let mut total = || totals.next().expect("a total per sum");
+        let (v1, v2, d2) = (total(), total(), total());
         let at_end = |g: &T, total: T| g.times(length).minus(&total);
-        let stretch = d1.map_or_else(T::zero, |d1| at_end(&d, d1));
+        let stretch = if stretch {
+            at_end(&d, total())
+        } else {
+            T::zero()
+        };
         ProfileSums {
             segment: s,
             v: at_end(&v, v1),

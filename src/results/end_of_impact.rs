@@ -471,30 +471,28 @@ impl<T: Number> Solution<T> {
         if !at.displacement {
             return left;
         }
+        // Per segment, the profile's sums, found by index.
+        let mut sums_of: Vec<Option<&ProfileSums<T>>> = vec![None; net.segment_count()];
+        for sums in at.sums.iter().flatten() {
+            sums_of[sums.segment.index()] = Some(sums);
+        }
         // `u(L) − u(0)`: the profile's stretch less the initial one, since
         // displacements are measured from the initial positions
         // (P-011-initial-strain).
-        let stretch = |sums: &ProfileSums<T>| {
-            let s = sums.segment;
+        let stretch = |s: SegmentId| {
+            let sums = sums_of[s.index()].expect("a body's sums cover its segments");
             sums.stretch
                 .divided_by(&self.constants(s).wave_speed)
                 .minus(&stretch_of::<T>(net, s))
         };
-        for (body, sums) in at.bodies.iter().zip(&at.sums) {
-            if body.fixed {
-                continue; // anchored at its fixed end: no displacement read
-            }
-            let of = |s: SegmentId| {
-                sums.iter()
-                    .find(|p| p.segment == s)
-                    .expect("a body's sums cover its segments")
-            };
+        for body in at.bodies.iter().filter(|b| !b.fixed) {
+            // A fixed body is anchored at its fixed end: no displacement read.
             let root = self.displacement_root(body, read);
             let at_root = walk(End {
                 segment: root,
                 side: Side::Left,
             });
-            carry_to_left_ends(net, root, at_root, |s| stretch(of(s)), &mut left);
+            carry_to_left_ends(net, root, at_root, stretch, &mut left);
         }
         left
     }
@@ -520,12 +518,14 @@ impl<T: Number> Solution<T> {
 
     /// The segment whose lines give a free body's displacements
     /// ([`left_end_displacements`](Self::left_end_displacements)): its
-    /// first segment in `read`, else its first.
+    /// first segment in `read` (sorted, as [`Impulses::segments_read`]
+    /// gives it), else its first.
     pub(crate) fn displacement_root(&self, body: &Body, read: &[SegmentId]) -> SegmentId {
+        debug_assert!(read.is_sorted(), "the segments read, in order");
         body.segments
             .iter()
             .copied()
-            .find(|s| read.contains(s))
+            .find(|s| read.binary_search(s).is_ok())
             .unwrap_or(body.segments[0])
     }
 
@@ -708,14 +708,14 @@ fn carry_to_left_ends<T: Number>(
     while let Some(s) = stack.pop() {
         let at_left = left[s.index()].clone().expect("visited");
         for side in [Side::Left, Side::Right] {
-            let here = match side {
-                Side::Left => at_left.clone(),
-                Side::Right => at_left.plus(&stretch(s)),
-            };
             let node = network.node(network.node_at(End { segment: s, side }));
             if node.kind != NodeKind::Weld {
                 continue;
             }
+            let here = match side {
+                Side::Left => at_left.clone(),
+                Side::Right => at_left.plus(&stretch(s)),
+            };
             for e in &node.ends {
                 if left[e.segment.index()].is_some() {
                     continue;

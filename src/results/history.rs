@@ -26,11 +26,13 @@ impl<T: Number> History<T> {
         let k = self
             .emissions
             .partition_point(|(t, _)| t.total_cmp(s).is_le());
-        if k == 0 {
-            &self.initial
-        } else {
-            &self.emissions[k - 1].1
-        }
+        self.after(k)
+    }
+
+    /// The value after the first `k` emissions (`initial` for none).
+    fn after(&self, k: usize) -> &T {
+        k.checked_sub(1)
+            .map_or(&self.initial, |k| &self.emissions[k].1)
     }
 
     /// Each constant piece of the history over `[a, b]` (`a <= b`), in time
@@ -102,19 +104,17 @@ impl<T: Number> History<T> {
         // whole window (one at `b` itself changes nothing), and the
         // integral is one product, not a sum by parts (P-002-window). Exact
         // numbers only: `f64` keeps the roundings of the sum by parts.
-        let next = self
-            .emissions
-            .partition_point(|(t, _)| t.total_cmp(a).is_le());
-        if T::EXACT
-            && self
+        if T::EXACT {
+            let next = self
+                .emissions
+                .partition_point(|(t, _)| t.total_cmp(a).is_le());
+            if self
                 .emissions
                 .get(next)
                 .is_none_or(|(t, _)| t.total_cmp(b).is_ge())
-        {
-            let value = next
-                .checked_sub(1)
-                .map_or(&self.initial, |k| &self.emissions[k].1);
-            return g(value).times(&b.minus(a));
+            {
+                return g(self.after(next)).times(&b.minus(a));
+            }
         }
         self.integrals_of(a, &[b], g).swap_remove(0)
     }
