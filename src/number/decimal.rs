@@ -1,10 +1,12 @@
 //! Decimal rendering of exact rationals, rounded half away from zero, done in
 //! integers so that huge numerators and denominators never pass through `f64`.
 
+use std::cmp::Ordering;
+
 use num_bigint::{BigInt, Sign};
 use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::{Signed, Zero};
+use num_traits::{CheckedMul, Signed, ToPrimitive, Zero, checked_pow};
 
 /// `r` with `digits` digits after the point, rounded half away from zero.
 ///
@@ -78,57 +80,98 @@ const DIGITS: u32 = 6;
 /// not print `0.000012`-like runs of zeros or drop every digit.
 const POSITIONAL: std::ops::Range<i64> = -4..6;
 
-/// `10^k` as a rational, `k` of either sign.
-fn pow10(k: i64) -> BigRational {
-    let p = BigInt::from(10).pow(k.unsigned_abs() as u32);
-    if k >= 0 {
-        BigRational::from_integer(p)
-    } else {
-        BigRational::new(BigInt::from(1), p)
-    }
-}
-
 /// `r` to six significant digits, rounded half away from zero, with
 /// trailing zeros dropped; computed in integers, so that no value passes
 /// through `f64`. The flag says whether the decimal is `r` exactly.
+///
+/// ```
+/// use exactwave::number::{parse_exact, significant};
+/// assert_eq!(significant(&parse_exact("2/3").unwrap()), ("0.666667".to_string(), false));
+/// assert_eq!(significant(&parse_exact("-0.000012").unwrap()), ("-1.2e-5".to_string(), true));
+/// ```
 pub fn significant(r: &BigRational) -> (String, bool) {
     if r.is_zero() {
         return ("0".to_string(), true);
     }
-    let a = r.abs();
-    // The exponent e with 10^e <= a < 10^(e+1), estimated from the bit
-    // lengths (off by at most one or two: no decimal conversion of numbers
-    // of thousands of bits), then corrected exactly.
-    let bits = |n: &BigInt| n.bits() as f64;
-    let mut e = ((bits(a.numer()) - bits(a.denom())) * std::f64::consts::LOG10_2).floor() as i64;
-    while a < pow10(e) {
+    let (n, d) = (r.numer().magnitude(), r.denom().magnitude());
+    // The bit lengths' difference: an estimate of the exponent.
+    let bits = n.bits() as i64 - d.bits() as i64;
+    // Most printed values are word fractions: their digits in 128-bit
+    // integers, no big number made (P-003-decimal).
+    let words = n.to_u64().zip(d.to_u64());
+    let (m, e, exact) = words
+        .and_then(|(n, d)| digits_of(&u128::from(n), &u128::from(d), bits))
+        .or_else(|| digits_of(n, d, bits))
+        .expect("big integers do not overflow");
+    (positional_or_scientific(m, e, r.is_negative()), exact)
+}
+
+/// `(m, e, exact)`: `n/d` (both positive) is `m 10^(e + 1 - DIGITS)`
+/// rounded half away from zero, `10^(DIGITS - 1) <= m < 10^DIGITS`, `10^e
+/// <= n/d < 10^(e + 1)`, and `exact` when no rounding happened
+/// (P-003-decimal). In integers: the orders against powers of ten are
+/// products, and `n 10^k / d` is one division, none of them reduced (no
+/// gcd). `None` where a product overflows `I` (never for big integers;
+/// for word fractions in 128-bit integers none does either: `n/d` lies
+/// between `10^-20` and `10^20`, and the powers of ten it is compared with
+/// and scaled by keep every product below `10^7` times `n` or `d`, so the
+/// check makes a mistaken bound cost time, not digits).
+fn digits_of<I>(n: &I, d: &I, bits: i64) -> Option<(u64, i64, bool)>
+where
+    I: Integer + Clone + CheckedMul + ToPrimitive + From<u8>,
+{
+    let ten = |k: i64| checked_pow(I::from(10), usize::try_from(k.unsigned_abs()).ok()?);
+    // `n/d` against `10^e`.
+    let order = |e: i64| -> Option<Ordering> {
+        let p = ten(e)?;
+        Some(if e >= 0 {
+            n.cmp(&d.checked_mul(&p)?)
+        } else {
+            n.checked_mul(&p)?.cmp(d)
+        })
+    };
+    // The exponent estimated from the bit lengths (`bits` is those of `n`
+    // less those of `d`; off by one or two, no decimal conversion of
+    // numbers of thousands of bits), then corrected.
+    let mut e = (bits as f64 * std::f64::consts::LOG10_2).floor() as i64;
+    while order(e)?.is_lt() {
         e -= 1;
     }
-    while a >= pow10(e + 1) {
+    while order(e + 1)?.is_ge() {
         e += 1;
     }
-    // `a 10^k` as a numerator over a denominator, not reduced: the
-    // quotient and remainder need no gcd, which on numbers of thousands of
-    // digits would cost more than all the rest.
     let k = i64::from(DIGITS) - 1 - e;
-    let ten_k = BigInt::from(10).pow(k.unsigned_abs() as u32);
+    let ten_k = ten(k)?;
     let (num, den) = if k >= 0 {
-        (a.numer() * ten_k, a.denom().clone())
+        (n.checked_mul(&ten_k)?, d.clone())
     } else {
-        (a.numer().clone(), a.denom() * ten_k)
+        (n.clone(), d.checked_mul(&ten_k)?)
     };
     let (q, rem) = num.div_rem(&den);
     let exact = rem.is_zero();
-    let mut m = if rem * 2 >= den { q + 1 } else { q };
-    if m >= BigInt::from(10).pow(DIGITS) {
-        // Rounding carried into a new digit (999999.5 → 1000000).
-        m /= 10;
-        e += 1;
+    // `2 rem >= den` without doubling.
+    let half_up = den - rem.clone() <= rem;
+    let m = if half_up { q + I::one() } else { q };
+    Some(carried(m.to_u64()?, e, exact))
+}
+
+/// A rounding that carried into a new digit (999999.5 → 1000000) moves
+/// the exponent: `m` back to `DIGITS` digits.
+fn carried(m: u64, e: i64, exact: bool) -> (u64, i64, bool) {
+    if m >= 10u64.pow(DIGITS) {
+        (m / 10, e + 1, exact)
+    } else {
+        (m, e, exact)
     }
+}
+
+/// The digits `m` of exponent `e` printed positionally inside
+/// [`POSITIONAL`], else in scientific notation, trailing zeros dropped.
+fn positional_or_scientific(m: u64, e: i64, negative: bool) -> String {
     let all = m.to_string();
     let digits = all.trim_end_matches('0');
-    let sign = if r.is_negative() { "-" } else { "" };
-    let text = if POSITIONAL.contains(&e) {
+    let sign = if negative { "-" } else { "" };
+    if POSITIONAL.contains(&e) {
         if e < 0 {
             let zeros = "0".repeat((-e - 1) as usize);
             format!("{sign}0.{zeros}{digits}")
@@ -144,17 +187,131 @@ pub fn significant(r: &BigRational) -> (String, bool) {
         let (first, rest) = digits.split_at(1);
         let dot = if rest.is_empty() { "" } else { "." };
         format!("{sign}{first}{dot}{rest}e{e}")
-    };
-    (text, exact)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::number::parse_exact;
+    use num_bigint::BigUint;
 
     fn sig(text: &str) -> (String, bool) {
         significant(&parse_exact(text).unwrap())
+    }
+
+    /// The reference: the same digits found with rationals (powers of ten
+    /// as reduced fractions, the order of rationals), as the renderer
+    /// found them before [`significant`] worked in integers.
+    fn significant_by_rationals(r: &BigRational) -> (String, bool) {
+        let pow10 = |k: i64| {
+            let p = BigInt::from(10).pow(k.unsigned_abs() as u32);
+            if k >= 0 {
+                BigRational::from_integer(p)
+            } else {
+                BigRational::new(BigInt::from(1), p)
+            }
+        };
+        if r.is_zero() {
+            return ("0".to_string(), true);
+        }
+        let a = r.abs();
+        let mut e = 0i64;
+        while a < pow10(e) {
+            e -= 1;
+        }
+        while a >= pow10(e + 1) {
+            e += 1;
+        }
+        let scaled = &a * pow10(i64::from(DIGITS) - 1 - e);
+        let (q, rem) = scaled.numer().div_rem(scaled.denom());
+        let m = if &rem * 2 >= *scaled.denom() {
+            q + 1
+        } else {
+            q
+        };
+        let (m, e) = if m >= BigInt::from(10).pow(DIGITS) {
+            (m / 10, e + 1)
+        } else {
+            (m, e)
+        };
+        let m = m.to_u64().unwrap();
+        (
+            positional_or_scientific(m, e, r.is_negative()),
+            rem.is_zero(),
+        )
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(512))]
+
+        /// The integer digits (in words where they fit, else in big
+        /// integers) are the rationals' digits: on word fractions of every
+        /// size, ties of the rounding (`m + 1/2` over a power of ten, in
+        /// words and past them), values just below a power of ten, and
+        /// fractions past the words.
+        #[test]
+        fn digits_in_integers_are_the_digits_of_the_rational(
+            n in proptest::prelude::any::<i64>(),
+            d in 1..=u64::MAX,
+            shift in 0u32..12,
+            big in proptest::collection::vec(proptest::prelude::any::<u32>(), 1..8),
+            pick in 0usize..7,
+        ) {
+            let r = match pick {
+                0 => BigRational::new(n.into(), d.into()),
+                // `(2 m + 1) / (2 10^shift)`: a rounding tie when it has
+                // seven significant digits.
+                1 => BigRational::new(
+                    BigInt::from(2 * (n % 10_000_000) + 1),
+                    BigInt::from(2) * BigInt::from(10).pow(shift),
+                ),
+                // Just below a power of ten: `10^shift - 1/d`.
+                2 => BigRational::from_integer(BigInt::from(10).pow(shift))
+                    - BigRational::new(1.into(), d.into()),
+                // The same ties past the words: `(2 m + 1) 5 10^(19 +
+                // shift)` and `(2 m + 1) / (2 10^(20 + shift))`.
+                3 => BigRational::from_integer(
+                    BigInt::from(2 * (n % 10_000_000) + 1)
+                        * 5
+                        * BigInt::from(10).pow(19 + shift),
+                ),
+                4 => BigRational::new(
+                    BigInt::from(2 * (n % 10_000_000) + 1),
+                    BigInt::from(2) * BigInt::from(10).pow(20 + shift),
+                ),
+                5 => BigRational::new(
+                    BigInt::from(BigUint::new(big.clone())) * n.signum(),
+                    BigInt::from(d),
+                ),
+                _ => BigRational::new(
+                    BigInt::from(n),
+                    BigInt::from(BigUint::new(big.clone())) + 1u32,
+                ),
+            };
+            proptest::prop_assert_eq!(significant(&r), significant_by_rationals(&r));
+        }
+    }
+
+    #[test]
+    fn digits_at_the_edges_of_the_words_are_the_rationals() {
+        let max = u64::MAX;
+        for (n, d) in [
+            (max, 1),
+            (1, max),
+            (max, max - 1),
+            (max - 1, max),
+            (1, 3),
+            (9_999_995, 10),
+        ] {
+            let r = BigRational::new(BigInt::from(n), BigInt::from(d));
+            assert_eq!(significant(&r), significant_by_rationals(&r), "{n}/{d}");
+            assert_eq!(
+                significant(&-r.clone()),
+                significant_by_rationals(&-r),
+                "-{n}/{d}"
+            );
+        }
     }
 
     /// Expected values by hand: six significant digits, half away from

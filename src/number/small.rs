@@ -163,6 +163,13 @@ impl SmallRational {
             return Ordering::Equal;
         }
         match (self, other) {
+            // One denominator (a time and its shift by a word multiple of
+            // it): the numerators' order, no products.
+            (SmallRational::Big(x), SmallRational::Big(y))
+                if x.denominator() == y.denominator() =>
+            {
+                x.numerator().cmp(y.numerator())
+            }
             (SmallRational::Big(x), SmallRational::Big(y)) => x.as_ref().cmp(y.as_ref()),
             // A word operand: `a d` against `c b`, with no big rational made
             // of the words (which would take their gcd again).
@@ -178,6 +185,24 @@ impl SmallRational {
     #[inline(never)]
     fn big_cmp_difference(&self, a: &Self, b: &Self) -> Ordering {
         let ((p, q), (r, s), (u, v)) = (self.parts(), a.parts(), b.parts());
+        // Two of the three over one denominator (a time against another
+        // shifted by a travel time, where the shift keeps the time's
+        // denominator): one product fewer and no long-by-long product.
+        // Every denominator is positive, so multiplying through keeps the
+        // order.
+        if q == s {
+            // `p/q` against `(r − u q/v)/q`: `(p − r) v` against `−u q`.
+            let left = (p.as_ref() - r.as_ref()) * v.as_ref();
+            return left.cmp(&-(u.as_ref() * q.as_ref()));
+        }
+        if q == v {
+            // `(p + u)/q` against `r/s`.
+            return ((p.as_ref() + u.as_ref()) * s.as_ref()).cmp(&(r.as_ref() * q.as_ref()));
+        }
+        if s == v {
+            // `p/q` against `(r − u)/s`.
+            return (p.as_ref() * s.as_ref()).cmp(&((r.as_ref() - u.as_ref()) * q.as_ref()));
+        }
         let left = p.as_ref() * s.as_ref() * v.as_ref();
         let right = (r.as_ref() * v.as_ref() - u.as_ref() * s.as_ref()) * q.as_ref();
         left.cmp(&right)
@@ -757,6 +782,46 @@ mod tests {
                 prop_assert_eq!(fx.cmp_difference_fast(&fy, &fz), Some(x.cmp(&exact)));
             }
             prop_assert_eq!(Number::cmp_difference_fast(&x, &y, &z), None);
+        }
+
+        /// The shortcuts of a shared denominator (`p/q` against `r/s −
+        /// u/v` with `q = s`, `q = v` or `s = v`, and two big values of one
+        /// denominator) give the exact order: each pair of the three made
+        /// to share a big value's denominator, with the third a word or
+        /// big value, and the value equal to the difference among them.
+        #[test]
+        fn a_difference_over_a_shared_denominator_is_the_exact_order(
+            x in big_value_strategy(), y in big_value_strategy(), k in value_strategy(),
+            n in big_int(4), m in big_int(4),
+        ) {
+            // `n d + 1` and `m d − 1` are prime to `d`: both stay over `d`.
+            let d = x.denom().clone();
+            let (a, b) = (
+                BigRational::new(&n * &d + 1, d.clone()),
+                BigRational::new(&m * &d - 1, d.clone()),
+            );
+            for (p, r, u) in [
+                (&a, &b, &k), // q = s
+                (&a, &y, &b), // q = v
+                (&y, &a, &b), // s = v
+                (&a, &b, &y),
+                (&x, &a, &b),
+            ] {
+                let exact = r - u;
+                let (fp, fr, fu) = (
+                    SmallRational::from_rational(p),
+                    SmallRational::from_rational(r),
+                    SmallRational::from_rational(u),
+                );
+                let equal = SmallRational::from_rational(&exact);
+                for (value, of) in [(&fp, p), (&equal, &exact)] {
+                    if let Some(order) = value.cmp_difference_fast(&fr, &fu) {
+                        prop_assert_eq!(order, of.cmp(&exact));
+                    }
+                }
+                prop_assert_eq!(fp.total_cmp(&fr), p.cmp(r));
+                prop_assert_eq!(fr.total_cmp(&fu), r.cmp(u));
+            }
         }
     }
 

@@ -95,18 +95,34 @@ struct Style {
 
 impl Style {
     fn num(&self, e: &Exact) -> String {
+        // An integer printed whole needs no decimal.
+        if self.exact && e.value.is_integer() && (self.all_digits || !self.is_long(e)) {
+            return e.text().to_string();
+        }
         let (decimal, is_exact) = significant(&e.value);
         let sign = if is_exact { "=" } else { "≈" };
         if !self.exact {
             decimal
-        } else if !self.all_digits && e.text().len() > TextOptions::LONGEST_EXACT {
+        } else if !self.all_digits && self.is_long(e) {
             self.abbreviated.set(true);
             abbreviated(e.text(), &decimal, is_exact)
-        } else if e.value.is_integer() {
-            e.text().to_string()
         } else {
-            format!("{} {sign} {decimal}", e.text())
+            // Hundreds of these: joined by hand, not by the formatting
+            // machinery, which costs several times the characters.
+            let text = e.text();
+            let mut out = String::with_capacity(text.len() + decimal.len() + 6);
+            out.push_str(text);
+            out.push(' ');
+            out.push_str(sign);
+            out.push(' ');
+            out.push_str(&decimal);
+            out
         }
+    }
+
+    /// Whether a value's exact text is too long to print whole.
+    fn is_long(&self, e: &Exact) -> bool {
+        e.text().len() > TextOptions::LONGEST_EXACT
     }
 
     /// `= value` after a name, or the abbreviated value, which carries its
