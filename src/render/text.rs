@@ -107,8 +107,9 @@ impl Style {
             self.abbreviated.set(true);
             abbreviated(e.text(), &decimal, is_exact)
         } else {
-            // Hundreds of these: joined by hand, not by the formatting
-            // machinery, which costs several times the characters.
+            // Hundreds of these: joined by hand, not by `format!` (whose
+            // machinery made this function 216k instructions instead of
+            // 155k on the seed's Example 1 until 6).
             let text = e.text();
             let mut out = String::with_capacity(text.len() + decimal.len() + 6);
             out.push_str(text);

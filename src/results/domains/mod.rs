@@ -158,12 +158,11 @@ const HALF_PLANES: [(Sign, Sign, bool); 4] = [
 /// a polygon inside a half-plane is its own clip by it (every vertex kept,
 /// no edge crossing), and so is every part of it the other clips leave.
 fn clip_to_strip_but<T: Number>(
-    poly: Vec<(T, T)>,
+    mut poly: Vec<(T, T)>,
     tau: &T,
     top: &T,
     inside: [bool; 4],
 ) -> Vec<(T, T)> {
-    let mut poly = poly;
     for (&(a, b, at_top), inside) in HALF_PLANES.iter().zip(inside) {
         if !inside {
             poly = clip(&poly, a, b, if at_top { top } else { tau });

@@ -86,10 +86,10 @@ struct Search {
 /// A vertex as the search found it.
 struct Found {
     vertex: Vertex,
-    /// The end (at this vertex) of the segment toward the root.
-    via: Option<End>,
-    /// The position in the search's order of the vertex toward the root.
-    parent: Option<usize>,
+    /// Toward the root (none at the root): the end, at this vertex, of the
+    /// segment it was reached through, and the position in the search's
+    /// order of the vertex it was reached from.
+    toward_root: Option<(End, usize)>,
 }
 
 impl Search {
@@ -99,17 +99,16 @@ impl Search {
             HashSet::with_capacity_and_hasher(body.segments.len() + 1, FixedState::default());
         seen.insert(start);
         let mut order: Vec<Found> = Vec::with_capacity(body.segments.len() + 1);
-        let mut stack = vec![(start, None, None)];
+        let mut stack = vec![(start, None)];
         // The ends at a vertex in the order of the body's segments, left
         // before right (every end at a weld is the body's: welds are what
         // join segments into bodies).
         let mut ends: Vec<End> = Vec::new();
-        while let Some((v, via, parent)) = stack.pop() {
+        while let Some((v, toward_root)) = stack.pop() {
             let here = order.len();
             order.push(Found {
                 vertex: v,
-                via,
-                parent,
+                toward_root,
             });
             ends.clear();
             match v {
@@ -121,7 +120,7 @@ impl Search {
                 let far = other(e);
                 let w = vertex(network, far);
                 if seen.insert(w) {
-                    stack.push((w, Some(far), Some(here)));
+                    stack.push((w, Some((far, here))));
                 }
             }
         }
@@ -152,7 +151,7 @@ pub(crate) fn end_compliance<T: Number>(
             .position(|found| found.vertex == target)
             .expect("the fixed end is in the body");
         let mut k = T::zero();
-        while let (Some(e), Some(parent)) = (search.order[at].via, search.order[at].parent) {
+        while let Some((e, parent)) = search.order[at].toward_root {
             k = k.plus(&weights(e.segment).0);
             at = parent;
         }
@@ -171,7 +170,7 @@ pub(crate) fn end_compliance<T: Number>(
     let mut beyond: Vec<Option<T>> = vec![None; search.order.len()];
     let mut k = T::zero();
     for (at, found) in search.order.iter().enumerate().rev() {
-        let (Some(e), Some(parent)) = (found.via, found.parent) else {
+        let Some((e, parent)) = found.toward_root else {
             continue;
         };
         let below = beyond[at].take().unwrap_or_else(T::zero);
