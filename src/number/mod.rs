@@ -151,6 +151,21 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
         None
     }
 
+    /// The value as `n / d` in lowest terms with both parts machine words
+    /// (`d > 0`), where the backend holds it so and says so cheaply: `fast`'s
+    /// word tier. `None` otherwise, and for every value of a backend that
+    /// does not offer it (the reference and `f64`): the domain index then
+    /// orders times by their approximations (P-009-keys).
+    ///
+    /// ```
+    /// use exactwave::number::{Number, SmallRational};
+    /// let third = SmallRational::one().divided_by(&SmallRational::from_integer(3));
+    /// assert_eq!(third.word_parts(), Some((1, 3)));
+    /// ```
+    fn word_parts(&self) -> Option<(i64, i64)> {
+        None
+    }
+
     /// The larger of the two by [`total_cmp`](Self::total_cmp); `self` on a
     /// tie.
     fn max_of(self, other: Self) -> Self {

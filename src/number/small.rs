@@ -426,6 +426,13 @@ impl Number for SmallRational {
             _ => self.big_cmp(other),
         }
     }
+    #[inline]
+    fn word_parts(&self) -> Option<(i64, i64)> {
+        match *self {
+            SmallRational::Small { n, d } => Some((n, d)),
+            SmallRational::Big(_) => None,
+        }
+    }
     fn cmp_difference_fast(&self, a: &Self, b: &Self) -> Option<Ordering> {
         // `p/q` against `r/s - u/v`: `p s v` against `(r v - u s) q`, all
         // denominators positive, in checked 128-bit products; with a big
@@ -447,6 +454,14 @@ impl Number for SmallRational {
             i128::from(u),
             i128::from(v),
         );
+        // Parts below 2^42 (the common case: short times): every product of
+        // three is below 2^126, so none needs a check.
+        let widest = [p, q, r, s, u, v]
+            .iter()
+            .fold(0, |m, x| m | x.unsigned_abs());
+        if widest < 1 << 42 {
+            return Some((p * s * v).cmp(&((r * v - u * s) * q)));
+        }
         let left = p.checked_mul(s)?.checked_mul(v)?;
         let right = (r * v).checked_sub(u * s)?.checked_mul(q)?;
         Some(left.cmp(&right))
@@ -654,6 +669,10 @@ mod tests {
             (0..edges.len()).prop_map(move |i| edges[i].clone()),
             (-1000i64..1000, 1i64..1000).prop_map(|(n, d)| BigRational::new(n.into(), d.into())),
             (any::<i64>(), 1i64..=i64::MAX).prop_map(|(n, d)| BigRational::new(n.into(), d.into())),
+            // Around 2^42, where the cross-multiplications stop being sure
+            // to fit without checks.
+            (-(1i64 << 43)..1 << 43, 1i64..1 << 43)
+                .prop_map(|(n, d)| BigRational::new(n.into(), d.into())),
             big_value_strategy(),
         ]
     }
@@ -754,7 +773,8 @@ mod tests {
 
         /// The cross-multiplication orders a value against a difference as
         /// the difference itself does, wherever it answers; on word values
-        /// that cannot overflow it (parts under 2^40) and with a big operand
+        /// that cannot overflow it (parts under 2^40; under 2^42 it needs no
+        /// overflow checks) and with a big operand
         /// (products of the parts) it always answers. Edge values, and a
         /// value equal to the difference.
         #[test]

@@ -35,6 +35,15 @@ impl<T: Number> History<T> {
             .map_or(&self.initial, |k| &self.emissions[k].1)
     }
 
+    /// The emissions strictly inside `(a, b)`, found by two searches.
+    pub(crate) fn emissions_inside(&self, a: &T, b: &T) -> &[(T, T)] {
+        let start = self
+            .emissions
+            .partition_point(|(t, _)| t.total_cmp(a).is_le());
+        let inside = &self.emissions[start..];
+        &inside[..inside.partition_point(|(t, _)| t.total_cmp(b).is_lt())]
+    }
+
     /// Each constant piece of the history over `[a, b]` (`a <= b`), in time
     /// order, as `(start, end, value)`: the value at `a` up to the first
     /// emission after `a`, and so on up to `b`. A bound is `None` where it
@@ -45,12 +54,16 @@ impl<T: Number> History<T> {
         a: &T,
         b: &T,
     ) -> impl ExactSizeIterator<Item = PieceBounds<'a, T>> + use<'a, T> {
-        // The emissions strictly inside `(a, b)`, found by two searches.
-        let start = self
-            .emissions
-            .partition_point(|(t, _)| t.total_cmp(a).is_le());
-        let inside = &self.emissions[start..];
-        let inside = &inside[..inside.partition_point(|(t, _)| t.total_cmp(b).is_lt())];
+        self.pieces_within(self.emissions_inside(a, b), a)
+    }
+
+    /// [`pieces_over`](Self::pieces_over) `[a, b]`, given its emissions
+    /// strictly inside ([`emissions_inside`](Self::emissions_inside)).
+    pub(crate) fn pieces_within<'a>(
+        &'a self,
+        inside: &'a [(T, T)],
+        a: &T,
+    ) -> impl ExactSizeIterator<Item = PieceBounds<'a, T>> + use<'a, T> {
         let first = self.at(a);
         (0..inside.len() + 1).map(move |k| {
             let start = k.checked_sub(1).map(|j| &inside[j].0);

@@ -6,9 +6,10 @@ use std::borrow::Cow;
 use std::cmp::Ordering;
 
 use crate::network::SegmentId;
-use crate::number::{Number, order_by_approx};
+use crate::number::Number;
 
 use super::super::{History, Solution};
+use super::keys::TimeKeys;
 
 /// A non-empty constant piece of one line's history within the strip's
 /// range of emission times `[-tau, until]`.
@@ -21,7 +22,7 @@ pub(crate) struct Piece<'a, T: Clone> {
     /// The emission that ends it, `None` for the window's top.
     end: Option<&'a T>,
     pub(crate) value: &'a T,
-    /// `start` and `end` as floats, for cheap comparisons.
+    /// The keys of `start` and `end` ([`TimeKeys`]), for cheap comparisons.
     start_approx: f64,
     end_approx: f64,
 }
@@ -51,6 +52,9 @@ pub(crate) fn before<T: Number>(a: &T, b: &T) -> bool {
 /// once.
 struct Lazy<'a, T> {
     approx: f64,
+    /// Whether `approx` is exact, from exact keys (P-009-keys): then it
+    /// decides every comparison.
+    exact: bool,
     /// The magnitude the approximation's error is relative to.
     scale: f64,
     value: Option<T>,
@@ -62,10 +66,16 @@ impl<'a, T: Number> Lazy<'a, T> {
     /// `approx` is the bound computed in `f64` from `terms` (each a
     /// conversion [`Number::to_f64`], a unit or so in the last place off):
     /// its error is a few units in the last place of the largest term.
-    fn new(approx: f64, terms: &[f64], (x, y): (&'a T, &'a T)) -> Self {
-        let scale = terms.iter().fold(approx.abs(), |m, t| m.max(t.abs()));
+    fn new(keys: TimeKeys, approx: f64, terms: &[f64], (x, y): (&'a T, &'a T)) -> Self {
+        let exact = keys.exact();
+        let scale = if exact {
+            0.0
+        } else {
+            terms.iter().fold(approx.abs(), |m, t| m.max(t.abs()))
+        };
         Lazy {
             approx,
+            exact,
             scale,
             value: None,
             x,
@@ -75,6 +85,9 @@ impl<'a, T: Number> Lazy<'a, T> {
 
     /// The order of `p` against the bound.
     fn cmp(&mut self, p: &T, p_approx: f64) -> Ordering {
+        if self.exact {
+            return p_approx.total_cmp(&self.approx);
+        }
         let scale = self.scale.max(p_approx.abs());
         let trusted = scale.is_finite() && scale >= f64::MIN_POSITIVE;
         if trusted && (p_approx - self.approx).abs() > 1e-12 * scale {
@@ -126,21 +139,29 @@ pub struct SegmentDomains<'a, T: Clone> {
     last_full: (T, f64),
     /// The window's top: the domains are those of `0 < t < until`.
     pub(crate) until: T,
+    /// How the pieces' times are keyed.
+    keys: TimeKeys,
 }
 
 /// The non-empty constant pieces of a history over `[lo, hi]`, as
 /// [`pieces`] counts them, read in one pass over the history.
-fn non_empty<'a, T: Number>(h: &'a History<T>, lo: &T, hi: &T) -> Vec<Piece<'a, T>> {
-    let pieces = h.pieces_over(lo, hi);
+fn non_empty<'a, T: Number>(
+    h: &'a History<T>,
+    (lo, hi): (&T, &T),
+    inside: &'a [(T, T)],
+    keys: TimeKeys,
+) -> Vec<Piece<'a, T>> {
+    let pieces = h.pieces_within(inside, lo);
     let mut out = Vec::with_capacity(pieces.len());
-    // Consecutive pieces share their boundary: one conversion each.
-    let mut start_approx = lo.to_f64();
+    // Consecutive pieces share their boundary: one key each.
+    let mut start_approx = keys.of(lo);
+    let hi_key = keys.of(hi);
     for (index, (start, end, value)) in pieces.enumerate() {
-        let end_approx = end.map_or_else(|| hi.to_f64(), T::to_f64);
+        let end_approx = end.map_or(hi_key, |e| keys.of(e));
         let (a, b) = (start.unwrap_or(lo), end.unwrap_or(hi));
-        // Exact: decided by the approximations unless too close to call.
+        // Exact: decided by the keys unless too close to call.
         let has_length = if T::EXACT {
-            order_by_approx::<T>(a, start_approx, b, end_approx).is_lt()
+            keys.order::<T>(a, start_approx, b, end_approx).is_lt()
         } else {
             before::<T>(a, b)
         };
@@ -170,30 +191,49 @@ impl<T: Number> Solution<T> {
     /// until` for an earlier `until` (at most the run's): exactly those of
     /// the run stopped there ([`Solution::up_to`]), since nothing after
     /// `until` enters the window, without copying the histories.
-    pub fn segment_domains_to(&self, s: SegmentId, until: &T) -> SegmentDomains<'_, T> {
+    pub fn segment_domains_to<'a>(&'a self, s: SegmentId, until: &T) -> SegmentDomains<'a, T> {
         let tau = &self.constants(s).tau;
+        let lo = T::zero().minus(tau);
+        let (f_line, phi_line) = (self.f_line(s), self.phi_line(s));
+        let positive = until.is_positive();
+        // The window's emission times, for its keys (P-009-keys).
+        // The window's emissions, and from their times its keys
+        // (P-009-keys).
+        let inside = |h: &'a History<T>| {
+            if positive {
+                h.emissions_inside(&lo, until)
+            } else {
+                &[]
+            }
+        };
+        let (f_inside, phi_inside) = (inside(f_line), inside(phi_line));
+        let keys = if positive {
+            TimeKeys::for_window(tau, until, [f_inside, phi_inside])
+        } else {
+            TimeKeys::Approximate
+        };
+        let last_full = until.minus(tau);
+        let last_full_x = keys.of(&last_full);
         let mut index = SegmentDomains {
             solution: self,
             segment: s,
             f: Vec::new(),
             phi: Vec::new(),
             runs: Vec::new(),
-            lo: T::zero().minus(tau),
-            last_full: {
-                let last_full = until.minus(tau);
-                let x = last_full.to_f64();
-                (last_full, x)
-            },
+            lo,
+            last_full: (last_full, last_full_x),
             until: until.clone(),
+            keys,
         };
-        if !until.is_positive() {
+        if !positive {
             return index; // the strip has no area
         }
-        index.f = non_empty(self.f_line(s), &index.lo, until);
-        index.phi = non_empty(self.phi_line(s), &index.lo, until);
+        let window = (&index.lo, until);
+        index.f = non_empty(f_line, window, f_inside, keys);
+        index.phi = non_empty(phi_line, window, phi_inside, keys);
         let top = T::from_integer(2).times(until).minus(tau);
-        let top_x = top.to_f64();
-        let tau_x = tau.to_f64();
+        let top_x = keys.of(&top);
+        let tau_x = keys.of(tau);
         // Each run's bounds (A) and (B) grow with the right-going piece:
         // the search for the next starts from the last (galloping).
         let mut hint = (0, 0);
@@ -256,11 +296,17 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         // (P-009).
         let (a1, a2): (&T, &T) = (a1, a2);
         // (A) eta_end > xi_start - tau
-        let mut low = Lazy::new(f.start_approx - tau_x, &[f.start_approx, tau_x], (a1, tau));
+        let keys = self.keys;
+        let mut low = Lazy::new(
+            keys,
+            f.start_approx - tau_x,
+            &[f.start_approx, tau_x],
+            (a1, tau),
+        );
         let from =
             partition_point_near(phi, hint.0, |p| low.cmp(self.end(p), p.end_approx).is_le());
         // (B) eta_start < xi_end + tau
-        let mut high = Lazy::new(f.end_approx + tau_x, &[f.end_approx, tau_x], (a2, lo));
+        let mut high = Lazy::new(keys, f.end_approx + tau_x, &[f.end_approx, tau_x], (a2, lo));
         let mut to = partition_point_near(phi, hint.1, |p| {
             high.cmp(self.start(p), p.start_approx).is_lt()
         });
@@ -276,9 +322,17 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         // (D) xi_start + eta_start < 2 until - tau: implied by (B) unless
         // the piece ends after until - tau (a2 <= until - tau otherwise).
         let (last_full, last_full_x) = &self.last_full;
-        if order_by_approx::<T>(a2, f.end_approx, last_full, *last_full_x).is_gt() {
+        if keys
+            .order::<T>(a2, f.end_approx, last_full, *last_full_x)
+            .is_gt()
+        {
             let (top, top_x) = top;
-            let mut corner = Lazy::new(top_x - f.start_approx, &[top_x, f.start_approx], (top, a1));
+            let mut corner = Lazy::new(
+                keys,
+                top_x - f.start_approx,
+                &[top_x, f.start_approx],
+                (top, a1),
+            );
             to = to.min(phi.partition_point(|p| corner.cmp(self.start(p), p.start_approx).is_lt()));
         }
         ((from, to), bounds)
@@ -378,14 +432,19 @@ impl<T: Number> SegmentDomains<'_, T> {
         let k = self.solution.constants(self.segment);
         let (tau, c) = (k.tau.to_f64(), k.wave_speed.to_f64());
         let top = 2.0 * self.until.to_f64() - tau;
-        // A left-going piece is in many runs: its value rounded once.
-        let phi_values: Vec<f64> = self.phi.iter().map(|p| p.value.to_f64()).collect();
+        // A left-going piece is in many runs: its value rounded and its
+        // ends' times read off their keys once.
+        let time = |key| self.keys.time(key);
+        let phi_values: Vec<(f64, f64, f64)> = self
+            .phi
+            .iter()
+            .map(|p| (p.value.to_f64(), time(p.start_approx), time(p.end_approx)))
+            .collect();
         for (f, &(from, to)) in self.f.iter().zip(&self.runs) {
-            let (a1, a2) = (f.start_approx, f.end_approx);
+            let (a1, a2) = (time(f.start_approx), time(f.end_approx));
             let f_value = f.value.to_f64();
             let run = from..to.max(from);
-            for (phi, &phi_value) in self.phi[run.clone()].iter().zip(&phi_values[run]) {
-                let (b1, b2) = (phi.start_approx, phi.end_approx);
+            for (phi, &(phi_value, b1, b2)) in self.phi[run.clone()].iter().zip(&phi_values[run]) {
                 let rect = super::rectangle((&a1, &a2), (&b1, &b2));
                 let vertices = super::clip_to_strip(&rect, &tau, &top)
                     .iter()
@@ -603,6 +662,77 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// P-009-keys: where a window's times are word fractions over one
+    /// word denominator, `fast` orders them by exact integer keys; the
+    /// reference backend (no word parts) by approximations. Both list the
+    /// same domains with the same maxima as the enumeration: the seed's
+    /// Examples 1 and 2 and the welded scene (short times: integer keys
+    /// everywhere) and the chain of three bodies (long times: some windows
+    /// of each kind), at horizons with corners at `t = until` on grid
+    /// points and off them.
+    #[test]
+    fn integer_keys_give_the_domains_of_the_approximations() {
+        use super::super::super::Domain;
+        use crate::number::{Number, SmallRational};
+        use crate::results::Solution;
+        let chain = include_str!("../../../examples/scenes/chain-of-three-bodies.toml");
+        let welded = include_str!("../../../examples/scenes/welded-unrelated-travel-times.toml");
+        let seed_2 = include_str!("../../../examples/scenes/seed-example-2.toml");
+        let as_exact = |d: &Domain<SmallRational>| Domain {
+            segment: d.segment,
+            f_piece: d.f_piece,
+            phi_piece: d.phi_piece,
+            f: d.f.to_rational(),
+            phi: d.phi.to_rational(),
+            vertices: d
+                .vertices
+                .iter()
+                .map(|(x, t)| (x.to_rational(), t.to_rational()))
+                .collect(),
+        };
+        fn values<T: Number>(
+            e: &Option<super::super::Extreme<T>>,
+        ) -> Option<(BigRational, usize, usize)> {
+            e.as_ref()
+                .map(|e| (e.value.to_rational(), e.domain.f_piece, e.domain.phi_piece))
+        }
+        let (mut scaled, mut approximate) = (0, 0);
+        for (scene, untils) in [
+            (SEED_EXAMPLE_1, &["4/5", "37/20", "6", "289/70"][..]),
+            (seed_2, &["10", "21/4"][..]),
+            (welded, &["6", "13/3"][..]),
+            (chain, &["3", "8"][..]),
+        ] {
+            let scene = Scene::from_toml_str(scene, "keys").unwrap();
+            for until in untils {
+                let options = SolveOptions::until(q(until));
+                let fast: Solution<SmallRational> = scene.solve(&options).unwrap();
+                let exact: Solution<BigRational> = scene.solve(&options).unwrap();
+                for s in fast.network.segment_ids() {
+                    let index = fast.segment_domains(s);
+                    assert_eq!(exact.segment_domains(s).keys, super::TimeKeys::Approximate);
+                    if index.keys.exact() {
+                        scaled += 1;
+                    } else {
+                        approximate += 1;
+                    }
+                    let listed: Vec<_> = fast.domains(s).iter().map(as_exact).collect();
+                    assert_eq!(listed, exact.domains(s), "{} until {until}", scene.name);
+                    assert_eq!(listed, exact.domains_by_enumeration(s));
+                    assert_eq!(fast.domains(s), fast.domains_by_enumeration(s));
+                    assert_eq!(index.extremes(), fast.extremes_by_enumeration(s));
+                    let (a, b) = (index.extremes(), exact.extremes(s));
+                    assert_eq!(values(&a.max_abs_strain), values(&b.max_abs_strain));
+                    assert_eq!(values(&a.max_abs_velocity), values(&b.max_abs_velocity));
+                }
+            }
+        }
+        assert!(
+            scaled > 20 && approximate > 0,
+            "{scaled} scaled, {approximate} approximate"
+        );
     }
 
     /// A strip of no height has no domain (`until = 0`); any positive

@@ -16,6 +16,7 @@
 
 mod cells;
 mod extremes;
+mod keys;
 mod range_arg;
 mod reference;
 
