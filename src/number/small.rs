@@ -232,7 +232,12 @@ impl SmallRational {
             }
             return Self::from_reduced_wide(div_wide(t, g as i64), i128::from(b / g as i64));
         }
-        let g = gcd_u64(b as u64, d as u64) as i64;
+        // An integer term shares no factor with the other denominator.
+        let g = if b == 1 || d == 1 {
+            1
+        } else {
+            gcd_u64(b as u64, d as u64) as i64
+        };
         if g == 1 {
             let n = i128::from(a) * i128::from(d) + i128::from(c) * i128::from(b);
             return Self::from_reduced_wide(n, i128::from(b) * i128::from(d));
@@ -249,10 +254,19 @@ impl SmallRational {
         if a == 0 || c == 0 {
             return SmallRational::Small { n: 0, d: 1 };
         }
-        let g1 = gcd_u64(a.unsigned_abs(), d as u64) as i64;
-        let g2 = gcd_u64(c.unsigned_abs(), b as u64) as i64;
-        let n = i128::from(a / g1) * i128::from(c / g2);
-        let den = i128::from(b / g2) * i128::from(d / g1);
+        // A unit numerator or denominator (integers, a wave speed of one)
+        // cancels nothing: no gcd and no division for it.
+        let cross = |x: i64, y: i64| {
+            if x.unsigned_abs() == 1 || y == 1 {
+                1
+            } else {
+                gcd_u64(x.unsigned_abs(), y as u64) as i64
+            }
+        };
+        let (g1, g2) = (cross(a, d), cross(c, b));
+        let cancel = |x: i64, g: i64| if g == 1 { x } else { x / g };
+        let n = i128::from(cancel(a, g1)) * i128::from(cancel(c, g2));
+        let den = i128::from(cancel(b, g2)) * i128::from(cancel(d, g1));
         Self::from_reduced_wide(n, den)
     }
 }

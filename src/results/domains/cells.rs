@@ -36,6 +36,10 @@ pub(crate) struct Cell<'a, T> {
     pub(crate) phi: &'a T,
     pub(crate) xi: (&'a T, &'a T),
     pub(crate) eta: (&'a T, &'a T),
+    /// Which of the strip's half-planes the rectangle lies in, decided
+    /// exactly from integer keys (P-009-keys), in the order of the clips;
+    /// `None` where the keys are approximations.
+    pub(crate) inside: Option<[bool; 4]>,
 }
 
 /// `a < b`, and not merely by rounding: for exact numbers plain `<`; an
@@ -141,6 +145,10 @@ pub struct SegmentDomains<'a, T: Clone> {
     pub(crate) until: T,
     /// How the pieces' times are keyed.
     keys: TimeKeys,
+    /// The strip's top in `xi + eta`, `2 until - tau`, and the keys of
+    /// `tau` and of the top.
+    pub(crate) top: T,
+    bound_keys: (f64, f64),
 }
 
 /// The non-empty constant pieces of a history over `[lo, hi]`, as
@@ -214,6 +222,8 @@ impl<T: Number> Solution<T> {
         };
         let last_full = until.minus(tau);
         let last_full_x = keys.of(&last_full);
+        let top = T::from_integer(2).times(until).minus(tau);
+        let (top_x, tau_x) = (keys.of(&top), keys.of(tau));
         let mut index = SegmentDomains {
             solution: self,
             segment: s,
@@ -224,6 +234,8 @@ impl<T: Number> Solution<T> {
             last_full: (last_full, last_full_x),
             until: until.clone(),
             keys,
+            top,
+            bound_keys: (tau_x, top_x),
         };
         if !positive {
             return index; // the strip has no area
@@ -231,9 +243,6 @@ impl<T: Number> Solution<T> {
         let window = (&index.lo, until);
         index.f = non_empty(f_line, window, f_inside, keys);
         index.phi = non_empty(phi_line, window, phi_inside, keys);
-        let top = T::from_integer(2).times(until).minus(tau);
-        let top_x = keys.of(&top);
-        let tau_x = keys.of(tau);
         // Each run's bounds (A) and (B) grow with the right-going piece:
         // the search for the next starts from the last (galloping).
         let mut hint = (0, 0);
@@ -241,7 +250,7 @@ impl<T: Number> Solution<T> {
             .f
             .iter()
             .map(|p| {
-                let (run, bounds) = index.run(p, (tau, tau_x), (&top, top_x), hint);
+                let (run, bounds) = index.run(p, (tau, tau_x), (&index.top, top_x), hint);
                 hint = bounds;
                 run
             })
@@ -370,6 +379,22 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
     /// the order of the non-empty pieces).
     pub(crate) fn cell(&self, i: usize, j: usize) -> Cell<'_, T> {
         let (f, phi) = (&self.f[i], &self.phi[j]);
+        // Exact keys decide the half-planes exactly, touching included.
+        let inside = self.keys.exact().then(|| {
+            let (a1, a2, b1, b2) = (
+                f.start_approx,
+                f.end_approx,
+                phi.start_approx,
+                phi.end_approx,
+            );
+            let (tau, top) = self.bound_keys;
+            [
+                b2 - a1 <= tau,
+                a2 - b1 <= tau,
+                -(a1 + b1) <= tau,
+                a2 + b2 <= top,
+            ]
+        });
         Cell {
             f_piece: f.index,
             phi_piece: phi.index,
@@ -377,6 +402,7 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
             phi: phi.value,
             xi: (self.start(f), self.end(f)),
             eta: (self.start(phi), self.end(phi)),
+            inside,
         }
     }
 
@@ -387,7 +413,7 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
             for j in from..to {
                 visit(
                     self.solution
-                        .domain_of(self.segment, &self.cell(i, j), &self.until),
+                        .domain_of(self.segment, &self.cell(i, j), &self.top),
                 );
             }
         }

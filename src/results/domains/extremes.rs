@@ -86,7 +86,7 @@ impl<T: Number> SegmentDomains<'_, T> {
                 let cell = self.cell(i, j);
                 Extreme {
                     value: value(cell.f, cell.phi),
-                    domain: self.solution.domain_of(self.segment, &cell, &self.until),
+                    domain: self.solution.domain_of(self.segment, &cell, &self.top),
                 }
             })
         };

@@ -64,14 +64,24 @@ impl<T: Number> Domain<T> {
 
     /// A point strictly inside the domain: the mean of its vertices.
     pub fn inner_point(&self) -> (T, T) {
-        let n = T::from_integer(self.vertices.len() as i64);
+        let count = self.vertices.len();
+        let n = T::from_integer(count as i64);
         let (sx, st) = self
             .vertices
             .iter()
             .fold((T::zero(), T::zero()), |(a, b), (x, t)| {
                 (a.plus(x), b.plus(t))
             });
-        (sx.divided_by(&n), st.divided_by(&n))
+        // Most domains are whole rectangles of four vertices: an exact
+        // quarter is two halvings, no general division.
+        let mean = |sum: T| {
+            if T::EXACT && count == 4 {
+                sum.halved().halved()
+            } else {
+                sum.divided_by(&n)
+            }
+        };
+        (mean(sx), mean(st))
     }
 
     /// The area of the domain in the x–t plane.
@@ -232,22 +242,30 @@ fn twice_area<T: Number>(poly: &[(T, T)]) -> T {
 }
 
 impl<T: Number> Solution<T> {
+    /// `2 until - tau`, the strip's top in `xi + eta`.
+    fn strip_top(&self, s: SegmentId) -> T {
+        T::from_integer(2)
+            .times(&self.until)
+            .minus(&self.constants(s).tau)
+    }
+
     /// The polygon of a cell, clipped exactly to the strip `0 <= t <=
-    /// until`, in `(x, t)`.
-    pub(crate) fn domain_of(&self, s: SegmentId, cell: &Cell<'_, T>, until: &T) -> Domain<T> {
+    /// until`, in `(x, t)`; `top` is `2 until - tau`.
+    pub(crate) fn domain_of(&self, s: SegmentId, cell: &Cell<'_, T>, top: &T) -> Domain<T> {
         let k = self.constants(s);
         let tau = &k.tau;
-        let two = T::from_integer(2);
-        let top = two.times(until).minus(tau);
         let rect = rectangle(cell.xi, cell.eta);
         // Strip: -tau <= eta - xi <= tau, -tau <= xi + eta <= 2 until - tau.
         // Most cells lie inside it (all but those at the segment's ends and
         // at t = 0 and until): with exact numbers, enclosures of the corners
         // show it, and every clip would keep the rectangle whole.
         let poly = if T::EXACT {
-            clip_to_strip_but(rect, tau, &top, surely_inside(cell, tau, &top))
+            // Exactly where the index's keys are exact (P-009-keys), else
+            // where enclosures show it.
+            let inside = cell.inside.unwrap_or_else(|| surely_inside(cell, tau, top));
+            clip_to_strip_but(rect, tau, top, inside)
         } else {
-            clip_to_strip(&rect, tau, &top)
+            clip_to_strip(&rect, tau, top)
         };
         // Exact cells have positive area. An inexact backend's zero test has
         // a tolerance, and a genuine but tiny cell may fall within it.
@@ -345,7 +363,7 @@ mod tests {
             proptest::prop_assume!(a1 < a2 && b1 < b2);
             let (tau, top) = (q(&tau.to_string()), q(&top.to_string()));
             let zero = q("0");
-            let cell = Cell { f_piece: 0, phi_piece: 0, f: &zero, phi: &zero, xi: (a1, a2), eta: (b1, b2) };
+            let cell = Cell { f_piece: 0, phi_piece: 0, f: &zero, phi: &zero, xi: (a1, a2), eta: (b1, b2), inside: None };
             let rect = vec![
                 (a1.clone(), b1.clone()),
                 (a2.clone(), b1.clone()),
@@ -359,6 +377,11 @@ mod tests {
             }
             proptest::prop_assert_eq!(
                 clip_to_strip_but(rect.clone(), &tau, &top, sure),
+                clip_to_strip(&rect, &tau, &top)
+            );
+            // The exact decisions too, touching included (P-009-keys).
+            proptest::prop_assert_eq!(
+                clip_to_strip_but(rect.clone(), &tau, &top, inside),
                 clip_to_strip(&rect, &tau, &top)
             );
             if sure == [true; 4] {
@@ -382,6 +405,7 @@ mod tests {
             phi: &zero,
             xi: (&zero, &one),
             eta: (&zero, &one),
+            inside: None,
         };
         assert_eq!(surely_inside(&cell, &q("2"), &q("10")), [true; 4]);
         assert_eq!(

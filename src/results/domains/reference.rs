@@ -26,7 +26,7 @@ impl<T: Number> Solution<T> {
         let hi = self.until.clone();
         let f_pieces = pieces(self.f_line(s), &lo, &hi);
         let phi_pieces = pieces(self.phi_line(s), &lo, &hi);
-        let top = T::from_integer(2).times(&self.until).minus(tau);
+        let top = self.strip_top(s);
         let mut first = 0;
         for (i, (a1, a2, f)) in f_pieces.iter().enumerate() {
             if !before::<T>(a1, a2) {
@@ -55,6 +55,7 @@ impl<T: Number> Solution<T> {
                     phi,
                     xi: (a1, a2),
                     eta: (b1, b2),
+                    inside: None,
                 });
             }
         }
@@ -64,9 +65,8 @@ impl<T: Number> Solution<T> {
     /// reference the indexed listing is checked against.
     pub fn domains_by_enumeration(&self, s: SegmentId) -> Vec<Domain<T>> {
         let mut out = Vec::new();
-        self.for_each_cell_by_enumeration(s, |cell| {
-            out.push(self.domain_of(s, &cell, &self.until))
-        });
+        let top = self.strip_top(s);
+        self.for_each_cell_by_enumeration(s, |cell| out.push(self.domain_of(s, &cell, &top)));
         out
     }
 
@@ -77,6 +77,7 @@ impl<T: Number> Solution<T> {
         let c = &self.constants(s).wave_speed;
         let mut strain: Option<Extreme<T>> = None;
         let mut velocity: Option<Extreme<T>> = None;
+        let top = self.strip_top(s);
         self.for_each_cell_by_enumeration(s, |cell| {
             let e = strain_of(cell.f, cell.phi, c).abs();
             let v = velocity_of(cell.f, cell.phi).abs();
@@ -86,7 +87,7 @@ impl<T: Number> Solution<T> {
             {
                 strain = Some(Extreme {
                     value: e,
-                    domain: self.domain_of(s, &cell, &self.until),
+                    domain: self.domain_of(s, &cell, &top),
                 });
             }
             if velocity
@@ -95,7 +96,7 @@ impl<T: Number> Solution<T> {
             {
                 velocity = Some(Extreme {
                     value: v,
-                    domain: self.domain_of(s, &cell, &self.until),
+                    domain: self.domain_of(s, &cell, &top),
                 });
             }
         });
