@@ -89,8 +89,6 @@ fn div_wide(t: i128, g: i64) -> i128 {
     }
 }
 
-const MAX: i128 = i64::MAX as i128;
-
 impl SmallRational {
     /// Whether the value is held in the small (machine-word) tier.
     pub fn is_small(&self) -> bool {
@@ -111,20 +109,25 @@ impl SmallRational {
 
     /// From an already reduced fraction with `d > 0`, promoting when it does
     /// not fit.
-    #[inline]
+    #[inline(always)]
     fn from_reduced_wide(n: i128, d: i128) -> Self {
         debug_assert!(d > 0);
-        if (-MAX..=MAX).contains(&n) && d <= MAX {
-            SmallRational::Small {
-                n: n as i64,
-                d: d as i64,
-            }
-        } else {
-            SmallRational::Big(Box::new(RBig::from_parts(
-                IBig::from(n),
-                UBig::from(d as u128),
-            )))
+        // The word case inline in every operation, the promotion out of
+        // line: it allocates, and is rare.
+        match (i64::try_from(n), i64::try_from(d)) {
+            (Ok(n), Ok(d)) if n != i64::MIN => SmallRational::Small { n, d },
+            _ => Self::promoted(n, d),
         }
+    }
+
+    /// A reduced wide fraction that does not fit the words.
+    #[cold]
+    #[inline(never)]
+    fn promoted(n: i128, d: i128) -> Self {
+        SmallRational::Big(Box::new(RBig::from_parts(
+            IBig::from(n),
+            UBig::from(d as u128),
+        )))
     }
 
     /// From a reduced big rational, demoting when it fits.
@@ -245,6 +248,9 @@ impl SmallRational {
         let (bg, dg) = (b / g, d / g);
         let t = i128::from(a) * i128::from(dg) + i128::from(c) * i128::from(bg);
         let g2 = gcd_wide(t, g as u64) as i64;
+        if g2 == 1 {
+            return Self::from_reduced_wide(t, i128::from(bg) * i128::from(d));
+        }
         Self::from_reduced_wide(div_wide(t, g2), i128::from(bg) * i128::from(d / g2))
     }
 
