@@ -10,7 +10,9 @@
 //! [`SegmentDomains`] indexes the domains of a segment without building
 //! them (`cells`); the per-segment extremes are read off that index with
 //! range queries (`extremes`, `range_arg`), so that neither counting nor
-//! the maxima visit every domain. `reference` keeps the plain enumeration
+//! the maxima visit every domain; `keys` says how the index orders a
+//! window's times (exact integer keys where they are word fractions over
+//! one denominator, P-009-keys). `reference` keeps the plain enumeration
 //! of every pair of pieces, the slow reference both are checked against
 //! (P-009).
 
