@@ -23,8 +23,8 @@ pub(crate) struct Piece<'a, T: Clone> {
     end: Option<&'a T>,
     pub(crate) value: &'a T,
     /// The keys of `start` and `end` ([`TimeKeys`]), for cheap comparisons.
-    start_approx: f64,
-    end_approx: f64,
+    start_key: f64,
+    end_key: f64,
 }
 
 /// A domain before its polygon is built: the indices of its two pieces and
@@ -67,9 +67,10 @@ struct Lazy<'a, T> {
 }
 
 impl<'a, T: Number> Lazy<'a, T> {
-    /// `approx` is the bound computed in `f64` from `terms` (each a
-    /// conversion [`Number::to_f64`], a unit or so in the last place off):
-    /// its error is a few units in the last place of the largest term.
+    /// `approx` is the bound computed in `f64` from `terms`, each a time's
+    /// key ([`TimeKeys`]): with approximate keys (conversions, a unit or so
+    /// in the last place off) its error is a few units in the last place of
+    /// the largest term; with integer keys it is exact.
     fn new(keys: TimeKeys, approx: f64, terms: &[f64], (x, y): (&'a T, &'a T)) -> Self {
         let exact = keys.exact();
         let scale = if exact {
@@ -138,7 +139,7 @@ pub struct SegmentDomains<'a, T: Clone> {
     pub(crate) runs: Vec<(usize, usize)>,
     /// The window's bottom `-tau`, where the first pieces start.
     lo: T,
-    /// `until - tau` and its approximation: right-going pieces ending by
+    /// `until - tau` and its key: right-going pieces ending by
     /// then meet no domain clipped by `t = until`.
     last_full: (T, f64),
     /// The window's top: the domains are those of `0 < t < until`.
@@ -162,28 +163,28 @@ fn non_empty<'a, T: Number>(
     let pieces = h.pieces_within(inside, lo);
     let mut out = Vec::with_capacity(pieces.len());
     // Consecutive pieces share their boundary: one key each.
-    let mut start_approx = keys.of(lo);
+    let mut start_key = keys.of(lo);
     let hi_key = keys.of(hi);
     for (index, (start, end, value)) in pieces.enumerate() {
-        let end_approx = end.map_or(hi_key, |e| keys.of(e));
+        let end_key = end.map_or(hi_key, |e| keys.of(e));
         let (a, b) = (start.unwrap_or(lo), end.unwrap_or(hi));
         // Exact: decided by the keys unless too close to call.
         let has_length = if T::EXACT {
-            keys.order::<T>(a, start_approx, b, end_approx).is_lt()
+            keys.order::<T>(a, start_key, b, end_key).is_lt()
         } else {
             before::<T>(a, b)
         };
         if has_length {
             out.push(Piece {
                 index,
-                start_approx,
-                end_approx,
+                start_key,
+                end_key,
                 start,
                 end,
                 value,
             });
         }
-        start_approx = end_approx;
+        start_key = end_key;
     }
     out
 }
@@ -204,7 +205,6 @@ impl<T: Number> Solution<T> {
         let lo = T::zero().minus(tau);
         let (f_line, phi_line) = (self.f_line(s), self.phi_line(s));
         let positive = until.is_positive();
-        // The window's emission times, for its keys (P-009-keys).
         // The window's emissions, and from their times its keys
         // (P-009-keys).
         let inside = |h: &'a History<T>| {
@@ -306,18 +306,12 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         let (a1, a2): (&T, &T) = (a1, a2);
         // (A) eta_end > xi_start - tau
         let keys = self.keys;
-        let mut low = Lazy::new(
-            keys,
-            f.start_approx - tau_x,
-            &[f.start_approx, tau_x],
-            (a1, tau),
-        );
-        let from =
-            partition_point_near(phi, hint.0, |p| low.cmp(self.end(p), p.end_approx).is_le());
+        let mut low = Lazy::new(keys, f.start_key - tau_x, &[f.start_key, tau_x], (a1, tau));
+        let from = partition_point_near(phi, hint.0, |p| low.cmp(self.end(p), p.end_key).is_le());
         // (B) eta_start < xi_end + tau
-        let mut high = Lazy::new(keys, f.end_approx + tau_x, &[f.end_approx, tau_x], (a2, lo));
+        let mut high = Lazy::new(keys, f.end_key + tau_x, &[f.end_key, tau_x], (a2, lo));
         let mut to = partition_point_near(phi, hint.1, |p| {
-            high.cmp(self.start(p), p.start_approx).is_lt()
+            high.cmp(self.start(p), p.start_key).is_lt()
         });
         let bounds = (from, to);
         // (C) xi_end + eta_end > -tau never binds (P-009): every piece
@@ -332,17 +326,12 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         // the piece ends after until - tau (a2 <= until - tau otherwise).
         let (last_full, last_full_x) = &self.last_full;
         if keys
-            .order::<T>(a2, f.end_approx, last_full, *last_full_x)
+            .order::<T>(a2, f.end_key, last_full, *last_full_x)
             .is_gt()
         {
             let (top, top_x) = top;
-            let mut corner = Lazy::new(
-                keys,
-                top_x - f.start_approx,
-                &[top_x, f.start_approx],
-                (top, a1),
-            );
-            to = to.min(phi.partition_point(|p| corner.cmp(self.start(p), p.start_approx).is_lt()));
+            let mut corner = Lazy::new(keys, top_x - f.start_key, &[top_x, f.start_key], (top, a1));
+            to = to.min(phi.partition_point(|p| corner.cmp(self.start(p), p.start_key).is_lt()));
         }
         ((from, to), bounds)
     }
@@ -381,12 +370,7 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         let (f, phi) = (&self.f[i], &self.phi[j]);
         // Exact keys decide the half-planes exactly, touching included.
         let inside = self.keys.exact().then(|| {
-            let (a1, a2, b1, b2) = (
-                f.start_approx,
-                f.end_approx,
-                phi.start_approx,
-                phi.end_approx,
-            );
+            let (a1, a2, b1, b2) = (f.start_key, f.end_key, phi.start_key, phi.end_key);
             let (tau, top) = self.bound_keys;
             [
                 b2 - a1 <= tau,
@@ -464,10 +448,10 @@ impl<T: Number> SegmentDomains<'_, T> {
         let phi_values: Vec<(f64, f64, f64)> = self
             .phi
             .iter()
-            .map(|p| (p.value.to_f64(), time(p.start_approx), time(p.end_approx)))
+            .map(|p| (p.value.to_f64(), time(p.start_key), time(p.end_key)))
             .collect();
         for (f, &(from, to)) in self.f.iter().zip(&self.runs) {
-            let (a1, a2) = (time(f.start_approx), time(f.end_approx));
+            let (a1, a2) = (time(f.start_key), time(f.end_key));
             let f_value = f.value.to_f64();
             let run = from..to.max(from);
             for (phi, &(phi_value, b1, b2)) in self.phi[run.clone()].iter().zip(&phi_values[run]) {

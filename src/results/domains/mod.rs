@@ -429,6 +429,48 @@ mod tests {
         assert_eq!(clip_to_strip(&square, &q("1"), &q("10")), square);
     }
 
+    /// The inner point is the mean of the vertices whatever their number:
+    /// a triangle, a quadrilateral (two halvings with exact numbers) and a
+    /// pentagon, on every backend.
+    #[test]
+    fn the_inner_point_is_the_mean_of_the_vertices() {
+        fn mean_of<T: Number>(vertices: &[(&str, &str)]) -> (String, String) {
+            let domain = Domain {
+                segment: SegmentId(0),
+                f_piece: 0,
+                phi_piece: 0,
+                f: T::zero(),
+                phi: T::zero(),
+                vertices: vertices
+                    .iter()
+                    .map(|(x, t)| (T::from_rational(&q(x)), T::from_rational(&q(t))))
+                    .collect(),
+            };
+            let (x, t) = domain.inner_point();
+            (x.exact_text(), t.exact_text())
+        }
+        let shapes: [(&[(&str, &str)], (&str, &str)); 3] = [
+            (&[("0", "0"), ("1", "0"), ("0", "1")], ("1/3", "1/3")),
+            (
+                &[("0", "0"), ("1", "0"), ("1", "1"), ("0", "3")],
+                ("1/2", "1"),
+            ),
+            (
+                &[("0", "0"), ("2", "0"), ("2", "1"), ("1", "2"), ("0", "1")],
+                ("1", "4/5"),
+            ),
+        ];
+        for (vertices, (x, t)) in shapes {
+            let want = (x.to_string(), t.to_string());
+            assert_eq!(mean_of::<BigRational>(vertices), want);
+            assert_eq!(mean_of::<crate::number::SmallRational>(vertices), want);
+            let (fx, ft) = mean_of::<f64>(vertices);
+            let close =
+                |a: &str, b: &str| (a.parse::<f64>().unwrap() - q(b).to_f64()).abs() < 1e-15;
+            assert!(close(&fx, x) && close(&ft, t), "{fx} {ft}");
+        }
+    }
+
     #[test]
     fn clipping_a_square_by_a_diagonal_leaves_a_triangle() {
         let square = vec![
