@@ -161,8 +161,9 @@ mod tests {
         assert!(approximate(&[big], &s("6")));
         // Denominators whose lcm passes 2^50: primes near 2^26.
         assert!(approximate(&[s("1/67108859"), s("1/67108837")], &s("6")));
-        // A horizon whose key passes 2^50.
-        assert!(approximate(&[], &s("1125899906842624")));
+        // A horizon whose key reaches 2^50 (`D = 5` from `tau`), and one
+        // just below it.
+        assert!(approximate(&[], &s("1125899906842624/5")));
         assert!(!approximate(&[], &s("1125899906842623/5")));
         let r = |x: &str| q(x);
         let line = [(r("1/20"), r("1"))];
