@@ -449,7 +449,8 @@ mod tests {
             let (x, t) = domain.inner_point();
             (x.exact_text(), t.exact_text())
         }
-        let shapes: [(&[(&str, &str)], (&str, &str)); 3] = [
+        type Point<'a> = (&'a str, &'a str);
+        let shapes: [(&[Point], Point); 3] = [
             (&[("0", "0"), ("1", "0"), ("0", "1")], ("1/3", "1/3")),
             (
                 &[("0", "0"), ("1", "0"), ("1", "1"), ("0", "3")],
