@@ -204,25 +204,16 @@ impl<T: Number> Solution<T> {
         let tau = &self.constants(s).tau;
         let lo = T::zero().minus(tau);
         let (f_line, phi_line) = (self.f_line(s), self.phi_line(s));
-        let positive = until.is_positive();
         // The window's emissions, and from their times its keys
         // (P-009-keys).
-        let inside = |h: &'a History<T>| {
-            if positive {
-                h.emissions_inside(&lo, until)
-            } else {
-                &[]
-            }
-        };
-        let (f_inside, phi_inside) = (inside(f_line), inside(phi_line));
-        let keys = if positive {
-            TimeKeys::for_window(tau, until, [f_inside, phi_inside])
-        } else {
-            TimeKeys::Approximate
-        };
+        let (f_inside, phi_inside) = (
+            f_line.emissions_inside(&lo, until),
+            phi_line.emissions_inside(&lo, until),
+        );
+        let keys = TimeKeys::for_window(tau, until, [f_inside, phi_inside]);
         let last_full = until.minus(tau);
         let last_full_x = keys.of(&last_full);
-        let top = T::from_integer(2).times(until).minus(tau);
+        let top = self.strip_top(s, until);
         let (top_x, tau_x) = (keys.of(&top), keys.of(tau));
         let mut index = SegmentDomains {
             solution: self,
@@ -237,7 +228,7 @@ impl<T: Number> Solution<T> {
             top,
             bound_keys: (tau_x, top_x),
         };
-        if !positive {
+        if !until.is_positive() {
             return index; // the strip has no area
         }
         let window = (&index.lo, until);
@@ -370,14 +361,11 @@ impl<'a, T: Number> SegmentDomains<'a, T> {
         let (f, phi) = (&self.f[i], &self.phi[j]);
         // Exact keys decide the half-planes exactly, touching included.
         let inside = self.keys.exact().then(|| {
-            let (a1, a2, b1, b2) = (f.start_key, f.end_key, phi.start_key, phi.end_key);
-            let (tau, top) = self.bound_keys;
-            [
-                b2 - a1 <= tau,
-                a2 - b1 <= tau,
-                -(a1 + b1) <= tau,
-                a2 + b2 <= top,
-            ]
+            super::inside_by_keys(
+                (f.start_key, f.end_key),
+                (phi.start_key, phi.end_key),
+                self.bound_keys,
+            )
         });
         Cell {
             f_piece: f.index,

@@ -185,6 +185,23 @@ fn clip_to_strip_but<T: Number>(
 }
 
 /// Which of the strip's half-planes (in the order of [`HALF_PLANES`]) a
+/// rectangle `[a1, a2] x [b1, b2]` of exact integer keys (P-009-keys)
+/// lies in, `tau` and `top` keyed alike: the tests of [`surely_inside`],
+/// exact, touching included.
+pub(crate) fn inside_by_keys(
+    (a1, a2): (f64, f64),
+    (b1, b2): (f64, f64),
+    (tau, top): (f64, f64),
+) -> [bool; 4] {
+    [
+        b2 - a1 <= tau,
+        a2 - b1 <= tau,
+        -(a1 + b1) <= tau,
+        a2 + b2 <= top,
+    ]
+}
+
+/// Which of the strip's half-planes (in the order of [`HALF_PLANES`]) a
 /// cell's rectangle `[a1, a2] x [b1, b2]` lies in, as shown by `f64`
 /// enclosures of its corners (P-019-enclosure): `b2 - a1 <= tau`, `a2 - b1
 /// <= tau`, `-(a1 + b1) <= tau` and `a2 + b2 <= top`. Every corner's level
@@ -244,10 +261,11 @@ fn twice_area<T: Number>(poly: &[(T, T)]) -> T {
 }
 
 impl<T: Number> Solution<T> {
-    /// `2 until - tau`, the strip's top in `xi + eta`.
-    fn strip_top(&self, s: SegmentId) -> T {
+    /// `2 until - tau`, the top in `xi + eta` of segment `s`'s strip up
+    /// to `until`.
+    pub(crate) fn strip_top(&self, s: SegmentId, until: &T) -> T {
         T::from_integer(2)
-            .times(&self.until)
+            .times(until)
             .minus(&self.constants(s).tau)
     }
 

@@ -26,7 +26,7 @@ impl<T: Number> Solution<T> {
         let hi = self.until.clone();
         let f_pieces = pieces(self.f_line(s), &lo, &hi);
         let phi_pieces = pieces(self.phi_line(s), &lo, &hi);
-        let top = self.strip_top(s);
+        let top = self.strip_top(s, &self.until);
         let mut first = 0;
         for (i, (a1, a2, f)) in f_pieces.iter().enumerate() {
             if !before::<T>(a1, a2) {
@@ -65,7 +65,7 @@ impl<T: Number> Solution<T> {
     /// reference the indexed listing is checked against.
     pub fn domains_by_enumeration(&self, s: SegmentId) -> Vec<Domain<T>> {
         let mut out = Vec::new();
-        let top = self.strip_top(s);
+        let top = self.strip_top(s, &self.until);
         self.for_each_cell_by_enumeration(s, |cell| out.push(self.domain_of(s, &cell, &top)));
         out
     }
@@ -77,7 +77,7 @@ impl<T: Number> Solution<T> {
         let c = &self.constants(s).wave_speed;
         let mut strain: Option<Extreme<T>> = None;
         let mut velocity: Option<Extreme<T>> = None;
-        let top = self.strip_top(s);
+        let top = self.strip_top(s, &self.until);
         self.for_each_cell_by_enumeration(s, |cell| {
             let e = strain_of(cell.f, cell.phi, c).abs();
             let v = velocity_of(cell.f, cell.phi).abs();
