@@ -50,6 +50,12 @@ use super::{Accumulator, Number, SmallRational};
 pub struct CommonDenominatorSum {
     /// `numerator / denominator` in words, of the word terms that fit.
     words: Option<Words>,
+    /// Further word sums, each over its own denominator, of word terms that
+    /// would overflow `words` (and the sums before them): at most
+    /// [`SPILL`]. The event times of a run come in families (an event time
+    /// plus sums of travel times) whose word denominators share most of
+    /// their factors, but the lcm of two families' seldom fits a word.
+    spill: Vec<Words>,
     /// Big terms not yet in `big`, by the denominator `d` of their long
     /// factor: `N / (d E)`, `E` a word.
     pending: HashMap<UBig, Pending, FixedState>,
@@ -59,6 +65,10 @@ pub struct CommonDenominatorSum {
     /// Everything else.
     big: Option<Big>,
 }
+
+/// How many word sums beside the first a sum keeps before a word term
+/// joins the big terms.
+const SPILL: usize = 8;
 
 /// The word part: `numerator / denominator`, not reduced.
 #[derive(Debug, Clone, Copy)]
@@ -218,17 +228,12 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
     fn push(&mut self, term: SmallRational) {
         match &term {
             SmallRational::Small { n, d } => {
-                let words = self.words.unwrap_or(Words {
-                    numerator: 0,
-                    denominator: 1,
-                });
-                match words.plus(*n, *d as u64) {
-                    Some(sum) => self.words = Some(sum),
-                    // The words keep their sum; the term joins the big ones.
-                    None => self.pend(&IBig::from(*n), &UBig::from(*d as u64), 1),
+                if !self.push_word(*n, *d as u64) {
+                    // The words keep their sums; the term joins the big ones.
+                    self.pend(&IBig::ONE, i128::from(*n), &UBig::from(*d as u64), 1);
                 }
             }
-            SmallRational::Big(r) => self.pend(r.numerator(), r.denominator(), 1),
+            SmallRational::Big(r) => self.pend(r.numerator(), 1, r.denominator(), 1),
         }
     }
 
@@ -239,7 +244,12 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
         match (a, b) {
             (SmallRational::Big(long), &SmallRational::Small { n, d })
             | (&SmallRational::Small { n, d }, SmallRational::Big(long)) => {
-                self.pend(&(long.numerator() * n), long.denominator(), d as u64);
+                self.pend(
+                    long.numerator(),
+                    i128::from(n),
+                    long.denominator(),
+                    d as u64,
+                );
             }
             // Both long (the wave values of a long run times event times):
             // unreduced too, under the longer denominator, the other
@@ -269,7 +279,12 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             (&SmallRational::Small { n: na, d: da }, &SmallRational::Small { n: nb, d: db }) => {
                 let n = i128::from(na) * i128::from(nb);
                 if !self.push_unreduced(n, da as u128 * db as u128) {
-                    self.push(a.times(b));
+                    // Past the words: pending unreduced under the longer
+                    // denominator (a time's, against a wave value's), as a
+                    // long factor times a word fraction is, so that the
+                    // keys are the times' denominators, not one per pair.
+                    let (long, short) = if da >= db { (da, db) } else { (db, da) };
+                    self.pend(&IBig::ONE, n, &UBig::from(long as u64), short as u64);
                 }
             }
         }
@@ -309,6 +324,27 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                 };
                 if !fits {
                     self.push_product(a, &b.minus(c));
+                }
+            }
+            // A long time or place times a jump of words: the jump over
+            // `lcm(db, dc)`, its numerator not reduced, pending under the
+            // long factor's denominator as `push_product` pends it (a word
+            // gcd where the difference paid one more, and a promotion when
+            // it left the words).
+            (
+                SmallRational::Big(long),
+                &SmallRational::Small { n: nb, d: db },
+                &SmallRational::Small { n: nc, d: dc },
+            ) => {
+                let (db, dc) = (db as u64, dc as u64);
+                let g = db.gcd(dc);
+                let Some(lcm) = (db / g).checked_mul(dc) else {
+                    return self.push_product(a, &b.minus(c));
+                };
+                // `|nb| dc / g, |nc| db / g < 2^126`: the difference fits.
+                let t = i128::from(nb) * i128::from(dc / g) - i128::from(nc) * i128::from(db / g);
+                if t != 0 {
+                    self.pend(long.numerator(), t, long.denominator(), lcm);
                 }
             }
             _ => self.push_product(a, &b.minus(c)),
@@ -378,9 +414,11 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             }
             self.pending_long = pending;
         }
-        let words = self.words.map_or_else(SmallRational::zero, |w| {
-            SmallRational::from_wide(w.numerator, w.denominator)
-        });
+        let word = |w: &Words| SmallRational::from_wide(w.numerator, w.denominator);
+        let words = self.spill.iter().fold(
+            self.words.as_ref().map_or_else(SmallRational::zero, word),
+            |sum, w| sum.plus(&word(w)),
+        );
         match &self.big {
             None => words,
             Some(big) => words.plus(&SmallRational::from_rbig(big.total())),
@@ -389,11 +427,19 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
 }
 
 impl CommonDenominatorSum {
-    /// Adds `n / (d e)` to the pending terms of denominator `d`.
-    fn pend(&mut self, n: &IBig, d: &UBig, e: u64) {
+    /// Adds `n k / (d e)` to the pending terms of denominator `d`: the long
+    /// numerator times one word, `k` times the pending word multiplier
+    /// where that fits (one product of a long value, not two).
+    fn pend(&mut self, n: &IBig, k: i128, d: &UBig, e: u64) {
+        let scaled = |n: &IBig, k: i128| -> IBig {
+            match k {
+                1 => n.clone(),
+                k => n * IBig::from(k),
+            }
+        };
         let Some(p) = self.pending.get_mut(d) else {
             let p = Pending {
-                numerator: n.clone(),
+                numerator: scaled(n, k),
                 small_denominator: e,
             };
             self.pending.insert(d.clone(), p);
@@ -405,20 +451,52 @@ impl CommonDenominatorSum {
                 p.numerator *= grow;
                 p.small_denominator = small;
             }
-            p.numerator += n * (small / e);
+            let m = small / e;
+            match k.checked_mul(i128::from(m)) {
+                Some(km) => p.numerator += scaled(n, km),
+                None => p.numerator += scaled(n, k) * m,
+            }
         } else {
             // The word denominator would overflow: what is pending under
-            // `d` joins the big part, and `n / (d e)` starts afresh.
+            // `d` joins the big part, and `n k / (d e)` starts afresh.
             let done = std::mem::replace(
                 p,
                 Pending {
-                    numerator: n.clone(),
+                    numerator: scaled(n, k),
                     small_denominator: e,
                 },
             );
             self.big_part()
                 .push(&done.numerator, &(d * done.small_denominator));
         }
+    }
+
+    /// Adds the word fraction `n / d` (`d > 0`) to the first word sum it
+    /// fits, or to a new one while there are fewer than [`SPILL`] beside
+    /// the first; false (nothing added) when it fits none.
+    fn push_word(&mut self, n: i64, d: u64) -> bool {
+        let words = self.words.get_or_insert(Words {
+            numerator: 0,
+            denominator: 1,
+        });
+        if let Some(sum) = words.plus(n, d) {
+            *words = sum;
+            return true;
+        }
+        for words in &mut self.spill {
+            if let Some(sum) = words.plus(n, d) {
+                *words = sum;
+                return true;
+            }
+        }
+        if self.spill.len() < SPILL {
+            self.spill.push(Words {
+                numerator: i128::from(n),
+                denominator: d,
+            });
+            return true;
+        }
+        false
     }
 
     /// Adds the word term `n / d` (not reduced, `d > 0`; a word product or
