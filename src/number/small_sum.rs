@@ -15,12 +15,18 @@
 //!
 //! Terms and sums that fit machine words are added in words (`D` a `u64`,
 //! the numerator an `i128`, every step checked); a word term that would
-//! overflow them joins the big terms instead, and a total adds the two
-//! parts. A product or jump of word fractions enters the words unreduced:
-//! as `n D / d` when `d` divides `n D` (its reduced denominator divides
-//! `D`), one product and one division where reducing it cost two or three
-//! gcds; reduced only when `D` must grow. A product of two big factors (an
-//! event time times a long run's wave value) waits unreduced too, under the
+//! overflow them goes to one of a few further word sums (the times of a
+//! run come in families whose denominators share most factors, but two
+//! families' lcm seldom fits a word), joins the big terms only when it fits
+//! none, and a total adds the parts. A product or jump of word fractions
+//! enters the words unreduced: as `n D / d` when `d` divides `n D` (its
+//! reduced denominator divides `D`), one product and one division where
+//! reducing it cost two or three gcds; reduced only when `D` must grow.
+//! Past a word (`da db` beyond 64 bits) a word product waits unreduced
+//! under the longer denominator, as a long factor's product does, and a
+//! long factor times a jump of words waits with the jump over `lcm(db,
+//! dc)`, its numerator not reduced. A product of two big factors (an event
+//! time times a long run's wave value) waits unreduced too, under the
 //! longer denominator, the shorter ones (the values', far shorter than the
 //! times') joined by their lcm: it costs neither the product's cross-gcds
 //! nor one key per pair of denominators (on the chain until 24, about a
@@ -825,6 +831,118 @@ mod tests {
                 sum.push(SmallRational::from_rational(&term));
                 proptest::prop_assert_eq!(sum.total().to_rational(), running.clone());
             }
+        }
+    }
+
+    /// The ten largest primes below `2^40`: the lcm of any two passes a word.
+    const WORD_PRIMES: [u64; 10] = [
+        1099511627689,
+        1099511627609,
+        1099511627581,
+        1099511627573,
+        1099511627563,
+        1099511627491,
+        1099511627483,
+        1099511627477,
+        1099511627387,
+        1099511627339,
+    ];
+
+    /// Word terms whose denominators' lcm passes a word start further word
+    /// sums, [`SPILL`] of them beside the first, and a term that fits none
+    /// pends as a big term; a term over a denominator seen goes to its word
+    /// sum. By hand: `1/p_1` is the first word sum; `1/p_2 … 1/p_9` start
+    /// eight more; `1/p_10` pends; `2/p_3` adds to the third sum (`3/p_3`).
+    #[test]
+    fn word_terms_that_overflow_the_words_start_further_word_sums() {
+        let mut sum = CommonDenominatorSum::default();
+        let mut running = q("0");
+        for p in WORD_PRIMES {
+            sum.push(s(&format!("1/{p}")));
+            running += q(&format!("1/{p}"));
+        }
+        sum.push(s(&format!("2/{}", WORD_PRIMES[2])));
+        running += q(&format!("2/{}", WORD_PRIMES[2]));
+        let words = sum.words.expect("a word part");
+        assert_eq!((words.numerator, words.denominator), (1, WORD_PRIMES[0]));
+        assert_eq!(sum.spill.len(), SPILL, "every further word sum is in use");
+        let third = sum.spill[1];
+        assert_eq!((third.numerator, third.denominator), (3, WORD_PRIMES[2]));
+        assert_eq!(sum.pending.len(), 1, "the tenth denominator pends");
+        assert!(sum.pending.contains_key(&UBig::from(WORD_PRIMES[9])));
+        assert_eq!(sum.total().to_rational(), running);
+    }
+
+    /// A word product whose denominators' product passes a word pends
+    /// unreduced under the longer denominator with the shorter beside it,
+    /// whichever factor comes first; a long factor times a jump of words
+    /// pends the jump over `lcm(db, dc)`, its numerator not reduced. By
+    /// hand, with `p = p_1`: `(3/p)(5/p_2)` pends `15 / (p · p_2)` under
+    /// `p` (`p > p_2`); `(7/p_2)(1/p)` adds 7 there; and with `P` a prime
+    /// past `2^128`, `(1/P)(1/6 − 1/10)` is `(5 − 3) / (P · 30)`, pending
+    /// 2 over `30` under `P` (`1/15` reduced).
+    #[test]
+    fn products_and_jumps_past_the_words_pend_unreduced() {
+        let (p, p2) = (WORD_PRIMES[0], WORD_PRIMES[1]);
+        let mut sum = CommonDenominatorSum::default();
+        sum.push_product(&s(&format!("3/{p}")), &s(&format!("5/{p2}")));
+        sum.push_product(&s(&format!("7/{p2}")), &s(&format!("1/{p}")));
+        assert_eq!(sum.pending.len(), 1, "one key, the longer denominator");
+        let pending = &sum.pending[&UBig::from(p)];
+        assert_eq!(
+            (pending.numerator.clone(), pending.small_denominator),
+            (IBig::from(22), p2)
+        );
+        let big_p = "340282366920938463463374607431768211507";
+        sum.push_product_of_difference(&s(&format!("1/{big_p}")), &s("1/6"), &s("1/10"));
+        let key: UBig = big_p.parse().expect("a decimal");
+        let pending = &sum.pending[&key];
+        assert_eq!(
+            (pending.numerator.clone(), pending.small_denominator),
+            (IBig::from(2), 30)
+        );
+        let want = q(&format!("22/{}", u128::from(p) * u128::from(p2)))
+            + q(&format!("1/{big_p}")) * (q("1/6") - q("1/10"));
+        assert_eq!(sum.total().to_rational(), want);
+    }
+
+    proptest::proptest! {
+        /// Random word terms over denominators whose lcms pass a word (the
+        /// primes below `2^40` and small multiples of them), products and
+        /// jumps among them, totals read at random points: always the
+        /// running sum, through the further word sums and past them
+        /// (P-003-sums).
+        #[test]
+        fn random_word_terms_past_a_word_sum_to_the_running_sum(
+            terms in proptest::collection::vec(
+                (-1000i64..1000, 0usize..10, 1u64..4, 0usize..3, proptest::bool::ANY),
+                1..80,
+            )
+        ) {
+            let mut sum = CommonDenominatorSum::default();
+            let mut running = q("0");
+            for (n, p, k, kind, read) in terms {
+                let term = format!("{n}/{}", WORD_PRIMES[p] * k);
+                let other = format!("{}/{}", n + 1, WORD_PRIMES[(p + 3) % 10]);
+                match kind {
+                    0 => {
+                        running += q(&term);
+                        sum.push(s(&term));
+                    }
+                    1 => {
+                        running += q(&term) * q(&other);
+                        sum.push_product(&s(&term), &s(&other));
+                    }
+                    _ => {
+                        running += q(&term) * (q(&other) - q("1/7"));
+                        sum.push_product_of_difference(&s(&term), &s(&other), &s("1/7"));
+                    }
+                }
+                if read {
+                    proptest::prop_assert_eq!(sum.clone().total().to_rational(), running.clone());
+                }
+            }
+            proptest::prop_assert_eq!(sum.total().to_rational(), running);
         }
     }
 
