@@ -267,18 +267,7 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                     (y, x)
                 };
                 let n = x.numerator() * y.numerator();
-                match self.pending_long.get_mut(long.denominator()) {
-                    Some(p) => p.push(&n, other.denominator()),
-                    None => {
-                        self.pending_long.insert(
-                            long.denominator().clone(),
-                            Fraction {
-                                numerator: n,
-                                denominator: other.denominator().clone(),
-                            },
-                        );
-                    }
-                }
+                self.pend_long(long.denominator(), n, other.denominator());
             }
             // Two word fractions: unreduced (no gcd where the reduced
             // denominator divides the words'), `|na nb|, da db < 2^126`.
@@ -354,6 +343,56 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                 }
             }
             _ => self.push_product(a, &b.minus(c)),
+        }
+    }
+
+    fn push_product_of_square_difference(
+        &mut self,
+        a: &SmallRational,
+        b: &SmallRational,
+        c: &SmallRational,
+    ) {
+        // A time or place times the jump of a square of words (an energy
+        // density): `b² − c² = (b − c)(b + c)` over `lcm(db, dc)²`,
+        // pending under the place's denominator as a product of two big
+        // factors does: no square is formed (each would be big), and
+        // one product waits where the two squares' products did.
+        // A word place waits the same way, under its own denominator (the
+        // places of a profile share theirs, the values' vary). Squares that
+        // are words themselves (every part below `2^31`) take the words'
+        // way, as any word jump.
+        let (&SmallRational::Small { n: nb, d: db }, &SmallRational::Small { n: nc, d: dc }) =
+            (b, c)
+        else {
+            return self.push_product_of_difference(a, &b.squared(), &c.squared());
+        };
+        const HALF_WORD: u64 = 1 << 31;
+        if [nb.unsigned_abs(), nc.unsigned_abs(), db as u64, dc as u64]
+            .iter()
+            .all(|&part| part < HALF_WORD)
+        {
+            return self.push_product_of_difference(a, &b.squared(), &c.squared());
+        }
+        let (db, dc) = (db as u64, dc as u64);
+        let g = db.gcd(dc);
+        // `|nb| dc / g, |nc| db / g < 2^126`: their sum and difference fit.
+        let (b, c) = (
+            i128::from(nb) * i128::from(dc / g),
+            i128::from(nc) * i128::from(db / g),
+        );
+        let (minus, plus) = (b - c, b + c);
+        if minus == 0 || plus == 0 {
+            return;
+        }
+        let l = UBig::from(u128::from(db / g) * u128::from(dc));
+        let jump = IBig::from(minus) * IBig::from(plus);
+        match a {
+            SmallRational::Big(long) => {
+                self.pend_long(long.denominator(), long.numerator() * jump, &(&l * &l))
+            }
+            &SmallRational::Small { n: na, d: da } => {
+                self.pend_long(&UBig::from(da as u64), jump * na, &(&l * &l))
+            }
         }
     }
 
@@ -433,6 +472,23 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
 }
 
 impl CommonDenominatorSum {
+    /// Adds `n / (d e)` to the products waiting under the long
+    /// denominator `d`, `e` joining their other denominators' lcm.
+    fn pend_long(&mut self, d: &UBig, n: IBig, e: &UBig) {
+        match self.pending_long.get_mut(d) {
+            Some(p) => p.push(&n, e),
+            None => {
+                self.pending_long.insert(
+                    d.clone(),
+                    Fraction {
+                        numerator: n,
+                        denominator: e.clone(),
+                    },
+                );
+            }
+        }
+    }
+
     /// Adds `n k / (d e)` to the pending terms of denominator `d`: the long
     /// numerator times one word, `k` times the pending word multiplier
     /// where that fits (one product of a long value, not two).
@@ -906,6 +962,46 @@ mod tests {
         assert_eq!(sum.total().to_rational(), want);
     }
 
+    /// The jump of a square of words at a place waits as one product,
+    /// `(b − c)(b + c)` over `lcm(db, dc)²` under the place's denominator,
+    /// when the squares would not be words; squares that are words go in
+    /// as word jumps; jumps to the same value or its negative add nothing.
+    /// By hand, with `p = p_1 < 2^40` (so `p²` passes a word) and `P` a
+    /// prime past `2^128`: `(1/P)((1/p)² − (1/(2p))²)` is `(2 − 1)(2 + 1) /
+    /// (2p)²`, so 3 waits over `4 p²` under `P`; `(1/3)((1/p)² − 0²)` waits
+    /// as 1 over `p²` under 3.
+    #[test]
+    fn square_jumps_wait_as_one_product() {
+        let p = WORD_PRIMES[0];
+        let big_p = "340282366920938463463374607431768211507";
+        let (b, c) = (format!("1/{p}"), format!("1/{}", 2 * p));
+        let mut sum = CommonDenominatorSum::default();
+        sum.push_product_of_square_difference(&s(&format!("1/{big_p}")), &s(&b), &s(&c));
+        let key: UBig = big_p.parse().expect("a decimal");
+        let waiting = &sum.pending_long[&key];
+        let p2 = UBig::from(u128::from(p) * u128::from(p));
+        assert_eq!(waiting.numerator, IBig::from(3));
+        assert_eq!(waiting.denominator, &p2 * UBig::from(4u8));
+        sum.push_product_of_square_difference(&s("1/3"), &s(&b), &s("0"));
+        let waiting = &sum.pending_long[&UBig::from(3u8)];
+        assert_eq!(
+            (waiting.numerator.clone(), waiting.denominator.clone()),
+            (IBig::ONE, p2)
+        );
+        // Nothing for `b → b` and `b → −b`.
+        sum.push_product_of_square_difference(&s("1/3"), &s(&b), &s(&b));
+        sum.push_product_of_square_difference(&s("1/3"), &s(&b), &s(&format!("-{b}")));
+        assert_eq!(sum.pending_long.len(), 2);
+        // Word squares: the word part.
+        sum.push_product_of_square_difference(&s("1/3"), &s("1/2"), &s("1/4"));
+        assert!(sum.words.is_some() && sum.pending_long.len() == 2);
+        let square = |x: &str| q(x) * q(x);
+        let want = q(&format!("1/{big_p}")) * (square(&b) - square(&c))
+            + q("1/3") * square(&b)
+            + q("1/3") * (q("1/4") - q("1/16"));
+        assert_eq!(sum.total().to_rational(), want);
+    }
+
     proptest::proptest! {
         /// Random word terms over denominators whose lcms pass a word (the
         /// primes below `2^40` and small multiples of them), products and
@@ -938,6 +1034,41 @@ mod tests {
                         sum.push_product_of_difference(&s(&term), &s(&other), &s("1/7"));
                     }
                 }
+                if read {
+                    proptest::prop_assert_eq!(sum.clone().total().to_rational(), running.clone());
+                }
+            }
+            proptest::prop_assert_eq!(sum.total().to_rational(), running);
+        }
+
+        /// Random jumps of squares `a (b² − c²)` at word and long places,
+        /// of word values with small parts (word squares), parts past
+        /// `2^31` (squares past a word) and big values, with totals read
+        /// at random points: always the running sum (P-003-sums).
+        #[test]
+        fn random_square_jumps_sum_to_the_running_sum(
+            terms in proptest::collection::vec(
+                (proptest::bool::ANY, -1000i64..1000, word_fraction(), word_fraction(), 0usize..3, proptest::bool::ANY),
+                1..40,
+            )
+        ) {
+            let mut sum = CommonDenominatorSum::default();
+            let mut running = q("0");
+            let value = |(n, d): (i64, i64)| BigRational::new(n.into(), d.into());
+            for (long_place, n, b, c, kind, read) in terms {
+                let place = if long_place {
+                    long_over(n, "18446744073709551629")
+                } else {
+                    BigRational::new(n.into(), 3.into())
+                };
+                let (b, c) = match kind {
+                    0 => (value(b), value(c)),
+                    1 => (value(b), -value(b)),
+                    _ => (long_over(b.0, "717897987691852588770249"), value(c)),
+                };
+                running += &place * (&b * &b - &c * &c);
+                let f = SmallRational::from_rational;
+                sum.push_product_of_square_difference(&f(&place), &f(&b), &f(&c));
                 if read {
                     proptest::prop_assert_eq!(sum.clone().total().to_rational(), running.clone());
                 }

@@ -35,6 +35,15 @@ pub trait Accumulator<T>: Default + Clone + Debug + Send {
     {
         self.push_product(a, &b.minus(c));
     }
+    /// Adds `a · (b² − c²)` (the jump of a squared value, an energy
+    /// density, at a place `a`); an accumulator may add it without forming
+    /// the squares, as `a (b − c)(b + c)` (P-003-sums).
+    fn push_product_of_square_difference(&mut self, a: &T, b: &T, c: &T)
+    where
+        T: Number,
+    {
+        self.push_product_of_difference(a, &b.squared(), &c.squared());
+    }
     /// The sum of every term so far (zero before the first). It may fold
     /// what it holds into a cheaper form, hence `&mut`.
     fn total(&mut self) -> T;

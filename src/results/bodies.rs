@@ -218,27 +218,40 @@ impl<T: Number> Solution<T> {
                 }
             }
         };
-        let mut last: Option<[T; 4]> = None;
+        // `x (now² − before²)`: with exact numbers the backend's sum may
+        // take it without forming the squares (of words, each big).
+        let square_jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T| {
+            if T::EXACT {
+                if now != before {
+                    sum.push_product_of_square_difference(x, now, before);
+                }
+            } else {
+                let delta = now.squared().minus(&before.squared());
+                if !delta.is_zero() {
+                    sum.push_product(x, &delta);
+                }
+            }
+        };
+        let mut last: Option<[T; 2]> = None;
         for p in self.profile_at(s, t) {
-            let v = p.f.plus(&p.phi);
-            let d = p.phi.minus(&p.f);
-            let here = [v.squared(), d.squared(), v, d];
-            if let Some([v_sq, d_sq, v, d]) = &last {
+            let here = [p.f.plus(&p.phi), p.phi.minus(&p.f)];
+            if let Some([v, d]) = &last {
                 let x = &p.x_from;
-                jump(&mut v1, x, &here[2], v);
-                jump(&mut v2, x, &here[0], v_sq);
-                jump(&mut d2, x, &here[1], d_sq);
+                jump(&mut v1, x, &here[0], v);
+                square_jump(&mut v2, x, &here[0], v);
+                square_jump(&mut d2, x, &here[1], d);
                 if displacement {
                     let g = x.times(&length.minus(&x.halved()));
-                    jump(&mut u, &g, &here[3], d);
+                    jump(&mut u, &g, &here[1], d);
                 }
                 if stretch {
-                    jump(&mut d1, x, &here[3], d);
+                    jump(&mut d1, x, &here[1], d);
                 }
             }
             last = Some(here);
         }
-        let [v_sq, d_sq, v, d] = last.expect("a segment's profile has a piece");
+        let [v, d] = last.expect("a segment's profile has a piece");
+        let (v_sq, d_sq) = (v.squared(), d.squared());
         // The sums over the places share them: their totals at once.
         let mut shared = vec![v1, v2, d2];
         if stretch {
