@@ -126,6 +126,18 @@ impl Words {
     }
 }
 
+/// `b − c = t / l` for word fractions `b = nb / db`, `c = nc / dc`, with
+/// `l = lcm(db, dc) = (db / g) dc` (`g = gcd(db, dc)`) and `t = nb (dc / g)
+/// − nc (db / g)` not reduced; `None` when `l` passes a word. `|nb| dc / g,
+/// |nc| db / g < 2^126`, so `t` fits.
+fn word_jump((nb, db): (i64, i64), (nc, dc): (i64, i64)) -> Option<(i128, u64)> {
+    let (db, dc) = (db as u64, dc as u64);
+    let g = db.gcd(dc);
+    let l = (db / g).checked_mul(dc)?;
+    let t = i128::from(nb) * i128::from(dc / g) - i128::from(nc) * i128::from(db / g);
+    Some((t, l))
+}
+
 /// `t / d` if `d > 0` divides `t`. Most terms of small runs fit a word: a
 /// word division then, not a 128-bit one.
 fn exact_quotient(t: i128, d: u128) -> Option<i128> {
@@ -305,7 +317,8 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                 self.push_product(a, &c.negated());
             }
             // All words: `na (nb dc − nc db) / (da db dc)` unreduced, the
-            // difference below `2^127`.
+            // difference below `2^127`; past the words, pending as a long
+            // time's jump below, under the time's denominator.
             (
                 &SmallRational::Small { n: na, d: da },
                 &SmallRational::Small { n: nb, d: db },
@@ -318,7 +331,23 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                     _ => false,
                 };
                 if !fits {
-                    self.push_product(a, &b.minus(c));
+                    match word_jump((nb, db), (nc, dc)) {
+                        Some((0, _)) => {}
+                        // Over `lcm(db, dc)` the term may fit the words.
+                        Some((t, l)) => {
+                            let fits = match (
+                                t.checked_mul(i128::from(na)),
+                                u128::from(l).checked_mul(da as u128),
+                            ) {
+                                (Some(n), Some(d)) => self.push_unreduced(n, d),
+                                _ => false,
+                            };
+                            if !fits {
+                                self.pend(&IBig::from(na), t, &UBig::from(da as u64), l);
+                            }
+                        }
+                        None => self.push_product(a, &b.minus(c)),
+                    }
                 }
             }
             // A long time or place times a jump of words: the jump over
@@ -330,18 +359,11 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                 SmallRational::Big(long),
                 &SmallRational::Small { n: nb, d: db },
                 &SmallRational::Small { n: nc, d: dc },
-            ) => {
-                let (db, dc) = (db as u64, dc as u64);
-                let g = db.gcd(dc);
-                let Some(lcm) = (db / g).checked_mul(dc) else {
-                    return self.push_product(a, &b.minus(c));
-                };
-                // `|nb| dc / g, |nc| db / g < 2^126`: the difference fits.
-                let t = i128::from(nb) * i128::from(dc / g) - i128::from(nc) * i128::from(db / g);
-                if t != 0 {
-                    self.pend(long.numerator(), t, long.denominator(), lcm);
-                }
-            }
+            ) => match word_jump((nb, db), (nc, dc)) {
+                Some((0, _)) => {}
+                Some((t, l)) => self.pend(long.numerator(), t, long.denominator(), l),
+                None => self.push_product(a, &b.minus(c)),
+            },
             _ => self.push_product(a, &b.minus(c)),
         }
     }
@@ -932,7 +954,8 @@ mod tests {
     /// A word product whose denominators' product passes a word pends
     /// unreduced under the longer denominator with the shorter beside it,
     /// whichever factor comes first; a long factor times a jump of words
-    /// pends the jump over `lcm(db, dc)`, its numerator not reduced. By
+    /// pends the jump over `lcm(db, dc)`, its numerator not reduced, and so
+    /// does a word time whose product with the jump passes the words. By
     /// hand, with `p = p_1`: `(3/p)(5/p_2)` pends `15 / (p · p_2)` under
     /// `p` (`p > p_2`); `(7/p_2)(1/p)` adds 7 there; and with `P` a prime
     /// past `2^128`, `(1/P)(1/6 − 1/10)` is `(5 − 3) / (P · 30)`, pending
@@ -957,8 +980,24 @@ mod tests {
             (pending.numerator.clone(), pending.small_denominator),
             (IBig::from(2), 30)
         );
+        // A word time past the words' reach times a jump of words: `(5/T)(1/p
+        // − 1/(2p))` with `T` near `2^62` is `5 (2 − 1) / (T · 2p)`, over
+        // `T p² 2 > 2^128` unreduced and `T · 2p > 2^64` over the lcm:
+        // pending 5 over `2p` under `T`.
+        let t = 4611686018427387847u64;
+        sum.push_product_of_difference(
+            &s(&format!("5/{t}")),
+            &s(&format!("1/{p}")),
+            &s(&format!("1/{}", 2 * p)),
+        );
+        let pending = &sum.pending[&UBig::from(t)];
+        assert_eq!(
+            (pending.numerator.clone(), pending.small_denominator),
+            (IBig::from(5), 2 * p)
+        );
         let want = q(&format!("22/{}", u128::from(p) * u128::from(p2)))
-            + q(&format!("1/{big_p}")) * (q("1/6") - q("1/10"));
+            + q(&format!("1/{big_p}")) * (q("1/6") - q("1/10"))
+            + q(&format!("5/{}", u128::from(t) * u128::from(2 * p)));
         assert_eq!(sum.total().to_rational(), want);
     }
 
