@@ -25,12 +25,14 @@
 //! Past a word (`da db` beyond 64 bits) a word product waits unreduced
 //! under the longer denominator, as a long factor's product does, and a
 //! long factor times a jump of words waits with the jump over `lcm(db,
-//! dc)`, its numerator not reduced. A product of two big factors (an event
-//! time times a long run's wave value) waits unreduced too, under the
-//! longer denominator, the shorter ones (the values', far shorter than the
-//! times') joined by their lcm: it costs neither the product's cross-gcds
-//! nor one key per pair of denominators (on the chain until 24, about a
-//! sixth of the keys).
+//! dc)`, its numerator not reduced; the jump of a square of words
+//! (`x (b² − c²)`, an energy density) waits as the one product `x (b −
+//! c)(b + c)` over `lcm(db, dc)²`, no square formed. A product of two big
+//! factors (an event time times a long run's wave value) waits unreduced
+//! too, under the longer denominator, the shorter ones (the values', far
+//! shorter than the times') joined by their lcm: it costs neither the
+//! product's cross-gcds nor one key per pair of denominators (on the chain
+//! until 24, about a sixth of the keys).
 
 use std::collections::HashMap;
 
