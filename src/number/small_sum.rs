@@ -1003,6 +1003,27 @@ mod tests {
         assert_eq!(sum.total().to_rational(), want);
     }
 
+    /// A jump of words at a word time whose unreduced form `na (nb dc − nc
+    /// db) / (da db dc)` passes the words may fit them over `lcm(db, dc)`:
+    /// it then enters the words, not the waiting terms. By hand, with `p =
+    /// p_1`: `(1/3)(1/p − 1/(2p))` is `p / (3 · 2p²)` unreduced (`2p² >
+    /// 2^64`), and `(2 − 1) / (3 · 2p)` over the lcm, which the words take
+    /// as `1 / (6p)`.
+    #[test]
+    fn a_word_jump_over_the_lcm_may_fit_the_words() {
+        let p = WORD_PRIMES[0];
+        let mut sum = CommonDenominatorSum::default();
+        sum.push_product_of_difference(
+            &s("1/3"),
+            &s(&format!("1/{p}")),
+            &s(&format!("1/{}", 2 * p)),
+        );
+        assert!(sum.pending.is_empty() && sum.big.is_none());
+        let words = sum.words.expect("a word part");
+        assert_eq!((words.numerator, words.denominator), (1, 6 * p));
+        assert_eq!(sum.total().to_rational(), q(&format!("1/{}", 6 * p)));
+    }
+
     /// The jump of a square of words at a place waits as one product,
     /// `(b − c)(b + c)` over `lcm(db, dc)²` under the place's denominator,
     /// when the squares would not be words; squares that are words go in
