@@ -12,7 +12,9 @@
 //! its own. In the child the job is what the binary does: load the scene,
 //! solve (`fast`), read the report (`Report::new`: maxima, counts,
 //! accounts), render it as text and as JSON. Each phase is timed over the
-//! median of a few repetitions. The table also gives the front arrivals,
+//! median of a few repetitions: the solves first, then the report and its
+//! rendering of the last solution, since the binary runs no solve after a
+//! report has started rayon's pool. The table also gives the front arrivals,
 //! the state domains, the largest event-time size in bits and, for
 //! comparison, the same job with `f64`.
 
@@ -60,20 +62,40 @@ fn bits_of<T: Number>(t: &T) -> u64 {
     r.numer().bits().max(r.denom().bits())
 }
 
-fn phases<T: Number>(scene: &Scene, until: &BigRational, quick: bool) -> Phases {
-    let options = SolveOptions::until(until.clone());
-    let (mut solve_t, mut results_t, mut render_t) = (Vec::new(), Vec::new(), Vec::new());
-    let mut last = None;
+/// The times of `run`, repeated at least three times and up to 31 while
+/// two seconds have not passed (once with `quick`).
+fn repeated(quick: bool, mut run: impl FnMut() -> Duration) -> Vec<Duration> {
     let start = Instant::now();
-    // At least three runs, more for short jobs (about two seconds).
+    let mut times = Vec::new();
     let enough = |runs: usize| {
         runs >= 3 || (quick && runs >= 1) || start.elapsed() >= Duration::from_secs(2) && runs >= 1
     };
-    while !enough(solve_t.len())
-        || (!quick && start.elapsed() < Duration::from_secs(2) && solve_t.len() < 31)
+    while !enough(times.len())
+        || (!quick && start.elapsed() < Duration::from_secs(2) && times.len() < 31)
     {
+        times.push(run());
+    }
+    times
+}
+
+fn phases<T: Number>(scene: &Scene, until: &BigRational, quick: bool) -> Phases {
+    let options = SolveOptions::until(until.clone());
+    // The solves first, then the reports of the last one: as in the
+    // binary, no solve follows a report, whose halves start rayon's pool
+    // (its thread spins a while after its work, and solves that followed a
+    // report in a loop of whole jobs were slower than those before any).
+    let mut last_solution = None;
+    let solve_t = repeated(quick, || {
         let t0 = Instant::now();
         let sol = solve::<T>(&scene.network, &scene.name, &options).expect("within budget");
+        let elapsed = t0.elapsed();
+        last_solution = Some(sol);
+        elapsed
+    });
+    let sol = last_solution.expect("solved");
+    let (mut results_t, mut render_t) = (Vec::new(), Vec::new());
+    let mut last_report = None;
+    repeated(quick, || {
         let t1 = Instant::now();
         let report = Report::new(&sol, &[]);
         let t2 = Instant::now();
@@ -81,12 +103,12 @@ fn phases<T: Number>(scene: &Scene, until: &BigRational, quick: bool) -> Phases 
         let json = render_json(&report);
         let t3 = Instant::now();
         std::hint::black_box((text, json));
-        solve_t.push(t1 - t0);
         results_t.push(t2 - t1);
         render_t.push(t3 - t2);
-        last = Some((sol, report));
-    }
-    let (sol, report) = last.expect("ran");
+        last_report = Some(report);
+        t3 - t1
+    });
+    let report = last_report.expect("read");
     Phases {
         solve: median(solve_t),
         results: median(results_t),

@@ -1050,9 +1050,9 @@ mod tests {
             (waiting.numerator.clone(), waiting.denominator.clone()),
             (IBig::ONE, p2)
         );
-        // Nothing for `b → b` and `b → −b`.
-        sum.push_product_of_square_difference(&s("1/3"), &s(&b), &s(&b));
-        sum.push_product_of_square_difference(&s("1/3"), &s(&b), &s(&format!("-{b}")));
+        // Nothing for `b → b` and `b → −b`, not even a key (at a new place).
+        sum.push_product_of_square_difference(&s("1/5"), &s(&b), &s(&b));
+        sum.push_product_of_square_difference(&s("1/5"), &s(&b), &s(&format!("-{b}")));
         assert_eq!(sum.pending_long.len(), 2);
         // Word squares: the word part.
         sum.push_product_of_square_difference(&s("1/3"), &s("1/2"), &s("1/4"));
