@@ -7,16 +7,21 @@
 //! cargo run --example job_speed -- --quick   # first horizon of each scene only (CI)
 //! ```
 //!
-//! Each job runs in a fresh child process (this example re-executed), so
-//! that its peak resident memory (`VmHWM` of `/proc/self/status`, Linux) is
-//! its own. In the child the job is what the binary does: load the scene,
-//! solve (`fast`), read the report (`Report::new`: maxima, counts,
-//! accounts), render it as text and as JSON. Each phase is timed over the
-//! median of a few repetitions: the solves first, then the report and its
-//! rendering of the last solution, since the binary runs no solve after a
-//! report has started rayon's pool. The table also gives the front arrivals,
-//! the state domains, the largest event-time size in bits and, for
-//! comparison, the same job with `f64`.
+//! Each run of a job is a fresh child process (this example re-executed),
+//! as each run of the binary is: load the scene, solve (`fast`), read the
+//! report (`Report::new`: maxima, counts, accounts), render it as text and
+//! as JSON, once, then the same job with `f64` for comparison. Each phase
+//! is the median over a few runs (at least three); the peak resident
+//! memory is the runs' process's (`VmHWM` of `/proc/self/status`, Linux).
+//! Repeating the phases inside one process measures something else: a
+//! solve after a report is slowed by rayon's pool thread, which spins a
+//! while after its work, and solves one after another are warmer than the
+//! binary's one. The table also gives the front arrivals, the state
+//! domains and the largest event-time size in bits.
+//!
+//! ```text
+//! cargo run --release --example job_speed -- --job SCENE UNTIL   # one row
+//! ```
 
 use std::path::Path;
 use std::process::Command;
@@ -51,68 +56,28 @@ struct Phases {
     bits: u64,
 }
 
-fn median(mut v: Vec<Duration>) -> Duration {
-    v.sort();
-    v[v.len() / 2]
-}
-
 /// Bits of the largest numerator or denominator of an event time.
 fn bits_of<T: Number>(t: &T) -> u64 {
     let r: BigRational = t.to_rational();
     r.numer().bits().max(r.denom().bits())
 }
 
-/// The times of `run`, repeated at least three times and up to 31 while
-/// two seconds have not passed (once with `quick`).
-fn repeated(quick: bool, mut run: impl FnMut() -> Duration) -> Vec<Duration> {
-    let start = Instant::now();
-    let mut times = Vec::new();
-    let enough = |runs: usize| {
-        runs >= 3 || (quick && runs >= 1) || start.elapsed() >= Duration::from_secs(2) && runs >= 1
-    };
-    while !enough(times.len())
-        || (!quick && start.elapsed() < Duration::from_secs(2) && times.len() < 31)
-    {
-        times.push(run());
-    }
-    times
-}
-
-fn phases<T: Number>(scene: &Scene, until: &BigRational, quick: bool) -> Phases {
+/// One run of the job with one backend, as the binary runs it.
+fn phases<T: Number>(scene: &Scene, until: &BigRational) -> Phases {
     let options = SolveOptions::until(until.clone());
-    // The solves first, then the reports of the last one: as in the
-    // binary, no solve follows a report, whose halves start rayon's pool
-    // (its thread spins a while after its work, and solves that followed a
-    // report in a loop of whole jobs were slower than those before any).
-    let mut last_solution = None;
-    let solve_t = repeated(quick, || {
-        let t0 = Instant::now();
-        let sol = solve::<T>(&scene.network, &scene.name, &options).expect("within budget");
-        let elapsed = t0.elapsed();
-        last_solution = Some(sol);
-        elapsed
-    });
-    let sol = last_solution.expect("solved");
-    let (mut results_t, mut render_t) = (Vec::new(), Vec::new());
-    let mut last_report = None;
-    repeated(quick, || {
-        let t1 = Instant::now();
-        let report = Report::new(&sol, &[]);
-        let t2 = Instant::now();
-        let text = render_text(&report);
-        let json = render_json(&report);
-        let t3 = Instant::now();
-        std::hint::black_box((text, json));
-        results_t.push(t2 - t1);
-        render_t.push(t3 - t2);
-        last_report = Some(report);
-        t3 - t1
-    });
-    let report = last_report.expect("read");
+    let t0 = Instant::now();
+    let sol = solve::<T>(&scene.network, &scene.name, &options).expect("within budget");
+    let t1 = Instant::now();
+    let report = Report::new(&sol, &[]);
+    let t2 = Instant::now();
+    let text = render_text(&report);
+    let json = render_json(&report);
+    let t3 = Instant::now();
+    std::hint::black_box((text, json));
     Phases {
-        solve: median(solve_t),
-        results: median(results_t),
-        render: median(render_t),
+        solve: t1 - t0,
+        results: t2 - t1,
+        render: t3 - t2,
         arrivals: sol.stats.arrivals,
         domains: report.segments.iter().map(|s| s.domains).sum(),
         bits: sol
@@ -140,46 +105,99 @@ fn ms(d: Duration) -> String {
     format!("{:.1}", d.as_secs_f64() * 1e3)
 }
 
-/// One job, in this (child) process: prints one table row.
-fn child(file: &str, until: &str, quick: bool) {
+/// One run, in this (child) process: prints its phases in nanoseconds,
+/// the `f64` job's total, the counts and the peak RSS, on one line.
+fn run(file: &str, until: &str) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("examples/scenes")
         .join(file);
     let scene = Scene::from_file(&path).expect("a valid scene");
     let until = parse_exact(until).expect("a number");
-    let fast = phases::<SmallRational>(&scene, &until, quick);
-    let float = phases::<f64>(&scene, &until, quick);
-    let total = fast.solve + fast.results + fast.render;
-    let float_total = float.solve + float.results + float.render;
+    let fast = phases::<SmallRational>(&scene, &until);
+    let float = phases::<f64>(&scene, &until);
+    let ns = |d: Duration| d.as_nanos().to_string();
     println!(
-        "| {file} | {until} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {} | {:.1} | {} |",
+        "{} {} {} {} {} {} {} {}",
+        ns(fast.solve),
+        ns(fast.results),
+        ns(fast.render),
+        ns(float.solve + float.results + float.render),
         fast.arrivals,
         fast.domains,
         fast.bits,
-        ms(fast.solve),
-        ms(fast.results),
-        ms(fast.render),
+        peak_rss_kib(),
+    );
+}
+
+/// One job's table row: the medians of at least three runs, each in a
+/// fresh process, and up to 31 while two seconds have not passed (one run
+/// with `quick`).
+fn job_row(file: &str, until: &str, quick: bool) -> String {
+    let me = std::env::current_exe().expect("this example's path");
+    let start = Instant::now();
+    let mut runs: Vec<Vec<u128>> = Vec::new();
+    let enough = |runs: usize| {
+        runs >= 3 || (quick && runs >= 1) || start.elapsed() >= Duration::from_secs(2) && runs >= 1
+    };
+    while !enough(runs.len())
+        || (!quick && start.elapsed() < Duration::from_secs(2) && runs.len() < 31)
+    {
+        let out = Command::new(&me)
+            .args(["--run", file, until])
+            .output()
+            .expect("the run's process starts");
+        assert!(
+            out.status.success(),
+            "the run of {file} until {until} failed"
+        );
+        let line = String::from_utf8_lossy(&out.stdout);
+        runs.push(
+            line.split_whitespace()
+                .map(|f| f.parse().expect("a number"))
+                .collect(),
+        );
+    }
+    let column = |k: usize| Duration::from_nanos(median_of(runs.iter().map(|r| r[k])) as u64);
+    let (solve, results, render, float_total) = (column(0), column(1), column(2), column(3));
+    let last = runs.last().expect("ran");
+    let total = solve + results + render;
+    format!(
+        "| {file} | {until} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {} | {:.1} | {} |",
+        last[4],
+        last[5],
+        last[6],
+        ms(solve),
+        ms(results),
+        ms(render),
         ms(total),
-        fast.results.as_secs_f64() / fast.solve.as_secs_f64().max(1e-9),
+        results.as_secs_f64() / solve.as_secs_f64().max(1e-9),
         ms(float_total),
         total.as_secs_f64() / float_total.as_secs_f64().max(1e-9),
-        peak_rss_kib() / 1024,
-    );
+        runs.iter().map(|r| r[7]).max().unwrap_or(0) / 1024,
+    )
+}
+
+fn median_of(values: impl Iterator<Item = u128>) -> u128 {
+    let mut v: Vec<u128> = values.collect();
+    v.sort_unstable();
+    v[v.len() / 2]
 }
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let quick = args.iter().any(|a| a == "--quick");
-    if let [_, flag, file, until, ..] = args.as_slice()
-        && flag == "--job"
-    {
-        child(file, until, quick);
-        return;
+    match args.as_slice() {
+        [_, flag, file, until, ..] if flag == "--run" => return run(file, until),
+        [_, flag, file, until, ..] if flag == "--job" => {
+            println!("{}", job_row(file, until, quick));
+            return;
+        }
+        _ => {}
     }
     println!("# The job the user runs: speed by phase\n");
     println!(
         "`cargo run --release --example job_speed`, on {} (`nproc` = {}). \
-         Times in ms (median of at least three runs); `fast` backend unless said; \
+         Times in ms (median of at least three runs, each in a fresh process, as the binary runs); `fast` backend unless said; \
          results = `Report::new` (maxima, domain counts, accounts); render = text and JSON; \
          total = solve + results + render; results/solve is the ratio of the two phases; \
          f64 total is the same job with `--numbers f64`; peak RSS of the job's own process, in MiB.\n",
@@ -190,17 +208,10 @@ fn main() {
         "| scene | until | arrivals | domains | bits | solve | results | render | total | results/solve | f64 total | fast/f64 | peak RSS |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
-    let me = std::env::current_exe().expect("this example's path");
     for (file, horizons) in JOBS {
         let horizons = if quick { &horizons[..1] } else { horizons };
         for until in horizons {
-            let mut child = Command::new(&me);
-            child.args(["--job", file, until]);
-            if quick {
-                child.arg("--quick");
-            }
-            let out = child.output().expect("the child runs");
-            print!("{}", String::from_utf8_lossy(&out.stdout));
+            println!("{}", job_row(file, until, quick));
         }
     }
 }
