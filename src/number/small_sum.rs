@@ -128,16 +128,26 @@ impl Words {
     }
 }
 
-/// `b − c = t / l` for word fractions `b = nb / db`, `c = nc / dc`, with
-/// `l = lcm(db, dc) = (db / g) dc` (`g = gcd(db, dc)`) and `t = nb (dc / g)
-/// − nc (db / g)` not reduced; `None` when `l` passes a word. `|nb| dc / g,
-/// |nc| db / g < 2^126`, so `t` fits.
-fn word_jump((nb, db): (i64, i64), (nc, dc): (i64, i64)) -> Option<(i128, u64)> {
+/// `b = b' / l` and `c = c' / l` for word fractions `b = nb / db`, `c =
+/// nc / dc` over `l = lcm(db, dc) = (db / g) dc` (`g = gcd(db, dc)`):
+/// `(b', c', l)` with `b' = nb (dc / g)`, `c' = nc (db / g)`, neither
+/// reduced. `|b'|, |c'| < 2^126` and `l < 2^126`, so their sum and
+/// difference fit too.
+fn over_lcm((nb, db): (i64, i64), (nc, dc): (i64, i64)) -> (i128, i128, u128) {
     let (db, dc) = (db as u64, dc as u64);
     let g = db.gcd(dc);
-    let l = (db / g).checked_mul(dc)?;
-    let t = i128::from(nb) * i128::from(dc / g) - i128::from(nc) * i128::from(db / g);
-    Some((t, l))
+    (
+        i128::from(nb) * i128::from(dc / g),
+        i128::from(nc) * i128::from(db / g),
+        u128::from(db / g) * u128::from(dc),
+    )
+}
+
+/// `b − c = t / l` for word fractions over `l = lcm(db, dc)`, `t` not
+/// reduced ([`over_lcm`]); `None` when `l` passes a word.
+fn word_jump(b: (i64, i64), c: (i64, i64)) -> Option<(i128, u64)> {
+    let (b, c, l) = over_lcm(b, c);
+    Some((b - c, u64::try_from(l).ok()?))
 }
 
 /// `t / d` if `d > 0` divides `t`. Most terms of small runs fit a word: a
@@ -318,54 +328,19 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
                 self.push_product(a, b);
                 self.push_product(a, &c.negated());
             }
-            // All words: `na (nb dc − nc db) / (da db dc)` unreduced, the
-            // difference below `2^127`; past the words, pending as a long
-            // time's jump below, under the time's denominator.
-            (
-                &SmallRational::Small { n: na, d: da },
-                &SmallRational::Small { n: nb, d: db },
-                &SmallRational::Small { n: nc, d: dc },
-            ) => {
-                let t = i128::from(nb) * i128::from(dc) - i128::from(nc) * i128::from(db);
-                let e = db as u128 * dc as u128;
-                let fits = match (t.checked_mul(i128::from(na)), e.checked_mul(da as u128)) {
-                    (Some(n), Some(d)) => self.push_unreduced(n, d),
-                    _ => false,
-                };
-                if !fits {
-                    match word_jump((nb, db), (nc, dc)) {
-                        Some((0, _)) => {}
-                        // Over `lcm(db, dc)` the term may fit the words.
-                        Some((t, l)) => {
-                            let fits = match (
-                                t.checked_mul(i128::from(na)),
-                                u128::from(l).checked_mul(da as u128),
-                            ) {
-                                (Some(n), Some(d)) => self.push_unreduced(n, d),
-                                _ => false,
-                            };
-                            if !fits {
-                                self.pend(&IBig::from(na), t, &UBig::from(da as u64), l);
-                            }
-                        }
-                        None => self.push_product(a, &b.minus(c)),
+            // A jump of words: at a word time or place first as `na (nb dc
+            // − nc db) / (da db dc)` unreduced into the words (the
+            // difference below `2^127`); else over `lcm(db, dc)`
+            // ([`push_jump_over_lcm`](Self::push_jump_over_lcm)).
+            (_, &SmallRational::Small { n: nb, d: db }, &SmallRational::Small { n: nc, d: dc }) => {
+                if let &SmallRational::Small { n: na, d: da } = a {
+                    let t = i128::from(nb) * i128::from(dc) - i128::from(nc) * i128::from(db);
+                    if self.push_word_product(na, da, t, db as u128 * dc as u128) {
+                        return;
                     }
                 }
+                self.push_jump_over_lcm(a, (nb, db), (nc, dc), b, c);
             }
-            // A long time or place times a jump of words: the jump over
-            // `lcm(db, dc)`, its numerator not reduced, pending under the
-            // long factor's denominator as `push_product` pends it (a word
-            // gcd where the difference paid one more, and a promotion when
-            // it left the words).
-            (
-                SmallRational::Big(long),
-                &SmallRational::Small { n: nb, d: db },
-                &SmallRational::Small { n: nc, d: dc },
-            ) => match word_jump((nb, db), (nc, dc)) {
-                Some((0, _)) => {}
-                Some((t, l)) => self.pend(long.numerator(), t, long.denominator(), l),
-                None => self.push_product(a, &b.minus(c)),
-            },
             _ => self.push_product(a, &b.minus(c)),
         }
     }
@@ -385,30 +360,23 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
         // places of a profile share theirs, the values' vary). Squares that
         // are words themselves (every part below `2^31`) take the words'
         // way, as any word jump.
-        let (&SmallRational::Small { n: nb, d: db }, &SmallRational::Small { n: nc, d: dc }) =
-            (b, c)
-        else {
-            return self.push_product_of_difference(a, &b.squared(), &c.squared());
-        };
         const HALF_WORD: u64 = 1 << 31;
-        if [nb.unsigned_abs(), nc.unsigned_abs(), db as u64, dc as u64]
-            .iter()
-            .all(|&part| part < HALF_WORD)
-        {
-            return self.push_product_of_difference(a, &b.squared(), &c.squared());
-        }
-        let (db, dc) = (db as u64, dc as u64);
-        let g = db.gcd(dc);
-        // `|nb| dc / g, |nc| db / g < 2^126`: their sum and difference fit.
-        let (b, c) = (
-            i128::from(nb) * i128::from(dc / g),
-            i128::from(nc) * i128::from(db / g),
-        );
+        let (b_parts, c_parts) = match (b, c) {
+            (&SmallRational::Small { n: nb, d: db }, &SmallRational::Small { n: nc, d: dc })
+                if [nb.unsigned_abs(), nc.unsigned_abs(), db as u64, dc as u64]
+                    .iter()
+                    .any(|&part| part >= HALF_WORD) =>
+            {
+                ((nb, db), (nc, dc))
+            }
+            _ => return self.push_product_of_difference(a, &b.squared(), &c.squared()),
+        };
+        let (b, c, l) = over_lcm(b_parts, c_parts);
         let (minus, plus) = (b - c, b + c);
         if minus == 0 || plus == 0 {
             return;
         }
-        let l = UBig::from(u128::from(db / g) * u128::from(dc));
+        let l = UBig::from(l);
         let jump = IBig::from(minus) * IBig::from(plus);
         match a {
             SmallRational::Big(long) => {
@@ -554,6 +522,45 @@ impl CommonDenominatorSum {
             );
             self.big_part()
                 .push(&done.numerator, &(d * done.small_denominator));
+        }
+    }
+
+    /// `a (b − c)` for word fractions `b = nb / db`, `c = nc / dc` (`a` of
+    /// either tier), the jump over `lcm(db, dc)`, its numerator not reduced
+    /// (a word gcd where the reduced difference paid one more, and a
+    /// promotion when it left the words): under the long factor's
+    /// denominator, as `push_product` pends it; at a word time or place into
+    /// the words when it fits them, else under its denominator. Past a
+    /// word's lcm, `a` times the reduced difference.
+    fn push_jump_over_lcm(
+        &mut self,
+        a: &SmallRational,
+        b_parts: (i64, i64),
+        c_parts: (i64, i64),
+        b: &SmallRational,
+        c: &SmallRational,
+    ) {
+        match (word_jump(b_parts, c_parts), a) {
+            (Some((0, _)), _) => {}
+            (Some((t, l)), SmallRational::Big(long)) => {
+                self.pend(long.numerator(), t, long.denominator(), l)
+            }
+            (Some((t, l)), &SmallRational::Small { n: na, d: da }) => {
+                if !self.push_word_product(na, da, t, u128::from(l)) {
+                    self.pend(&IBig::from(na), t, &UBig::from(da as u64), l);
+                }
+            }
+            (None, _) => self.push_product(a, &b.minus(c)),
+        }
+    }
+
+    /// Adds `(na / da)(t / e)` to the words unreduced when `na t` and `da e`
+    /// fit and it fits them ([`push_unreduced`](Self::push_unreduced));
+    /// false (nothing added) otherwise.
+    fn push_word_product(&mut self, na: i64, da: i64, t: i128, e: u128) -> bool {
+        match (t.checked_mul(i128::from(na)), e.checked_mul(da as u128)) {
+            (Some(n), Some(d)) => self.push_unreduced(n, d),
+            _ => false,
         }
     }
 

@@ -204,29 +204,25 @@ impl<T: Number> Solution<T> {
         let mut u = T::Sum::default();
         let mut d1 = T::Sum::default();
         let length = &self.constants(s).length;
-        let jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T| {
-            if T::EXACT {
-                // The backend's sum takes `x (now - before)` in its
-                // cheapest form; exact zero jumps add nothing.
-                if now != before {
-                    sum.push_product_of_difference(x, now, before);
-                }
-            } else {
-                let delta = now.minus(before);
-                if !delta.is_zero() {
-                    sum.push_product(x, &delta);
-                }
-            }
-        };
-        // `x (now² − before²)`: with exact numbers the backend's sum may
-        // take it without forming the squares (of words, each big).
-        let square_jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T| {
+        // `x (now − before)`, or with `square` `x (now² − before²)`: with
+        // exact numbers the backend's sum takes it in its cheapest form
+        // (a square jump without forming the squares, which of words are
+        // each big) and exact zero jumps add nothing.
+        let jump = |sum: &mut T::Sum, x: &T, now: &T, before: &T, square: bool| {
             if T::EXACT {
                 if now != before {
-                    sum.push_product_of_square_difference(x, now, before);
+                    if square {
+                        sum.push_product_of_square_difference(x, now, before);
+                    } else {
+                        sum.push_product_of_difference(x, now, before);
+                    }
                 }
             } else {
-                let delta = now.squared().minus(&before.squared());
+                let delta = if square {
+                    now.squared().minus(&before.squared())
+                } else {
+                    now.minus(before)
+                };
                 if !delta.is_zero() {
                     sum.push_product(x, &delta);
                 }
@@ -237,15 +233,15 @@ impl<T: Number> Solution<T> {
             let here = [p.f.plus(&p.phi), p.phi.minus(&p.f)];
             if let Some([v, d]) = &last {
                 let x = &p.x_from;
-                jump(&mut v1, x, &here[0], v);
-                square_jump(&mut v2, x, &here[0], v);
-                square_jump(&mut d2, x, &here[1], d);
+                jump(&mut v1, x, &here[0], v, false);
+                jump(&mut v2, x, &here[0], v, true);
+                jump(&mut d2, x, &here[1], d, true);
                 if displacement {
                     let g = x.times(&length.minus(&x.halved()));
-                    jump(&mut u, &g, &here[1], d);
+                    jump(&mut u, &g, &here[1], d, false);
                 }
                 if stretch {
-                    jump(&mut d1, x, &here[1], d);
+                    jump(&mut d1, x, &here[1], d, false);
                 }
             }
             last = Some(here);
