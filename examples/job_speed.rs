@@ -11,8 +11,10 @@
 //! as each run of the binary is: load the scene, solve (`fast`), read the
 //! report (`Report::new`: maxima, counts, accounts), render it as text and
 //! as JSON, once, then the same job with `f64` for comparison. Each phase
-//! is the median over a few runs (at least three); the peak resident
-//! memory is the runs' process's (`VmHWM` of `/proc/self/status`, Linux).
+//! is the median over a few runs (at least three). Results / solve is
+//! given twice: as the ratio of the two medians, and per run (the median
+//! of each run's own ratio, with its range). The peak resident memory is
+//! the runs' process's (`VmHWM` of `/proc/self/status`, Linux).
 //! Repeating the phases inside one process measures something else: a
 //! solve after a report is slowed by rayon's pool thread, which spins a
 //! while after its work, and solves one after another are warmer than the
@@ -161,8 +163,19 @@ fn job_row(file: &str, until: &str, quick: bool) -> String {
     let (solve, results, render, float_total) = (column(0), column(1), column(2), column(3));
     let last = runs.last().expect("ran");
     let total = solve + results + render;
+    // Each process's own ratio: the machine's speed of the moment moves
+    // both of its phases, so the ratio within a run moves less than the
+    // phases do across runs (in thousandths, for the median).
+    let ratios: Vec<u128> = runs.iter().map(|r| r[1] * 1000 / r[0].max(1)).collect();
+    let per_run = format!(
+        "{:.2} ({:.2}–{:.2}, {} runs)",
+        median_of(ratios.iter().copied()) as f64 / 1e3,
+        *ratios.iter().min().expect("ran") as f64 / 1e3,
+        *ratios.iter().max().expect("ran") as f64 / 1e3,
+        runs.len(),
+    );
     format!(
-        "| {file} | {until} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {} | {:.1} | {} |",
+        "| {file} | {until} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {per_run} | {} | {:.1} | {} |",
         last[4],
         last[5],
         last[6],
@@ -199,15 +212,16 @@ fn main() {
         "`cargo run --release --example job_speed`, on {} (`nproc` = {}). \
          Times in ms (median of at least three runs, each in a fresh process, as the binary runs); `fast` backend unless said; \
          results = `Report::new` (maxima, domain counts, accounts); render = text and JSON; \
-         total = solve + results + render; results/solve is the ratio of the two phases; \
+         total = solve + results + render; results/solve is the ratio of the two phases' medians, \
+         per run the median of each run's own ratio (its smallest and largest, and the number of runs, in brackets); \
          f64 total is the same job with `--numbers f64`; peak RSS of the job's own process, in MiB.\n",
         std::env::consts::ARCH,
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
     println!(
-        "| scene | until | arrivals | domains | bits | solve | results | render | total | results/solve | f64 total | fast/f64 | peak RSS |"
+        "| scene | until | arrivals | domains | bits | solve | results | render | total | results/solve | per run | f64 total | fast/f64 | peak RSS |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (file, horizons) in JOBS {
         let horizons = if quick { &horizons[..1] } else { horizons };
         for until in horizons {
