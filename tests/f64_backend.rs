@@ -96,6 +96,64 @@ fn f64_refuses_values_it_cannot_represent_with_status_2() {
     }
 }
 
+/// A segment whose length or travel time is within the tolerance is one
+/// f64 takes for a point: `length = "1e-10"` gave a profile without a
+/// piece, and the report panicked reading the bodies (found by the scene
+/// strings' property with `PROPTEST_RNG_SEED=20261224`); a travel time of
+/// `1e-10` over a length of `1e-6` gave the segment no state domain.
+/// Each is refused with exit status 2, naming the segment and the field;
+/// the exact backends solve the same scenes (P-010-range).
+#[test]
+fn f64_refuses_a_segment_it_takes_for_a_point_with_status_2() {
+    let cases: [(&str, (&str, &str), &[&str]); 2] = [
+        (
+            "short.toml",
+            (r#"length = "0.2""#, r#"length = "1e-10""#),
+            &[
+                r#"segment "rod1": length is within the f64 backend's tolerance of zero: about 1e-10, not above 1e-9"#,
+                r#"segment "rod1": travel time (L / c) is within the f64 backend's tolerance of zero: about 1e-10"#,
+            ],
+        ),
+        (
+            "fast.toml",
+            (
+                r#"length = "0.2"
+area = "9""#,
+                r#"length = "1e-6"
+area = "9"
+wave_speed = "1e4""#,
+            ),
+            &[
+                r#"segment "rod1": travel time (L / c) is within the f64 backend's tolerance of zero: about 1e-10"#,
+            ],
+        ),
+    ];
+    for (file, replacement, expected) in cases {
+        let path = example_1_with(file, &[replacement]);
+        let o = exactwave(&["solve", &path, "--numbers", "f64", "--until", "1/10"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{file}: {err}");
+        assert!(o.stdout.is_empty(), "{file}: nothing is solved");
+        for line in expected {
+            assert!(err.contains(line), "{file}: {line:?} missing from\n{err}");
+        }
+        assert_eq!(
+            err.matches("tolerance of zero").count(),
+            expected.len(),
+            "{file}: one problem per field\n{err}"
+        );
+        for numbers in ["fast", "exact"] {
+            let args = ["solve", &path, "--numbers", numbers, "--until", "1e-9"];
+            let o = exactwave(&args);
+            assert!(
+                o.status.success(),
+                "{file} with {numbers}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+        }
+    }
+}
+
 /// Every problem at once, the horizon included, whether it comes from the
 /// scene or from `--until`.
 #[test]

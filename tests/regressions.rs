@@ -179,3 +179,48 @@ fn a_prefix_of_a_solution_is_the_solution_to_that_time() {
         }
     }
 }
+
+/// A segment of length `1e-9` is a point to `f64` (every place on it
+/// coincides with both ends): its profile had no piece, and reading the
+/// report of a run stopped by its budget panicked in the bodies' sums
+/// (found by the scene strings' property, `PROPTEST_RNG_SEED=20261224`).
+/// A run refuses such a segment before solving (P-010-range); a caller of
+/// the engine that does not ask still gets a profile covering the segment,
+/// one piece, and a report.
+#[test]
+fn an_f64_segment_within_the_tolerance_still_has_a_profile_and_a_report() {
+    use exactwave::engine::{SolveOptions, solve};
+    use exactwave::render::{Report, render_json, render_text};
+    let scene = Scene::from_toml_str(
+        include_str!("data/f64-point-segment.toml"),
+        "f64-point-segment",
+    )
+    .unwrap();
+    let fields: Vec<String> = scene
+        .network
+        .unrepresentable::<f64>()
+        .iter()
+        .map(|p| p.to_string())
+        .collect();
+    assert_eq!(fields.len(), 2, "{fields:?}");
+    assert!(fields[0].starts_with(r#"segment "s0": length is within the f64 backend's tolerance"#));
+    assert!(fields[1].starts_with(r#"segment "s0": travel time (L / c) is within"#));
+    assert!(
+        scene
+            .network
+            .unrepresentable::<exactwave::number::SmallRational>()
+            .is_empty()
+    );
+    let options = SolveOptions::until(q("1")).with_max_events(40);
+    let stopped = solve::<f64>(&scene.network, &scene.name, &options)
+        .expect_err("the budget stops it")
+        .into_partial()
+        .expect("a budget stop keeps its partial");
+    let s0 = scene.network.find_segment("s0").expect("s0");
+    let profile = stopped.profile_at(s0, &stopped.until);
+    assert_eq!(profile.len(), 1, "one piece");
+    assert_eq!((profile[0].x_from, profile[0].x_to), (0.0, 1e-9));
+    let report = Report::new(&stopped, &[]);
+    assert!(!render_text(&report).is_empty());
+    assert!(!render_json(&report).is_empty());
+}

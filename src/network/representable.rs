@@ -1,8 +1,10 @@
 //! Whether a number backend can run on a network: every input value and
 //! every constant derived from the inputs must be one it represents
-//! ([`Number::check_representable`]), checked before a run so that an
-//! inexact backend never overflows to infinity or underflows to zero of a
-//! nonzero input in silence.
+//! ([`Number::check_representable`]), and every segment's length and
+//! travel time one it tells from zero ([`Number::check_resolved`]),
+//! checked before a run so that an inexact backend never overflows to
+//! infinity, underflows to zero of a nonzero input, or takes a segment for
+//! a point, in silence.
 
 use num_rational::BigRational;
 
@@ -22,11 +24,17 @@ pub fn unrepresentable_value<T: Number>(
         .map(|why| Problem::new(item.clone(), field, why.to_string()))
 }
 
+/// The segment fields the engine takes as a distance between the two ends
+/// or the time a front takes between them: a backend must tell them from
+/// zero ([`Number::check_resolved`]).
+const RESOLVED: [&str; 2] = ["length", "travel time (L / c)"];
+
 impl Network {
     /// Every segment value, derived segment constant, gap, damping and
-    /// history value that backend
-    /// `T` cannot represent, each naming its item and field (the horizon is
-    /// the caller's: it may come from the scene or an option).
+    /// history value that backend `T` cannot represent, and every
+    /// segment's length or travel time it takes for zero, each naming its
+    /// item and field (the horizon is the caller's: it may come from the
+    /// scene or an option).
     ///
     /// ```
     /// use exactwave::scene::Scene;
@@ -73,11 +81,19 @@ impl Network {
                 ("initial f ((v - c strain) / 2)", s.initial_f()),
                 ("initial phi ((v + c strain) / 2)", s.initial_phi()),
             ];
-            problems.extend(
-                values
-                    .iter()
-                    .filter_map(|(field, v)| unrepresentable_value::<T>(&item, Some(field), v)),
-            );
+            for (field, v) in &values {
+                match unrepresentable_value::<T>(&item, Some(field), v) {
+                    Some(problem) => problems.push(problem),
+                    // Represented, but a distance or a time span the backend
+                    // may take for zero (P-010-range).
+                    None if RESOLVED.contains(field) => problems.extend(
+                        T::check_resolved(v)
+                            .err()
+                            .map(|why| Problem::new(item.clone(), Some(field), why.to_string())),
+                    ),
+                    None => {}
+                }
+            }
         }
         for (_, n) in self.nodes() {
             let item = Item::Node(shown_name(&n.name));

@@ -108,6 +108,21 @@ pub enum Unrepresentable {
         /// The smallest accepted nonzero magnitude.
         limit: String,
     },
+    /// A length or a travel time the backend takes for zero: nonzero, but
+    /// within its tolerance (P-010-range).
+    #[error(
+        "is within the {backend} backend's tolerance of zero: about {value}, not above \
+         {tolerance}, so it cannot tell the segment's ends, nor a front's emission and its \
+         arrival, apart (the exact backends take any value)"
+    )]
+    WithinTolerance {
+        /// The backend's name (`f64`).
+        backend: &'static str,
+        /// The value, in scientific notation.
+        value: String,
+        /// The backend's tolerance.
+        tolerance: String,
+    },
 }
 
 /// `2^e` exactly, for `e` of either sign.
@@ -207,6 +222,21 @@ impl Number for f64 {
             Ordering::Greater
         } else {
             Ordering::Less
+        }
+    }
+
+    /// Above the tolerance: a place or a time span within it of zero
+    /// `coincides` with zero (P-010-range).
+    fn check_resolved(value: &BigRational) -> Result<(), Unrepresentable> {
+        let x = Self::from_rational(value);
+        if x != 0.0 && x.coincides(&0.0) {
+            Err(Unrepresentable::WithinTolerance {
+                backend: Self::NAME,
+                value: scientific(value),
+                tolerance: format!("{F64_TOLERANCE:e}"),
+            })
+        } else {
+            Ok(())
         }
     }
 

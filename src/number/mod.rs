@@ -184,6 +184,17 @@ pub trait Number: Clone + Debug + PartialEq + Send + Sync + 'static {
         let _ = value;
         Ok(())
     }
+
+    /// Whether this backend tells a segment's length or travel time (the
+    /// distance between its two ends, the time a front takes from one to
+    /// the other) from zero; checked before a run with
+    /// [`check_representable`](Self::check_representable), on values it
+    /// represents. Exact backends tell every positive value; `f64` one above
+    /// its tolerance [`F64_TOLERANCE`] (P-010-range).
+    fn check_resolved(value: &BigRational) -> Result<(), Unrepresentable> {
+        let _ = value;
+        Ok(())
+    }
 }
 
 /// Relative separation beyond which two `f64` approximations of exact

@@ -122,6 +122,19 @@ impl<T: Number> Solution<T> {
                 phi = v;
             }
         }
+        // An inexact backend takes a segment whose length is within its
+        // tolerance for a point: every place coincides with both ends, and
+        // no piece has a length. The profile still covers `[0, L]`, as one
+        // piece with the state at its right end (runs refuse such segments
+        // before solving, P-010-range; a caller of the engine may not).
+        if out.is_empty() {
+            out.push(ProfilePiece {
+                x_from: T::zero(),
+                x_to: len.clone(),
+                f: f.clone(),
+                phi: phi.clone(),
+            });
+        }
         out
     }
 }
