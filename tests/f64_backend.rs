@@ -102,7 +102,8 @@ fn f64_refuses_values_it_cannot_represent_with_status_2() {
 /// strings' property with `PROPTEST_RNG_SEED=20261224`); a travel time of
 /// `1e-10` over a length of `1e-6` gave the segment no state domain.
 /// Each is refused with exit status 2, naming the segment and the field;
-/// the exact backends solve the same scenes (P-010-range).
+/// the exact backends solve the same scenes, and f64 other values as small
+/// (P-010-range).
 #[test]
 fn f64_refuses_a_segment_it_takes_for_a_point_with_status_2() {
     let cases: [(&str, (&str, &str), &[&str]); 2] = [
@@ -152,6 +153,14 @@ wave_speed = "1e4""#,
             );
         }
     }
+    // Only the lengths and travel times: a velocity as small (of waves
+    // f64 then takes for none) is run.
+    let path = example_1_with(
+        "slow.toml",
+        &[(r#"velocity = "1""#, r#"velocity = "1e-10""#)],
+    );
+    let o = exactwave(&["solve", &path, "--numbers", "f64", "--until", "1/10"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 /// Every problem at once, the horizon included, whether it comes from the
