@@ -131,13 +131,58 @@ fn run(file: &str, until: &str) {
     );
 }
 
+/// One run as its child process printed it ([`run`]): phases in
+/// nanoseconds, the counts and the peak RSS in KiB.
+struct Run {
+    solve: u128,
+    results: u128,
+    render: u128,
+    float_total: u128,
+    arrivals: u128,
+    domains: u128,
+    bits: u128,
+    rss_kib: u128,
+}
+
+impl Run {
+    fn parse(line: &str) -> Run {
+        let fields: Vec<u128> = line
+            .split_whitespace()
+            .map(|f| f.parse().expect("a number"))
+            .collect();
+        let [
+            solve,
+            results,
+            render,
+            float_total,
+            arrivals,
+            domains,
+            bits,
+            rss_kib,
+        ] = fields[..]
+        else {
+            panic!("a run prints eight numbers, not {line:?}");
+        };
+        Run {
+            solve,
+            results,
+            render,
+            float_total,
+            arrivals,
+            domains,
+            bits,
+            rss_kib,
+        }
+    }
+}
+
 /// One job's table row: the medians of at least three runs, each in a
 /// fresh process, and up to 31 while two seconds have not passed (one run
 /// with `quick`).
 fn job_row(file: &str, until: &str, quick: bool) -> String {
     let me = std::env::current_exe().expect("this example's path");
     let start = Instant::now();
-    let mut runs: Vec<Vec<u128>> = Vec::new();
+    let mut runs: Vec<Run> = Vec::new();
     let enough = |runs: usize| {
         runs >= 3 || (quick && runs >= 1) || start.elapsed() >= Duration::from_secs(2) && runs >= 1
     };
@@ -152,21 +197,24 @@ fn job_row(file: &str, until: &str, quick: bool) -> String {
             out.status.success(),
             "the run of {file} until {until} failed"
         );
-        let line = String::from_utf8_lossy(&out.stdout);
-        runs.push(
-            line.split_whitespace()
-                .map(|f| f.parse().expect("a number"))
-                .collect(),
-        );
+        runs.push(Run::parse(&String::from_utf8_lossy(&out.stdout)));
     }
-    let column = |k: usize| Duration::from_nanos(median_of(runs.iter().map(|r| r[k])) as u64);
-    let (solve, results, render, float_total) = (column(0), column(1), column(2), column(3));
+    let median = |of: fn(&Run) -> u128| Duration::from_nanos(median_of(runs.iter().map(of)) as u64);
+    let (solve, results, render, float_total) = (
+        median(|r| r.solve),
+        median(|r| r.results),
+        median(|r| r.render),
+        median(|r| r.float_total),
+    );
     let last = runs.last().expect("ran");
     let total = solve + results + render;
     // Each process's own ratio: the machine's speed of the moment moves
     // both of its phases, so the ratio within a run moves less than the
     // phases do across runs (in thousandths, for the median).
-    let ratios: Vec<u128> = runs.iter().map(|r| r[1] * 1000 / r[0].max(1)).collect();
+    let ratios: Vec<u128> = runs
+        .iter()
+        .map(|r| r.results * 1000 / r.solve.max(1))
+        .collect();
     let per_run = format!(
         "{:.2} ({:.2}–{:.2}, {} runs)",
         median_of(ratios.iter().copied()) as f64 / 1e3,
@@ -176,9 +224,9 @@ fn job_row(file: &str, until: &str, quick: bool) -> String {
     );
     format!(
         "| {file} | {until} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {per_run} | {} | {:.1} | {} |",
-        last[4],
-        last[5],
-        last[6],
+        last.arrivals,
+        last.domains,
+        last.bits,
         ms(solve),
         ms(results),
         ms(render),
@@ -186,7 +234,7 @@ fn job_row(file: &str, until: &str, quick: bool) -> String {
         results.as_secs_f64() / solve.as_secs_f64().max(1e-9),
         ms(float_total),
         total.as_secs_f64() / float_total.as_secs_f64().max(1e-9),
-        runs.iter().map(|r| r[7]).max().unwrap_or(0) / 1024,
+        runs.iter().map(|r| r.rss_kib).max().unwrap_or(0) / 1024,
     )
 }
 

@@ -24,11 +24,6 @@ pub fn unrepresentable_value<T: Number>(
         .map(|why| Problem::new(item.clone(), field, why.to_string()))
 }
 
-/// The segment fields the engine takes as a distance between the two ends
-/// or the time a front takes between them: a backend must tell them from
-/// zero ([`Number::check_resolved`]).
-const RESOLVED: [&str; 2] = ["length", "travel time (L / c)"];
-
 impl Network {
     /// Every segment value, derived segment constant, gap, damping and
     /// history value that backend `T` cannot represent, and every
@@ -68,25 +63,28 @@ impl Network {
         }
         for (_, s) in self.segments() {
             let item = Item::Segment(shown_name(&s.name));
+            // Each value, and whether it is a distance between the two ends
+            // or the time a front takes between them, which the backend
+            // must also tell from zero ([`Number::check_resolved`]).
             let values = [
-                ("length", s.length.clone()),
-                ("area", s.area.clone()),
-                ("modulus", s.modulus.clone()),
-                ("wave_speed", s.wave_speed.clone()),
-                ("velocity", s.velocity.clone()),
-                ("strain", s.strain.clone()),
-                ("impedance (E A / c)", s.impedance()),
-                ("travel time (L / c)", s.travel_time()),
-                ("mass per length (E A / c^2)", s.mass_per_length()),
-                ("initial f ((v - c strain) / 2)", s.initial_f()),
-                ("initial phi ((v + c strain) / 2)", s.initial_phi()),
+                ("length", s.length.clone(), true),
+                ("area", s.area.clone(), false),
+                ("modulus", s.modulus.clone(), false),
+                ("wave_speed", s.wave_speed.clone(), false),
+                ("velocity", s.velocity.clone(), false),
+                ("strain", s.strain.clone(), false),
+                ("impedance (E A / c)", s.impedance(), false),
+                ("travel time (L / c)", s.travel_time(), true),
+                ("mass per length (E A / c^2)", s.mass_per_length(), false),
+                ("initial f ((v - c strain) / 2)", s.initial_f(), false),
+                ("initial phi ((v + c strain) / 2)", s.initial_phi(), false),
             ];
-            for (field, v) in &values {
+            for (field, v, resolved) in &values {
                 match unrepresentable_value::<T>(&item, Some(field), v) {
                     Some(problem) => problems.push(problem),
                     // Represented, but a distance or a time span the backend
                     // may take for zero (P-010-range).
-                    None if RESOLVED.contains(field) => problems.extend(
+                    None if *resolved => problems.extend(
                         T::check_resolved(v)
                             .err()
                             .map(|why| Problem::new(item.clone(), Some(field), why.to_string())),
