@@ -70,6 +70,12 @@ pub struct CommonDenominatorSum {
     /// Products of two big factors, by the longer factor's denominator
     /// `d`: `N / (d E)`, `E` the lcm of the other factors' denominators.
     pending_long: HashMap<UBig, Fraction, FixedState>,
+    /// Products of a long place's square and a jump, by the place's
+    /// denominator `d`: `N / (d² E)`. The square's own denominator `d²`
+    /// would be a key twice as long, and its joins gcds and divisions of
+    /// twice the length; a fold ([`totals`](Accumulator::totals)) joins
+    /// them by `d`, the multiplier squared.
+    pending_square: HashMap<UBig, Fraction, FixedState>,
     /// Everything else.
     big: Option<Big>,
 }
@@ -191,6 +197,22 @@ fn grow_to(denominator: &mut UBig, d: &UBig) -> (UBig, Option<UBig>) {
     let multiplier = &q * &grow + r / &g;
     *denominator *= &grow;
     (multiplier, Some(grow))
+}
+
+/// Adds `n / e` to the fraction waiting under the key `d`.
+fn wait_under(waiting: &mut HashMap<UBig, Fraction, FixedState>, d: &UBig, n: IBig, e: &UBig) {
+    match waiting.get_mut(d) {
+        Some(p) => p.push(&n, e),
+        None => {
+            waiting.insert(
+                d.clone(),
+                Fraction {
+                    numerator: n,
+                    denominator: e.clone(),
+                },
+            );
+        }
+    }
 }
 
 impl Fraction {
@@ -388,6 +410,40 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
         }
     }
 
+    fn push_square_product_of_difference(
+        &mut self,
+        a: &SmallRational,
+        b: &SmallRational,
+        c: &SmallRational,
+    ) {
+        // A long place's square waits under the place's denominator `d`
+        // (`N / (d² E)`), its numerator squared and no product reduced; a
+        // word place's square is a product of words, added their way.
+        let SmallRational::Big(long) = a else {
+            return self.push_product_of_difference(&a.squared(), b, c);
+        };
+        if b == c {
+            return;
+        }
+        let (d, square) = (long.denominator(), IBig::from(long.numerator().sqr()));
+        if let (&SmallRational::Small { n: nb, d: db }, &SmallRational::Small { n: nc, d: dc }) =
+            (b, c)
+            && let Some((t, l)) = word_jump((nb, db), (nc, dc))
+        {
+            return self.pend_square(d, square * IBig::from(t), &UBig::from(l));
+        }
+        // Past a word's lcm, or long values: the two products.
+        for (value, sign) in [(b, 1), (c, -1)] {
+            let (n, e) = match value {
+                &SmallRational::Small { n, d } => (IBig::from(n), UBig::from(d as u64)),
+                SmallRational::Big(r) => (r.numerator().clone(), r.denominator().clone()),
+            };
+            if !n.is_zero() {
+                self.pend_square(d, &square * n * IBig::from(sign), &e);
+            }
+        }
+    }
+
     fn totals(sums: &mut [Self]) -> Vec<SmallRational> {
         // The sums of one walk wait under the same long denominators (the
         // places or times): one fold over their union, `D = D_long D_short`
@@ -398,35 +454,53 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             let mut keys: Vec<UBig> = Vec::new();
             let mut seen = std::collections::HashSet::with_hasher(FixedState::default());
             for sum in sums.iter() {
-                for d in sum.pending_long.keys() {
+                for d in sum.pending_long.keys().chain(sum.pending_square.keys()) {
                     if seen.insert(d) {
                         keys.push(d.clone());
                     }
                 }
             }
             if !keys.is_empty() {
+                // `numerators` over `D`, `squares` (a place's square's
+                // terms) over `D_long² D_short`: a term of `d²` joins with
+                // the square of `d`'s multiplier.
                 let (mut long, mut short) = (UBig::ONE, UBig::ONE);
                 let mut numerators = vec![IBig::ZERO; sums.len()];
+                let mut squares = vec![IBig::ZERO; sums.len()];
                 for d in &keys {
                     let (m, grow) = grow_to(&mut long, d);
                     if let Some(grow) = grow {
                         numerators.iter_mut().for_each(|n| *n *= &grow);
+                        let grow = grow.sqr();
+                        squares.iter_mut().for_each(|n| *n *= &grow);
                     }
-                    for (k, sum) in sums.iter_mut().enumerate() {
-                        let Some(p) = sum.pending_long.remove(d) else {
-                            continue;
-                        };
-                        let (m_short, grow) = grow_to(&mut short, &p.denominator);
-                        if let Some(grow) = grow {
-                            numerators.iter_mut().for_each(|n| *n *= &grow);
+                    let mut m_squared: Option<UBig> = None;
+                    for k in 0..sums.len() {
+                        let plain = sums[k].pending_long.remove(d).map(|p| (p, false));
+                        let square = sums[k].pending_square.remove(d).map(|p| (p, true));
+                        for (p, squared) in plain.into_iter().chain(square) {
+                            let (m_short, grow) = grow_to(&mut short, &p.denominator);
+                            if let Some(grow) = grow {
+                                numerators.iter_mut().for_each(|n| *n *= &grow);
+                                squares.iter_mut().for_each(|n| *n *= &grow);
+                            }
+                            if squared {
+                                let m2 = m_squared.get_or_insert_with(|| m.sqr());
+                                squares[k] += p.numerator * &*m2 * m_short;
+                            } else {
+                                numerators[k] += p.numerator * &m * m_short;
+                            }
                         }
-                        numerators[k] += p.numerator * &m * m_short;
                     }
                 }
                 let joint = &long * &short;
-                for (sum, n) in sums.iter_mut().zip(&numerators) {
-                    if !n.is_zero() {
-                        sum.big_part().push(n, &joint);
+                let joint_squared = long.sqr() * &short;
+                for (k, sum) in sums.iter_mut().enumerate() {
+                    if !numerators[k].is_zero() {
+                        sum.big_part().push(&numerators[k], &joint);
+                    }
+                    if !squares[k].is_zero() {
+                        sum.big_part().push(&squares[k], &joint_squared);
                     }
                 }
             }
@@ -451,6 +525,14 @@ impl Accumulator<SmallRational> for CommonDenominatorSum {
             }
             self.pending_long = pending;
         }
+        if !self.pending_square.is_empty() {
+            let mut pending = std::mem::take(&mut self.pending_square);
+            let big = self.big_part();
+            for (d, p) in pending.drain() {
+                big.push(&p.numerator, &(d.sqr() * p.denominator));
+            }
+            self.pending_square = pending;
+        }
         let word = |w: &Words| SmallRational::from_wide(w.numerator, w.denominator);
         let words = self.spill.iter().fold(
             self.words.as_ref().map_or_else(SmallRational::zero, word),
@@ -467,18 +549,14 @@ impl CommonDenominatorSum {
     /// Adds `n / (d e)` to the products waiting under the long
     /// denominator `d`, `e` joining their other denominators' lcm.
     fn pend_long(&mut self, d: &UBig, n: IBig, e: &UBig) {
-        match self.pending_long.get_mut(d) {
-            Some(p) => p.push(&n, e),
-            None => {
-                self.pending_long.insert(
-                    d.clone(),
-                    Fraction {
-                        numerator: n,
-                        denominator: e.clone(),
-                    },
-                );
-            }
-        }
+        wait_under(&mut self.pending_long, d, n, e);
+    }
+
+    /// Adds `n / (d² e)` to the products of a place's square waiting under
+    /// the place's denominator `d`, `e` joining their other denominators'
+    /// lcm.
+    fn pend_square(&mut self, d: &UBig, n: IBig, e: &UBig) {
+        wait_under(&mut self.pending_square, d, n, e);
     }
 
     /// Adds `n k / (d e)` to the pending terms of denominator `d`: the long
@@ -866,6 +944,46 @@ mod tests {
             proptest::prop_assert_eq!(sum.total().to_rational(), running);
         }
 
+        /// Random jumps `a² (b − c)` of word and long values at word and
+        /// long places, mixed with plain jumps `a (b − c)` at the same
+        /// places, in two sums: each sum's total, read alone or with the
+        /// other's at once, is its running sum (P-003-sums).
+        #[test]
+        fn random_square_products_of_differences_sum_to_the_running_sum(
+            terms in proptest::collection::vec(
+                (proptest::bool::ANY, (0usize..2, -1000i64..1000, 0usize..3), (0usize..3, 0usize..3), (-1000i64..1000, -1000i64..1000), proptest::bool::ANY),
+                1..40,
+            )
+        ) {
+            let dens = ["7", "18446744073709551629", "717897987691852588770249"];
+            let mut sums = vec![CommonDenominatorSum::default(); 2];
+            let mut running = vec![q("0"); 2];
+            let f = SmallRational::from_rational;
+            for (second, (place, n, place_den), (e1, e2), (m1, m2), plain) in terms {
+                let which = usize::from(second);
+                let x = if place == 1 {
+                    long_over(n, dens[1 + place_den % 2])
+                } else {
+                    BigRational::new(n.into(), 3.into())
+                };
+                let b = BigRational::new(m1.into(), q(dens[e1]).numer().clone());
+                let c = BigRational::new(m2.into(), q(dens[e2]).numer().clone());
+                running[which] += &x * &x * (&b - &c);
+                sums[which].push_square_product_of_difference(&f(&x), &f(&b), &f(&c));
+                if plain {
+                    running[which] += &x * (&b - &c);
+                    sums[which].push_product_of_difference(&f(&x), &f(&b), &f(&c));
+                }
+            }
+            let mut one_by_one = sums.clone();
+            let singly: Vec<BigRational> = one_by_one.iter_mut().map(|s| s.total().to_rational()).collect();
+            let at_once: Vec<BigRational> = CommonDenominatorSum::totals(&mut sums).iter().map(|t| t.to_rational()).collect();
+            proptest::prop_assert_eq!(&singly, &running);
+            proptest::prop_assert_eq!(&at_once, &running);
+            let again: Vec<BigRational> = CommonDenominatorSum::totals(&mut sums).iter().map(|t| t.to_rational()).collect();
+            proptest::prop_assert_eq!(again, running);
+        }
+
         /// Several sums with products at shared long places (and some
         /// word terms), their totals at once: each is its own total, and
         /// the reference's running sum (P-003-sums).
@@ -1039,6 +1157,28 @@ mod tests {
     /// prime past `2^128`: `(1/P)((1/p)² − (1/(2p))²)` is `(2 − 1)(2 + 1) /
     /// (2p)²`, so 3 waits over `4 p²` under `P`; `(1/3)((1/p)² − 0²)` waits
     /// as 1 over `p²` under 3.
+    #[test]
+    fn a_long_place_squared_waits_under_the_place_denominator() {
+        // `x² (b − c)` at a long place `x = n / p`: one term under `p`
+        // itself (not `p²`), over the jump's word denominator; two such
+        // terms at `p` share it, and their total is the running sum.
+        let p = UBig::from(18446744073709551629u128);
+        let x = SmallRational::from_rational(&long_over(5, "18446744073709551629"));
+        let (b, c) = (s("1/3"), s("1/4"));
+        let mut sum = CommonDenominatorSum::default();
+        sum.push_square_product_of_difference(&x, &b, &c);
+        sum.push_square_product_of_difference(&x, &c, &s("-1/6"));
+        assert_eq!(sum.pending_square.len(), 1);
+        assert_eq!(sum.pending_square[&p].denominator, UBig::from(12u8));
+        assert!(sum.pending_long.is_empty() && sum.pending.is_empty());
+        let x = x.to_rational();
+        let expected = &x * &x * (q("1/3") - q("-1/6"));
+        assert_eq!(sum.total().to_rational(), expected);
+        // Equal values add nothing.
+        sum.push_square_product_of_difference(&SmallRational::from_rational(&x), &b, &b);
+        assert!(sum.pending_square.is_empty());
+    }
+
     #[test]
     fn square_jumps_wait_as_one_product() {
         let p = WORD_PRIMES[0];

@@ -44,6 +44,16 @@ pub trait Accumulator<T>: Default + Clone + Debug + Send {
     {
         self.push_product_of_difference(a, &b.squared(), &c.squared());
     }
+    /// Adds `a² · (b − c)` (the jump of a value at a place `a`, weighted
+    /// by the place's square: a first moment's term); an accumulator may
+    /// keep it under `a`'s own denominator rather than its square's
+    /// (P-003-sums).
+    fn push_square_product_of_difference(&mut self, a: &T, b: &T, c: &T)
+    where
+        T: Number,
+    {
+        self.push_product_of_difference(&a.squared(), b, c);
+    }
     /// The sum of every term so far (zero before the first). It may fold
     /// what it holds into a cheaper form, hence `&mut`.
     fn total(&mut self) -> T;
