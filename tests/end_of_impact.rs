@@ -334,6 +334,28 @@ fn check_certificate_from_until<T: Number>(spec: &Spec) -> Result<(), TestCaseEr
     Ok(())
 }
 
+/// The end of impact does not depend on the unit of time: with every
+/// length, gap and the horizon times `k` (the times scale with them;
+/// velocities and strains stay) the run to the end has the same outcome
+/// and its last transition at the scaled time (P-011-round). It did not:
+/// certified times were rounded up on an absolute grid of `10^-6`, past the
+/// horizon of a run in seconds of rods a few micrometres long.
+fn check_unit_free<T: Number>(spec: &Spec, k: &str) -> Result<(), TestCaseError> {
+    let k = q(k);
+    let (sc, small) = (spec.scene(), spec.scaled_lengths(&k).scene());
+    let run = solve_to_the_end::<T>(&sc.network, &sc.name, None, 3_000, &());
+    let scaled = solve_to_the_end::<T>(&small.network, &small.name, None, 3_000, &());
+    if run.stopped.is_some() || scaled.stopped.is_some() {
+        // The budget (or a load, which no run certifies).
+        return Ok(());
+    }
+    prop_assert_eq!(run.outcome, scaled.outcome);
+    let last =
+        |r: &exactwave::engine::EndRun<T>| r.end.last_transition.as_ref().map(|t| t.to_rational());
+    prop_assert_eq!(last(&run).map(|t| t * &k), last(&scaled));
+    Ok(())
+}
+
 fn config() -> Config {
     let cases = std::env::var("PROPTEST_CASES")
         .ok()
@@ -353,6 +375,16 @@ proptest! {
     /// solving further, to 2x and 4x the certified time, shows no later
     /// collision (P-011-certificate); each end's bound is at most the
     /// whole body's and certifies no later (P-011-end-weights).
+    /// The outcome and the last transition of a run to the end do not
+    /// depend on the unit of time (P-011-round).
+    #[test]
+    fn the_end_of_impact_does_not_depend_on_the_unit_of_time(
+        spec in any_scene(&WILD),
+        k in proptest::sample::select(vec!["1/1000000000", "1/1000", "1000"]),
+    ) {
+        on_scene(&spec, check_unit_free::<BigRational>(&spec, k))?;
+    }
+
     #[test]
     fn a_certified_end_has_no_later_collision(spec in any_scene(&WILD)) {
         on_scene(&spec, check_certified_end::<BigRational>(&spec))?;
@@ -483,6 +515,112 @@ fn no_impact_has_no_t_ii_in_the_report_nor_in_the_sweep() {
     let row = solve_point(&template, 0, &SweepOptions::default());
     assert_eq!(row.status, PointStatus::Proven);
     assert_eq!(row.measures.unwrap().t_ii, None);
+}
+
+/// Two equal bars (E = A = c = 1, length `l`), the striker at v = 1: the
+/// striker stops at t = 2 l and the bar leaves at v = 1, both unstrained,
+/// and no front moves any more. The run to the end is proven at the
+/// separation whatever the unit of length: it was not for `l = 10^-9`,
+/// where the certified time was rounded up to `10^-6`, far past the
+/// doublings of a run in which nothing moves any more (P-011-round).
+#[test]
+fn equal_bars_end_at_their_separation_in_any_unit() {
+    for (l, certified) in [("1", "2.000001"), ("1/1000000000", "2.000001e-9")] {
+        let sc = scene(&format!(
+            r#"
+            [[segment]]
+            name = "striker"
+            length = "{l}"
+            area = "1"
+            velocity = "1"
+            [[segment]]
+            name = "bar"
+            length = "{l}"
+            area = "1"
+            [[node]]
+            name = "tail"
+            kind = "free"
+            ends = ["striker.left"]
+            [[node]]
+            name = "contact"
+            kind = "contact"
+            ends = ["striker.right", "bar.left"]
+            [[node]]
+            name = "end"
+            kind = "free"
+            ends = ["bar.right"]
+            "#
+        ));
+        let run = to_the_end(&sc);
+        assert_eq!(run.outcome, EndOutcome::Proven, "l = {l}");
+        assert_eq!(run.end.last_transition, Some(q("2") * q(l)), "l = {l}");
+        let contact = sc.network.find_node("contact").unwrap();
+        assert_eq!(
+            verdict_of(&run, contact),
+            Verdict::OpenFrom { from: q(certified) },
+            "l = {l}"
+        );
+    }
+}
+
+/// Each reason the report gives for an end not proven is the one that
+/// holds: a constraint closed at the horizon (with and without a load on a
+/// body; with a load the report once blamed the load "while every
+/// constraint is open"), a load while every constraint is open, and a
+/// constraint open at the horizon but not yet certified.
+#[test]
+fn an_end_not_proven_is_given_the_reason_that_holds() {
+    // A striker (area `a`, v = 1) on a bar with an absorbing far end
+    // (E = c = 1, lengths 1), or with a free one when `far` says so.
+    let striker_on_bar = |a: &str, far: &str, until: &str| {
+        scene(&format!(
+            r#"
+            until = "{until}"
+            [[segment]]
+            name = "striker"
+            length = "1"
+            area = "{a}"
+            velocity = "1"
+            [[segment]]
+            name = "bar"
+            length = "1"
+            area = "1"
+            [[node]]
+            name = "tail"
+            kind = "free"
+            ends = ["striker.left"]
+            [[node]]
+            name = "contact"
+            kind = "contact"
+            ends = ["striker.right", "bar.left"]
+            [[node]]
+            name = "far"
+            kind = "{far}"
+            ends = ["bar.right"]
+            "#
+        ))
+    };
+    let reason = |sc: &Scene| {
+        let until = sc.until.clone().expect("a horizon");
+        let sol = solve::<BigRational>(&sc.network, &sc.name, &SolveOptions::until(until)).unwrap();
+        let report = Report::new(&sol, &[]);
+        assert!(!report.end_of_impact.proven);
+        report.end_of_impact.reason.expect("a reason")
+    };
+    let closed = "a constraint is closed at the end of the run";
+    let load = "the certificate (P-011) needs freely moving bodies, and a dashpot or a \
+                prescribed load acts on a body while every constraint is open";
+    // The heavy striker keeps pushing on the absorbing bar: closed at 10.
+    assert_eq!(reason(&striker_on_bar("3", "absorbing", "10")), closed);
+    // The light one leaves at t = 2: open, with the absorbing end a load.
+    assert_eq!(reason(&striker_on_bar("1/3", "absorbing", "10")), load);
+    // Equal bars, free: in contact at t = 1, and open but not yet
+    // certified at t = 2, the separation itself.
+    assert_eq!(reason(&striker_on_bar("1", "free", "1")), closed);
+    assert_eq!(
+        reason(&striker_on_bar("1", "free", "2")),
+        "not every constraint is certified open by the end of the run"
+    );
 }
 
 /// The two bars of `two_bars_separating_slowly_the_certificate_waits`

@@ -100,14 +100,14 @@ impl EndOfImpactRow {
             None
         } else if let Some(b) = budget {
             Some(b.to_string())
-        } else if sol.network.nodes().any(|(_, n)| n.kind.is_load()) {
+        } else if end.certificate.is_none() && sol.closed_at_until() {
+            Some("a constraint is closed at the end of the run".to_string())
+        } else if end.certificate.is_none() {
             Some(
                 "the certificate (P-011) needs freely moving bodies, and a dashpot or a \
                  prescribed load acts on a body while every constraint is open"
                     .to_string(),
             )
-        } else if end.certificate.is_none() {
-            Some("a constraint is closed at the end of the run".to_string())
         } else {
             Some("not every constraint is certified open by the end of the run".to_string())
         };

@@ -197,12 +197,19 @@ impl<T: Number> Solution<T> {
         // one product of a (long) place with a (short) jump per breakpoint
         // and quantity, no widths. The displacement sum is `∫_0^L d(y) (L -
         // y) dy = ∫ d dG` with `G(y) = y (L - y/2)`, likewise `d_last G(L) -
-        // Σ G(x_k) Δd_k` (P-011-until). Each sum is a [`Number::Sum`].
+        // Σ G(x_k) Δd_k` (P-011-until). With exact numbers it is read from
+        // the first two moments, `d_last L²/2 - L Σ x_k Δd_k + Σ x_k² Δd_k
+        // / 2`: the places' squares then wait under the places' own
+        // denominators, where each `G(x_k)` had one of twice the length;
+        // `f64` keeps the `G` form, which has no such cancellation. Each
+        // sum is a [`Number::Sum`].
+        let moments = displacement && T::EXACT;
         let mut v1 = T::Sum::default();
         let mut v2 = T::Sum::default();
         let mut d2 = T::Sum::default();
         let mut u = T::Sum::default();
         let mut d1 = T::Sum::default();
+        let mut x2 = T::Sum::default();
         let length = &self.constants(s).length;
         // `x (now − before)`, or with `square` `x (now² − before²)`: with
         // exact numbers the backend's sum takes it in its cheapest form
@@ -236,11 +243,15 @@ impl<T: Number> Solution<T> {
                 jump(&mut v1, x, &here[0], v, false);
                 jump(&mut v2, x, &here[0], v, true);
                 jump(&mut d2, x, &here[1], d, true);
-                if displacement {
+                if moments {
+                    if here[1] != *d {
+                        x2.push_square_product_of_difference(x, &here[1], d);
+                    }
+                } else if displacement {
                     let g = x.times(&length.minus(&x.halved()));
                     jump(&mut u, &g, &here[1], d, false);
                 }
-                if stretch {
+                if stretch || moments {
                     jump(&mut d1, x, &here[1], d, false);
                 }
             }
@@ -250,29 +261,39 @@ impl<T: Number> Solution<T> {
         let (v_sq, d_sq) = (v.squared(), d.squared());
         // The sums over the places share them: their totals at once.
         let mut shared = vec![v1, v2, d2];
-        if stretch {
+        if stretch || moments {
             shared.push(d1);
+        }
+        if moments {
+            shared.push(x2);
         }
         let mut totals = T::Sum::totals(&mut shared).into_iter();
         let mut total = || totals.next().expect("a total per sum");
         let (v1, v2, d2) = (total(), total(), total());
         let at_end = |g: &T, total: T| g.times(length).minus(&total);
-        let stretch = if stretch {
-            at_end(&d, total())
+        // `∫_0^L d dy`, the stretch's sum.
+        let first = (stretch || moments).then(|| at_end(&d, total()));
+        let rise = if moments {
+            // `L ∫ d dy - ∫ y d dy`, `∫ y d dy = (d_last L² - Σ x_k² Δd_k) / 2`.
+            let second = d.times(length).times(length).minus(&total()).halved();
+            let first = first.as_ref().expect("the first moment with the second");
+            length.times(first).minus(&second)
+        } else if displacement {
+            // `G(L) = L^2 / 2`.
+            d.times(&length.halved()).times(length).minus(&u.total())
         } else {
             T::zero()
+        };
+        let stretch = match first {
+            Some(first) if stretch => first,
+            _ => T::zero(),
         };
         ProfileSums {
             segment: s,
             v: at_end(&v, v1),
             v_squared: at_end(&v_sq, v2),
             d_squared: at_end(&d_sq, d2),
-            rise: if displacement {
-                // `G(L) = L^2 / 2`.
-                d.times(&length.halved()).times(length).minus(&u.total())
-            } else {
-                T::zero()
-            },
+            rise,
             stretch,
         }
     }
@@ -796,6 +817,39 @@ mod tests {
             r[1].coefficient,
             Some(r[1].recession.clone() / r[1].approach.clone())
         );
+    }
+
+    /// The coefficient is not bounded by 1 where another constraint acts
+    /// on a body during the collision (as the README says): three equal
+    /// free bars (L = A = E = c = 1) in a row, both contacts touching, the
+    /// first at v = 1. The second contact closes at t = 1, when the middle
+    /// bar's rigid velocity is 1/2 (it has half the momentum), and opens at
+    /// t = 3 with the last bar at 1 and the middle one at rest: e = 2, and
+    /// the energy at t = 4 is the initial 1/2.
+    #[test]
+    fn a_restitution_above_one_without_loss_in_a_row_of_bars() {
+        use crate::engine::{SolveOptions, solve};
+        use crate::scene::Scene;
+        let text = (1..=3).fold(String::from("until = \"4\"\n"), |text, k| {
+            let v = if k == 1 { "velocity = \"1\"\n" } else { "" };
+            text + &format!("[[segment]]\nname = \"r{k}\"\nlength = \"1\"\narea = \"1\"\n{v}")
+        }) + "[[node]]\nname = \"e1\"\nkind = \"free\"\nends = [\"r1.left\"]\n\
+               [[node]]\nname = \"c12\"\nkind = \"contact\"\nends = [\"r1.right\", \"r2.left\"]\n\
+               [[node]]\nname = \"c23\"\nkind = \"contact\"\nends = [\"r2.right\", \"r3.left\"]\n\
+               [[node]]\nname = \"e3\"\nkind = \"free\"\nends = [\"r3.right\"]\n";
+        let scene = Scene::from_toml_str(&text, "row").unwrap();
+        let sol: Solution<BigRational> =
+            solve(&scene.network, "row", &SolveOptions::until(q("4"))).unwrap();
+        let r = sol.restitutions();
+        assert_eq!(r.len(), 1, "{r:?}");
+        assert_eq!(sol.network.node(r[0].node).name, "c23");
+        assert_eq!((r[0].from.clone(), r[0].to.clone()), (q("1"), q("3")));
+        assert_eq!(
+            (r[0].approach.clone(), r[0].recession.clone()),
+            (q("1/2"), q("1"))
+        );
+        assert_eq!(r[0].coefficient, Some(q("2")));
+        assert_eq!(sol.energy_momentum_at(&q("4")).energy, q("1/2"));
     }
 
     /// P-082-free on Example 1: after the contact's last separation (14/5)

@@ -541,12 +541,16 @@ impl<T: Number> Solution<T> {
     /// momentum and energy while every constraint is open, so the
     /// certificate's free bodies do not exist (P-014, P-016). `None` when
     /// the certificate is to be evaluated.
-    fn end_without_certificate(&self) -> Option<EndOfImpact<T>> {
-        let closed = self
-            .network
+    /// Whether some constraint is closed just after `until`.
+    pub(crate) fn closed_at_until(&self) -> bool {
+        self.network
             .nodes()
-            .any(|(id, n)| n.kind.is_constraint() && self.closed_after(id, &self.until));
-        (closed || self.network.nodes().any(|(_, n)| n.kind.is_load())).then(|| EndOfImpact {
+            .any(|(id, n)| n.kind.is_constraint() && self.closed_after(id, &self.until))
+    }
+
+    fn end_without_certificate(&self) -> Option<EndOfImpact<T>> {
+        let loaded = self.network.nodes().any(|(_, n)| n.kind.is_load());
+        (self.closed_at_until() || loaded).then(|| EndOfImpact {
             last_transition: self.transitions.last().map(|t| t.time.clone()),
             proven: false,
             certificate: None,
@@ -773,49 +777,80 @@ fn verdict<T: Number>(t0: &T, g: &T, w: &T, b2: &[T]) -> Verdict<T> {
             Verdict::Stalled
         };
     }
-    // Rational `U >= sum B`; grown a little until the exact test passes
-    // (it fails only when `U` equals the sum of roots exactly).
-    let mut upper = b2.iter().fold(T::zero(), |acc, b| acc.plus(&sqrt_upper(b)));
-    // `2^-40`, in the backend's own numbers.
-    let step = T::one().divided_by(&T::from_integer(1 << 40));
-    let grow = T::one().plus(&step);
+    // Rational `U >= sum B`: the bound is positive after `t0 + (U - g) /
+    // w`. At that time rounded up it fails only when it is that time
+    // exactly and `U` the sum of the roots exactly; any later time then
+    // passes, and the next one on the grid is taken (with `f64`, whose
+    // roundings may fail it again, a step twice as long each time). The
+    // steps are those of the rounding, relative to the time: none is a
+    // fixed length of time (P-011-round).
+    let upper = b2.iter().fold(T::zero(), |acc, b| acc.plus(&sqrt_upper(b)));
+    let mut from = round_up(&t0.plus(&upper.minus(g).divided_by(w)));
+    let mut steps = T::one();
     loop {
-        let from = round_up(&t0.plus(&upper.minus(g).divided_by(w)));
         if exceeds(&g.plus(&w.times(&from.minus(t0))), b2) {
             return Verdict::OpenFrom { from };
         }
-        upper = upper.times(&grow).plus(&step);
+        let grid = T::from_rational(&ten_to_minus(rounding_digits(&from.to_rational())));
+        from = round_up(&from.plus(&grid.times(&steps)));
+        steps = steps.times(&T::from_integer(2));
     }
 }
 
-/// The next multiple of `10^-6` at or above `t`: a later certified time is
-/// as valid (the bound only grows) and reads far better than the exact
-/// quotient of the root's bound.
+/// `10^-digits`.
+fn ten_to_minus(digits: u32) -> BigRational {
+    BigRational::new(1.into(), num_bigint::BigInt::from(10u8).pow(digits))
+}
+
+/// The next multiple of `10^-digits` at or above `t`, with `digits` the
+/// [`rounding_digits`] of `t`: a later certified time is as valid (the
+/// bound only grows) and reads far better than the exact quotient of the
+/// root's bound.
 fn round_up<T: Number>(t: &T) -> T {
     use num_integer::Integer;
-    const SCALE: i64 = 1_000_000;
     let r = t.to_rational();
-    // `ceil(t 10^6)` by one division of integers: the product of rationals
-    // would first take the gcd of the long denominator with the scale. In
-    // words where the parts fit (`|n| 10^6` fits `i128`), and `k / 10^6`
-    // then reduced by the backend (a word gcd), not by num-rational.
-    if let (Some(n), Some(d)) = (
+    let digits = rounding_digits(&r);
+    // `ceil(t 10^digits)` by one division of integers: the product of
+    // rationals would first take the gcd of the long denominator with the
+    // scale. In words where the parts fit (`|n| 10^digits` fits `i128`),
+    // and `k / 10^digits` then reduced by the backend (a word gcd), not by
+    // num-rational.
+    let word_scale = 10i64.checked_pow(digits);
+    if let (Some(scale), Some(n), Some(d)) = (
+        word_scale,
         num_traits::ToPrimitive::to_i64(r.numer()),
         num_traits::ToPrimitive::to_i64(r.denom()),
-    ) && let Ok(k) = i64::try_from(Integer::div_ceil(
-        &(i128::from(n) * i128::from(SCALE)),
-        &i128::from(d),
-    )) {
-        return T::from_integer(k).divided_by(&T::from_integer(SCALE));
+    ) && let Some(scaled) = i128::from(n).checked_mul(i128::from(scale))
+        && let Ok(k) = i64::try_from(Integer::div_ceil(&scaled, &i128::from(d)))
+    {
+        return T::from_integer(k).divided_by(&T::from_integer(scale));
     }
-    let scale = num_bigint::BigInt::from(SCALE);
+    let scale = ten_to_minus(digits).denom().clone();
     let k = (r.numer() * &scale).div_ceil(r.denom());
     // A long `t` near a short multiple (the usual case: certified times
-    // are of the order of the run's): `k / 10^6` reduced in words.
-    if let Some(k) = num_traits::ToPrimitive::to_i64(&k) {
-        return T::from_integer(k).divided_by(&T::from_integer(SCALE));
+    // are of the order of the run's): `k / 10^digits` reduced in words.
+    if let (Some(k), Some(scale)) = (num_traits::ToPrimitive::to_i64(&k), word_scale) {
+        return T::from_integer(k).divided_by(&T::from_integer(scale));
     }
     T::from_rational(&BigRational::new(k, scale))
+}
+
+/// The decimals a certified time `t` is rounded up to: seven significant
+/// digits, or six decimals where those are finer (`t >= 1`, and `t <= 0`).
+/// Relative below 1, so that the verdict does not depend on the unit of
+/// time: a run in seconds of rods of a few micrometres, certified at about
+/// `2e-9`, is rounded to `1e-15`, not past its own horizon to `1e-6`.
+fn rounding_digits(t: &BigRational) -> u32 {
+    use num_integer::Integer;
+    if !Number::is_positive(t) || *t >= <BigRational as Number>::one() {
+        return 6;
+    }
+    // `10^-m <= t < 10^-(m-1)` for the smallest `m` with `d <= n 10^m`,
+    // that is `ceil(d / n) <= 10^m`: `m` is the number of decimal digits
+    // of `ceil(d / n) - 1` (at least 1, as `d > n`).
+    let above = t.denom().div_ceil(t.numer()) - 1u8;
+    let m = above.to_string().len() as u32;
+    6 + m
 }
 
 /// Whether `x > sum sqrt(b2)` for one or two non-negative `b2`, exactly:
@@ -983,16 +1018,26 @@ mod tests {
         }
     }
 
-    /// `round_up` is the ceiling on the grid of `10^-6` (num-rational's
-    /// `ceil` of the scaled value), at, between and below grid points, for
-    /// negative values, for long denominators and for long values.
+    /// `round_up` is the ceiling on the grid of `10^-6` from 1 on (and at
+    /// or below 0), and of seven significant digits below 1
+    /// (num-rational's `ceil` of the scaled value, the decade found by
+    /// comparing with powers of ten): at, between and below grid points,
+    /// at the decades' edges, for negative values, for long denominators
+    /// and for long values.
     #[test]
-    fn round_up_is_the_ceiling_on_the_micro_grid() {
+    fn round_up_is_the_ceiling_on_seven_digits_or_the_micro_grid() {
         let long = "1/340282366920938463463374607431768211457";
         for t in [
             "0",
             "1/2",
             "0.500001",
+            "0.5000001",
+            "1/10",
+            "0.0999999999",
+            "1/1000000",
+            "1/519000000",
+            "1",
+            "0.99999999",
             "7/3",
             "-7/3",
             "-0.0000005",
@@ -1001,16 +1046,33 @@ mod tests {
             "-1/3",
             "9223372036854775807/3",
             "-9223372036854775807/7",
+            "1/9223372036854775807",
             // Long values whose multiple of 10^-6 is past the words, and
             // one near a short multiple.
             "340282366920938463463374607431768211457/3",
             "-340282366920938463463374607431768211457/3",
             "340282366920938463463374607431768211457/340282366920938463463374607431768211459",
         ] {
-            let scale = q("1000000");
-            let expected = (q(t) * &scale).ceil() / &scale;
-            assert_eq!(round_up::<BigRational>(&q(t)), expected, "{t}");
-            let fast = crate::number::SmallRational::from_rational(&q(t));
+            let x = q(t);
+            let ten = q("10");
+            // Below 1: the `k` with `10^(k-1) <= x < 10^k`, seven digits
+            // from there.
+            let digits = if x > q("0") && x < q("1") {
+                let (mut k, mut power) = (0i32, q("1"));
+                while x < power {
+                    power /= &ten;
+                    k -= 1;
+                }
+                u32::try_from(6 - k).unwrap()
+            } else {
+                6
+            };
+            assert_eq!(rounding_digits(&x), digits, "{t}");
+            let scale = BigRational::from_integer(num_bigint::BigInt::from(10u8).pow(digits));
+            let expected = (&x * &scale).ceil() / &scale;
+            assert!(expected >= x, "{t}");
+            assert_eq!(round_up::<BigRational>(&x), expected, "{t}");
+            let fast = crate::number::SmallRational::from_rational(&x);
             assert_eq!(round_up(&fast).to_rational(), expected, "{t}");
         }
     }
@@ -1061,8 +1123,8 @@ mod tests {
         let Verdict::OpenFrom { from } = v else {
             panic!("{v:?}")
         };
-        // The next multiple of 10^-6 above 1/2 (1/2 itself does not pass).
-        assert_eq!(from, q("0.500001"));
+        // The next multiple of 10^-7 above 1/2 (1/2 itself does not pass).
+        assert_eq!(from, q("0.5000001"));
         assert_eq!(
             verdict(&q("0"), &q("0"), &q("0"), &[q("0")]),
             Verdict::<BigRational>::Resting
