@@ -35,7 +35,7 @@ pub struct SceneArgs {
     /// The scene file (TOML).
     scene: PathBuf,
     /// Horizon, an exact number; overrides the scene's `until`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     until: Option<String>,
     /// Number backend: fast | exact | f64.
     #[arg(long, value_enum, default_value_t = Numbers::Fast)]
@@ -52,17 +52,28 @@ pub struct SceneArgs {
 #[derive(clap::Args)]
 pub struct StyleArgs {
     /// Decimals rounded to N places instead of exact fractions (2 gives the
-    /// seed paper's presentation).
-    #[arg(long, value_name = "N")]
-    decimals: Option<usize>,
+    /// seed paper's presentation; at most 1000, where the exact fraction
+    /// has every digit).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(..=MAX_DECIMALS))]
+    decimals: Option<u16>,
     /// Exact fractions and decimals side by side (N places, default 6).
     #[arg(long)]
     both: bool,
 }
 
+/// The most places `--decimals` takes: past it the formatter's width runs
+/// out (a panic at 65,536), and a run spends seconds per value.
+const MAX_DECIMALS: i64 = 1000;
+
 impl StyleArgs {
+    /// The options of these that were given, by name.
+    pub fn given(&self) -> impl Iterator<Item = &'static str> {
+        let decimals = self.decimals.map(|_| "--decimals");
+        decimals.into_iter().chain(self.both.then_some("--both"))
+    }
+
     pub fn style(&self) -> NumberStyle {
-        match (self.both, self.decimals) {
+        match (self.both, self.decimals.map(usize::from)) {
             (true, n) => NumberStyle::Both(n.unwrap_or(6)),
             (false, Some(n)) => NumberStyle::Decimal(n),
             (false, None) => NumberStyle::Exact,
@@ -172,7 +183,7 @@ pub struct LatticeArgs {
     scene: SceneArgs,
     /// Draw from this time on (default 0); the diagram ends at the horizon
     /// (`--until`).
-    #[arg(long, value_name = "T0")]
+    #[arg(long, value_name = "T0", allow_hyphen_values = true)]
     from: Option<String>,
     /// Write each domain's label (I0, II3, …) in it.
     #[arg(long)]
@@ -195,7 +206,7 @@ pub struct PlotWhat {
     #[arg(long, value_name = "CONSTRAINT")]
     gap: Option<String>,
     /// Velocity and strain along x at time T.
-    #[arg(long, value_name = "T")]
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
     profile: Option<String>,
     /// The force a contact or barrier carries over time.
     #[arg(long, value_name = "CONSTRAINT")]
@@ -386,6 +397,20 @@ impl Job for DomainsJob {
     }
 }
 
+impl DomainsArgs {
+    /// Whether the output is JSON (and so the errors are).
+    pub fn json(&self) -> bool {
+        matches!(self.format, ListingFormat::Json)
+    }
+}
+
+impl HistoryArgs {
+    /// Whether the output is JSON (and so the errors are).
+    pub fn json(&self) -> bool {
+        matches!(self.format, HistoryFormat::Json)
+    }
+}
+
 /// `exactwave domains`.
 pub fn domains(args: DomainsArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
@@ -393,17 +418,18 @@ pub fn domains(args: DomainsArgs) -> Result<Output, Failure> {
     let scene = &loaded.scene;
     let segments: Vec<SegmentId> = match &args.segment {
         None => scene.network.segment_ids().collect(),
-        Some(name) => match scene.network.find_segment(name) {
-            Some(id) => vec![id],
-            None => {
+        // A segment given in pieces: every piece.
+        Some(name) => {
+            let pieces = scene.network.pieces_of(name);
+            if pieces.is_empty() {
                 problems.push(Problem::new(
                     Item::Option("--segment".into()),
                     None,
                     format!("{name:?} is not a segment of the scene"),
                 ));
-                Vec::new()
             }
-        },
+            pieces
+        }
     };
     let job = DomainsJob {
         segments,

@@ -250,10 +250,15 @@ struct Rendered {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return refuse_arguments(e),
+    };
     let format = match &cli.command {
         Some(Command::Solve(args)) => args.format,
         Some(Command::Sweep(args)) if args.format == sweep_cli::SweepFormat::Jsonl => Format::Json,
+        Some(Command::Domains(args)) if args.json() => Format::Json,
+        Some(Command::History(args)) if args.json() => Format::Json,
         _ => Format::Text,
     };
     let outcome = run(cli.command).and_then(|out| {
@@ -274,6 +279,40 @@ fn main() -> ExitCode {
     }
 }
 
+/// Arguments the parser refused: its own message and status, or, when the
+/// arguments ask for JSON (`--format json`, `jsonl`), the JSON error object
+/// every other error of such a run is, so that a script reads one form.
+/// Help and the version are printed as asked.
+fn refuse_arguments(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    let args: Vec<String> = std::env::args().collect();
+    let json = args
+        .windows(2)
+        .any(|w| w[0] == "--format" && matches!(w[1].as_str(), "json" | "jsonl"))
+        || args
+            .iter()
+            .any(|a| matches!(a.as_str(), "--format=json" | "--format=jsonl"));
+    let shown = matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    );
+    if !json || shown {
+        e.exit();
+    }
+    let text = e.render().to_string();
+    let message = text.trim().trim_start_matches("error: ");
+    // Only the error, not the usage and help lines the parser adds.
+    let message = ["\n\nUsage:", "\n\nFor more information"]
+        .iter()
+        .fold(message, |m, tail| m.split(tail).next().unwrap_or(m))
+        .trim();
+    let failure = Failure::bad_input(anyhow::anyhow!("{message}"));
+    let _ = writeln!(std::io::stderr(), "{}", failure.to_json());
+    ExitCode::from(failure.status)
+}
+
 /// Dispatches one command to its output.
 fn run(command: Option<Command>) -> Result<Output, Failure> {
     match command {
@@ -286,6 +325,7 @@ fn run(command: Option<Command>) -> Result<Output, Failure> {
                 layout: TextOptions::for_stdout(),
                 tables: Vec::new(),
                 style: NumberStyle::Exact,
+                table_flags: Vec::new(),
             };
             let done = run_scene(&Scene::seed_example_1(), SEED_EXAMPLE_1_ORIGIN, &run, &[])?;
             Ok(Output {
@@ -360,6 +400,9 @@ struct RunOptions {
     /// For the table formats: which tables, and how numbers are written.
     tables: Vec<ReportTable>,
     style: NumberStyle,
+    /// The options given that only the table formats read (refused with
+    /// another format, not ignored).
+    table_flags: Vec<&'static str>,
 }
 
 /// The origin label of a scene read from stdin.
@@ -379,6 +422,12 @@ fn solve_file(args: SolveArgs) -> Result<Output, Failure> {
         .with_all_digits(args.all_digits),
         tables: commands::tables(args.table),
         style: args.style.style(),
+        table_flags: args
+            .table
+            .map(|_| "--table")
+            .into_iter()
+            .chain(args.style.given())
+            .collect(),
     };
     let done = run_scene(&scene, &origin, &run, &args.probes)?;
     Ok(Output {
@@ -414,6 +463,15 @@ fn run_scene(
     probes: &[String],
 ) -> Result<Rendered, Failure> {
     let mut problems = Vec::new();
+    if !matches!(run.format, Format::Md | Format::Latex | Format::Csv) {
+        for flag in &run.table_flags {
+            problems.push(Problem::new(
+                Item::Option((*flag).into()),
+                None,
+                "applies to the tables of --format md, latex or csv".to_string(),
+            ));
+        }
+    }
     // No horizon anywhere: solve to the proven end of impact (P-011).
     let to_the_end = run.until.is_none() && scene.until.is_none();
     let until = if to_the_end {
@@ -638,24 +696,27 @@ fn parse_section(
     let mut bad = |field: &str, message: String| {
         problems.push(Problem::new(item.clone(), Some(field), message));
     };
-    let id = scene.network.find_segment(segment);
-    if id.is_none() {
+    // A segment given in pieces is addressed by its own name, `X` along
+    // the whole of it, or by a piece's.
+    let net = &scene.network;
+    let pieces = net.pieces_of(segment);
+    if pieces.is_empty() {
         bad(
             "SEGMENT",
             format!("{segment:?} is not a segment of the scene"),
         );
     }
     let x = parse_exact(x).map_err(|e| bad("X", e.to_string())).ok();
-    let (id, x) = (id?, x?);
-    let length = &scene.network.segment(id).length;
-    if x < BigRational::from_integer(0.into()) || x > *length {
+    let x = x.filter(|_| !pieces.is_empty())?;
+    let section = net.section(segment, &x);
+    if section.is_none() {
+        let length: BigRational = pieces.iter().map(|&p| &net.segment(p).length).sum();
         bad(
             "X",
             format!("must be within the segment, 0 <= X <= {length}, got {x}"),
         );
-        return None;
     }
-    Some((id, x))
+    section
 }
 
 /// A time within `[0, until]`, or a problem naming the option and field.

@@ -596,3 +596,25 @@ fn initial_pieces_with_gaps_overlaps_and_outside_are_refused() {
         &[r#"segment "bar": initial pieces end at 1/2, short of the segment's right end at 1"#],
     );
 }
+
+/// Names that would collide with those of a segment's pieces (`NAME[k]`,
+/// the welds `NAME[k|k+1]`), or split a table's row (a line break), are
+/// refused, each naming its item: a user segment `bar[1]` beside a
+/// segment `bar` in pieces was once refused with false messages only
+/// (a name "used by more than one segment", ends "used by both nodes").
+#[test]
+fn names_with_brackets_or_control_characters_are_refused() {
+    let text = GOOD
+        .replace("name = \"rod2\"", "name = \"rod[2]\"")
+        .replace("\"rod2.", "\"rod[2].")
+        .replace("name = \"wall\"", "name = \"wall\\nleft\"")
+        .replace("name = \"good\"", "name = \"good\\tscene\"");
+    assert_problems(
+        &text,
+        &[
+            r#"segment "rod[2]": name must not contain "[" or "]": NAME[k] names the pieces of a segment given in pieces"#,
+            "node \"wall\\nleft\": name must not contain control characters (a line break, a tab, …)",
+            "scene: name must not contain control characters (a line break, a tab, …)",
+        ],
+    );
+}

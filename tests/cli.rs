@@ -208,6 +208,82 @@ fn probes_report_the_state_at_a_section() {
     assert_eq!(p["displacement"], "1/20");
 }
 
+/// A segment given in pieces is addressed by its own name, `X` along the
+/// whole of it (it once had to be `NAME[k]` and `X` along the piece, and
+/// the error gave no hint): a bar at rest whose right half moves at v = 1,
+/// probed at t = 0 at 3/4 (in `bar[2]`, at 1/4 along it), at the cut 1/2
+/// (the right-hand piece, at its left end) and at 1/4; a section past its
+/// length is refused with the whole length.
+#[test]
+fn a_segment_given_in_pieces_is_probed_by_its_own_name() {
+    let path = temp_scene(
+        "pieces.toml",
+        r#"until = "1"
+[[segment]]
+name = "bar"
+length = "1"
+area = "1"
+[[segment.initial]]
+from = "0"
+to = "1/2"
+[[segment.initial]]
+from = "1/2"
+to = "1"
+velocity = "1"
+[[node]]
+name = "a"
+kind = "free"
+ends = ["bar.left"]
+[[node]]
+name = "b"
+kind = "free"
+ends = ["bar.right"]
+"#,
+    );
+    let o = exactwave(&[
+        "solve",
+        &path,
+        "--probe",
+        "bar:3/4:0",
+        "--probe",
+        "bar:1/2:0",
+        "--probe",
+        "bar:1/4:0",
+        "--probe",
+        "bar[1]:1/4:0",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let probe = |k: usize| {
+        let p = &v["probes"][k];
+        (
+            p["segment"].as_str().unwrap().to_string(),
+            p["x"].as_str().unwrap().to_string(),
+            p["velocity"].as_str().unwrap().to_string(),
+        )
+    };
+    let owned = |(s, x, v): (&str, &str, &str)| (s.to_string(), x.to_string(), v.to_string());
+    assert_eq!(probe(0), owned(("bar[2]", "1/4", "1")));
+    // At the cut the weld between the pieces has already met the two
+    // velocities halfway, just after t = 0.
+    assert_eq!(probe(1), owned(("bar[2]", "0", "1/2")));
+    assert_eq!(probe(2), owned(("bar[1]", "1/4", "0")));
+    assert_eq!(probe(3), probe(2));
+    let o = exactwave(&["solve", &path, "--probe", "bar:5/4:0", "--probe", "rod:0:0"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.contains("must be within the segment, 0 <= X <= 1, got 5/4"),
+        "{err}"
+    );
+    assert!(
+        err.contains(r#"SEGMENT "rod" is not a segment of the scene"#),
+        "{err}"
+    );
+}
+
 #[test]
 fn bad_scenes_exit_with_status_2_and_name_every_problem() {
     let path = temp_scene(
@@ -820,4 +896,190 @@ fn all_digits_prints_long_exact_values_whole() {
     let whole = stdout(&o);
     assert!(!whole.contains(" digits]"));
     assert!(whole.len() > short.len());
+}
+
+/// `--table`, `--decimals` and `--both` shape the tables of `--format md`,
+/// `latex` and `csv`: with the text report or JSON they are refused, each
+/// named, where they were once ignored without a word.
+#[test]
+fn table_options_with_another_format_are_refused_not_ignored() {
+    let scene = example("seed-example-1.toml");
+    for format in ["text", "json"] {
+        let o = exactwave(&[
+            "solve",
+            &scene,
+            "--format",
+            format,
+            "--table",
+            "events",
+            "--decimals",
+            "3",
+            "--both",
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{format}");
+        let err = stderr(&o);
+        for flag in ["--table", "--decimals", "--both"] {
+            assert!(
+                err.contains(flag)
+                    && err.contains("applies to the tables of --format md, latex or csv"),
+                "{format} {flag}: {err}"
+            );
+        }
+    }
+    let o = exactwave(&[
+        "solve",
+        &scene,
+        "--format",
+        "md",
+        "--table",
+        "events",
+        "--decimals",
+        "3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// `--decimals` is at most 1000: 65536 once panicked in the formatter
+/// (exit 101), and a million spent seconds per value.
+#[test]
+fn decimals_past_the_limit_are_refused_not_a_panic() {
+    let scene = example("seed-example-1.toml");
+    for args in [
+        vec![
+            "solve",
+            scene.as_str(),
+            "--format",
+            "md",
+            "--decimals",
+            "65536",
+        ],
+        vec![
+            "domains",
+            scene.as_str(),
+            "--format",
+            "md",
+            "--decimals",
+            "1001",
+        ],
+    ] {
+        let o = exactwave(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = stderr(&o);
+        assert!(
+            err.contains("--decimals") && !err.contains("panicked"),
+            "{err}"
+        );
+    }
+    let o = exactwave(&[
+        "solve",
+        &scene,
+        "--format",
+        "md",
+        "--decimals",
+        "1000",
+        "--table",
+        "events",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// A negative time given to any command is the same refusal, naming the
+/// option (`domains`, `history`, `lattice`, `plot` and `report` once left
+/// `-1` to the argument parser: "unexpected argument '-1'").
+#[test]
+fn negative_times_are_refused_alike_by_every_command() {
+    let scene = example("seed-example-1.toml");
+    let svg = std::env::temp_dir().join(format!("exactwave-neg-{}.svg", std::process::id()));
+    let svg = svg.to_str().unwrap();
+    for args in [
+        vec!["solve", scene.as_str(), "--until", "-1"],
+        vec!["domains", scene.as_str(), "--until", "-1"],
+        vec!["history", scene.as_str(), "--at", "rod1:0", "--until", "-1"],
+        vec!["lattice", scene.as_str(), "--until", "-1", "-o", svg],
+        vec!["report", scene.as_str(), "--until", "-1", "-o", svg],
+    ] {
+        let o = exactwave(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(
+            stderr(&o).contains("option --until: must be >= 0, got -1"),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+    }
+    let o = exactwave(&["lattice", &scene, "--from", "-1", "-o", svg]);
+    assert!(
+        stderr(&o).contains("option --from: T0 must be within the solved time"),
+        "{}",
+        stderr(&o)
+    );
+    let o = exactwave(&["plot", &scene, "--profile", "-1", "-o", svg]);
+    assert!(
+        stderr(&o).contains("option --profile: T must be within the solved time"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+/// With `--format json` every error is the one JSON object on stderr: the
+/// argument parser's refusals too (they were its plain text), and the
+/// scene problems of `domains` and `history` (they were text).
+#[test]
+fn json_runs_report_every_error_as_json() {
+    let scene = example("seed-example-1.toml");
+    let bad = temp_scene("bad-json.toml", "[[segment]]\nname = \"a\"\n");
+    for (args, expected) in [
+        (
+            vec!["solve", scene.as_str(), "--format", "json", "--bogus"],
+            "unexpected argument '--bogus'",
+        ),
+        (
+            vec!["solve", scene.as_str(), "--format=json", "--numbers", "big"],
+            "invalid value 'big'",
+        ),
+        (
+            vec![
+                "solve",
+                scene.as_str(),
+                "--format",
+                "json",
+                "--max-events",
+                "-1",
+            ],
+            "-1",
+        ),
+        (
+            vec!["domains", bad.as_str(), "--format", "json"],
+            "length is missing",
+        ),
+        (
+            vec![
+                "history",
+                bad.as_str(),
+                "--at",
+                "a:0",
+                "--until",
+                "1",
+                "--format",
+                "json",
+            ],
+            "length is missing",
+        ),
+    ] {
+        let o = exactwave(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let e: serde_json::Value = serde_json::from_str(&stderr(&o))
+            .unwrap_or_else(|err| panic!("{args:?}: not one JSON object ({err}): {}", stderr(&o)));
+        assert_eq!(e["exit_status"], 2, "{args:?}");
+        assert!(
+            e["error"].as_str().unwrap().contains(expected),
+            "{args:?}: {e}"
+        );
+        assert!(
+            !e["error"].as_str().unwrap().contains("Usage:"),
+            "{args:?}: {e}"
+        );
+    }
+    // Help is still help.
+    let o = exactwave(&["solve", "--format", "json", "--help"]);
+    assert!(o.status.success() && stdout(&o).contains("Usage:"));
 }

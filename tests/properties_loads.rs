@@ -246,9 +246,10 @@ proptest! {
         let scene = Scene::from_toml_str(&toml, "pieces")
             .map_err(|e| TestCaseError::fail(format!("{e}\n{toml}")))?;
 
-        // The same pieces written as welded segments.
+        // The same pieces written as welded segments, named as a scene may
+        // name them (`NAME[k]` is the pieces' own).
         let mut welded = spec.clone();
-        let name = |k: usize| format!("{}[{}]", whole.name, k + 1);
+        let name = |k: usize| format!("{}_{}", whole.name, k + 1);
         let parts: Vec<_> = (0..n)
             .map(|k| {
                 let mut s = whole.clone();
@@ -272,7 +273,7 @@ proptest! {
         }
         for k in 1..n {
             welded.nodes.push(NodeSpec {
-                name: format!("{}[{}|{}]", whole.name, k, k + 1),
+                name: format!("{}_{}_{}", whole.name, k, k + 1),
                 kind: NodeKind::Weld,
                 ends: vec![(name(k - 1), Side::Right), (name(k), Side::Left)],
             });
@@ -284,7 +285,10 @@ proptest! {
             .map_err(|e| TestCaseError::fail(format!("{e}\n{toml}")))?;
         let b = welded.solve()?;
         for (id, seg) in b.network.segments() {
-            let other = a.network.find_segment(&seg.name).expect("same segments");
+            // A piece `NAME_k` of the welded scene is `NAME[k]` of the other.
+            let piece = (1..=n).find(|&k| seg.name == name(k - 1));
+            let in_pieces = piece.map_or(seg.name.clone(), |k| format!("{}[{k}]", whole.name));
+            let other = a.network.find_segment(&in_pieces).expect("same segments");
             prop_assert_eq!(a.f_line(other), b.f_line(id), "f of {}\n{}", seg.name, toml);
             prop_assert_eq!(a.phi_line(other), b.phi_line(id), "phi of {}\n{}", seg.name, toml);
         }

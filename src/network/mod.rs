@@ -112,6 +112,68 @@ impl Network {
             .map(|(id, _)| id)
     }
 
+    /// The segments a scene's segment of that name is made of, left to
+    /// right: the segment itself, or, for one given in pieces (P-015), its
+    /// pieces `NAME[1]`, `NAME[2]`, …; none for no such segment.
+    ///
+    /// ```
+    /// use exactwave::scene::Scene;
+    /// let scene = Scene::from_toml_str(r#"
+    ///     [[segment]]
+    ///     name = "bar"
+    ///     length = "1"
+    ///     area = "1"
+    ///     [[segment.initial]]
+    ///     from = "0"
+    ///     to = "1/4"
+    ///     [[segment.initial]]
+    ///     from = "1/4"
+    ///     to = "1"
+    ///     velocity = "1"
+    ///     [[node]]
+    ///     name = "a"
+    ///     kind = "free"
+    ///     ends = ["bar.left"]
+    ///     [[node]]
+    ///     name = "b"
+    ///     kind = "free"
+    ///     ends = ["bar.right"]
+    /// "#, "doc").unwrap();
+    /// let net = &scene.network;
+    /// let names: Vec<&str> = net.pieces_of("bar").iter().map(|&s| net.segment(s).name.as_str()).collect();
+    /// assert_eq!(names, ["bar[1]", "bar[2]"]);
+    /// assert!(net.pieces_of("rod").is_empty());
+    /// ```
+    pub fn pieces_of(&self, name: &str) -> Vec<SegmentId> {
+        if let Some(id) = self.find_segment(name) {
+            return vec![id];
+        }
+        (1..)
+            .map_while(|k| self.find_segment(&format!("{name}[{k}]")))
+            .collect()
+    }
+
+    /// The section `x` along a scene's segment `name` (measured from its
+    /// left end) as a segment of the network and `x` along it: for a
+    /// segment given in pieces, the piece that holds `x`, the right-hand
+    /// one at a cut between two. `None` for no such segment or `x` outside
+    /// `[0, L]`.
+    pub fn section(&self, name: &str, x: &BigRational) -> Option<(SegmentId, BigRational)> {
+        let pieces = self.pieces_of(name);
+        let mut start = BigRational::from_integer(0.into());
+        if *x < start {
+            return None;
+        }
+        for (k, &id) in pieces.iter().enumerate() {
+            let end = &start + &self.segment(id).length;
+            if *x < end || (k + 1 == pieces.len() && *x == end) {
+                return Some((id, x - &start));
+            }
+            start = end;
+        }
+        None
+    }
+
     /// The node of that name.
     pub fn find_node(&self, name: &str) -> Option<NodeId> {
         self.nodes().find(|(_, n)| n.name == name).map(|(id, _)| id)

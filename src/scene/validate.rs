@@ -143,6 +143,29 @@ impl Checker<'_> {
         }
     }
 
+    /// A segment's or node's `name`: a string with no control character (a
+    /// line break would split a table's row) and, with `pieces`, no `[` or
+    /// `]`, which name the pieces of a segment given in pieces and the
+    /// welds between them (P-015). A name with a problem is still returned,
+    /// so that the ends naming it are not reported too.
+    fn name(&mut self, value: Option<&Value>, pieces: bool) -> Option<String> {
+        let name = self.string("name", value)?;
+        if name.chars().any(char::is_control) {
+            self.problem(
+                Some("name"),
+                "must not contain control characters (a line break, a tab, …)",
+            );
+        }
+        if pieces && name.contains(['[', ']']) {
+            self.problem(
+                Some("name"),
+                "must not contain \"[\" or \"]\": NAME[k] names the pieces of a segment given \
+                 in pieces",
+            );
+        }
+        Some(name)
+    }
+
     fn string(&mut self, field: &str, value: Option<&Value>) -> Option<String> {
         match value? {
             Value::String(s) if !s.trim().is_empty() => Some(s.clone()),
@@ -169,7 +192,7 @@ pub fn validate(raw: RawScene) -> Result<Scene, Problems> {
         problems: &mut problems,
     };
     top.unknown_keys(&raw.unknown, SCENE_KEYS);
-    let name = top.string("name", raw.name.as_ref()).unwrap_or_default();
+    let name = top.name(raw.name.as_ref(), false).unwrap_or_default();
     let until = top.number("until", raw.until.as_ref());
     if let Some(u) = &until
         && *u < BigRational::from_integer(0.into())
@@ -263,7 +286,7 @@ fn segment(raw: &RawSegment, index: usize, problems: &mut Vec<Problem>) -> Segme
         problems,
     };
     c.unknown_keys(&raw.unknown, SEGMENT_KEYS);
-    let name = match c.string("name", raw.name.as_ref()) {
+    let name = match c.name(raw.name.as_ref(), true) {
         Some(n) => n,
         None => {
             if raw.name.is_none() {
@@ -421,7 +444,7 @@ fn node_spec(raw: &RawNode, index: usize, problems: &mut Vec<Problem>) -> NodeSp
         problems,
     };
     c.unknown_keys(&raw.unknown, NODE_KEYS);
-    let name = c.string("name", raw.name.as_ref()).unwrap_or_else(|| {
+    let name = c.name(raw.name.as_ref(), true).unwrap_or_else(|| {
         if raw.name.is_none() {
             c.problem(Some("name"), "is missing");
         }
