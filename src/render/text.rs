@@ -500,6 +500,72 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
         rows,
     );
 
+    // Per body, what the collisions left it: its rigid motion and the
+    // energy in it (P-082).
+    let rows = r
+        .bodies
+        .iter()
+        .map(|b| {
+            vec![
+                b.name.clone(),
+                s.num(&b.mass),
+                s.num(&b.momentum),
+                if b.fixed {
+                    format!("{} (fixed end)", s.num(&b.velocity))
+                } else {
+                    s.num(&b.velocity)
+                },
+                s.num(&b.kinetic_energy),
+                s.num(&b.strain_energy),
+            ]
+        })
+        .collect();
+    section(
+        &mut out,
+        "Bodies at t = until",
+        options,
+        &[
+            "body",
+            "mass",
+            "momentum",
+            "velocity P/M",
+            "kinetic energy",
+            "strain energy",
+        ],
+        rows,
+    );
+    let rows: Vec<Vec<String>> = r
+        .constraints
+        .iter()
+        .filter_map(|c| {
+            let e = c.restitution.as_ref()?;
+            Some(vec![
+                c.name.clone(),
+                s.num(&e.first_collision),
+                s.num(&e.last_separation),
+                s.num(&e.approach_speed),
+                s.num(&e.separation_speed),
+                s.opt(&e.coefficient),
+            ])
+        })
+        .collect();
+    if !rows.is_empty() {
+        section(
+            &mut out,
+            "Restitution (rigid-body velocities P/M; after the last separation up to until, P-082)",
+            options,
+            &[
+                "constraint",
+                "first collision",
+                "last separation",
+                "approach speed",
+                "separation speed",
+                "e",
+            ],
+            rows,
+        );
+    }
+
     if !r.probes.is_empty() {
         let rows = r
             .probes
