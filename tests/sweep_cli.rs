@@ -128,6 +128,58 @@ fn bad_sweep_input_names_every_problem_and_exits_2() {
     assert_eq!(messages.len(), 5, "{all}");
 }
 
+const WALL: &str = "examples/templates/bar-toward-wall.toml";
+
+/// `exactwave sweep` on the wall template edited by `edits`, with `extra`
+/// options: it must exit 2 with a line starting and ending as each of
+/// `expected` says; the others are not checked.
+fn assert_sweep_refused(edits: &[(&str, &str)], extra: &[&str], expected: &[(&str, &str)]) {
+    let template = tempdir().join("template.toml");
+    let mut text = read(Path::new(WALL));
+    for (from, to) in edits {
+        assert!(text.contains(from), "{from:?} is in the template");
+        text = text.replace(from, to);
+    }
+    std::fs::write(&template, text).unwrap();
+    let assert = exactwave()
+        .arg("sweep")
+        .arg(&template)
+        .args(extra)
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+    for (start, end) in expected {
+        assert!(
+            err.lines()
+                .any(|l| l.starts_with(start) && l.ends_with(end)),
+            "{start:?} … {end:?}\nin\n{err}"
+        );
+    }
+}
+
+/// The fuzzer's deep nestings (5,000 signs in a field, 10,000
+/// parentheses in a `[sweep]` value, 20,000 signs in a `--param`) used
+/// to overflow the stack (exit 134): an expression error, exit 2.
+#[test]
+fn deeply_nested_expressions_exit_2_not_overflow_the_stack() {
+    let signs = format!("{}1", "-".repeat(5000));
+    let parens = format!("{}1{}", "(".repeat(10_000), ")".repeat(10_000));
+    let param = format!("v={}1", "-".repeat(20_000));
+    let deeper = ": at position 202: nested deeper than 200 levels (parentheses, signs and powers)";
+    assert_sweep_refused(
+        &[
+            ("velocity = \"v\"", &format!("velocity = \"{signs}\"")),
+            ("g = [\"1\"]", &format!("g = [\"{parens}\"]")),
+        ],
+        &["--param", &param],
+        &[
+            ("segment \"bar\": velocity expression \"---", deeper),
+            ("scene: sweep.g expression \"(((", deeper),
+            ("option --param \"v=---", deeper),
+        ],
+    );
+}
+
 /// A fresh directory under the target dir (no tempfile crate needed).
 fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};

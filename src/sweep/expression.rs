@@ -29,6 +29,12 @@ use crate::number::parse_exact;
 /// enough that a typo cannot ask for a number of millions of digits.
 pub const MAX_POWER: i64 = 1000;
 
+/// The deepest nesting accepted (parentheses, signs and powers inside one
+/// another): no formula of a geometry comes near it, and parsing and
+/// evaluating recurse a few frames a level, so 200 levels fit the 2 MiB
+/// stack of a worker thread even in a debug build (about 1.5 MiB there).
+pub const MAX_NESTING: usize = 200;
+
 /// A parsed expression: evaluate it with [`Expression::eval`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Expression {
@@ -41,8 +47,12 @@ enum Node {
     /// A parameter name and its 1-based position in the text.
     Name(String, usize),
     Neg(Box<Node>),
-    /// The operator's position, for errors of `/` and `^`.
-    Binary(Op, Box<Node>, Box<Node>, usize),
+    /// A run of `+ -` or of `* /`, left to right: the first operand, then
+    /// each operator with its position and its operand. A list rather than
+    /// nested pairs, so that `1+1+…+1` is no deeper than `1+1`.
+    Chain(Box<Node>, Vec<(Op, usize, Node)>),
+    /// Base, exponent and the operator's position.
+    Pow(Box<Node>, Box<Node>, usize),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,7 +61,6 @@ enum Op {
     Sub,
     Mul,
     Div,
-    Pow,
 }
 
 /// What is wrong with an expression, and where (1-based character
@@ -92,6 +101,14 @@ pub enum ExpressionError {
         /// The exponent's exact value.
         exponent: String,
     },
+    /// Parentheses, signs and powers nested deeper than [`MAX_NESTING`].
+    #[error(
+        "at position {position}: nested deeper than {MAX_NESTING} levels (parentheses, signs and powers)"
+    )]
+    TooDeep {
+        /// Where the level beyond the limit starts.
+        position: usize,
+    },
 }
 
 impl Expression {
@@ -100,6 +117,7 @@ impl Expression {
         let mut p = Parser {
             chars: text.chars().collect(),
             at: 0,
+            depth: 0,
         };
         let node = p.sum()?;
         p.skip_space();
@@ -120,7 +138,13 @@ impl Expression {
                     }
                 }
                 Node::Neg(a) => walk(a, out),
-                Node::Binary(_, a, b, _) => {
+                Node::Chain(first, rest) => {
+                    walk(first, out);
+                    for (_, _, b) in rest {
+                        walk(b, out);
+                    }
+                }
+                Node::Pow(a, b, _) => {
                     walk(a, out);
                     walk(b, out);
                 }
@@ -175,18 +199,31 @@ fn eval(
             })?
         }
         Node::Neg(a) => -eval(a, value)?,
-        Node::Binary(op, a, b, position) => {
-            let (a, b) = (eval(a, value)?, eval(b, value)?);
-            let position = *position;
-            match op {
-                Op::Add => a + b,
-                Op::Sub => a - b,
-                Op::Mul => a * b,
-                Op::Div if b.is_zero() => return Err(ExpressionError::DivisionByZero { position }),
-                Op::Div => a / b,
-                Op::Pow => power(a, &b, position)?,
+        Node::Chain(first, rest) => {
+            let mut a = eval(first, value)?;
+            for (op, position, b) in rest {
+                a = apply(*op, a, eval(b, value)?, *position)?;
             }
+            a
         }
+        Node::Pow(a, b, position) => power(eval(a, value)?, &eval(b, value)?, *position)?,
+    })
+}
+
+fn apply(
+    op: Op,
+    a: BigRational,
+    b: BigRational,
+    position: usize,
+) -> Result<BigRational, ExpressionError> {
+    if op == Op::Div && b.is_zero() {
+        return Err(ExpressionError::DivisionByZero { position });
+    }
+    Ok(match op {
+        Op::Add => a + b,
+        Op::Sub => a - b,
+        Op::Mul => a * b,
+        Op::Div => a / b,
     })
 }
 
@@ -211,9 +248,20 @@ fn power(
     Ok(if n < 0 { magnitude.recip() } else { magnitude })
 }
 
+/// A lone operand stays itself: no node for a run of one.
+fn chain(first: Node, rest: Vec<(Op, usize, Node)>) -> Node {
+    if rest.is_empty() {
+        first
+    } else {
+        Node::Chain(Box::new(first), rest)
+    }
+}
+
 struct Parser {
     chars: Vec<char>,
     at: usize,
+    /// How many calls of `unary` are open: every recursion passes there.
+    depth: usize,
 }
 
 impl Parser {
@@ -237,28 +285,43 @@ impl Parser {
     }
 
     fn sum(&mut self) -> Result<Node, ExpressionError> {
-        let mut left = self.product()?;
+        let first = self.product()?;
+        let mut rest = Vec::new();
         while let Some(c @ ('+' | '-')) = self.peek() {
             let position = self.at + 1;
             self.at += 1;
             let op = if c == '+' { Op::Add } else { Op::Sub };
-            left = Node::Binary(op, Box::new(left), Box::new(self.product()?), position);
+            rest.push((op, position, self.product()?));
         }
-        Ok(left)
+        Ok(chain(first, rest))
     }
 
     fn product(&mut self) -> Result<Node, ExpressionError> {
-        let mut left = self.unary()?;
+        let first = self.unary()?;
+        let mut rest = Vec::new();
         while let Some(c @ ('*' | '/')) = self.peek() {
             let position = self.at + 1;
             self.at += 1;
             let op = if c == '*' { Op::Mul } else { Op::Div };
-            left = Node::Binary(op, Box::new(left), Box::new(self.unary()?), position);
+            rest.push((op, position, self.unary()?));
         }
-        Ok(left)
+        Ok(chain(first, rest))
     }
 
     fn unary(&mut self) -> Result<Node, ExpressionError> {
+        if self.depth > MAX_NESTING {
+            self.skip_space();
+            return Err(ExpressionError::TooDeep {
+                position: self.at + 1,
+            });
+        }
+        self.depth += 1;
+        let node = self.signed();
+        self.depth -= 1;
+        node
+    }
+
+    fn signed(&mut self) -> Result<Node, ExpressionError> {
         match self.peek() {
             Some('-') => {
                 self.at += 1;
@@ -279,12 +342,7 @@ impl Parser {
             self.at += 1;
             // Right-associative, and `2^-1` is allowed.
             let exponent = self.unary()?;
-            return Ok(Node::Binary(
-                Op::Pow,
-                Box::new(base),
-                Box::new(exponent),
-                position,
-            ));
+            return Ok(Node::Pow(Box::new(base), Box::new(exponent), position));
         }
         Ok(base)
     }
@@ -434,6 +492,61 @@ mod tests {
             "{e}"
         );
         assert!(Expression::parse("").is_err());
+    }
+
+    /// Nesting one level beyond the limit, the forms the fuzzer found
+    /// (signs, powers, parentheses) and far beyond: an error at the first
+    /// character of the level too many, not a stack overflow.
+    #[test]
+    fn nesting_beyond_the_limit_is_an_error_not_a_stack_overflow() {
+        let signs = |k| format!("{}1", "-".repeat(k));
+        let powers = |k| format!("2{}", "^1".repeat(k));
+        let parens = |k| format!("{}1{}", "(".repeat(k), ")".repeat(k));
+        for k in [MAX_NESTING + 1, 5000, 20_000] {
+            for (text, position) in [(signs(k), 202), (powers(k), 403), (parens(k), 202)] {
+                assert_eq!(
+                    Expression::parse(&text),
+                    Err(ExpressionError::TooDeep { position }),
+                    "{k}"
+                );
+            }
+        }
+        let e = Expression::parse(&signs(MAX_NESTING + 1)).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "at position 202: nested deeper than 200 levels (parentheses, signs and powers)"
+        );
+    }
+
+    /// The deepest accepted expressions, and a sum of 100,000 terms, parse
+    /// and evaluate on the 2 MiB stack of a spawned thread (rayon's workers
+    /// evaluate) in a debug build: neither the parser nor the evaluator
+    /// recurses more than a few frames a level. 200 parentheses take about
+    /// 1.5 MiB here, the most of these.
+    #[test]
+    fn the_deepest_accepted_nesting_evaluates_on_a_worker_stack() {
+        let n = MAX_NESTING;
+        let cases = [
+            (format!("{}1", "-".repeat(n)), "1"),
+            (format!("2{}", "^1".repeat(n)), "2"),
+            (format!("{}1{}", "(".repeat(n), ")".repeat(n)), "1"),
+            // A sign, parentheses and a power each time, around a sum and
+            // a product: -(1 + 2*1^-3) = -3.
+            (
+                format!("{}1{}", "-(1+2*1^".repeat(n / 3), ")".repeat(n / 3)),
+                "-3",
+            ),
+            (format!("{}1", "1+".repeat(100_000)), "100001"),
+        ];
+        let run = std::thread::Builder::new()
+            .stack_size(2 * 1024 * 1024)
+            .spawn(move || {
+                for (text, value) in cases {
+                    assert_eq!(eval_with(&text, &[]), Ok(q(value)), "{}", &text[..20]);
+                }
+            })
+            .unwrap();
+        run.join().unwrap();
     }
 
     #[test]
