@@ -180,6 +180,27 @@ fn deeply_nested_expressions_exit_2_not_overflow_the_stack() {
     );
 }
 
+/// `(10^1000)^1000*0+1` took 52 s, and one more `^1000` forever: refused
+/// from the operands' sizes before anything is computed, exit 2.
+#[test]
+fn huge_powers_exit_2_before_they_are_computed() {
+    let beyond = "the result would have up to 3322000 bits, beyond the limit of 100000 bits (about 30,000 digits)";
+    assert_sweep_refused(
+        &[("g = [\"1\"]", "g = [\"((10^1000)^1000)^1000\"]")],
+        &["--param", "v=(10^1000)^1000*0+1"],
+        &[
+            (
+                "scene: sweep.g expression \"((10^1000)^1000)^1000\": at position 11: ",
+                beyond,
+            ),
+            (
+                "option --param \"v=(10^1000)^1000*0+1\": VALUES expression \"(10^1000)^1000*0+1\": at position 10: ",
+                beyond,
+            ),
+        ],
+    );
+}
+
 /// A fresh directory under the target dir (no tempfile crate needed).
 fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};

@@ -35,6 +35,12 @@ pub const MAX_POWER: i64 = 1000;
 /// stack of a worker thread even in a debug build (about 1.5 MiB there).
 pub const MAX_NESTING: usize = 200;
 
+/// The most bits accepted for the numerator or the denominator of any
+/// intermediate result (about 30,000 decimal digits): far beyond any
+/// geometry, and small enough that each operation takes milliseconds (the
+/// big-number crate's gcd is quadratic in the size).
+pub const MAX_BITS: u64 = 100_000;
+
 /// A parsed expression: evaluate it with [`Expression::eval`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Expression {
@@ -108,6 +114,16 @@ pub enum ExpressionError {
     TooDeep {
         /// Where the level beyond the limit starts.
         position: usize,
+    },
+    /// A result whose numerator or denominator would exceed [`MAX_BITS`].
+    #[error(
+        "at position {position}: the result would have up to {bits} bits, beyond the limit of {MAX_BITS} bits (about 30,000 digits)"
+    )]
+    TooLarge {
+        /// The operator's position.
+        position: usize,
+        /// The bound on the result's size, estimated from the operands'.
+        bits: u64,
     },
 }
 
@@ -219,12 +235,35 @@ fn apply(
     if op == Op::Div && b.is_zero() {
         return Err(ExpressionError::DivisionByZero { position });
     }
+    // The unreduced result's numerator and denominator bound the reduced
+    // one's, and cost nothing to estimate.
+    let ((an, ad), (bn, bd)) = (bits(&a), bits(&b));
+    check_size(
+        match op {
+            Op::Add | Op::Sub => ((an + bd).max(bn + ad) + 1).max(ad + bd),
+            Op::Mul => (an + bn).max(ad + bd),
+            Op::Div => (an + bd).max(ad + bn),
+        },
+        position,
+    )?;
     Ok(match op {
         Op::Add => a + b,
         Op::Sub => a - b,
         Op::Mul => a * b,
         Op::Div => a / b,
     })
+}
+
+/// The bit lengths of the numerator and the denominator.
+fn bits(q: &BigRational) -> (u64, u64) {
+    (q.numer().bits(), q.denom().bits())
+}
+
+fn check_size(bits: u64, position: usize) -> Result<(), ExpressionError> {
+    if bits > MAX_BITS {
+        return Err(ExpressionError::TooLarge { position, bits });
+    }
+    Ok(())
 }
 
 fn power(
@@ -244,6 +283,8 @@ fn power(
     if n < 0 && base.is_zero() {
         return Err(ExpressionError::DivisionByZero { position });
     }
+    let (num, den) = bits(&base);
+    check_size(n.unsigned_abs() * num.max(den), position)?;
     let magnitude = num_traits::pow(base, n.unsigned_abs() as usize);
     Ok(if n < 0 { magnitude.recip() } else { magnitude })
 }
@@ -547,6 +588,54 @@ mod tests {
             })
             .unwrap();
         run.join().unwrap();
+    }
+
+    /// `(10^1000)^1000` used to take minutes (and stacked once more,
+    /// forever): each result is bounded from its operands' sizes before it
+    /// is computed. 2^99 has 100 bits, 2^100 has 101.
+    #[test]
+    fn results_beyond_the_size_limit_are_refused_before_computing() {
+        let too_large = |position, bits| Err(ExpressionError::TooLarge { position, bits });
+        assert_eq!(eval_with("(2^99)^1000", &[]), Ok(q("2").pow(99_000)));
+        assert_eq!(eval_with("(2^100)^1000", &[]), too_large(8, 101_000));
+        assert_eq!(eval_with("(2^100)^-1000", &[]), too_large(8, 101_000));
+        assert_eq!(eval_with("(10^1000)^200", &[]), too_large(10, 664_400));
+        assert_eq!(
+            eval_with("(10^1000)^1000*0+1", &[]),
+            too_large(10, 3_322_000)
+        );
+        assert_eq!(
+            eval_with("((10^1000)^1000)^1000", &[]),
+            too_large(11, 3_322_000)
+        );
+        // Products, quotients and sums: 2^60000 has 60,001 bits.
+        let big = [("x", "2"), ("y", "3")];
+        assert_eq!(
+            eval_with("x^600 * 2^1000", &big).map(|v| v.numer().bits()),
+            Ok(1601)
+        );
+        let huge = "(2^1000)^60";
+        assert_eq!(
+            eval_with(&format!("{huge} * {huge}"), &[]),
+            too_large(13, 120_002)
+        );
+        assert_eq!(
+            eval_with(&format!("{huge} / (1/{huge})"), &[]),
+            too_large(13, 120_002)
+        );
+        assert_eq!(
+            eval_with(&format!("{huge} + 1/{huge}"), &[]),
+            too_large(13, 120_003)
+        );
+        assert_eq!(
+            eval_with(&format!("{huge} + {huge}"), &[]).map(|v| v.numer().bits()),
+            Ok(60_002)
+        );
+        let e = eval_with("(2^100)^1000", &[]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "at position 8: the result would have up to 101000 bits, beyond the limit of 100000 bits (about 30,000 digits)"
+        );
     }
 
     #[test]
