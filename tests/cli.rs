@@ -271,6 +271,30 @@ fn bad_options_exit_with_status_2_and_name_the_option() {
     );
 }
 
+/// A scene whose velocity was `1` and a million zeros took over a minute
+/// to read: one number's text is at most 100,000 characters, in a scene
+/// and in an option, refused at once with exit 2.
+#[test]
+fn overlong_numbers_exit_2_before_they_are_read() {
+    let velocity = format!("velocity = \"1{}\"", "0".repeat(1_000_000));
+    let path = edited_example_1("long-number.toml", "velocity = \"1\"", &velocity);
+    let o = exactwave(&["solve", &path]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.contains(r#"segment "rod1": velocity "10000000000000000000"… has 1000001 characters, more than the 100000 accepted for one number"#),
+        "{err}"
+    );
+    let until = format!("0.{}1", "0".repeat(100_000));
+    let o = exactwave(&["solve", &example("seed-example-1.toml"), "--until", &until]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.contains(r#"option --until: "0.000000000000000000"… has 100003 characters"#),
+        "{err}"
+    );
+}
+
 /// `solve` with no horizon anywhere proves the end of impact (P-011): a
 /// free bar with no constraint has nothing to end, proven with no end
 /// time (P-011-no-impact).

@@ -23,6 +23,10 @@ pub enum ParseNumberError {
     /// given).
     #[error("{0:?} has an exponent beyond ±{MAX_EXPONENT}")]
     ExponentOutOfRange(String),
+    /// A text of more than [`MAX_LENGTH`] characters (its first 20, and
+    /// its length: the whole text could be megabytes).
+    #[error("{0:?}… has {1} characters, more than the {MAX_LENGTH} accepted for one number")]
+    TooLong(String, usize),
 }
 
 /// Parses an exact number.
@@ -36,6 +40,11 @@ pub enum ParseNumberError {
 /// assert!(parse_exact("0.2.3").is_err());
 /// ```
 pub fn parse_exact(text: &str) -> Result<BigRational, ParseNumberError> {
+    let length = text.chars().count();
+    if length > MAX_LENGTH {
+        let start = text.chars().take(20).collect();
+        return Err(ParseNumberError::TooLong(start, length));
+    }
     let s = text.trim();
     if s.is_empty() {
         return Err(ParseNumberError::Empty);
@@ -57,6 +66,12 @@ pub fn parse_exact(text: &str) -> Result<BigRational, ParseNumberError> {
         None => Err(malformed()),
     }
 }
+
+/// The longest number text accepted, in characters: exact results of
+/// thousands of digits paste in whole, and reading one stays under a
+/// second (the big-number crate reads and reduces in quadratic time: a
+/// million digits took over a minute).
+pub const MAX_LENGTH: usize = 100_000;
 
 /// The largest decimal exponent accepted: `1e1000` has 3,322 bits, already
 /// far beyond any physical scene; `1e999999` would take megabytes.
@@ -179,6 +194,44 @@ mod tests {
         assert_eq!(
             parse_exact("-2.5e-1000").unwrap(),
             BigRational::new((-25).into(), BigInt::from(10).pow(1001))
+        );
+    }
+
+    /// A scene of `1` and a million zeros took over a minute to read: the
+    /// length is refused before any big-number work, the longest accepted
+    /// text still reads, with or without an exponent.
+    #[test]
+    fn overlong_numbers_are_refused_before_reading_them() {
+        let zeros = |k| "0".repeat(k);
+        let long = format!("1{}", zeros(1_000_000));
+        assert_eq!(
+            parse_exact(&long),
+            Err(ParseNumberError::TooLong(
+                "1".to_string() + &zeros(19),
+                1_000_001
+            ))
+        );
+        assert_eq!(
+            parse_exact(&format!("0.{}1", zeros(MAX_LENGTH - 2)))
+                .unwrap_err()
+                .to_string(),
+            format!(
+                "\"0.{}\"… has 100001 characters, more than the 100000 accepted for one number",
+                zeros(18)
+            )
+        );
+        let ten = BigInt::from(10);
+        assert_eq!(
+            parse_exact(&format!("1{}", zeros(MAX_LENGTH - 1))).unwrap(),
+            BigRational::from_integer(ten.pow(99_999))
+        );
+        assert_eq!(
+            parse_exact(&format!("0.{}1", zeros(MAX_LENGTH - 3))).unwrap(),
+            BigRational::new(1.into(), ten.pow(99_998))
+        );
+        assert_eq!(
+            parse_exact(&format!("1{}e-1000", zeros(MAX_LENGTH - 7))).unwrap(),
+            BigRational::from_integer(ten.pow(98_993))
         );
     }
 }
