@@ -10,8 +10,11 @@ use exactwave::number::{Number, parse_exact, to_decimal};
 use exactwave::render::figure::map::map_svg;
 use exactwave::scene::SceneError;
 use exactwave::sweep::PointStatus;
-use exactwave::sweep::map::{Axis, Boundary, MAP_MAX_EVENTS, Measure, boundaries, solve_map};
+use exactwave::sweep::map::{
+    Axis, Boundary, MAP_MAX_EVENTS, MAX_CELLS, Measure, boundaries, solve_map,
+};
 use exactwave::sweep::output::DECIMALS;
+use exactwave::sweep::template::MAX_VALUES;
 use exactwave::sweep::{SweepOptions, Template};
 
 use super::sweep_cli::{points_bar, thread_pool};
@@ -62,6 +65,16 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
     let x = parse_axis("--x", &args.x, &mut problems);
     let y = parse_axis("--y", &args.y, &mut problems);
+    if let (Some(x), Some(y)) = (&x, &y) {
+        let cells = x.values.len().saturating_mul(y.values.len());
+        if cells > MAX_CELLS {
+            problems.push(Problem::new(
+                Item::Option(format!("--x {:?} --y {:?}", args.x, args.y)),
+                None,
+                format!("together make {cells} cells; a map has at most {MAX_CELLS} (the x values times the y values)"),
+            ));
+        }
+    }
     let bad = |problems: &mut Vec<Problem>, option: &str, message: String| {
         problems.push(Problem::new(Item::Option(option.into()), None, message));
     };
@@ -184,25 +197,42 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     })
 }
 
-/// `NAME=LO:HI:N` → an axis, or a problem naming the option.
+/// `NAME=LO:HI:N` → an axis, or a problem naming the option. N is checked
+/// before the values are made: each is held (and solved), so a mistyped N
+/// must not reach the allocation.
 fn parse_axis(option: &str, text: &str, problems: &mut Vec<Problem>) -> Option<Axis> {
-    let parsed = text.split_once('=').and_then(|(name, range)| {
-        let parts: Vec<&str> = range.split(':').collect();
-        let [lo, hi, n] = parts.as_slice() else {
-            return None;
-        };
-        let (lo, hi) = (parse_exact(lo).ok()?, parse_exact(hi).ok()?);
-        let n: usize = n.trim().parse().ok().filter(|n| *n >= 2)?;
-        (lo < hi).then(|| Axis::evenly(name.trim(), &lo, &hi, n))
-    });
-    if parsed.is_none() {
-        problems.push(Problem::new(
-            Item::Option(format!("{option} {text:?}")),
-            None,
-            "must be NAME=LO:HI:N with exact LO < HI and N >= 2 points, e.g. lambda=1/4:4:200",
-        ));
-    }
+    let form = "must be NAME=LO:HI:N with exact LO < HI and N >= 2 points, e.g. lambda=1/4:4:200";
+    let parsed = text
+        .split_once('=')
+        .ok_or(form.to_string())
+        .and_then(|(name, range)| {
+            let parts: Vec<&str> = range.split(':').collect();
+            let [lo, hi, n] = parts.as_slice() else {
+                return Err(form.to_string());
+            };
+            let n = n.trim();
+            let (lo, hi, count) = (parse_exact(lo), parse_exact(hi), n.parse::<usize>());
+            let digits = !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit());
+            // The same rule as a sweep's ranges (MAX_VALUES values at most).
+            if digits && count.as_ref().map_or(true, |c| *c > MAX_VALUES) {
+                return Err(format!("N = {n}: an axis has at most {MAX_VALUES} values"));
+            }
+            match (lo, hi, count) {
+                (Ok(lo), Ok(hi), Ok(n)) if n >= 2 && lo < hi => {
+                    Ok(Axis::evenly(name.trim(), &lo, &hi, n))
+                }
+                _ => Err(form.to_string()),
+            }
+        });
     parsed
+        .map_err(|message| {
+            problems.push(Problem::new(
+                Item::Option(format!("{option} {text:?}")),
+                None,
+                message,
+            ))
+        })
+        .ok()
 }
 
 /// The boundaries as CSV or JSON lines, each end exact beside its decimal.

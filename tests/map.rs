@@ -149,3 +149,39 @@ fn bad_map_input_names_every_problem_and_exits_2() {
         assert!(err.contains(words), "{words}\n{err}");
     }
 }
+
+/// The problems of a map command that must fail with exit 2, as text.
+fn refused_map(args: &[&str]) -> String {
+    let out = cargo_bin_cmd!("exactwave")
+        .arg("map")
+        .arg(BAR)
+        .args(args)
+        .assert()
+        .code(2);
+    String::from_utf8_lossy(&out.get_output().stderr).into_owned()
+}
+
+/// An axis has at most as many values as a sweep's range, and a map at most
+/// MAX_CELLS cells, both refused before any value is made: N = 2^64 - 1
+/// panicked on the allocation (exit 101), 20,000 × 20,000 asked for
+/// 25.6 GB.
+#[test]
+fn an_axis_or_a_map_too_large_is_refused_with_exit_2() {
+    for n in ["18446744073709551615", "99999999999999999999999", "1000001"] {
+        let err = refused_map(&["--x", &format!("v=-1:1:{n}"), "--y", "g=1:2:2"]);
+        assert!(
+            err.contains(&format!(
+                "option --x \"v=-1:1:{n}\": N = {n}: an axis has at most 1000000 values"
+            )),
+            "{err}"
+        );
+    }
+    let err = refused_map(&["--x", "v=-1:1:20000", "--y", "g=1:2:20000"]);
+    assert!(
+        err.contains(
+            "option --x \"v=-1:1:20000\" --y \"g=1:2:20000\": together make 400000000 cells; \
+             a map has at most 1000000"
+        ),
+        "{err}"
+    );
+}

@@ -23,6 +23,13 @@ use super::template::Template;
 /// proves it.
 pub const MAP_MAX_EVENTS: u64 = crate::engine::TO_THE_END_MAX_EVENTS;
 
+/// The largest number of cells of a map (the x values times the y
+/// values): each cell is a full exact run and a rectangle of the SVG, so a
+/// million (1000 × 1000, more than a screen shows) already means hours of
+/// runs and an SVG of some 100 MB; a larger product is more likely a typo
+/// than a plan, and is refused before anything is solved.
+pub const MAX_CELLS: usize = 1_000_000;
+
 /// What colours a map.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Measure {
