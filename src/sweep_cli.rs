@@ -119,12 +119,10 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
         max_events: args.max_events,
     };
     let (k, n) = shard.unwrap_or((1, 1));
-    let mut todo: Vec<usize> = (0..template.len()).filter(|i| i % n == k - 1).collect();
     let columns = columns(&template);
-    let mut out: Box<dyn Write> = match &args.output {
+    let (mut out, done): (Box<dyn Write>, _) = match &args.output {
         Some(path) => {
             let done = resume(&template, path, args.format)?;
-            todo.retain(|i| !done.contains_key(i));
             let fresh = done.is_empty() && !has_header(path);
             let file = std::fs::OpenOptions::new()
                 .create(true)
@@ -135,22 +133,29 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
             if fresh && args.format == SweepFormat::Csv {
                 write_all(&mut file, &csv_line(&columns), Some(path))?;
             }
-            file
+            (file, done)
         }
         None => {
             let mut stdout: Box<dyn Write> = Box::new(std::io::stdout());
             if args.format == SweepFormat::Csv {
                 write_all(&mut stdout, &csv_line(&columns), None)?;
             }
-            stdout
+            (stdout, BTreeMap::new())
         }
     };
+    // The points of this shard without a row yet, drawn as the sweep goes
+    // rather than listed: the grid may have millions.
+    let todo = || {
+        (k - 1..template.len())
+            .step_by(n)
+            .filter(|i| !done.contains_key(i))
+    };
     let pool = thread_pool(args.jobs)?;
-    let bar = points_bar(todo.len());
+    let bar = points_bar(todo().count());
     // Each row is written (and flushed) as soon as every point before it
     // is solved: an interruption keeps a prefix in grid order.
     let mut failed = None;
-    solve_in_order(&template, &todo, &options, &pool, |row| {
+    solve_in_order(&template, todo(), &options, &pool, |row| {
         bar.inc(1);
         let cells = cells(&template, &row);
         let text = match args.format {

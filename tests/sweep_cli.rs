@@ -128,6 +128,47 @@ fn bad_sweep_input_names_every_problem_and_exits_2() {
     assert_eq!(messages.len(), 5, "{all}");
 }
 
+/// The problems of a sweep that must fail with exit 2, as text.
+fn refused_sweep(template: &str, args: &[&str]) -> String {
+    let out = exactwave()
+        .args(["sweep", template])
+        .args(args)
+        .assert()
+        .code(2);
+    String::from_utf8_lossy(&out.get_output().stderr).into_owned()
+}
+
+const BAR: &str = "examples/templates/bar-toward-wall.toml";
+
+/// 1.6 × 10^7 points, each range under the cap of a range: refused at
+/// once, before the output is opened (10^12 points grew to 3.7 GB with no
+/// row written).
+#[test]
+fn a_grid_of_more_than_max_points_is_refused_with_exit_2() {
+    let dir = tempdir();
+    let out = dir.join("rows.csv");
+    let path = out.to_str().unwrap();
+    let err = refused_sweep(
+        BAR,
+        &[
+            "--param",
+            "v=0:1:1/3999",
+            "--param",
+            "g=1:2:1/3999",
+            "-o",
+            path,
+        ],
+    );
+    assert!(
+        err.contains(
+            "scene: the grid v (4000 values) × g (4000 values) has 16000000 points, \
+             more than 10000000"
+        ),
+        "{err}"
+    );
+    assert!(!out.exists());
+}
+
 /// A fresh directory under the target dir (no tempfile crate needed).
 fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};

@@ -143,16 +143,21 @@ pub fn solve_points(
 /// The threads take the points in order, one at a time, so one slow point
 /// never holds the others back; `on_row` returning `false` stops the
 /// sweep (points being solved are finished, no new one is started).
+/// `indices` is drawn from as the threads go, never collected: a sweep of
+/// millions of points holds only the rows waiting for a slower one.
 pub fn solve_in_order(
     template: &Template,
-    indices: &[usize],
+    indices: impl Iterator<Item = usize> + Send,
     options: &SweepOptions,
     pool: &rayon::ThreadPool,
     mut on_row: impl FnMut(SweepRow) -> bool,
 ) {
     use std::collections::BTreeMap;
-    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-    let next = AtomicUsize::new(0);
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::{Mutex, PoisonError};
+    // A lock is held only to draw the next index: a point's run takes far
+    // longer, so the threads never wait on it.
+    let next = Mutex::new(indices.enumerate());
     let stop = AtomicBool::new(false);
     let (tx, rx) = std::sync::mpsc::channel();
     std::thread::scope(|scope| {
@@ -160,11 +165,14 @@ pub fn solve_in_order(
         scope.spawn(move || {
             pool.broadcast(|_| {
                 loop {
-                    let k = next.fetch_add(1, Ordering::SeqCst);
-                    if k >= indices.len() || stop.load(Ordering::SeqCst) {
+                    if stop.load(Ordering::SeqCst) {
                         break;
                     }
-                    let row = solve_point(template, indices[k], options);
+                    let drawn = next.lock().unwrap_or_else(PoisonError::into_inner).next();
+                    let Some((k, index)) = drawn else {
+                        break;
+                    };
+                    let row = solve_point(template, index, options);
                     if tx.send((k, row)).is_err() {
                         break;
                     }
@@ -248,19 +256,44 @@ mod tests {
                 .build()
                 .unwrap();
             let mut rows = Vec::new();
-            solve_in_order(&t, &indices, &SweepOptions::default(), &pool, |r| {
+            let order = indices.iter().copied();
+            solve_in_order(&t, order, &SweepOptions::default(), &pool, |r| {
                 rows.push(r);
                 true
             });
             assert_eq!(rows, expected, "{threads} threads");
             // Stopping after 3 rows hands over exactly those.
             let mut n = 0;
-            solve_in_order(&t, &indices, &SweepOptions::default(), &pool, |_| {
+            let order = indices.iter().copied();
+            solve_in_order(&t, order, &SweepOptions::default(), &pool, |_| {
                 n += 1;
                 n < 3
             });
             assert_eq!(n, 3);
         }
+    }
+
+    /// The indices are drawn as the threads go, never collected first: an
+    /// endless sequence is solved until `on_row` stops it, in its order.
+    #[test]
+    fn indices_are_drawn_as_the_sweep_goes() {
+        let t = Template::from_toml_str(BAR, "bar", &["g=0:3:1/4".into()]).unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        let mut seen = Vec::new();
+        solve_in_order(
+            &t,
+            (0..).map(|i| i % 3),
+            &SweepOptions::default(),
+            &pool,
+            |r| {
+                seen.push(r.index);
+                seen.len() < 5
+            },
+        );
+        assert_eq!(seen, [0, 1, 2, 0, 1]);
     }
 
     #[test]

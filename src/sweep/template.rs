@@ -37,6 +37,14 @@ use super::expression::{Expression, ExpressionError};
 /// mistyped step is refused rather than run.
 pub const MAX_VALUES: usize = 1_000_000;
 
+/// The largest number of points of a grid (the product of the parameters'
+/// value counts). A point is an exact run of a millisecond or more and a
+/// row of some 500 bytes, so ten million points are hours of runs and a
+/// file of gigabytes: a larger grid, each of its ranges under
+/// [`MAX_VALUES`], is more likely a mistyped step than a plan, and is
+/// refused before any point is made.
+pub const MAX_POINTS: usize = 10_000_000;
+
 /// The scene keys whose values are numbers (P-000, Segments and Nodes).
 const NUMBER_KEYS: &[&str] = &[
     "until",
@@ -180,6 +188,7 @@ impl Template {
                 (None, _) => {}
             }
         }
+        grid_size_problem(&parameters, &mut problems);
         let known: Vec<&str> = parameters.iter().map(|p| p.name.as_str()).collect();
         let mut fields = Vec::new();
         collect_fields(&body, &mut Vec::new(), &known, &mut fields, &mut problems);
@@ -313,6 +322,29 @@ impl Template {
             scene.name = self.name.clone();
         }
         Ok(scene)
+    }
+}
+
+/// A problem when the grid has more than [`MAX_POINTS`] points, naming
+/// each parameter's count (the product is taken in `u128`, saturating, so
+/// that no count of counts overflows).
+fn grid_size_problem(parameters: &[Parameter], problems: &mut Vec<Problem>) {
+    let points = parameters
+        .iter()
+        .fold(1u128, |n, p| n.saturating_mul(p.values.len() as u128));
+    if points > MAX_POINTS as u128 {
+        let factors: Vec<String> = parameters
+            .iter()
+            .map(|p| format!("{} ({} values)", p.name, p.values.len()))
+            .collect();
+        problems.push(Problem::new(
+            Item::Scene,
+            None,
+            format!(
+                "the grid {} has {points} points, more than {MAX_POINTS}: take fewer values",
+                factors.join(" × ")
+            ),
+        ));
     }
 }
 
@@ -697,6 +729,24 @@ mod tests {
         // A decreasing range with a negative step is fine: 1, 1/2, 0.
         let t = Template::from_toml_str(BAR, "bar", &["v=1:0:-1/2".into()]).unwrap();
         assert_eq!(t.parameters[1].values, [q("1"), q("1/2"), q("0")]);
+    }
+
+    /// Each range under MAX_VALUES, a grid of more than MAX_POINTS points
+    /// is refused before any point is made (10^12 points grew to gigabytes
+    /// with no row written).
+    #[test]
+    fn a_grid_of_more_than_max_points_is_refused() {
+        let overrides = ["l=1:3163:1".to_string(), "v=1:3163:1".to_string()];
+        let err = Template::from_toml_str(BAR, "bar", &overrides).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "bar: 1 problem:\nscene: the grid l (3163 values) × v (3163 values) has \
+             10004569 points, more than 10000000: take fewer values"
+        );
+        // MAX_POINTS itself is allowed (3125 × 3200).
+        let at_cap = ["l=1:3125:1".to_string(), "v=1:3200:1".to_string()];
+        let t = Template::from_toml_str(BAR, "bar", &at_cap).unwrap();
+        assert_eq!(t.len(), MAX_POINTS);
     }
 
     #[test]
