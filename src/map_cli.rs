@@ -17,7 +17,7 @@ use exactwave::sweep::output::DECIMALS;
 use exactwave::sweep::template::MAX_VALUES;
 use exactwave::sweep::{SweepOptions, Template};
 
-use super::sweep_cli::{points_bar, thread_pool};
+use super::sweep_cli::{check_jobs, points_bar, thread_pool};
 use super::{Failure, Output};
 
 /// `exactwave map`'s arguments.
@@ -114,9 +114,7 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
             .map_err(|e| bad(&mut problems, "--until", e.to_string()))
             .ok()
     });
-    if args.jobs == Some(0) {
-        bad(&mut problems, "--jobs", "must be at least 1".into());
-    }
+    check_jobs(args.jobs, &mut problems);
     if let (Some(x), Some(y)) = (&x, &y)
         && x.name == y.name
     {

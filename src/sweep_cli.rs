@@ -94,9 +94,7 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
         .shard
         .as_deref()
         .and_then(|s| parse_shard(s, &mut problems));
-    if args.jobs == Some(0) {
-        problems.push(Problem::new(option("--jobs"), None, "must be at least 1"));
-    }
+    check_jobs(args.jobs, &mut problems);
     let template = match Template::from_file(&args.template, &args.params) {
         Ok(t) => Some(t),
         Err(SceneError::Invalid { problems: p, .. }) => {
@@ -170,6 +168,28 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
     }
     bar.finish_and_clear();
     Ok(Output::stdout(String::new()))
+}
+
+/// The most threads `--jobs` may ask for: 256, or the cores when there are
+/// more. Each point is a CPU-bound exact run, so threads beyond the cores
+/// only share them while each costs a stack and a run's memory: 5000 took
+/// over a minute for a sweep of one point.
+pub(crate) fn max_jobs() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    cores.max(256)
+}
+
+/// `--jobs` between 1 and [`max_jobs`] (shared by sweep and map).
+pub(crate) fn check_jobs(jobs: Option<usize>, problems: &mut Vec<Problem>) {
+    let message = match jobs {
+        Some(0) => "must be at least 1".to_string(),
+        Some(n) if n > max_jobs() => format!(
+            "must be at most {} (256, or the cores when there are more: threads beyond the cores only share them), got {n}",
+            max_jobs()
+        ),
+        _ => return,
+    };
+    problems.push(Problem::new(Item::Option("--jobs".into()), None, message));
 }
 
 /// rayon's pool with `jobs` threads (default: one per core).

@@ -185,3 +185,14 @@ fn an_axis_or_a_map_too_large_is_refused_with_exit_2() {
         "{err}"
     );
 }
+
+/// More threads than 256 (on a machine of fewer cores) are refused, as by
+/// `sweep`: 3000 took 15 s for a map of six points.
+#[test]
+fn map_jobs_beyond_the_maximum_are_refused_with_exit_2() {
+    let err = refused_map(&["--x", "v=-1:1:3", "--y", "g=1:2:2", "--jobs", "3000"]);
+    assert!(
+        err.contains("option --jobs: must be at most 256 (256, or the cores when there are more"),
+        "{err}"
+    );
+}

@@ -169,6 +169,18 @@ fn a_grid_of_more_than_max_points_is_refused_with_exit_2() {
     assert!(!out.exists());
 }
 
+/// More threads than 256 (on a machine of fewer cores) are refused: 5000
+/// ran past a minute for one point.
+#[test]
+fn jobs_beyond_the_maximum_are_refused_with_exit_2() {
+    let err = refused_sweep(BAR, &["--jobs", "5000"]);
+    assert!(
+        err.contains("option --jobs: must be at most 256 (256, or the cores when there are more"),
+        "{err}"
+    );
+    assert!(err.contains("got 5000"), "{err}");
+}
+
 /// A fresh directory under the target dir (no tempfile crate needed).
 fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};
