@@ -11,7 +11,7 @@ use exactwave::render::figure::map::map_svg;
 use exactwave::scene::SceneError;
 use exactwave::sweep::PointStatus;
 use exactwave::sweep::map::{
-    Axis, Boundary, MAP_MAX_EVENTS, MAX_CELLS, Measure, boundaries, solve_map,
+    Axis, Boundary, MAP_MAX_EVENTS, MAX_CELLS, Measure, boundaries, check_width, solve_map,
 };
 use exactwave::sweep::output::DECIMALS;
 use exactwave::sweep::template::MAX_VALUES;
@@ -109,6 +109,11 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
                 .ok_or_else(|| "must be > 0".to_string())
         });
     let width = width.map_err(|m| bad(&mut problems, "--width", m)).ok();
+    if let (Some(x), Some(y), Some(w)) = (&x, &y, &width)
+        && let Err(e) = check_width(x, y, w)
+    {
+        bad(&mut problems, "--width", format!("{}: {e}", args.width));
+    }
     let until = args.until.as_deref().and_then(|u| {
         parse_exact(u)
             .map_err(|e| bad(&mut problems, "--until", e.to_string()))

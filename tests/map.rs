@@ -196,3 +196,30 @@ fn map_jobs_beyond_the_maximum_are_refused_with_exit_2() {
         "{err}"
     );
 }
+
+/// A width that the bisection reaches only after more than MAX_HALVINGS
+/// halvings of a cell is refused before anything is solved: 1e-1000 (3322
+/// halvings of v's cells of 1) ran past a minute.
+#[test]
+fn a_width_beyond_max_halvings_is_refused_with_exit_2() {
+    let err = refused_map(&[
+        "--x",
+        "v=-1:1:3",
+        "--y",
+        "g=1:2:2",
+        "--color",
+        "collisions",
+        "--boundaries",
+        "never-written.csv",
+        "--width",
+        "1e-1000",
+    ]);
+    assert!(
+        err.contains(
+            "option --width: 1e-1000: takes 3322 halvings of the cells' side 1 along v; \
+             at most 200 are made"
+        ),
+        "{err}"
+    );
+    assert!(!std::path::Path::new("never-written.csv").exists());
+}

@@ -6,8 +6,12 @@
 //! boundary is an interval `[a, b]` of exact parameter values with the
 //! exact measure at both ends.
 
+use num_bigint::BigInt;
 use num_rational::BigRational;
+use num_traits::One;
 use rayon::prelude::*;
+
+use crate::number::Number;
 
 use super::row::{PointStatus, SweepRow};
 use super::run::{SweepOptions, solve_values};
@@ -29,6 +33,60 @@ pub const MAP_MAX_EVENTS: u64 = crate::engine::TO_THE_END_MAX_EVENTS;
 /// runs and an SVG of some 100 MB; a larger product is more likely a typo
 /// than a plan, and is refused before anything is solved.
 pub const MAX_CELLS: usize = 1_000_000;
+
+/// The most halvings a boundary's bisection may take, from a cell's side
+/// down to the width. Each halving adds about a bit to the parameter's
+/// denominator and the exact runs grow with it (the cost grows like the
+/// cube of the halvings: a width of 1e-100, some 330 halvings, took 5 s
+/// for six points, 1e-1000 over a minute); 200 halvings narrow a cell
+/// 10^60-fold, far past any meaning of the model's numbers.
+pub const MAX_HALVINGS: u64 = 200;
+
+/// A width the boundaries cannot be bisected to within [`MAX_HALVINGS`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "takes {needed} halvings of the cells' side {side} along {along}; at most {MAX_HALVINGS} are made: give a width of at least that side / 2^{MAX_HALVINGS}"
+)]
+pub struct TooNarrow {
+    /// The halvings the width takes.
+    pub needed: u64,
+    /// The axis' parameter.
+    pub along: String,
+    /// The axis' spacing, exact.
+    pub side: String,
+}
+
+/// Checks that the boundaries of a map on `x` × `y` can be bisected to
+/// `width` within [`MAX_HALVINGS`] along either axis (before anything is
+/// solved: a bisection meets the limit only after hours).
+pub fn check_width(x: &Axis, y: &Axis, width: &BigRational) -> Result<(), TooNarrow> {
+    for axis in [x, y] {
+        let side = axis.spacing();
+        let needed = halvings(&side, width);
+        if needed > MAX_HALVINGS {
+            return Err(TooNarrow {
+                needed,
+                along: axis.name.clone(),
+                side: side.exact_text(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The halvings [`bisect`] makes of `span` to reach `width`: the least `h`
+/// with `span / 2^h <= width` (`width > 0`).
+pub fn halvings(span: &BigRational, width: &BigRational) -> u64 {
+    let ratio = span / width;
+    // 2^(n - d - 1) < ratio < 2^(n - d + 1) for numerator and denominator
+    // of n and d bits: start below and step up, at most three times.
+    let (n, d) = (ratio.numer().bits(), ratio.denom().bits());
+    let mut h = n.saturating_sub(d + 1);
+    while BigRational::from_integer(BigInt::one() << h) < ratio {
+        h += 1;
+    }
+    h
+}
 
 /// What colours a map.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -111,6 +169,16 @@ impl Axis {
             values: (0..n)
                 .map(|k| lo.clone() + step.clone() * BigRational::from_integer(k.into()))
                 .collect(),
+        }
+    }
+}
+
+impl Axis {
+    /// The distance between neighbouring values (0 for one value).
+    pub fn spacing(&self) -> BigRational {
+        match self.values.as_slice() {
+            [a, b, ..] => b - a,
+            _ => BigRational::from_integer(0.into()),
         }
     }
 }
@@ -366,6 +434,46 @@ mod tests {
         let (a, b, ma, mb, resolved) = bisect(q("0"), q("1"), false, true, &q("1/16"), step);
         assert!(!resolved);
         assert_eq!((a, b, ma, mb), (q("0"), q("1/2"), false, true));
+    }
+
+    /// The halvings match those `bisect` makes: [0, 1] to 1/16 takes 4
+    /// (the example above), to 1/17 five, to 1 none.
+    #[test]
+    fn halvings_are_those_of_the_bisection() {
+        assert_eq!(halvings(&q("1"), &q("1/16")), 4);
+        assert_eq!(halvings(&q("1"), &q("1/17")), 5);
+        assert_eq!(halvings(&q("1"), &q("1")), 0);
+        assert_eq!(halvings(&q("1"), &q("2")), 0);
+        assert_eq!(halvings(&q("3"), &q("1/1000")), 12);
+        let steps = std::cell::Cell::new(0);
+        let count = |t: &BigRational| {
+            steps.set(steps.get() + 1);
+            Some(*t >= q("1/3"))
+        };
+        bisect(q("0"), q("3"), false, true, &q("1/1000"), count);
+        assert_eq!(steps.get(), 12);
+    }
+
+    /// A width beyond MAX_HALVINGS of either axis' cell is refused, naming
+    /// the axis; exactly MAX_HALVINGS is allowed.
+    #[test]
+    fn a_width_beyond_max_halvings_is_refused() {
+        let x = Axis::evenly("v", &q("-1"), &q("1"), 3);
+        let y = Axis::evenly("g", &q("1"), &q("2"), 5);
+        let two = BigRational::from_integer(2.into());
+        let at_limit = q("1") / num_traits::pow(two, MAX_HALVINGS as usize);
+        assert_eq!(check_width(&x, &y, &at_limit), Ok(()));
+        let err = check_width(&x, &y, &q("1e-1000")).unwrap_err();
+        assert_eq!((err.needed, err.along.as_str()), (3322, "v"));
+        assert_eq!(
+            err.to_string(),
+            "takes 3322 halvings of the cells' side 1 along v; at most 200 are made: give a \
+             width of at least that side / 2^200"
+        );
+        // The y axis' cells (1/4) are the ones too wide for 1e-100.
+        let narrow_x = Axis::evenly("v", &q("0"), &q("1e-150"), 2);
+        let err = check_width(&narrow_x, &y, &q("1e-100")).unwrap_err();
+        assert_eq!((err.needed, err.along.as_str()), (331, "g"));
     }
 
     #[test]
