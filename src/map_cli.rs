@@ -15,7 +15,7 @@ use exactwave::sweep::map::{
 };
 use exactwave::sweep::output::DECIMALS;
 use exactwave::sweep::template::MAX_VALUES;
-use exactwave::sweep::{SweepOptions, Template};
+use exactwave::sweep::{Override, SweepOptions, Template};
 
 use super::sweep_cli::{check_jobs, points_bar, thread_pool};
 use super::{Failure, Output};
@@ -129,12 +129,42 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
             format!("must be another parameter than --x ({})", x.name),
         );
     }
-    // The axes' names become parameters (placeholder values, replaced below).
-    let mut overrides = args.params.clone();
-    for axis in [&x, &y].into_iter().flatten() {
-        overrides.push(format!("{}={}", axis.name, axis.values[0].exact_text()));
+    let axes = [("--x", &args.x, &x), ("--y", &args.y, &y)];
+    let mut overrides = Vec::new();
+    for text in &args.params {
+        let name = text
+            .split_once('=')
+            .map_or(text.as_str(), |(n, _)| n)
+            .trim();
+        let axis = axes
+            .iter()
+            .find(|(_, _, a)| a.as_ref().is_some_and(|a| a.name == name));
+        match axis {
+            // The axis would silently replace the value.
+            Some((option, ..)) => bad(
+                &mut problems,
+                &format!("--param {text:?}"),
+                format!(
+                    "fixes {name:?}, the parameter of {option}: a map takes its axes' values from --x and --y"
+                ),
+            ),
+            None => overrides.push(Override::param(text)),
+        }
     }
-    let template = match Template::from_file(&args.template, &overrides) {
+    // The axes' names become parameters (placeholder values, replaced
+    // below), reported under their options; a --y that repeats --x's
+    // parameter is reported above.
+    for (option, text, axis) in axes {
+        if let Some(axis) = axis
+            && !(option == "--y" && x.as_ref().is_some_and(|x| x.name == axis.name))
+        {
+            overrides.push(Override {
+                item: Item::Option(format!("{option} {text:?}")),
+                text: format!("{}={}", axis.name, axis.values[0].exact_text()),
+            });
+        }
+    }
+    let template = match Template::file_with_overrides(&args.template, &overrides) {
         Ok(t) => Some(t),
         Err(SceneError::Invalid { problems: p, .. }) => {
             problems.splice(0..0, p.0);

@@ -223,3 +223,29 @@ fn a_width_beyond_max_halvings_is_refused_with_exit_2() {
     );
     assert!(!std::path::Path::new("never-written.csv").exists());
 }
+
+/// A --param that fixes an axis' parameter is refused (the axis silently
+/// replaced it), and so is an axis over a parameter no expression uses,
+/// named by its option.
+#[test]
+fn a_param_of_an_axis_or_an_unused_axis_is_refused_with_exit_2() {
+    let err = refused_map(&[
+        "--x", "v=-1:1:3", "--y", "g=1:2:2", "--param", "v=1", "--param", "g=5",
+    ]);
+    for (text, option) in [("v=1", "--x"), ("g=5", "--y")] {
+        let name = &text[..1];
+        assert!(
+            err.contains(&format!(
+                "option --param \"{text}\": fixes \"{name}\", the parameter of {option}"
+            )),
+            "{err}"
+        );
+    }
+    let err = refused_map(&["--x", "v=-1:1:3", "--y", "zz=1:2:2"]);
+    assert!(
+        err.contains(
+            "option --y \"zz=1:2:2\": names \"zz\", which no expression of the template uses"
+        ),
+        "{err}"
+    );
+}

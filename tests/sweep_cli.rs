@@ -181,6 +181,30 @@ fn jobs_beyond_the_maximum_are_refused_with_exit_2() {
     assert!(err.contains("got 5000"), "{err}");
 }
 
+/// A misspelt --param is refused, with the name it is one edit from: it
+/// added an unused column and kept lambda's values (exit 0).
+#[test]
+fn a_parameter_no_expression_uses_is_refused_with_exit_2() {
+    let err = refused_sweep(FAMILY, &["--param", "lamda=2"]);
+    assert!(
+        err.contains(
+            "option --param \"lamda=2\": names \"lamda\", which no expression of the template \
+             uses (did you mean \"lambda\"?)"
+        ),
+        "{err}"
+    );
+}
+
+/// Two --param for one parameter are refused: only the last was kept.
+#[test]
+fn a_parameter_given_twice_is_refused_with_exit_2() {
+    let err = refused_sweep(BAR, &["--param", "v=1", "--param", "v=2"]);
+    assert!(
+        err.contains("option --param \"v=2\": gives \"v\" again, after option --param \"v=1\""),
+        "{err}"
+    );
+}
+
 /// A fresh directory under the target dir (no tempfile crate needed).
 fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};

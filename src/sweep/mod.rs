@@ -17,4 +17,4 @@ pub mod template;
 pub use expression::{Expression, ExpressionError};
 pub use row::{PointStatus, SweepRow};
 pub use run::{SweepOptions, solve_in_order, solve_point, solve_points, solve_values};
-pub use template::{Parameter, Template};
+pub use template::{Override, Parameter, Template};

@@ -68,6 +68,26 @@ pub struct Parameter {
     pub values: Vec<BigRational>,
 }
 
+/// A parameter's values given outside the template: its `NAME=VALUES`
+/// text and the option its problems are reported under.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Override {
+    /// The option, as problems name it (`--param "lambda=2"`).
+    pub item: Item,
+    /// `NAME=VALUES`: a list `V1,V2,…` or a range `START:STOP:STEP`.
+    pub text: String,
+}
+
+impl Override {
+    /// A `--param NAME=VALUES`.
+    pub fn param(text: &str) -> Override {
+        Override {
+            item: Item::Option(format!("--param {text:?}")),
+            text: text.to_string(),
+        }
+    }
+}
+
 /// A step of a path into the TOML document.
 #[derive(Debug, Clone, PartialEq)]
 enum Step {
@@ -140,19 +160,38 @@ impl Template {
         origin: &str,
         overrides: &[String],
     ) -> Result<Template, SceneError> {
+        let overrides: Vec<Override> = overrides.iter().map(|t| Override::param(t)).collect();
+        Self::with_overrides(text, origin, &overrides)
+    }
+
+    /// [`Template::from_toml_str`] with overrides that name their own
+    /// option (a map's axes are reported under `--x` and `--y`). Each
+    /// parameter may be given once among them, and every parameter must be
+    /// used by an expression of the template: a typo of its name would
+    /// otherwise add a column while the template keeps its values.
+    pub fn with_overrides(
+        text: &str,
+        origin: &str,
+        overrides: &[Override],
+    ) -> Result<Template, SceneError> {
         let mut body: Table = toml::from_str(text).map_err(|e| SceneError::Syntax {
             origin: origin.to_string(),
             message: e.to_string(),
         })?;
         let mut problems = Vec::new();
         let mut parameters = Vec::new();
+        // Where each parameter was declared, in parameter order: its
+        // `[sweep]` entry, else the override that added it.
+        let mut declared: Vec<(Item, Option<String>)> = Vec::new();
         if let Some(sweep) = body.remove("sweep") {
             match sweep {
                 Value::Table(t) => {
                     for (name, v) in t {
                         let place = (Item::Scene, format!("sweep.{name}"));
-                        if let Some(values) = parameter_values(&v, &place, &mut problems) {
-                            push_parameter(&mut parameters, &name, values, &place, &mut problems);
+                        if let Some(values) = parameter_values(&v, &place, &mut problems)
+                            && push_parameter(&mut parameters, &name, values, &place, &mut problems)
+                        {
+                            declared.push((place.0, Some(place.1)));
                         }
                     }
                 }
@@ -163,8 +202,9 @@ impl Template {
                 )),
             }
         }
-        for text in overrides {
-            let item = Item::Option(format!("--param {text:?}"));
+        let mut given: Vec<(&str, &Item)> = Vec::new();
+        for o in overrides {
+            let (item, text) = (o.item.clone(), &o.text);
             let Some((name, values)) = text.split_once('=') else {
                 problems.push(Problem::new(
                     item,
@@ -174,6 +214,16 @@ impl Template {
                 continue;
             };
             let (name, place) = (name.trim(), (item, "VALUES".to_string()));
+            if let Some((_, first)) = given.iter().find(|(n, _)| *n == name) {
+                // Only one of the two could be kept: neither is guessed.
+                problems.push(Problem::new(
+                    place.0.clone(),
+                    None,
+                    format!("gives {name:?} again, after {first}: give each parameter once"),
+                ));
+                continue;
+            }
+            given.push((name, &o.item));
             let values = if values.contains(':') {
                 range_values(values, &place, &mut problems)
             } else {
@@ -183,7 +233,9 @@ impl Template {
             match (values, parameters.iter_mut().find(|p| p.name == name)) {
                 (Some(values), Some(p)) => p.values = values,
                 (Some(values), None) => {
-                    push_parameter(&mut parameters, name, values, &place, &mut problems)
+                    if push_parameter(&mut parameters, name, values, &place, &mut problems) {
+                        declared.push((place.0, None));
+                    }
                 }
                 (None, _) => {}
             }
@@ -191,7 +243,13 @@ impl Template {
         grid_size_problem(&parameters, &mut problems);
         let known: Vec<&str> = parameters.iter().map(|p| p.name.as_str()).collect();
         let mut fields = Vec::new();
+        let before = problems.len();
         collect_fields(&body, &mut Vec::new(), &known, &mut fields, &mut problems);
+        // A parameter of a broken expression looks unused: that
+        // expression's problem says all there is.
+        if problems.len() == before {
+            unused_parameter_problems(&parameters, &declared, &fields, &mut problems);
+        }
         if !problems.is_empty() {
             return Err(SceneError::Invalid {
                 origin: origin.to_string(),
@@ -239,8 +297,18 @@ impl Template {
         path: impl AsRef<std::path::Path>,
         overrides: &[String],
     ) -> Result<Template, SceneError> {
+        let overrides: Vec<Override> = overrides.iter().map(|t| Override::param(t)).collect();
+        Self::file_with_overrides(path, &overrides)
+    }
+
+    /// [`Template::from_file`] with [`Template::with_overrides`]'s
+    /// overrides.
+    pub fn file_with_overrides(
+        path: impl AsRef<std::path::Path>,
+        overrides: &[Override],
+    ) -> Result<Template, SceneError> {
         let (text, origin, stem) = crate::scene::read_scene_file(path.as_ref())?;
-        let mut t = Self::from_toml_str(&text, &origin, overrides)?;
+        let mut t = Self::with_overrides(&text, &origin, overrides)?;
         if t.name.is_empty() {
             t.name = stem;
         }
@@ -348,13 +416,69 @@ fn grid_size_problem(parameters: &[Parameter], problems: &mut Vec<Problem>) {
     }
 }
 
+/// A problem for each parameter that no expression uses, at the place it
+/// was declared, with the used name it is one edit from, if just one.
+fn unused_parameter_problems(
+    parameters: &[Parameter],
+    declared: &[(Item, Option<String>)],
+    fields: &[Field],
+    problems: &mut Vec<Problem>,
+) {
+    let mut used: Vec<String> = Vec::new();
+    for (name, _) in fields.iter().flat_map(|f| f.expression.names()) {
+        if !used.contains(&name) {
+            used.push(name);
+        }
+    }
+    for (p, (item, field)) in parameters.iter().zip(declared) {
+        if used.contains(&p.name) {
+            continue;
+        }
+        let close: Vec<&String> = used.iter().filter(|u| one_edit_apart(&p.name, u)).collect();
+        let hint = match close.as_slice() {
+            [only] => format!(" (did you mean {only:?}?)"),
+            _ => String::new(),
+        };
+        let message = match field {
+            Some(_) => format!("is used by no expression of the template{hint}"),
+            None => format!(
+                "names {:?}, which no expression of the template uses{hint}",
+                p.name
+            ),
+        };
+        problems.push(Problem::new(item.clone(), field.as_deref(), message));
+    }
+}
+
+/// Whether `a` becomes `b` by one edit: a character inserted, removed or
+/// replaced, or two neighbours swapped (the typos whose fix is obvious).
+fn one_edit_apart(a: &str, b: &str) -> bool {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let prefix = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let (a, b) = (&a[prefix..], &b[prefix..]);
+    let suffix = a
+        .iter()
+        .rev()
+        .zip(b.iter().rev())
+        .take_while(|(x, y)| x == y)
+        .count();
+    let (a, b) = (&a[..a.len() - suffix], &b[..b.len() - suffix]);
+    match (a, b) {
+        ([], []) => false,
+        ([] | [_], [] | [_]) => true,
+        ([x, y], [z, w]) => x == w && y == z,
+        _ => false,
+    }
+}
+
+/// Adds the parameter (`true`), or a problem when its name is not one.
 fn push_parameter(
     parameters: &mut Vec<Parameter>,
     name: &str,
     values: Vec<BigRational>,
     (item, field): &(Item, String),
     problems: &mut Vec<Problem>,
-) {
+) -> bool {
     let valid = !name.is_empty()
         && name.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
         && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
@@ -370,6 +494,7 @@ fn push_parameter(
             format!("{name:?} is not a parameter name (letters, digits and _, not starting with a digit)"),
         ));
     }
+    valid
 }
 
 /// A `[sweep]` entry: a list of numbers, or a `start:stop:step` range.
@@ -683,11 +808,68 @@ mod tests {
     #[test]
     fn overrides_replace_and_add_parameters() {
         let overrides = ["v=1/3,1/2".to_string(), "w=0:1:1/2".to_string()];
-        let t = Template::from_toml_str(BAR, "bar", &overrides).unwrap();
+        let text = BAR.replace("area = \"1\"", "area = \"1 + w\"");
+        let t = Template::from_toml_str(&text, "bar", &overrides).unwrap();
         let names: Vec<&str> = t.parameters.iter().map(|p| p.name.as_str()).collect();
         assert_eq!(names, ["l", "v", "w"]);
         assert_eq!(t.parameters[1].values, [q("1/3"), q("1/2")]);
         assert_eq!(t.parameters[2].values, [q("0"), q("1/2"), q("1")]);
+    }
+
+    /// A parameter no expression uses is refused where it was declared
+    /// (it added a column while the template kept its values), with the
+    /// used name one edit away when there is just one.
+    #[test]
+    fn a_parameter_no_expression_uses_is_refused() {
+        let text = BAR.replace("v = \"1:2:1/2\"", "v = \"1:2:1/2\"\nvv = [\"1\"]");
+        let overrides = ["lx=2".to_string(), "w=1".to_string()];
+        let err = Template::from_toml_str(&text, "bar", &overrides).unwrap_err();
+        let lines: Vec<String> = err.problems().iter().map(|p| p.to_string()).collect();
+        assert_eq!(
+            lines,
+            [
+                r#"scene: sweep.vv is used by no expression of the template (did you mean "v"?)"#,
+                // One edit from both l and v's neighbours: l only.
+                r#"option --param "lx=2": names "lx", which no expression of the template uses (did you mean "l"?)"#,
+                // Two used names one edit away: no guess.
+                r#"option --param "w=1": names "w", which no expression of the template uses"#,
+            ]
+        );
+    }
+
+    #[test]
+    fn a_parameter_given_twice_is_refused() {
+        let overrides = ["v=1".to_string(), "v=2".to_string(), "l=1".to_string()];
+        let err = Template::from_toml_str(BAR, "bar", &overrides).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "bar: 1 problem:\noption --param \"v=2\": gives \"v\" again, after option --param \
+             \"v=1\": give each parameter once"
+        );
+    }
+
+    #[test]
+    fn one_edit_apart_is_one_insertion_removal_replacement_or_swap() {
+        for (a, b) in [
+            ("lamda", "lambda"),
+            ("lambdaa", "lambda"),
+            ("lambda", "lambda_"),
+            ("lanbda", "lambda"),
+            ("lmabda", "lambda"),
+            ("x", "y"),
+            ("x", ""),
+        ] {
+            assert!(one_edit_apart(a, b), "{a} {b}");
+            assert!(one_edit_apart(b, a), "{b} {a}");
+        }
+        for (a, b) in [
+            ("lambda", "lambda"),
+            ("lmbad", "lambda"),
+            ("l1", "l23"),
+            ("ab", "cd"),
+        ] {
+            assert!(!one_edit_apart(a, b), "{a} {b}");
+        }
     }
 
     #[test]
