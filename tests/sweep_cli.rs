@@ -205,6 +205,24 @@ fn a_parameter_given_twice_is_refused_with_exit_2() {
     );
 }
 
+/// A misspelt key makes every point invalid whatever the parameters: the
+/// template is refused with the problem, as `solve` refuses a scene (it
+/// wrote 36 rows saying so, exit 0, nothing on stderr).
+#[test]
+fn a_problem_of_every_point_refuses_the_template_with_exit_2() {
+    let dir = tempdir();
+    let template = dir.join("typo.toml");
+    let text = read(Path::new(FAMILY)).replace("\nvelocity = \"1\"", "\nvelocty = \"1\"");
+    std::fs::write(&template, text).unwrap();
+    let out = exactwave().arg("sweep").arg(&template).assert().code(2);
+    let err = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+    assert!(
+        err.contains("typo.toml: 1 problem:\nsegment \"rod1\": unknown key \"velocty\" (did you mean \"velocity\"?)"),
+        "{err}"
+    );
+    assert!(out.get_output().stdout.is_empty());
+}
+
 /// A fresh directory under the target dir (no tempfile crate needed).
 fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};

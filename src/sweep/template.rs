@@ -29,6 +29,7 @@ use toml::{Table, Value};
 
 use crate::network::{Item, Problem, Problems};
 use crate::number::Number;
+use crate::scene::raw::{NODE_KEYS, SCENE_KEYS, SEGMENT_KEYS};
 use crate::scene::{Scene, SceneError};
 
 use super::expression::{Expression, ExpressionError};
@@ -274,10 +275,24 @@ impl Template {
         // segment given in pieces is solved as its pieces (P-015) — read off
         // the first point that loads: points differ only in numbers, so
         // every point that loads has the same segments and nodes. When none
-        // loads, every row says why and no column is filled.
-        if let Some(scene) =
-            (0..template.len()).find_map(|i| template.scene_at(&template.point(i)).ok())
-        {
+        // loads, every row says why and no column is filled. The problems
+        // of the first point the loader reads that every point would have
+        // refuse the template: a sweep of rows all saying the same is none.
+        let mut first_loaded = true;
+        for i in 0..template.len() {
+            let point = template.point(i);
+            let Ok(text) = template.text_at(&point) else {
+                continue;
+            };
+            let scene = match Scene::from_toml_str(&text, &origin) {
+                Ok(scene) => scene,
+                Err(e) if first_loaded => {
+                    first_loaded = false;
+                    template.problems_of_every_point(e)?;
+                    continue;
+                }
+                Err(_) => continue,
+            };
             let net = &scene.network;
             template.segments = net.segments().map(|(_, s)| s.name.clone()).collect();
             // The unilateral constraints of P-000 (Nodes): the nodes whose
@@ -287,6 +302,7 @@ impl Template {
                 .filter(|(_, n)| n.kind.is_constraint())
                 .map(|(_, n)| n.name.clone())
                 .collect();
+            break;
         }
         Ok(template)
     }
@@ -364,6 +380,22 @@ impl Template {
     /// by the scene loader. Errors name the point in their origin.
     pub fn scene_at(&self, values: &[BigRational]) -> Result<Scene, SceneError> {
         let origin = format!("{} at {}", self.origin, self.point_text(values));
+        let text = self
+            .text_at(values)
+            .map_err(|problems| SceneError::Invalid {
+                origin: origin.clone(),
+                problems: Problems(problems),
+            })?;
+        let mut scene = Scene::from_toml_str(&text, &origin)?;
+        if scene.name.is_empty() {
+            scene.name = self.name.clone();
+        }
+        Ok(scene)
+    }
+
+    /// The scene's TOML at a point, every expression evaluated exactly and
+    /// written in; else the problem of each expression that fails there.
+    fn text_at(&self, values: &[BigRational]) -> Result<String, Vec<Problem>> {
         let lookup = |name: &str| {
             self.parameters
                 .iter()
@@ -378,18 +410,50 @@ impl Template {
                 Err(e) => problems.push(expression_problem(f.item.clone(), &f.field, &f.text, &e)),
             }
         }
-        if !problems.is_empty() {
-            return Err(SceneError::Invalid {
-                origin,
-                problems: Problems(problems),
-            });
+        match problems.is_empty() {
+            true => Ok(toml::to_string(&body).expect("a TOML table always serializes")),
+            false => Err(problems),
         }
-        let text = toml::to_string(&body).expect("a TOML table always serializes");
-        let mut scene = Scene::from_toml_str(&text, &origin)?;
-        if scene.name.is_empty() {
-            scene.name = self.name.clone();
+    }
+
+    /// The problems of a point's scene that every point has, as an error of
+    /// the template: the scene loader's TOML errors, and the problems of
+    /// fields no expression fills (a field-less problem is an unknown key
+    /// or an end no node takes; names, kinds, ends and histories are never
+    /// expressions). Anything else may differ from point to point.
+    fn problems_of_every_point(&self, error: SceneError) -> Result<(), SceneError> {
+        let problems = match error {
+            SceneError::Syntax { message, .. } => {
+                return Err(SceneError::Syntax {
+                    origin: self.origin.clone(),
+                    message,
+                });
+            }
+            SceneError::Invalid { problems, .. } => problems.0,
+            SceneError::Read { .. } => return Ok(()),
+        };
+        let known_key = |k: &str| [SCENE_KEYS, SEGMENT_KEYS, NODE_KEYS].concat().contains(&k);
+        let fixed = |p: &Problem| match p.field.as_deref() {
+            None | Some("name" | "kind" | "ends" | "history" | "segment") => true,
+            Some(field) if field.starts_with("history ") => true,
+            // A key outside the model (`mass`): reported under its name.
+            Some(field) if !field.contains(' ') && !known_key(field) => true,
+            // A number no parameter enters.
+            Some(field) => {
+                (NUMBER_KEYS.contains(&field) || field == "damping")
+                    && !self.fields.iter().any(|f| {
+                        f.item == p.item && f.field == field && !f.expression.names().is_empty()
+                    })
+            }
+        };
+        let fixed: Vec<Problem> = problems.into_iter().filter(fixed).collect();
+        if fixed.is_empty() {
+            return Ok(());
         }
-        Ok(scene)
+        Err(SceneError::Invalid {
+            origin: self.origin.clone(),
+            problems: Problems(fixed),
+        })
     }
 }
 
@@ -929,6 +993,39 @@ mod tests {
         let at_cap = ["l=1:3125:1".to_string(), "v=1:3200:1".to_string()];
         let t = Template::from_toml_str(BAR, "bar", &at_cap).unwrap();
         assert_eq!(t.len(), MAX_POINTS);
+    }
+
+    /// Problems every point would have are the template's, refused at
+    /// once and all listed (each point's row said the same, exit 0): an
+    /// unknown key, even filled by an expression, a key outside the model
+    /// and a number no parameter enters; a problem of a number a parameter
+    /// enters is not (the first point's gap -1/4 below).
+    #[test]
+    fn problems_of_every_point_are_the_templates() {
+        let text = BAR
+            .replace("velocity = \"-v/2\"", "velocty = \"-v/2\"\nmass = \"1\"")
+            .replace("area = \"1\"", "area = \"-1\"")
+            .replace("gap = \"l/10\"", "gap = \"v/2 - 3/4\"");
+        let err = Template::from_toml_str(&text, "bad.toml", &[]).unwrap_err();
+        let lines: Vec<String> = err.problems().iter().map(|p| p.to_string()).collect();
+        assert_eq!(err.origin(), "bad.toml");
+        assert_eq!(lines.len(), 3, "{lines:?}");
+        assert!(
+            lines[0].starts_with(r#"segment "bar": mass is refused"#),
+            "{lines:?}"
+        );
+        assert_eq!(
+            lines[1..],
+            [
+                r#"segment "bar": unknown key "velocty" (did you mean "velocity"?)"#,
+                r#"segment "bar": area must be > 0, got -1"#,
+            ]
+        );
+        // The gap alone, negative at the first point only: rows, no refusal.
+        let text = BAR.replace("gap = \"l/10\"", "gap = \"v/2 - 3/4\"");
+        let t = Template::from_toml_str(&text, "gap.toml", &[]).unwrap();
+        assert!(t.scene_at(&t.point(0)).is_err());
+        assert_eq!(t.segments, ["bar"]);
     }
 
     #[test]
