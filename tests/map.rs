@@ -150,15 +150,19 @@ fn bad_map_input_names_every_problem_and_exits_2() {
     }
 }
 
-/// The problems of a map command that must fail with exit 2, as text.
-fn refused_map(args: &[&str]) -> String {
+/// Runs a map command that must fail with exit 2 and checks that stderr
+/// has each of `expected`.
+fn refused_map(args: &[&str], expected: &[&str]) {
     let out = cargo_bin_cmd!("exactwave")
         .arg("map")
         .arg(BAR)
         .args(args)
         .assert()
         .code(2);
-    String::from_utf8_lossy(&out.get_output().stderr).into_owned()
+    let err = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+    for words in expected {
+        assert!(err.contains(words), "{words}\nin\n{err}");
+    }
 }
 
 /// An axis has at most as many values as a sweep's range, and a map at most
@@ -168,21 +172,19 @@ fn refused_map(args: &[&str]) -> String {
 #[test]
 fn an_axis_or_a_map_too_large_is_refused_with_exit_2() {
     for n in ["18446744073709551615", "99999999999999999999999", "1000001"] {
-        let err = refused_map(&["--x", &format!("v=-1:1:{n}"), "--y", "g=1:2:2"]);
-        assert!(
-            err.contains(&format!(
+        refused_map(
+            &["--x", &format!("v=-1:1:{n}"), "--y", "g=1:2:2"],
+            &[&format!(
                 "option --x \"v=-1:1:{n}\": N = {n}: an axis has at most 1000000 values"
-            )),
-            "{err}"
+            )],
         );
     }
-    let err = refused_map(&["--x", "v=-1:1:20000", "--y", "g=1:2:20000"]);
-    assert!(
-        err.contains(
+    refused_map(
+        &["--x", "v=-1:1:20000", "--y", "g=1:2:20000"],
+        &[
             "option --x \"v=-1:1:20000\" --y \"g=1:2:20000\": together make 400000000 cells; \
-             a map has at most 1000000"
-        ),
-        "{err}"
+           a map has at most 1000000",
+        ],
     );
 }
 
@@ -190,10 +192,9 @@ fn an_axis_or_a_map_too_large_is_refused_with_exit_2() {
 /// `sweep`: 3000 took 15 s for a map of six points.
 #[test]
 fn map_jobs_beyond_the_maximum_are_refused_with_exit_2() {
-    let err = refused_map(&["--x", "v=-1:1:3", "--y", "g=1:2:2", "--jobs", "3000"]);
-    assert!(
-        err.contains("option --jobs: must be at most 256 (256, or the cores when there are more"),
-        "{err}"
+    refused_map(
+        &["--x", "v=-1:1:3", "--y", "g=1:2:2", "--jobs", "3000"],
+        &["option --jobs: must be at most 256 (256, or the cores when there are more"],
     );
 }
 
@@ -202,26 +203,20 @@ fn map_jobs_beyond_the_maximum_are_refused_with_exit_2() {
 /// halvings of v's cells of 1) ran past a minute.
 #[test]
 fn a_width_beyond_max_halvings_is_refused_with_exit_2() {
-    let err = refused_map(&[
-        "--x",
-        "v=-1:1:3",
-        "--y",
-        "g=1:2:2",
-        "--color",
-        "collisions",
-        "--boundaries",
-        "never-written.csv",
-        "--width",
-        "1e-1000",
-    ]);
-    assert!(
-        err.contains(
+    let boundaries = "never-written.csv";
+    let map = ["--x", "v=-1:1:3", "--y", "g=1:2:2", "--color", "collisions"];
+    refused_map(
+        &[
+            &map[..],
+            &["--boundaries", boundaries, "--width", "1e-1000"],
+        ]
+        .concat(),
+        &[
             "option --width: 1e-1000: takes 3322 halvings of the cells' side 1 along v; \
-             at most 200 are made"
-        ),
-        "{err}"
+           at most 200 are made",
+        ],
     );
-    assert!(!std::path::Path::new("never-written.csv").exists());
+    assert!(!std::path::Path::new(boundaries).exists());
 }
 
 /// A --param that fixes an axis' parameter is refused (the axis silently
@@ -229,23 +224,17 @@ fn a_width_beyond_max_halvings_is_refused_with_exit_2() {
 /// named by its option.
 #[test]
 fn a_param_of_an_axis_or_an_unused_axis_is_refused_with_exit_2() {
-    let err = refused_map(&[
-        "--x", "v=-1:1:3", "--y", "g=1:2:2", "--param", "v=1", "--param", "g=5",
-    ]);
-    for (text, option) in [("v=1", "--x"), ("g=5", "--y")] {
-        let name = &text[..1];
-        assert!(
-            err.contains(&format!(
-                "option --param \"{text}\": fixes \"{name}\", the parameter of {option}"
-            )),
-            "{err}"
-        );
-    }
-    let err = refused_map(&["--x", "v=-1:1:3", "--y", "zz=1:2:2"]);
-    assert!(
-        err.contains(
-            "option --y \"zz=1:2:2\": names \"zz\", which no expression of the template uses"
-        ),
-        "{err}"
+    refused_map(
+        &[
+            "--x", "v=-1:1:3", "--y", "g=1:2:2", "--param", "v=1", "--param", "g=5",
+        ],
+        &[
+            "option --param \"v=1\": fixes \"v\", the parameter of --x",
+            "option --param \"g=5\": fixes \"g\", the parameter of --y",
+        ],
+    );
+    refused_map(
+        &["--x", "v=-1:1:3", "--y", "zz=1:2:2"],
+        &["option --y \"zz=1:2:2\": names \"zz\", which no expression of the template uses"],
     );
 }

@@ -128,14 +128,18 @@ fn bad_sweep_input_names_every_problem_and_exits_2() {
     assert_eq!(messages.len(), 5, "{all}");
 }
 
-/// The problems of a sweep that must fail with exit 2, as text.
-fn refused_sweep(template: &str, args: &[&str]) -> String {
+/// Runs a sweep that must fail with exit 2 and checks that stderr has
+/// each of `expected`.
+fn refused_sweep(template: &str, args: &[&str], expected: &[&str]) {
     let out = exactwave()
         .args(["sweep", template])
         .args(args)
         .assert()
         .code(2);
-    String::from_utf8_lossy(&out.get_output().stderr).into_owned()
+    let err = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+    for words in expected {
+        assert!(err.contains(words), "{words}\nin\n{err}");
+    }
 }
 
 const BAR: &str = "examples/templates/bar-toward-wall.toml";
@@ -147,24 +151,14 @@ const BAR: &str = "examples/templates/bar-toward-wall.toml";
 fn a_grid_of_more_than_max_points_is_refused_with_exit_2() {
     let dir = tempdir();
     let out = dir.join("rows.csv");
-    let path = out.to_str().unwrap();
-    let err = refused_sweep(
+    let grid = ["--param", "v=0:1:1/3999", "--param", "g=1:2:1/3999"];
+    refused_sweep(
         BAR,
+        &[&grid[..], &["-o", out.to_str().unwrap()]].concat(),
         &[
-            "--param",
-            "v=0:1:1/3999",
-            "--param",
-            "g=1:2:1/3999",
-            "-o",
-            path,
-        ],
-    );
-    assert!(
-        err.contains(
             "scene: the grid v (4000 values) × g (4000 values) has 16000000 points, \
-             more than 10000000"
-        ),
-        "{err}"
+           more than 10000000",
+        ],
     );
     assert!(!out.exists());
 }
@@ -173,35 +167,37 @@ fn a_grid_of_more_than_max_points_is_refused_with_exit_2() {
 /// ran past a minute for one point.
 #[test]
 fn jobs_beyond_the_maximum_are_refused_with_exit_2() {
-    let err = refused_sweep(BAR, &["--jobs", "5000"]);
-    assert!(
-        err.contains("option --jobs: must be at most 256 (256, or the cores when there are more"),
-        "{err}"
+    refused_sweep(
+        BAR,
+        &["--jobs", "5000"],
+        &[
+            "option --jobs: must be at most 256 (256, or the cores when there are more",
+            "got 5000",
+        ],
     );
-    assert!(err.contains("got 5000"), "{err}");
 }
 
 /// A misspelt --param is refused, with the name it is one edit from: it
 /// added an unused column and kept lambda's values (exit 0).
 #[test]
 fn a_parameter_no_expression_uses_is_refused_with_exit_2() {
-    let err = refused_sweep(FAMILY, &["--param", "lamda=2"]);
-    assert!(
-        err.contains(
+    refused_sweep(
+        FAMILY,
+        &["--param", "lamda=2"],
+        &[
             "option --param \"lamda=2\": names \"lamda\", which no expression of the template \
-             uses (did you mean \"lambda\"?)"
-        ),
-        "{err}"
+           uses (did you mean \"lambda\"?)",
+        ],
     );
 }
 
 /// Two --param for one parameter are refused: only the last was kept.
 #[test]
 fn a_parameter_given_twice_is_refused_with_exit_2() {
-    let err = refused_sweep(BAR, &["--param", "v=1", "--param", "v=2"]);
-    assert!(
-        err.contains("option --param \"v=2\": gives \"v\" again, after option --param \"v=1\""),
-        "{err}"
+    refused_sweep(
+        BAR,
+        &["--param", "v=1", "--param", "v=2"],
+        &["option --param \"v=2\": gives \"v\" again, after option --param \"v=1\""],
     );
 }
 
@@ -211,16 +207,17 @@ fn a_parameter_given_twice_is_refused_with_exit_2() {
 #[test]
 fn a_problem_of_every_point_refuses_the_template_with_exit_2() {
     let dir = tempdir();
-    let template = dir.join("typo.toml");
+    let (template, rows) = (dir.join("typo.toml"), dir.join("rows.csv"));
     let text = read(Path::new(FAMILY)).replace("\nvelocity = \"1\"", "\nvelocty = \"1\"");
     std::fs::write(&template, text).unwrap();
-    let out = exactwave().arg("sweep").arg(&template).assert().code(2);
-    let err = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
-    assert!(
-        err.contains("typo.toml: 1 problem:\nsegment \"rod1\": unknown key \"velocty\" (did you mean \"velocity\"?)"),
-        "{err}"
+    refused_sweep(
+        template.to_str().unwrap(),
+        &["-o", rows.to_str().unwrap()],
+        &[
+            "typo.toml: 1 problem:\nsegment \"rod1\": unknown key \"velocty\" (did you mean \"velocity\"?)",
+        ],
     );
-    assert!(out.get_output().stdout.is_empty());
+    assert!(!rows.exists());
 }
 
 /// A fresh directory under the target dir (no tempfile crate needed).

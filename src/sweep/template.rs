@@ -284,7 +284,7 @@ impl Template {
             let Ok(text) = template.text_at(&point) else {
                 continue;
             };
-            let scene = match Scene::from_toml_str(&text, &origin) {
+            let scene = match Scene::from_toml_str(&text, origin) {
                 Ok(scene) => scene,
                 Err(e) if first_loaded => {
                     first_loaded = false;
@@ -800,6 +800,12 @@ mod tests {
         parse_exact(s).unwrap()
     }
 
+    /// The problems of a refused template, one line each.
+    fn problem_lines(parsed: Result<Template, SceneError>) -> Vec<String> {
+        let err = parsed.unwrap_err();
+        err.problems().iter().map(|p| p.to_string()).collect()
+    }
+
     #[test]
     fn grid_order_is_declaration_order_last_fastest() {
         let t = Template::from_toml_str(BAR, "bar", &[]).unwrap();
@@ -887,8 +893,7 @@ mod tests {
     fn a_parameter_no_expression_uses_is_refused() {
         let text = BAR.replace("v = \"1:2:1/2\"", "v = \"1:2:1/2\"\nvv = [\"1\"]");
         let overrides = ["lx=2".to_string(), "w=1".to_string()];
-        let err = Template::from_toml_str(&text, "bar", &overrides).unwrap_err();
-        let lines: Vec<String> = err.problems().iter().map(|p| p.to_string()).collect();
+        let lines = problem_lines(Template::from_toml_str(&text, "bar", &overrides));
         assert_eq!(
             lines,
             [
@@ -1006,9 +1011,9 @@ mod tests {
             .replace("velocity = \"-v/2\"", "velocty = \"-v/2\"\nmass = \"1\"")
             .replace("area = \"1\"", "area = \"-1\"")
             .replace("gap = \"l/10\"", "gap = \"v/2 - 3/4\"");
-        let err = Template::from_toml_str(&text, "bad.toml", &[]).unwrap_err();
-        let lines: Vec<String> = err.problems().iter().map(|p| p.to_string()).collect();
-        assert_eq!(err.origin(), "bad.toml");
+        let err = Template::from_toml_str(&text, "bad.toml", &[]);
+        assert_eq!(err.as_ref().unwrap_err().origin(), "bad.toml");
+        let lines = problem_lines(err);
         assert_eq!(lines.len(), 3, "{lines:?}");
         assert!(
             lines[0].starts_with(r#"segment "bar": mass is refused"#),
