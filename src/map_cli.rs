@@ -10,11 +10,14 @@ use exactwave::number::{Number, parse_exact, to_decimal};
 use exactwave::render::figure::map::map_svg;
 use exactwave::scene::SceneError;
 use exactwave::sweep::PointStatus;
-use exactwave::sweep::map::{Axis, Boundary, MAP_MAX_EVENTS, Measure, boundaries, solve_map};
+use exactwave::sweep::map::{
+    Axis, Boundary, MAP_MAX_EVENTS, MAX_CELLS, Measure, boundaries, check_width, solve_map,
+};
 use exactwave::sweep::output::DECIMALS;
-use exactwave::sweep::{SweepOptions, Template};
+use exactwave::sweep::template::MAX_VALUES;
+use exactwave::sweep::{Override, SweepOptions, Template};
 
-use super::sweep_cli::{points_bar, thread_pool};
+use super::sweep_cli::{check_jobs, points_bar, thread_pool};
 use super::{Failure, Output};
 
 /// `exactwave map`'s arguments.
@@ -62,6 +65,16 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
     let x = parse_axis("--x", &args.x, &mut problems);
     let y = parse_axis("--y", &args.y, &mut problems);
+    if let (Some(x), Some(y)) = (&x, &y) {
+        let cells = x.values.len().saturating_mul(y.values.len());
+        if cells > MAX_CELLS {
+            problems.push(Problem::new(
+                Item::Option(format!("--x {:?} --y {:?}", args.x, args.y)),
+                None,
+                format!("together make {cells} cells; a map has at most {MAX_CELLS} (the x values times the y values)"),
+            ));
+        }
+    }
     let bad = |problems: &mut Vec<Problem>, option: &str, message: String| {
         problems.push(Problem::new(Item::Option(option.into()), None, message));
     };
@@ -96,14 +109,17 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
                 .ok_or_else(|| "must be > 0".to_string())
         });
     let width = width.map_err(|m| bad(&mut problems, "--width", m)).ok();
+    if let (Some(x), Some(y), Some(w)) = (&x, &y, &width)
+        && let Err(e) = check_width(x, y, w)
+    {
+        bad(&mut problems, "--width", format!("{}: {e}", args.width));
+    }
     let until = args.until.as_deref().and_then(|u| {
         parse_exact(u)
             .map_err(|e| bad(&mut problems, "--until", e.to_string()))
             .ok()
     });
-    if args.jobs == Some(0) {
-        bad(&mut problems, "--jobs", "must be at least 1".into());
-    }
+    check_jobs(args.jobs, &mut problems);
     if let (Some(x), Some(y)) = (&x, &y)
         && x.name == y.name
     {
@@ -113,12 +129,42 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
             format!("must be another parameter than --x ({})", x.name),
         );
     }
-    // The axes' names become parameters (placeholder values, replaced below).
-    let mut overrides = args.params.clone();
-    for axis in [&x, &y].into_iter().flatten() {
-        overrides.push(format!("{}={}", axis.name, axis.values[0].exact_text()));
+    let axes = [("--x", &args.x, &x), ("--y", &args.y, &y)];
+    let mut overrides = Vec::new();
+    for text in &args.params {
+        let name = text
+            .split_once('=')
+            .map_or(text.as_str(), |(n, _)| n)
+            .trim();
+        let axis = axes
+            .iter()
+            .find(|(_, _, a)| a.as_ref().is_some_and(|a| a.name == name));
+        match axis {
+            // The axis would silently replace the value.
+            Some((option, ..)) => bad(
+                &mut problems,
+                &format!("--param {text:?}"),
+                format!(
+                    "fixes {name:?}, the parameter of {option}: a map takes its axes' values from --x and --y"
+                ),
+            ),
+            None => overrides.push(Override::param(text)),
+        }
     }
-    let template = match Template::from_file(&args.template, &overrides) {
+    // The axes' names become parameters (placeholder values, replaced
+    // below), reported under their options; a --y that repeats --x's
+    // parameter is reported above.
+    for (option, text, axis) in axes {
+        if let Some(axis) = axis
+            && !(option == "--y" && x.as_ref().is_some_and(|x| x.name == axis.name))
+        {
+            overrides.push(Override {
+                item: Item::Option(format!("{option} {text:?}")),
+                text: format!("{}={}", axis.name, axis.values[0].exact_text()),
+            });
+        }
+    }
+    let template = match Template::file_with_overrides(&args.template, &overrides) {
         Ok(t) => Some(t),
         Err(SceneError::Invalid { problems: p, .. }) => {
             problems.splice(0..0, p.0);
@@ -184,25 +230,42 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     })
 }
 
-/// `NAME=LO:HI:N` → an axis, or a problem naming the option.
+/// `NAME=LO:HI:N` → an axis, or a problem naming the option. N is checked
+/// before the values are made: each is held (and solved), so a mistyped N
+/// must not reach the allocation.
 fn parse_axis(option: &str, text: &str, problems: &mut Vec<Problem>) -> Option<Axis> {
-    let parsed = text.split_once('=').and_then(|(name, range)| {
-        let parts: Vec<&str> = range.split(':').collect();
-        let [lo, hi, n] = parts.as_slice() else {
-            return None;
-        };
-        let (lo, hi) = (parse_exact(lo).ok()?, parse_exact(hi).ok()?);
-        let n: usize = n.trim().parse().ok().filter(|n| *n >= 2)?;
-        (lo < hi).then(|| Axis::evenly(name.trim(), &lo, &hi, n))
-    });
-    if parsed.is_none() {
-        problems.push(Problem::new(
-            Item::Option(format!("{option} {text:?}")),
-            None,
-            "must be NAME=LO:HI:N with exact LO < HI and N >= 2 points, e.g. lambda=1/4:4:200",
-        ));
-    }
+    let form = "must be NAME=LO:HI:N with exact LO < HI and N >= 2 points, e.g. lambda=1/4:4:200";
+    let parsed = text
+        .split_once('=')
+        .ok_or(form.to_string())
+        .and_then(|(name, range)| {
+            let parts: Vec<&str> = range.split(':').collect();
+            let [lo, hi, n] = parts.as_slice() else {
+                return Err(form.to_string());
+            };
+            let n = n.trim();
+            let (lo, hi, count) = (parse_exact(lo), parse_exact(hi), n.parse::<usize>());
+            let digits = !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit());
+            // The same rule as a sweep's ranges (MAX_VALUES values at most).
+            if digits && count.as_ref().map_or(true, |c| *c > MAX_VALUES) {
+                return Err(format!("N = {n}: an axis has at most {MAX_VALUES} values"));
+            }
+            match (lo, hi, count) {
+                (Ok(lo), Ok(hi), Ok(n)) if n >= 2 && lo < hi => {
+                    Ok(Axis::evenly(name.trim(), &lo, &hi, n))
+                }
+                _ => Err(form.to_string()),
+            }
+        });
     parsed
+        .map_err(|message| {
+            problems.push(Problem::new(
+                Item::Option(format!("{option} {text:?}")),
+                None,
+                message,
+            ))
+        })
+        .ok()
 }
 
 /// The boundaries as CSV or JSON lines, each end exact beside its decimal.

@@ -94,9 +94,7 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
         .shard
         .as_deref()
         .and_then(|s| parse_shard(s, &mut problems));
-    if args.jobs == Some(0) {
-        problems.push(Problem::new(option("--jobs"), None, "must be at least 1"));
-    }
+    check_jobs(args.jobs, &mut problems);
     let template = match Template::from_file(&args.template, &args.params) {
         Ok(t) => Some(t),
         Err(SceneError::Invalid { problems: p, .. }) => {
@@ -119,12 +117,10 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
         max_events: args.max_events,
     };
     let (k, n) = shard.unwrap_or((1, 1));
-    let mut todo: Vec<usize> = (0..template.len()).filter(|i| i % n == k - 1).collect();
     let columns = columns(&template);
-    let mut out: Box<dyn Write> = match &args.output {
+    let (mut out, done): (Box<dyn Write>, _) = match &args.output {
         Some(path) => {
             let done = resume(&template, path, args.format)?;
-            todo.retain(|i| !done.contains_key(i));
             let fresh = done.is_empty() && !has_header(path);
             let file = std::fs::OpenOptions::new()
                 .create(true)
@@ -135,22 +131,29 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
             if fresh && args.format == SweepFormat::Csv {
                 write_all(&mut file, &csv_line(&columns), Some(path))?;
             }
-            file
+            (file, done)
         }
         None => {
             let mut stdout: Box<dyn Write> = Box::new(std::io::stdout());
             if args.format == SweepFormat::Csv {
                 write_all(&mut stdout, &csv_line(&columns), None)?;
             }
-            stdout
+            (stdout, BTreeMap::new())
         }
     };
+    // The points of this shard without a row yet, drawn as the sweep goes
+    // rather than listed: the grid may have millions.
+    let todo = || {
+        (k - 1..template.len())
+            .step_by(n)
+            .filter(|i| !done.contains_key(i))
+    };
     let pool = thread_pool(args.jobs)?;
-    let bar = points_bar(todo.len());
+    let bar = points_bar(todo().count());
     // Each row is written (and flushed) as soon as every point before it
     // is solved: an interruption keeps a prefix in grid order.
     let mut failed = None;
-    solve_in_order(&template, &todo, &options, &pool, |row| {
+    solve_in_order(&template, todo(), &options, &pool, |row| {
         bar.inc(1);
         let cells = cells(&template, &row);
         let text = match args.format {
@@ -165,6 +168,28 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
     }
     bar.finish_and_clear();
     Ok(Output::stdout(String::new()))
+}
+
+/// The most threads `--jobs` may ask for: 256, or the cores when there are
+/// more. Each point is a CPU-bound exact run, so threads beyond the cores
+/// only share them while each costs a stack and a run's memory: 5000 took
+/// over a minute for a sweep of one point.
+pub(crate) fn max_jobs() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    cores.max(256)
+}
+
+/// `--jobs` between 1 and [`max_jobs`] (shared by sweep and map).
+pub(crate) fn check_jobs(jobs: Option<usize>, problems: &mut Vec<Problem>) {
+    let message = match jobs {
+        Some(0) => "must be at least 1".to_string(),
+        Some(n) if n > max_jobs() => format!(
+            "must be at most {} (256, or the cores when there are more: threads beyond the cores only share them), got {n}",
+            max_jobs()
+        ),
+        _ => return,
+    };
+    problems.push(Problem::new(Item::Option("--jobs".into()), None, message));
 }
 
 /// rayon's pool with `jobs` threads (default: one per core).

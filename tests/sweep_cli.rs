@@ -128,26 +128,115 @@ fn bad_sweep_input_names_every_problem_and_exits_2() {
     assert_eq!(messages.len(), 5, "{all}");
 }
 
-const WALL: &str = "examples/templates/bar-toward-wall.toml";
+/// The standard error of a sweep that must fail with exit 2.
+fn refused_stderr(template: &str, args: &[&str]) -> String {
+    let out = exactwave()
+        .args(["sweep", template])
+        .args(args)
+        .assert()
+        .code(2);
+    String::from_utf8_lossy(&out.get_output().stderr).into_owned()
+}
+
+/// Runs a sweep that must fail with exit 2 and checks that stderr has
+/// each of `expected`.
+fn refused_sweep(template: &str, args: &[&str], expected: &[&str]) {
+    let err = refused_stderr(template, args);
+    for words in expected {
+        assert!(err.contains(words), "{words}\nin\n{err}");
+    }
+}
+
+const BAR: &str = "examples/templates/bar-toward-wall.toml";
+
+/// 1.6 × 10^7 points, each range under the cap of a range: refused at
+/// once, before the output is opened (10^12 points grew to 3.7 GB with no
+/// row written).
+#[test]
+fn a_grid_of_more_than_max_points_is_refused_with_exit_2() {
+    let dir = tempdir();
+    let out = dir.join("rows.csv");
+    let grid = ["--param", "v=0:1:1/3999", "--param", "g=1:2:1/3999"];
+    refused_sweep(
+        BAR,
+        &[&grid[..], &["-o", out.to_str().unwrap()]].concat(),
+        &[
+            "scene: the grid v (4000 values) × g (4000 values) has 16000000 points, \
+           more than 10000000",
+        ],
+    );
+    assert!(!out.exists());
+}
+
+/// More threads than 256 (on a machine of fewer cores) are refused: 5000
+/// ran past a minute for one point.
+#[test]
+fn jobs_beyond_the_maximum_are_refused_with_exit_2() {
+    refused_sweep(
+        BAR,
+        &["--jobs", "5000"],
+        &[
+            "option --jobs: must be at most 256 (256, or the cores when there are more",
+            "got 5000",
+        ],
+    );
+}
+
+/// A misspelt --param is refused, with the name it is one edit from: it
+/// added an unused column and kept lambda's values (exit 0).
+#[test]
+fn a_parameter_no_expression_uses_is_refused_with_exit_2() {
+    refused_sweep(
+        FAMILY,
+        &["--param", "lamda=2"],
+        &[
+            "option --param \"lamda=2\": names \"lamda\", which no expression of the template \
+           uses (did you mean \"lambda\"?)",
+        ],
+    );
+}
+
+/// Two --param for one parameter are refused: only the last was kept.
+#[test]
+fn a_parameter_given_twice_is_refused_with_exit_2() {
+    refused_sweep(
+        BAR,
+        &["--param", "v=1", "--param", "v=2"],
+        &["option --param \"v=2\": gives \"v\" again, after option --param \"v=1\""],
+    );
+}
+
+/// A misspelt key makes every point invalid whatever the parameters: the
+/// template is refused with the problem, as `solve` refuses a scene (it
+/// wrote 36 rows saying so, exit 0, nothing on stderr).
+#[test]
+fn a_problem_of_every_point_refuses_the_template_with_exit_2() {
+    let dir = tempdir();
+    let (template, rows) = (dir.join("typo.toml"), dir.join("rows.csv"));
+    let text = read(Path::new(FAMILY)).replace("\nvelocity = \"1\"", "\nvelocty = \"1\"");
+    std::fs::write(&template, text).unwrap();
+    refused_sweep(
+        template.to_str().unwrap(),
+        &["-o", rows.to_str().unwrap()],
+        &[
+            "typo.toml: 1 problem:\nsegment \"rod1\": unknown key \"velocty\" (did you mean \"velocity\"?)",
+        ],
+    );
+    assert!(!rows.exists());
+}
 
 /// `exactwave sweep` on the wall template edited by `edits`, with `extra`
 /// options: it must exit 2 with a line starting and ending as each of
 /// `expected` says; the others are not checked.
 fn assert_sweep_refused(edits: &[(&str, &str)], extra: &[&str], expected: &[(&str, &str)]) {
     let template = tempdir().join("template.toml");
-    let mut text = read(Path::new(WALL));
+    let mut text = read(Path::new(BAR));
     for (from, to) in edits {
         assert!(text.contains(from), "{from:?} is in the template");
         text = text.replace(from, to);
     }
     std::fs::write(&template, text).unwrap();
-    let assert = exactwave()
-        .arg("sweep")
-        .arg(&template)
-        .args(extra)
-        .assert()
-        .code(2);
-    let err = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+    let err = refused_stderr(template.to_str().unwrap(), extra);
     for (start, end) in expected {
         assert!(
             err.lines()

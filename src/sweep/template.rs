@@ -29,6 +29,7 @@ use toml::{Table, Value};
 
 use crate::network::{Item, Problem, Problems};
 use crate::number::Number;
+use crate::scene::raw::{NODE_KEYS, SCENE_KEYS, SEGMENT_KEYS};
 use crate::scene::{Scene, SceneError};
 
 use super::expression::{Expression, ExpressionError};
@@ -36,6 +37,14 @@ use super::expression::{Expression, ExpressionError};
 /// The largest number of values one parameter may take: a range with a
 /// mistyped step is refused rather than run.
 pub const MAX_VALUES: usize = 1_000_000;
+
+/// The largest number of points of a grid (the product of the parameters'
+/// value counts). A point is an exact run of a millisecond or more and a
+/// row of some 500 bytes, so ten million points are hours of runs and a
+/// file of gigabytes: a larger grid, each of its ranges under
+/// [`MAX_VALUES`], is more likely a mistyped step than a plan, and is
+/// refused before any point is made.
+pub const MAX_POINTS: usize = 10_000_000;
 
 /// The scene keys whose values are numbers (P-000, Segments and Nodes).
 const NUMBER_KEYS: &[&str] = &[
@@ -58,6 +67,26 @@ pub struct Parameter {
     pub name: String,
     /// Its values, exact.
     pub values: Vec<BigRational>,
+}
+
+/// A parameter's values given outside the template: its `NAME=VALUES`
+/// text and the option its problems are reported under.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Override {
+    /// The option, as problems name it (`--param "lambda=2"`).
+    pub item: Item,
+    /// `NAME=VALUES`: a list `V1,V2,…` or a range `START:STOP:STEP`.
+    pub text: String,
+}
+
+impl Override {
+    /// A `--param NAME=VALUES`.
+    pub fn param(text: &str) -> Override {
+        Override {
+            item: Item::Option(format!("--param {text:?}")),
+            text: text.to_string(),
+        }
+    }
 }
 
 /// A step of a path into the TOML document.
@@ -132,19 +161,38 @@ impl Template {
         origin: &str,
         overrides: &[String],
     ) -> Result<Template, SceneError> {
+        let overrides: Vec<Override> = overrides.iter().map(|t| Override::param(t)).collect();
+        Self::with_overrides(text, origin, &overrides)
+    }
+
+    /// [`Template::from_toml_str`] with overrides that name their own
+    /// option (a map's axes are reported under `--x` and `--y`). Each
+    /// parameter may be given once among them, and every parameter must be
+    /// used by an expression of the template: a typo of its name would
+    /// otherwise add a column while the template keeps its values.
+    pub fn with_overrides(
+        text: &str,
+        origin: &str,
+        overrides: &[Override],
+    ) -> Result<Template, SceneError> {
         let mut body: Table = toml::from_str(text).map_err(|e| SceneError::Syntax {
             origin: origin.to_string(),
             message: e.to_string(),
         })?;
         let mut problems = Vec::new();
         let mut parameters = Vec::new();
+        // Where each parameter was declared, in parameter order: its
+        // `[sweep]` entry, else the override that added it.
+        let mut declared: Vec<(Item, Option<String>)> = Vec::new();
         if let Some(sweep) = body.remove("sweep") {
             match sweep {
                 Value::Table(t) => {
                     for (name, v) in t {
                         let place = (Item::Scene, format!("sweep.{name}"));
-                        if let Some(values) = parameter_values(&v, &place, &mut problems) {
-                            push_parameter(&mut parameters, &name, values, &place, &mut problems);
+                        if let Some(values) = parameter_values(&v, &place, &mut problems)
+                            && push_parameter(&mut parameters, &name, values, &place, &mut problems)
+                        {
+                            declared.push((place.0, Some(place.1)));
                         }
                     }
                 }
@@ -155,8 +203,9 @@ impl Template {
                 )),
             }
         }
-        for text in overrides {
-            let item = Item::Option(format!("--param {text:?}"));
+        let mut given: Vec<(&str, &Item)> = Vec::new();
+        for o in overrides {
+            let (item, text) = (o.item.clone(), &o.text);
             let Some((name, values)) = text.split_once('=') else {
                 problems.push(Problem::new(
                     item,
@@ -166,6 +215,16 @@ impl Template {
                 continue;
             };
             let (name, place) = (name.trim(), (item, "VALUES".to_string()));
+            if let Some((_, first)) = given.iter().find(|(n, _)| *n == name) {
+                // Only one of the two could be kept: neither is guessed.
+                problems.push(Problem::new(
+                    place.0.clone(),
+                    None,
+                    format!("gives {name:?} again, after {first}: give each parameter once"),
+                ));
+                continue;
+            }
+            given.push((name, &o.item));
             let values = if values.contains(':') {
                 range_values(values, &place, &mut problems)
             } else {
@@ -175,14 +234,23 @@ impl Template {
             match (values, parameters.iter_mut().find(|p| p.name == name)) {
                 (Some(values), Some(p)) => p.values = values,
                 (Some(values), None) => {
-                    push_parameter(&mut parameters, name, values, &place, &mut problems)
+                    if push_parameter(&mut parameters, name, values, &place, &mut problems) {
+                        declared.push((place.0, None));
+                    }
                 }
                 (None, _) => {}
             }
         }
+        grid_size_problem(&parameters, &mut problems);
         let known: Vec<&str> = parameters.iter().map(|p| p.name.as_str()).collect();
         let mut fields = Vec::new();
+        let before = problems.len();
         collect_fields(&body, &mut Vec::new(), &known, &mut fields, &mut problems);
+        // A parameter of a broken expression looks unused: that
+        // expression's problem says all there is.
+        if problems.len() == before {
+            unused_parameter_problems(&parameters, &declared, &fields, &mut problems);
+        }
         if !problems.is_empty() {
             return Err(SceneError::Invalid {
                 origin: origin.to_string(),
@@ -207,10 +275,24 @@ impl Template {
         // segment given in pieces is solved as its pieces (P-015) — read off
         // the first point that loads: points differ only in numbers, so
         // every point that loads has the same segments and nodes. When none
-        // loads, every row says why and no column is filled.
-        if let Some(scene) =
-            (0..template.len()).find_map(|i| template.scene_at(&template.point(i)).ok())
-        {
+        // loads, every row says why and no column is filled. The problems
+        // of the first point the loader reads that every point would have
+        // refuse the template: a sweep of rows all saying the same is none.
+        let mut first_loaded = true;
+        for i in 0..template.len() {
+            let point = template.point(i);
+            let Ok(text) = template.text_at(&point) else {
+                continue;
+            };
+            let scene = match Scene::from_toml_str(&text, origin) {
+                Ok(scene) => scene,
+                Err(e) if first_loaded => {
+                    first_loaded = false;
+                    template.problems_of_every_point(e)?;
+                    continue;
+                }
+                Err(_) => continue,
+            };
             let net = &scene.network;
             template.segments = net.segments().map(|(_, s)| s.name.clone()).collect();
             // The unilateral constraints of P-000 (Nodes): the nodes whose
@@ -220,6 +302,7 @@ impl Template {
                 .filter(|(_, n)| n.kind.is_constraint())
                 .map(|(_, n)| n.name.clone())
                 .collect();
+            break;
         }
         Ok(template)
     }
@@ -230,8 +313,18 @@ impl Template {
         path: impl AsRef<std::path::Path>,
         overrides: &[String],
     ) -> Result<Template, SceneError> {
+        let overrides: Vec<Override> = overrides.iter().map(|t| Override::param(t)).collect();
+        Self::file_with_overrides(path, &overrides)
+    }
+
+    /// [`Template::from_file`] with [`Template::with_overrides`]'s
+    /// overrides.
+    pub fn file_with_overrides(
+        path: impl AsRef<std::path::Path>,
+        overrides: &[Override],
+    ) -> Result<Template, SceneError> {
         let (text, origin, stem) = crate::scene::read_scene_file(path.as_ref())?;
-        let mut t = Self::from_toml_str(&text, &origin, overrides)?;
+        let mut t = Self::with_overrides(&text, &origin, overrides)?;
         if t.name.is_empty() {
             t.name = stem;
         }
@@ -287,6 +380,22 @@ impl Template {
     /// by the scene loader. Errors name the point in their origin.
     pub fn scene_at(&self, values: &[BigRational]) -> Result<Scene, SceneError> {
         let origin = format!("{} at {}", self.origin, self.point_text(values));
+        let text = self
+            .text_at(values)
+            .map_err(|problems| SceneError::Invalid {
+                origin: origin.clone(),
+                problems: Problems(problems),
+            })?;
+        let mut scene = Scene::from_toml_str(&text, &origin)?;
+        if scene.name.is_empty() {
+            scene.name = self.name.clone();
+        }
+        Ok(scene)
+    }
+
+    /// The scene's TOML at a point, every expression evaluated exactly and
+    /// written in; else the problem of each expression that fails there.
+    fn text_at(&self, values: &[BigRational]) -> Result<String, Vec<Problem>> {
         let lookup = |name: &str| {
             self.parameters
                 .iter()
@@ -301,28 +410,139 @@ impl Template {
                 Err(e) => problems.push(expression_problem(f.item.clone(), &f.field, &f.text, &e)),
             }
         }
-        if !problems.is_empty() {
-            return Err(SceneError::Invalid {
-                origin,
-                problems: Problems(problems),
-            });
+        match problems.is_empty() {
+            true => Ok(toml::to_string(&body).expect("a TOML table always serializes")),
+            false => Err(problems),
         }
-        let text = toml::to_string(&body).expect("a TOML table always serializes");
-        let mut scene = Scene::from_toml_str(&text, &origin)?;
-        if scene.name.is_empty() {
-            scene.name = self.name.clone();
+    }
+
+    /// The problems of a point's scene that every point has, as an error of
+    /// the template: the scene loader's TOML errors, and the problems of
+    /// fields no expression fills (a field-less problem is an unknown key
+    /// or an end no node takes; names, kinds, ends and histories are never
+    /// expressions). Anything else may differ from point to point.
+    fn problems_of_every_point(&self, error: SceneError) -> Result<(), SceneError> {
+        let problems = match error {
+            SceneError::Syntax { message, .. } => {
+                return Err(SceneError::Syntax {
+                    origin: self.origin.clone(),
+                    message,
+                });
+            }
+            SceneError::Invalid { problems, .. } => problems.0,
+            SceneError::Read { .. } => return Ok(()),
+        };
+        let known_key = |k: &str| [SCENE_KEYS, SEGMENT_KEYS, NODE_KEYS].concat().contains(&k);
+        let fixed = |p: &Problem| match p.field.as_deref() {
+            None | Some("name" | "kind" | "ends" | "history" | "segment") => true,
+            Some(field) if field.starts_with("history ") => true,
+            // A key outside the model (`mass`): reported under its name.
+            Some(field) if !field.contains(' ') && !known_key(field) => true,
+            // A number no parameter enters.
+            Some(field) => {
+                (NUMBER_KEYS.contains(&field) || field == "damping")
+                    && !self.fields.iter().any(|f| {
+                        f.item == p.item && f.field == field && !f.expression.names().is_empty()
+                    })
+            }
+        };
+        let fixed: Vec<Problem> = problems.into_iter().filter(fixed).collect();
+        if fixed.is_empty() {
+            return Ok(());
         }
-        Ok(scene)
+        Err(SceneError::Invalid {
+            origin: self.origin.clone(),
+            problems: Problems(fixed),
+        })
     }
 }
 
+/// A problem when the grid has more than [`MAX_POINTS`] points, naming
+/// each parameter's count (the product is taken in `u128`, saturating, so
+/// that no count of counts overflows).
+fn grid_size_problem(parameters: &[Parameter], problems: &mut Vec<Problem>) {
+    let points = parameters
+        .iter()
+        .fold(1u128, |n, p| n.saturating_mul(p.values.len() as u128));
+    if points > MAX_POINTS as u128 {
+        let factors: Vec<String> = parameters
+            .iter()
+            .map(|p| format!("{} ({} values)", p.name, p.values.len()))
+            .collect();
+        problems.push(Problem::new(
+            Item::Scene,
+            None,
+            format!(
+                "the grid {} has {points} points, more than {MAX_POINTS}: take fewer values",
+                factors.join(" × ")
+            ),
+        ));
+    }
+}
+
+/// A problem for each parameter that no expression uses, at the place it
+/// was declared, with the used name it is one edit from, if just one.
+fn unused_parameter_problems(
+    parameters: &[Parameter],
+    declared: &[(Item, Option<String>)],
+    fields: &[Field],
+    problems: &mut Vec<Problem>,
+) {
+    let mut used: Vec<String> = Vec::new();
+    for (name, _) in fields.iter().flat_map(|f| f.expression.names()) {
+        if !used.contains(&name) {
+            used.push(name);
+        }
+    }
+    for (p, (item, field)) in parameters.iter().zip(declared) {
+        if used.contains(&p.name) {
+            continue;
+        }
+        let close: Vec<&String> = used.iter().filter(|u| one_edit_apart(&p.name, u)).collect();
+        let hint = match close.as_slice() {
+            [only] => format!(" (did you mean {only:?}?)"),
+            _ => String::new(),
+        };
+        let message = match field {
+            Some(_) => format!("is used by no expression of the template{hint}"),
+            None => format!(
+                "names {:?}, which no expression of the template uses{hint}",
+                p.name
+            ),
+        };
+        problems.push(Problem::new(item.clone(), field.as_deref(), message));
+    }
+}
+
+/// Whether `a` becomes `b` by one edit: a character inserted, removed or
+/// replaced, or two neighbours swapped (the typos whose fix is obvious).
+fn one_edit_apart(a: &str, b: &str) -> bool {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let prefix = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let (a, b) = (&a[prefix..], &b[prefix..]);
+    let suffix = a
+        .iter()
+        .rev()
+        .zip(b.iter().rev())
+        .take_while(|(x, y)| x == y)
+        .count();
+    let (a, b) = (&a[..a.len() - suffix], &b[..b.len() - suffix]);
+    match (a, b) {
+        ([], []) => false,
+        ([] | [_], [] | [_]) => true,
+        ([x, y], [z, w]) => x == w && y == z,
+        _ => false,
+    }
+}
+
+/// Adds the parameter (`true`), or a problem when its name is not one.
 fn push_parameter(
     parameters: &mut Vec<Parameter>,
     name: &str,
     values: Vec<BigRational>,
     (item, field): &(Item, String),
     problems: &mut Vec<Problem>,
-) {
+) -> bool {
     let valid = !name.is_empty()
         && name.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
         && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
@@ -338,6 +558,7 @@ fn push_parameter(
             format!("{name:?} is not a parameter name (letters, digits and _, not starting with a digit)"),
         ));
     }
+    valid
 }
 
 /// A `[sweep]` entry: a list of numbers, or a `start:stop:step` range.
@@ -579,6 +800,12 @@ mod tests {
         parse_exact(s).unwrap()
     }
 
+    /// The problems of a refused template, one line each.
+    fn problem_lines(parsed: Result<Template, SceneError>) -> Vec<String> {
+        let err = parsed.unwrap_err();
+        err.problems().iter().map(|p| p.to_string()).collect()
+    }
+
     #[test]
     fn grid_order_is_declaration_order_last_fastest() {
         let t = Template::from_toml_str(BAR, "bar", &[]).unwrap();
@@ -651,11 +878,67 @@ mod tests {
     #[test]
     fn overrides_replace_and_add_parameters() {
         let overrides = ["v=1/3,1/2".to_string(), "w=0:1:1/2".to_string()];
-        let t = Template::from_toml_str(BAR, "bar", &overrides).unwrap();
+        let text = BAR.replace("area = \"1\"", "area = \"1 + w\"");
+        let t = Template::from_toml_str(&text, "bar", &overrides).unwrap();
         let names: Vec<&str> = t.parameters.iter().map(|p| p.name.as_str()).collect();
         assert_eq!(names, ["l", "v", "w"]);
         assert_eq!(t.parameters[1].values, [q("1/3"), q("1/2")]);
         assert_eq!(t.parameters[2].values, [q("0"), q("1/2"), q("1")]);
+    }
+
+    /// A parameter no expression uses is refused where it was declared
+    /// (it added a column while the template kept its values), with the
+    /// used name one edit away when there is just one.
+    #[test]
+    fn a_parameter_no_expression_uses_is_refused() {
+        let text = BAR.replace("v = \"1:2:1/2\"", "v = \"1:2:1/2\"\nvv = [\"1\"]");
+        let overrides = ["lx=2".to_string(), "w=1".to_string()];
+        let lines = problem_lines(Template::from_toml_str(&text, "bar", &overrides));
+        assert_eq!(
+            lines,
+            [
+                r#"scene: sweep.vv is used by no expression of the template (did you mean "v"?)"#,
+                // One edit from both l and v's neighbours: l only.
+                r#"option --param "lx=2": names "lx", which no expression of the template uses (did you mean "l"?)"#,
+                // Two used names one edit away: no guess.
+                r#"option --param "w=1": names "w", which no expression of the template uses"#,
+            ]
+        );
+    }
+
+    #[test]
+    fn a_parameter_given_twice_is_refused() {
+        let overrides = ["v=1".to_string(), "v=2".to_string(), "l=1".to_string()];
+        let err = Template::from_toml_str(BAR, "bar", &overrides).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "bar: 1 problem:\noption --param \"v=2\": gives \"v\" again, after option --param \
+             \"v=1\": give each parameter once"
+        );
+    }
+
+    #[test]
+    fn one_edit_apart_is_one_insertion_removal_replacement_or_swap() {
+        for (a, b) in [
+            ("lamda", "lambda"),
+            ("lambdaa", "lambda"),
+            ("lambda", "lambda_"),
+            ("lanbda", "lambda"),
+            ("lmabda", "lambda"),
+            ("x", "y"),
+            ("x", ""),
+        ] {
+            assert!(one_edit_apart(a, b), "{a} {b}");
+            assert!(one_edit_apart(b, a), "{b} {a}");
+        }
+        for (a, b) in [
+            ("lambda", "lambda"),
+            ("lmbad", "lambda"),
+            ("l1", "l23"),
+            ("ab", "cd"),
+        ] {
+            assert!(!one_edit_apart(a, b), "{a} {b}");
+        }
     }
 
     #[test]
@@ -697,6 +980,57 @@ mod tests {
         // A decreasing range with a negative step is fine: 1, 1/2, 0.
         let t = Template::from_toml_str(BAR, "bar", &["v=1:0:-1/2".into()]).unwrap();
         assert_eq!(t.parameters[1].values, [q("1"), q("1/2"), q("0")]);
+    }
+
+    /// Each range under MAX_VALUES, a grid of more than MAX_POINTS points
+    /// is refused before any point is made (10^12 points grew to gigabytes
+    /// with no row written).
+    #[test]
+    fn a_grid_of_more_than_max_points_is_refused() {
+        let overrides = ["l=1:3163:1".to_string(), "v=1:3163:1".to_string()];
+        let err = Template::from_toml_str(BAR, "bar", &overrides).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "bar: 1 problem:\nscene: the grid l (3163 values) × v (3163 values) has \
+             10004569 points, more than 10000000: take fewer values"
+        );
+        // MAX_POINTS itself is allowed (3125 × 3200).
+        let at_cap = ["l=1:3125:1".to_string(), "v=1:3200:1".to_string()];
+        let t = Template::from_toml_str(BAR, "bar", &at_cap).unwrap();
+        assert_eq!(t.len(), MAX_POINTS);
+    }
+
+    /// Problems every point would have are the template's, refused at
+    /// once and all listed (each point's row said the same, exit 0): an
+    /// unknown key, even filled by an expression, a key outside the model
+    /// and a number no parameter enters; a problem of a number a parameter
+    /// enters is not (the first point's gap -1/4 below).
+    #[test]
+    fn problems_of_every_point_are_the_templates() {
+        let text = BAR
+            .replace("velocity = \"-v/2\"", "velocty = \"-v/2\"\nmass = \"1\"")
+            .replace("area = \"1\"", "area = \"-1\"")
+            .replace("gap = \"l/10\"", "gap = \"v/2 - 3/4\"");
+        let err = Template::from_toml_str(&text, "bad.toml", &[]);
+        assert_eq!(err.as_ref().unwrap_err().origin(), "bad.toml");
+        let lines = problem_lines(err);
+        assert_eq!(lines.len(), 3, "{lines:?}");
+        assert!(
+            lines[0].starts_with(r#"segment "bar": mass is refused"#),
+            "{lines:?}"
+        );
+        assert_eq!(
+            lines[1..],
+            [
+                r#"segment "bar": unknown key "velocty" (did you mean "velocity"?)"#,
+                r#"segment "bar": area must be > 0, got -1"#,
+            ]
+        );
+        // The gap alone, negative at the first point only: rows, no refusal.
+        let text = BAR.replace("gap = \"l/10\"", "gap = \"v/2 - 3/4\"");
+        let t = Template::from_toml_str(&text, "gap.toml", &[]).unwrap();
+        assert!(t.scene_at(&t.point(0)).is_err());
+        assert_eq!(t.segments, ["bar"]);
     }
 
     #[test]
