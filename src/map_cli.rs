@@ -45,10 +45,10 @@ pub struct MapArgs {
     #[arg(long, value_name = "FILE")]
     boundaries: Option<PathBuf>,
     /// The width the boundaries are bisected to, exact, in the varying parameter's units.
-    #[arg(long, default_value = "1/1000")]
+    #[arg(long, default_value = "1/1000", allow_hyphen_values = true)]
     width: String,
     /// A horizon for every point; without one each point runs to its proven end.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     until: Option<String>,
     /// The work budget of each point and bisection step, in events. A point that runs out
     /// is drawn "not proven (budget)" and its boundaries are listed unresolved; raise it
@@ -114,11 +114,7 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     {
         bad(&mut problems, "--width", format!("{}: {e}", args.width));
     }
-    let until = args.until.as_deref().and_then(|u| {
-        parse_exact(u)
-            .map_err(|e| bad(&mut problems, "--until", e.to_string()))
-            .ok()
-    });
+    let until = crate::sweep_cli::horizon_option(args.until.as_deref(), &mut problems);
     check_jobs(args.jobs, &mut problems);
     if let (Some(x), Some(y)) = (&x, &y)
         && x.name == y.name

@@ -69,27 +69,32 @@ pub enum SweepFormat {
 }
 
 /// Runs (or merges) a sweep.
+/// `--until` of a sweep or a map: an exact number `>= 0`, or a problem.
+pub(crate) fn horizon_option(
+    text: Option<&str>,
+    problems: &mut Vec<Problem>,
+) -> Option<num_rational::BigRational> {
+    let option = || Item::Option("--until".to_string());
+    match parse_exact(text?) {
+        Ok(u) if u >= num_rational::BigRational::from_integer(0.into()) => Some(u),
+        Ok(u) => {
+            problems.push(Problem::new(
+                option(),
+                None,
+                format!("must be >= 0, got {u}"),
+            ));
+            None
+        }
+        Err(e) => {
+            problems.push(Problem::new(option(), None, e.to_string()));
+            None
+        }
+    }
+}
+
 pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
-    let option = |name: &str| Item::Option(name.to_string());
-    let until = args
-        .until
-        .as_deref()
-        .and_then(|text| match parse_exact(text) {
-            Ok(u) if u >= num_rational::BigRational::from_integer(0.into()) => Some(u),
-            Ok(u) => {
-                problems.push(Problem::new(
-                    option("--until"),
-                    None,
-                    format!("must be >= 0, got {u}"),
-                ));
-                None
-            }
-            Err(e) => {
-                problems.push(Problem::new(option("--until"), None, e.to_string()));
-                None
-            }
-        });
+    let until = horizon_option(args.until.as_deref(), &mut problems);
     let shard = args
         .shard
         .as_deref()

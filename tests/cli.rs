@@ -1008,11 +1008,16 @@ fn decimals_past_the_limit_are_refused_not_a_panic() {
 }
 
 /// A negative time given to any command is the same refusal, naming the
-/// option (`domains`, `history`, `lattice`, `plot` and `report` once left
-/// `-1` to the argument parser: "unexpected argument '-1'").
+/// option (`domains`, `history`, `lattice`, `plot`, `report` and `map`
+/// once left `-1` to the argument parser: "unexpected argument '-1'", and
+/// `map --until=-1` ran every point, "not proven").
 #[test]
 fn negative_times_are_refused_alike_by_every_command() {
     let scene = example("seed-example-1.toml");
+    let template = format!(
+        "{}/examples/templates/bar-toward-wall.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let svg = std::env::temp_dir().join(format!("exactwave-neg-{}.svg", std::process::id()));
     let svg = svg.to_str().unwrap();
     for args in [
@@ -1021,6 +1026,19 @@ fn negative_times_are_refused_alike_by_every_command() {
         vec!["history", scene.as_str(), "--at", "rod1:0", "--until", "-1"],
         vec!["lattice", scene.as_str(), "--until", "-1", "-o", svg],
         vec!["report", scene.as_str(), "--until", "-1", "-o", svg],
+        vec!["sweep", template.as_str(), "--until", "-1"],
+        vec![
+            "map",
+            template.as_str(),
+            "--x",
+            "v=-1:1:3",
+            "--y",
+            "g=1:2:2",
+            "--until",
+            "-1",
+            "-o",
+            svg,
+        ],
     ] {
         let o = exactwave(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
