@@ -552,7 +552,7 @@ pub fn render_with(r: &Report, options: &TextOptions) -> String {
     if !rows.is_empty() {
         section(
             &mut out,
-            "Restitution (rigid-body velocities P/M; after the last separation up to until, P-082)",
+            "Restitution (rigid-body P/M; after the last separation up to until)",
             options,
             &[
                 "constraint",

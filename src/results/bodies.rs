@@ -976,9 +976,14 @@ mod tests {
                         sums.rise,
                         sums.stretch
                     ),
-                    (v, v2, d2, c * u, stretch),
+                    (v, v2, d2, c * u.clone(), stretch.clone()),
                     "t = {t}"
                 );
+                // Each of the two asked for alone: the other is zero.
+                let rise_only = sol.segment_sums(s, &t, true, false);
+                assert_eq!((rise_only.rise, rise_only.stretch), (c * u, q("0")));
+                let stretch_only = sol.segment_sums(s, &t, false, true);
+                assert_eq!((stretch_only.rise, stretch_only.stretch), (q("0"), stretch));
             }
         }
     }
