@@ -526,31 +526,7 @@ fn no_impact_has_no_t_ii_in_the_report_nor_in_the_sweep() {
 #[test]
 fn equal_bars_end_at_their_separation_in_any_unit() {
     for (l, certified) in [("1", "2.000001"), ("1/1000000000", "2.000001e-9")] {
-        let sc = scene(&format!(
-            r#"
-            [[segment]]
-            name = "striker"
-            length = "{l}"
-            area = "1"
-            velocity = "1"
-            [[segment]]
-            name = "bar"
-            length = "{l}"
-            area = "1"
-            [[node]]
-            name = "tail"
-            kind = "free"
-            ends = ["striker.left"]
-            [[node]]
-            name = "contact"
-            kind = "contact"
-            ends = ["striker.right", "bar.left"]
-            [[node]]
-            name = "end"
-            kind = "free"
-            ends = ["bar.right"]
-            "#
-        ));
+        let sc = bars(l, l);
         let run = to_the_end(&sc);
         assert_eq!(run.outcome, EndOutcome::Proven, "l = {l}");
         assert_eq!(run.end.last_transition, Some(q("2") * q(l)), "l = {l}");
@@ -626,16 +602,22 @@ fn an_end_not_proven_is_given_the_reason_that_holds() {
 /// The two bars of `two_bars_separating_slowly_the_certificate_waits`
 /// (striker L = 1 at v = 1 on a bar L = 2, E = A = c = 1).
 fn two_bars() -> Scene {
-    scene(
+    bars("1", "2")
+}
+
+/// A striker of length `striker` at v = 1 on a bar of length `bar`, both
+/// free at their far ends (E = A = c = 1).
+fn bars(striker: &str, bar: &str) -> Scene {
+    scene(&format!(
         r#"
         [[segment]]
         name = "striker"
-        length = "1"
+        length = "{striker}"
         area = "1"
         velocity = "1"
         [[segment]]
         name = "bar"
-        length = "2"
+        length = "{bar}"
         area = "1"
         [[node]]
         name = "tail"
@@ -649,8 +631,8 @@ fn two_bars() -> Scene {
         name = "end"
         kind = "free"
         ends = ["bar.right"]
-        "#,
-    )
+        "#
+    ))
 }
 
 /// P-011-run: the first horizon is twice the sum of the travel times. The
