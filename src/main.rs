@@ -406,7 +406,7 @@ struct RunOptions {
 }
 
 /// The origin label of a scene read from stdin.
-const STDIN_ORIGIN: &str = "<stdin>";
+pub(crate) const STDIN_ORIGIN: &str = "<stdin>";
 
 fn solve_file(args: SolveArgs) -> Result<Output, Failure> {
     let (scene, origin) = load_scene(&args.scene)?;

@@ -15,9 +15,9 @@ use exactwave::sweep::map::{
 };
 use exactwave::sweep::output::DECIMALS;
 use exactwave::sweep::template::MAX_VALUES;
-use exactwave::sweep::{Override, SweepOptions, Template};
+use exactwave::sweep::{Override, SweepOptions};
 
-use super::sweep_cli::{check_jobs, points_bar, thread_pool};
+use super::sweep_cli::{check_jobs, load_template, points_bar, template_origin, thread_pool};
 use super::{Failure, Output};
 
 /// `exactwave map`'s arguments.
@@ -160,7 +160,7 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
             });
         }
     }
-    let template = match Template::file_with_overrides(&args.template, &overrides) {
+    let template = match load_template(&args.template, &overrides) {
         Ok(t) => Some(t),
         Err(SceneError::Invalid { problems: p, .. }) => {
             problems.splice(0..0, p.0);
@@ -184,7 +184,7 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
         (template, x, y, measure, width, problems.is_empty())
     else {
         return Err(Failure::scene(SceneError::Invalid {
-            origin: args.template.display().to_string(),
+            origin: template_origin(&args.template),
             problems: Problems(problems),
         }));
     };

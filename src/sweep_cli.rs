@@ -19,7 +19,7 @@ use exactwave::network::{Item, Problem, Problems};
 use exactwave::number::parse_exact;
 use exactwave::scene::SceneError;
 use exactwave::sweep::output::{cells, columns, csv_record, json_line, row_index};
-use exactwave::sweep::{SweepOptions, Template, solve_in_order};
+use exactwave::sweep::{Override, SweepOptions, Template, solve_in_order};
 
 use super::{Failure, Output};
 
@@ -69,6 +69,37 @@ pub enum SweepFormat {
 }
 
 /// Runs (or merges) a sweep.
+/// The label a template's problems are named under: its path, or
+/// `<stdin>` for `-`, as `solve` names a scene read from stdin.
+pub(crate) fn template_origin(path: &Path) -> String {
+    if path == Path::new("-") {
+        super::STDIN_ORIGIN.to_string()
+    } else {
+        path.display().to_string()
+    }
+}
+
+/// A sweep's or a map's template: the file, or standard input for `-`
+/// (then named "stdin" when it has no `name`), as `solve` reads a scene.
+pub(crate) fn load_template(path: &Path, overrides: &[Override]) -> Result<Template, SceneError> {
+    if path != Path::new("-") {
+        return Template::file_with_overrides(path, overrides);
+    }
+    let origin = template_origin(path);
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut std::io::stdin(), &mut text).map_err(|source| {
+        SceneError::Read {
+            origin: origin.clone(),
+            source,
+        }
+    })?;
+    let mut template = Template::with_overrides(&text, &origin, overrides)?;
+    if template.name.is_empty() {
+        template.name = "stdin".to_string();
+    }
+    Ok(template)
+}
+
 /// `--until` of a sweep or a map: an exact number `>= 0`, or a problem.
 pub(crate) fn horizon_option(
     text: Option<&str>,
@@ -100,7 +131,8 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
         .as_deref()
         .and_then(|s| parse_shard(s, &mut problems));
     check_jobs(args.jobs, &mut problems);
-    let template = match Template::from_file(&args.template, &args.params) {
+    let overrides: Vec<Override> = args.params.iter().map(|t| Override::param(t)).collect();
+    let template = match load_template(&args.template, &overrides) {
         Ok(t) => Some(t),
         Err(SceneError::Invalid { problems: p, .. }) => {
             problems.splice(0..0, p.0);
@@ -110,7 +142,7 @@ pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
     };
     let (Some(template), true) = (template, problems.is_empty()) else {
         return Err(Failure::scene(SceneError::Invalid {
-            origin: args.template.display().to_string(),
+            origin: template_origin(&args.template),
             problems: Problems(problems),
         }));
     };

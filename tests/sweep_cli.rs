@@ -358,3 +358,33 @@ fn a_point_without_a_horizon_has_the_budget_of_a_run_to_the_end() {
     assert_eq!(horizon["solved_until"], "3", "{horizon}");
     assert!(horizon["events"].as_u64().unwrap() < 100, "{horizon}");
 }
+
+/// `sweep -` reads its template from standard input, as `solve -` reads a
+/// scene (it was "cannot read scene file -"): the rows are the file's, and
+/// a bad template's problems are named under `<stdin>`.
+#[test]
+fn a_template_from_stdin_sweeps_as_the_file() {
+    let args = ["--param", "l1=0.2", "--param", "l2=0.2"];
+    let from_file = exactwave()
+        .args(["sweep", FAMILY])
+        .args(args)
+        .assert()
+        .success();
+    let from_stdin = exactwave()
+        .args(["sweep", "-"])
+        .args(args)
+        .write_stdin(read(Path::new(FAMILY)))
+        .assert()
+        .success();
+    assert_eq!(
+        from_stdin.get_output().stdout,
+        from_file.get_output().stdout
+    );
+    let bad = exactwave()
+        .args(["sweep", "-"])
+        .write_stdin("[sweep]\nv = [\"1\"]\n[[segment]]\nname = \"bar\"\n")
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&bad.get_output().stderr).into_owned();
+    assert!(err.starts_with("error: <stdin>: "), "{err}");
+}
