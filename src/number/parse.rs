@@ -23,7 +23,7 @@ pub enum ParseNumberError {
     /// given).
     #[error("{0:?} has an exponent beyond ±{MAX_EXPONENT}")]
     ExponentOutOfRange(String),
-    /// A text of more than [`MAX_LENGTH`] characters (its first 20, and
+    /// A text of more than `MAX_LENGTH` characters (its first 20, and
     /// its length: the whole text could be megabytes).
     #[error("{0:?}… has {1} characters, more than the {MAX_LENGTH} accepted for one number")]
     TooLong(String, usize),
