@@ -21,6 +21,9 @@ use super::sweep_cli::{check_jobs, load_template, points_bar, template_origin, t
 use super::{Failure, Output};
 
 /// `exactwave map`'s arguments.
+/// The width boundaries are bisected to without `--width`.
+const DEFAULT_WIDTH: &str = "1/1000";
+
 #[derive(clap::Args)]
 pub struct MapArgs {
     /// The scene template (TOML with expressions; see `exactwave sweep`).
@@ -44,9 +47,10 @@ pub struct MapArgs {
     /// .json or .jsonl, else CSV.
     #[arg(long, value_name = "FILE")]
     boundaries: Option<PathBuf>,
-    /// The width the boundaries are bisected to, exact, in the varying parameter's units.
-    #[arg(long, default_value = "1/1000", allow_hyphen_values = true)]
-    width: String,
+    /// With --boundaries: the width the boundaries are bisected to, exact, in the varying
+    /// parameter's units [default: 1/1000].
+    #[arg(long, allow_hyphen_values = true)]
+    width: Option<String>,
     /// A horizon for every point; without one each point runs to its proven end.
     #[arg(long, allow_hyphen_values = true)]
     until: Option<String>,
@@ -101,7 +105,16 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
             format!("needs an integer measure; {} is real", args.color),
         );
     }
-    let width = parse_exact(&args.width)
+    // Given without --boundaries it would shape nothing: refused, not ignored.
+    if args.width.is_some() && args.boundaries.is_none() {
+        bad(
+            &mut problems,
+            "--width",
+            "applies to --boundaries (the boundaries' bisection), which is not given".to_string(),
+        );
+    }
+    let width_text = args.width.as_deref().unwrap_or(DEFAULT_WIDTH);
+    let width = parse_exact(width_text)
         .map_err(|e| e.to_string())
         .and_then(|w| {
             (w > BigRational::from_integer(0.into()))
@@ -112,7 +125,7 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     if let (Some(x), Some(y), Some(w)) = (&x, &y, &width)
         && let Err(e) = check_width(x, y, w)
     {
-        bad(&mut problems, "--width", format!("{}: {e}", args.width));
+        bad(&mut problems, "--width", format!("{width_text}: {e}"));
     }
     let until = crate::sweep_cli::horizon_option(args.until.as_deref(), &mut problems);
     check_jobs(args.jobs, &mut problems);

@@ -238,3 +238,25 @@ fn a_param_of_an_axis_or_an_unused_axis_is_refused_with_exit_2() {
         &["option --y \"zz=1:2:2\": names \"zz\", which no expression of the template uses"],
     );
 }
+
+/// `--width` shapes only the boundaries' bisection: without
+/// `--boundaries` it is refused, not ignored (it was, its default not
+/// told from a given value).
+#[test]
+fn a_width_without_boundaries_is_refused_with_exit_2() {
+    refused_map(
+        &[
+            "--x",
+            "v=-1:1:3",
+            "--y",
+            "g=1:2:2",
+            "--color",
+            "collisions",
+            "--width",
+            "1/64",
+        ],
+        &[
+            "option --width: applies to --boundaries (the boundaries' bisection), which is not given",
+        ],
+    );
+}
