@@ -248,7 +248,8 @@ struct Loaded {
 
 /// Loads the scene and its horizon; problems are collected, not returned.
 fn load(args: &SceneArgs, problems: &mut Vec<Problem>) -> Result<Loaded, Failure> {
-    let (scene, origin) = load_scene(&args.scene)?;
+    let (scene, origin) = load_scene(&args.scene)
+        .map_err(|f| crate::with_until_problems(f, args.until.as_deref()))?;
     let until = horizon(&scene, args.until.as_deref(), problems);
     Ok(Loaded {
         scene,

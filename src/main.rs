@@ -409,7 +409,8 @@ struct RunOptions {
 pub(crate) const STDIN_ORIGIN: &str = "<stdin>";
 
 fn solve_file(args: SolveArgs) -> Result<Output, Failure> {
-    let (scene, origin) = load_scene(&args.scene)?;
+    let (scene, origin) =
+        load_scene(&args.scene).map_err(|f| with_until_problems(f, args.until.as_deref()))?;
     let run = RunOptions {
         until: args.until,
         format: args.format,
@@ -562,19 +563,7 @@ fn refuse_runaway(scene: &Scene, options: &SolveOptions, origin: &str) -> Result
 /// or if malformed.
 fn horizon(scene: &Scene, until: Option<&str>, problems: &mut Vec<Problem>) -> Option<BigRational> {
     match until {
-        Some(text) => match parse_exact(text) {
-            Ok(u) if u < BigRational::from_integer(0.into()) => {
-                let message = format!("must be >= 0, got {u}");
-                problems.push(Problem::new(Item::Option("--until".into()), None, message));
-                None
-            }
-            Ok(u) => Some(u),
-            Err(e) => {
-                let message = e.to_string();
-                problems.push(Problem::new(Item::Option("--until".into()), None, message));
-                None
-            }
-        },
+        Some(_) => sweep_cli::horizon_option(until, problems),
         None => {
             if scene.until.is_none() {
                 let message = "is missing: give it in the scene or with --until";
@@ -582,6 +571,25 @@ fn horizon(scene: &Scene, until: Option<&str>, problems: &mut Vec<Problem>) -> O
             }
             scene.until.clone()
         }
+    }
+}
+
+/// A scene that could not be loaded, with the problems of `--until` too,
+/// which do not need the scene: every problem at once (a bad `--until`
+/// went unreported beside a bad scene).
+fn with_until_problems(failure: Failure, until: Option<&str>) -> Failure {
+    let mut extra = Vec::new();
+    sweep_cli::horizon_option(until, &mut extra);
+    match &failure.file {
+        Some(origin) if !failure.problems.is_empty() && !extra.is_empty() => {
+            let mut problems = failure.problems;
+            problems.extend(extra);
+            Failure::scene(SceneError::Invalid {
+                origin: origin.clone(),
+                problems: Problems(problems),
+            })
+        }
+        _ => failure,
     }
 }
 

@@ -1125,3 +1125,20 @@ fn json_runs_report_every_error_as_json() {
     let o = exactwave(&["solve", "--format", "json", "--help"]);
     assert!(o.status.success() && stdout(&o).contains("Usage:"));
 }
+
+/// A bad scene and a bad `--until` are reported together, as independent
+/// problems (the option's went unreported until the scene was mended).
+#[test]
+fn a_bad_scene_and_a_bad_horizon_are_reported_at_once() {
+    let bad = temp_scene("bad-and-until.toml", "[[segment]]\nname = \"a\"\n");
+    for args in [
+        vec!["solve", bad.as_str(), "--until", "abc"],
+        vec!["domains", bad.as_str(), "--until", "-1"],
+    ] {
+        let o = exactwave(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = stderr(&o);
+        assert!(err.contains(r#"segment "a": length is missing"#), "{err}");
+        assert!(err.contains("option --until: "), "{err}");
+    }
+}
