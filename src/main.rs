@@ -563,7 +563,7 @@ fn refuse_runaway(scene: &Scene, options: &SolveOptions, origin: &str) -> Result
 /// or if malformed.
 fn horizon(scene: &Scene, until: Option<&str>, problems: &mut Vec<Problem>) -> Option<BigRational> {
     match until {
-        Some(_) => sweep_cli::horizon_option(until, problems),
+        Some(_) => horizon_option(until, problems),
         None => {
             if scene.until.is_none() {
                 let message = "is missing: give it in the scene or with --until";
@@ -574,12 +574,36 @@ fn horizon(scene: &Scene, until: Option<&str>, problems: &mut Vec<Problem>) -> O
     }
 }
 
+/// `--until` of any command: an exact number `>= 0`, or a problem naming
+/// the option.
+pub(crate) fn horizon_option(
+    text: Option<&str>,
+    problems: &mut Vec<Problem>,
+) -> Option<BigRational> {
+    let option = || Item::Option("--until".to_string());
+    match parse_exact(text?) {
+        Ok(u) if u >= BigRational::from_integer(0.into()) => Some(u),
+        Ok(u) => {
+            problems.push(Problem::new(
+                option(),
+                None,
+                format!("must be >= 0, got {u}"),
+            ));
+            None
+        }
+        Err(e) => {
+            problems.push(Problem::new(option(), None, e.to_string()));
+            None
+        }
+    }
+}
+
 /// A scene that could not be loaded, with the problems of `--until` too,
 /// which do not need the scene: every problem at once (a bad `--until`
 /// went unreported beside a bad scene).
 fn with_until_problems(failure: Failure, until: Option<&str>) -> Failure {
     let mut extra = Vec::new();
-    sweep_cli::horizon_option(until, &mut extra);
+    horizon_option(until, &mut extra);
     match &failure.file {
         Some(origin) if !failure.problems.is_empty() && !extra.is_empty() => {
             let mut problems = failure.problems;

@@ -20,10 +20,10 @@ use exactwave::sweep::{Override, SweepOptions};
 use super::sweep_cli::{check_jobs, load_template, points_bar, template_origin, thread_pool};
 use super::{Failure, Output};
 
-/// `exactwave map`'s arguments.
 /// The width boundaries are bisected to without `--width`.
 const DEFAULT_WIDTH: &str = "1/1000";
 
+/// `exactwave map`'s arguments.
 #[derive(clap::Args)]
 pub struct MapArgs {
     /// The scene template (TOML with expressions; see `exactwave sweep`).
@@ -127,7 +127,7 @@ pub fn map(args: MapArgs) -> Result<Output, Failure> {
     {
         bad(&mut problems, "--width", format!("{width_text}: {e}"));
     }
-    let until = crate::sweep_cli::horizon_option(args.until.as_deref(), &mut problems);
+    let until = crate::horizon_option(args.until.as_deref(), &mut problems);
     check_jobs(args.jobs, &mut problems);
     if let (Some(x), Some(y)) = (&x, &y)
         && x.name == y.name

@@ -16,7 +16,6 @@ use clap::ValueEnum;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use exactwave::network::{Item, Problem, Problems};
-use exactwave::number::parse_exact;
 use exactwave::scene::SceneError;
 use exactwave::sweep::output::{cells, columns, csv_record, json_line, row_index};
 use exactwave::sweep::{Override, SweepOptions, Template, solve_in_order};
@@ -68,7 +67,6 @@ pub enum SweepFormat {
     Jsonl,
 }
 
-/// Runs (or merges) a sweep.
 /// The label a template's problems are named under: its path, or
 /// `<stdin>` for `-`, as `solve` names a scene read from stdin.
 pub(crate) fn template_origin(path: &Path) -> String {
@@ -100,32 +98,10 @@ pub(crate) fn load_template(path: &Path, overrides: &[Override]) -> Result<Templ
     Ok(template)
 }
 
-/// `--until` of a sweep or a map: an exact number `>= 0`, or a problem.
-pub(crate) fn horizon_option(
-    text: Option<&str>,
-    problems: &mut Vec<Problem>,
-) -> Option<num_rational::BigRational> {
-    let option = || Item::Option("--until".to_string());
-    match parse_exact(text?) {
-        Ok(u) if u >= num_rational::BigRational::from_integer(0.into()) => Some(u),
-        Ok(u) => {
-            problems.push(Problem::new(
-                option(),
-                None,
-                format!("must be >= 0, got {u}"),
-            ));
-            None
-        }
-        Err(e) => {
-            problems.push(Problem::new(option(), None, e.to_string()));
-            None
-        }
-    }
-}
-
+/// Runs (or merges) a sweep.
 pub fn sweep(args: SweepArgs) -> Result<Output, Failure> {
     let mut problems = Vec::new();
-    let until = horizon_option(args.until.as_deref(), &mut problems);
+    let until = super::horizon_option(args.until.as_deref(), &mut problems);
     let shard = args
         .shard
         .as_deref()

@@ -791,15 +791,16 @@ fn verdict<T: Number>(t0: &T, g: &T, w: &T, b2: &[T]) -> Verdict<T> {
         if exceeds(&g.plus(&w.times(&from.minus(t0))), b2) {
             return Verdict::OpenFrom { from };
         }
-        let grid = T::from_rational(&ten_to_minus(rounding_digits(&from.to_rational())));
+        let digits = rounding_digits(&from.to_rational());
+        let grid = T::from_rational(&BigRational::new(1.into(), ten_to(digits)));
         from = round_up(&from.plus(&grid.times(&steps)));
         steps = steps.times(&T::from_integer(2));
     }
 }
 
-/// `10^-digits`.
-fn ten_to_minus(digits: u32) -> BigRational {
-    BigRational::new(1.into(), num_bigint::BigInt::from(10u8).pow(digits))
+/// `10^digits`.
+fn ten_to(digits: u32) -> num_bigint::BigInt {
+    num_bigint::BigInt::from(10u8).pow(digits)
 }
 
 /// The next multiple of `10^-digits` at or above `t`, with `digits` the
@@ -825,7 +826,7 @@ fn round_up<T: Number>(t: &T) -> T {
     {
         return T::from_integer(k).divided_by(&T::from_integer(scale));
     }
-    let scale = ten_to_minus(digits).denom().clone();
+    let scale = ten_to(digits);
     let k = (r.numer() * &scale).div_ceil(r.denom());
     // A long `t` near a short multiple (the usual case: certified times
     // are of the order of the run's): `k / 10^digits` reduced in words.
